@@ -1,0 +1,65 @@
+# Thin wrapper over the CMake presets. `make demo` and `make test` are the quick start.
+SHELL := /bin/bash
+JOBS ?= $(shell nproc)
+HOST := build/host
+
+.PHONY: all deps configure build test demo bench fw hil fuzz results docs asan clean help
+
+all: build
+
+help:
+	@echo "make demo     install what is missing, build, run the main demo"
+	@echo "make test     install what is missing, build, run every test (unit, firmware, QEMU, HIL, fuzz)"
+	@echo "make bench    Google Benchmark JSON into build/bench/"
+	@echo "make fw       all board firmware (MCU, QEMU)"
+	@echo "make hil      the HIL tests only (User-Mode Linux vcan bench)"
+	@echo "make fuzz     longer fuzz runs (FUZZ_SECONDS=300 per target)"
+	@echo "make results  build/results/*.json"
+	@echo "make docs     regenerate docs/protocol.md from the packet definition"
+	@echo "make asan     build and test with ASan + UBSan"
+
+deps:
+	@toolchain/install-deps
+
+configure: deps
+	@cmake --preset host > /dev/null
+
+build: configure
+	@cmake --build --preset host -j $(JOBS)
+
+test: build
+	@ctest --preset host
+
+demo: build
+	@tools/demo
+
+bench: build
+	@mkdir -p build/bench
+	@echo "no benchmarks yet"
+
+fw: deps
+	@cmake --preset fw-arm > /dev/null && cmake --build --preset fw-arm -j $(JOBS)
+	@cmake --preset fw-qemu > /dev/null && cmake --build --preset fw-qemu -j $(JOBS)
+
+hil: build
+	@ctest --preset host -L hil
+
+FUZZ_SECONDS ?= 300
+fuzz: build
+	@for t in fuzz_can_dispatch fuzz_skin_assembler fuzz_ft_assembler; do \
+	  echo "== $$t ($(FUZZ_SECONDS) s)"; \
+	  $(HOST)/tests/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	    $(HOST)/tests/fuzz/corpus/$$t tests/fuzz/seeds || exit 1; done
+
+results: build
+	@mkdir -p build/results
+	@echo "no result generators yet"
+
+docs: build
+	@$(HOST)/host/tools/protogen/skinwbc-protogen --markdown docs/protocol.md && echo "docs/protocol.md regenerated"
+
+asan: deps
+	@cmake --preset host-asan > /dev/null && cmake --build --preset host-asan -j $(JOBS) && ctest --preset host-asan
+
+clean:
+	rm -rf build

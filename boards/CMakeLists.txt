@@ -1,0 +1,1 @@
+# One folder per board or target; each implements the HAL.

@@ -1,0 +1,10 @@
+# Warnings as errors for common/ and firmware/ (and wherever else we ask).
+function(skinwbc_strict target)
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    set(scope INTERFACE)
+  else()
+    set(scope PRIVATE)
+  endif()
+  target_compile_options(${target} ${scope} $<$<COMPILE_LANGUAGE:CXX,C>:-Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror>)
+endfunction()

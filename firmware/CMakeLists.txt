@@ -1,0 +1,1 @@
+# Board-independent firmware apps and the HAL interfaces they call. Depends on common/ only.

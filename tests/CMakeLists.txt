@@ -1,0 +1,60 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Every ctest test carries a LABELS area (see DEVELOPERS.md).
+function(skinwbc_gtest name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# --- protocol ---------------------------------------------------------------------------------------
+skinwbc_gtest(test_protocol protocol unit/protocol/golden_test.cpp unit/protocol/property_test.cpp
+              unit/protocol/malformed_test.cpp unit/protocol/assemble_test.cpp)
+target_link_libraries(test_protocol PRIVATE skinwbc_common)
+skinwbc_strict(test_protocol)
+
+skinwbc_gtest(test_dds_loopback protocol unit/protocol/dds_loopback_test.cpp)
+target_link_libraries(test_dds_loopback PRIVATE skinwbc_io)
+target_compile_definitions(test_dds_loopback PRIVATE SKINWBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# docs/protocol.md is generated from the definition; the committed copy must match.
+add_test(NAME protocol_doc_up_to_date
+         COMMAND ${CMAKE_COMMAND} -DPROTOGEN=$<TARGET_FILE:skinwbc-protogen> -DDOC=${PROJECT_SOURCE_DIR}/docs/protocol.md
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/protocol.md -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc.cmake)
+set_tests_properties(protocol_doc_up_to_date PROPERTIES LABELS protocol)
+
+# --- install + downstream find_package(skinwbc) -----------------------------------------------------
+set(prefix ${CMAKE_CURRENT_BINARY_DIR}/install-test)
+add_test(NAME install_to_prefix COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
+add_test(NAME consumer_configure
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${CMAKE_CURRENT_BINARY_DIR}/consumer -G Ninja
+                 -DCMAKE_PREFIX_PATH=${prefix})
+add_test(NAME consumer_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+add_test(NAME consumer_run COMMAND ${CMAKE_CURRENT_BINARY_DIR}/consumer/consumer)
+set_tests_properties(install_to_prefix PROPERTIES LABELS protocol FIXTURES_SETUP installed)
+set_tests_properties(consumer_configure PROPERTIES LABELS protocol FIXTURES_REQUIRED installed FIXTURES_SETUP consumer_cfg)
+set_tests_properties(consumer_build PROPERTIES LABELS protocol FIXTURES_REQUIRED consumer_cfg FIXTURES_SETUP consumer_bin)
+set_tests_properties(consumer_run PROPERTIES LABELS protocol FIXTURES_REQUIRED consumer_bin)
+
+# --- fuzz: clang + libFuzzer, built as an external project ------------------------------------------
+find_program(CLANGXX clang++)
+if(SKINWBC_FUZZ AND CLANGXX)
+  include(ExternalProject)
+  ExternalProject_Add(fuzzers
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+    BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR}/fuzz
+    CMAKE_ARGS -G Ninja -DCMAKE_CXX_COMPILER=${CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON)
+  set(SKINWBC_FUZZ_SECONDS 7 CACHE STRING "Seconds per fuzz target in make test")
+  foreach(t fuzz_can_dispatch fuzz_skin_assembler fuzz_ft_assembler)
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz/corpus/${t})
+    add_test(NAME ${t}
+             COMMAND ${CMAKE_CURRENT_BINARY_DIR}/fuzz/${t} -max_total_time=${SKINWBC_FUZZ_SECONDS} -rss_limit_mb=2048
+                     -print_final_stats=1 ${CMAKE_CURRENT_BINARY_DIR}/fuzz/corpus/${t} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds)
+    set_tests_properties(${t} PROPERTIES LABELS "protocol;fuzz" TIMEOUT 120)
+  endforeach()
+elseif(SKINWBC_FUZZ)
+  message(WARNING "clang++ not found: fuzz targets are not built (toolchain/install-deps installs clang)")
+endif()

@@ -1,0 +1,10 @@
+# Regenerates docs/protocol.md into OUT and fails when the committed DOC differs.
+execute_process(COMMAND ${PROTOGEN} --markdown ${OUT} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "skinwbc-protogen failed (${rc})")
+endif()
+file(READ ${OUT} generated)
+file(READ ${DOC} committed)
+if(NOT generated STREQUAL committed)
+  message(FATAL_ERROR "docs/protocol.md is out of date with common/include/skinwbc/proto: run `make docs` and commit it")
+endif()

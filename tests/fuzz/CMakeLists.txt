@@ -1,0 +1,13 @@
+# libFuzzer targets, built with clang by the host build (ExternalProject) or on their own.
+cmake_minimum_required(VERSION 3.25)
+project(skinwbc_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(SKINWBC_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
+foreach(t fuzz_can_dispatch fuzz_skin_assembler fuzz_ft_assembler)
+  add_executable(${t} ${t}.cpp)
+  target_include_directories(${t} PRIVATE ${SKINWBC_ROOT}/common/include)
+  target_compile_options(${t} PRIVATE ${flags})
+  target_link_options(${t} PRIVATE ${flags})
+endforeach()
