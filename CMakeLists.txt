@@ -17,8 +17,13 @@ add_subdirectory(common)
 
 if(CMAKE_CROSSCOMPILING)
   # Firmware builds (fw-arm, fw-qemu).
+  option(SKINWBC_QEMU_TESTS "Build the on-target tests and run them under qemu-system-arm" OFF)
+  if(SKINWBC_QEMU_TESTS)
+    enable_testing()
+  endif()
   add_subdirectory(firmware)
   add_subdirectory(boards)
+  add_subdirectory(tests/firmware)
   return()
 endif()
 

@@ -31,7 +31,7 @@ test: build
 	@ctest --preset host
 
 demo: build
-	@tools/demo
+	@CYCLONEDDS_URI=file://$(CURDIR)/docs/dds/loopback.xml $(HOST)/host/apps/demo/skinwbc-demo --seconds 10
 
 bench: build
 	@mkdir -p build/bench

@@ -1,1 +1,4 @@
 # One folder per board or target; each implements the HAL.
+if(CMAKE_CROSSCOMPILING)
+  add_subdirectory(qemu-mps2-an386)
+endif()

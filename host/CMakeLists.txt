@@ -1,8 +1,10 @@
 find_package(CycloneDDS REQUIRED)
+find_package(CLI11 REQUIRED)
 
 add_subdirectory(tools/protogen)
 add_subdirectory(msgs)
 add_subdirectory(io)
+add_subdirectory(apps/demo)
 
 # Umbrella target for downstream projects: find_package(skinwbc) + skinwbc::host.
 add_library(skinwbc_host INTERFACE)

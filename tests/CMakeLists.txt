@@ -58,3 +58,36 @@ if(SKINWBC_FUZZ AND CLANGXX)
 elseif(SKINWBC_FUZZ)
   message(WARNING "clang++ not found: fuzz targets are not built (toolchain/install-deps installs clang)")
 endif()
+
+# --- firmware cross builds, and on-target programs under QEMU checked against the host build -----------
+add_executable(protocol_vectors_host firmware/protocol_vectors.cpp firmware/host_platform.cpp)
+target_include_directories(protocol_vectors_host PRIVATE firmware)
+target_link_libraries(protocol_vectors_host PRIVATE skinwbc_common)
+skinwbc_strict(protocol_vectors_host)
+
+find_program(ARM_GXX arm-none-eabi-g++)
+find_program(QEMU_ARM qemu-system-arm)
+if(SKINWBC_CROSS_CHECKS AND ARM_GXX AND QEMU_ARM)
+  include(ExternalProject)
+  foreach(fw fw-arm fw-qemu)
+    if(fw STREQUAL fw-qemu)
+      set(qemu ON)
+    else()
+      set(qemu OFF)
+    endif()
+    ExternalProject_Add(${fw}
+      SOURCE_DIR ${PROJECT_SOURCE_DIR}
+      BINARY_DIR ${PROJECT_BINARY_DIR}/${fw}
+      CMAKE_ARGS -G Ninja --toolchain ${PROJECT_SOURCE_DIR}/toolchain/arm-none-eabi.cmake
+                 -DCMAKE_BUILD_TYPE=MinSizeRel -DSKINWBC_QEMU_TESTS=${qemu}
+      INSTALL_COMMAND ""
+      BUILD_ALWAYS ON)
+  endforeach()
+  set(FWQ ${PROJECT_BINARY_DIR}/fw-qemu)
+  add_test(NAME qemu_protocol_vectors_match_host
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/compare-with-host $<TARGET_FILE:protocol_vectors_host>
+                   ${FWQ}/tests/firmware/protocol_vectors.elf)
+  set_tests_properties(qemu_protocol_vectors_match_host PROPERTIES LABELS "qemu;protocol")
+elseif(SKINWBC_CROSS_CHECKS)
+  message(WARNING "arm-none-eabi-g++ or qemu-system-arm missing: firmware cross builds and QEMU tests are skipped")
+endif()
