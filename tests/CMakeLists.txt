@@ -24,6 +24,13 @@ add_test(NAME protocol_doc_up_to_date
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/protocol.md -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc.cmake)
 set_tests_properties(protocol_doc_up_to_date PROPERTIES LABELS protocol)
 
+# --- dynamics ---------------------------------------------------------------------------------------
+find_package(mujoco REQUIRED)
+skinwbc_gtest(test_dynamics dynamics unit/dynamics/mujoco_oracle_test.cpp unit/dynamics/identities_test.cpp
+              unit/dynamics/urdf_errors_test.cpp unit/dynamics/no_alloc_test.cpp)
+target_link_libraries(test_dynamics PRIVATE skinwbc_model mujoco::mujoco)
+target_compile_definitions(test_dynamics PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+
 # --- install + downstream find_package(skinwbc) -----------------------------------------------------
 set(prefix ${CMAKE_CURRENT_BINARY_DIR}/install-test)
 add_test(NAME install_to_prefix COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})

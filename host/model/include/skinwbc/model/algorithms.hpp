@@ -1,0 +1,48 @@
+// Rigid-body algorithms as free functions on (model, data, ...). None allocates.
+#pragma once
+#include "skinwbc/model/model.hpp"
+
+namespace skinwbc::model {
+
+using ConstRefVector = const Eigen::Ref<const VectorX>&;
+
+// Placements (and velocities, accelerations) of every body. Accelerations exclude gravity.
+void forward_kinematics(const Model& m, Data& d, ConstRefVector q);
+void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVector v);
+void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a);
+
+// Inverse dynamics: d.tau = M(q) a + h(q, v) - sum_i J_i^T fext_i. fext[i] is the wrench applied on
+// body i, in body i's frame (size nbodies + 1, index 0 ignored). Also fills d.f: the wrench that
+// joint i transmits from body parent(i) to body i, in body i's frame.
+const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a);
+const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a,
+                    const std::vector<Vector6>& fext);
+
+const VectorX& nonlinear_effects(const Model& m, Data& d, ConstRefVector q, ConstRefVector v);  // h(q, v)
+const VectorX& gravity_torques(const Model& m, Data& d, ConstRefVector q);                    // g(q)
+
+// Joint-space inertia matrix (both triangles filled).
+const MatrixX& crba(const Model& m, Data& d, ConstRefVector q);
+
+// Floating-base blocks of M (§6.1.1): M_b (6x6) and M_bj (6 x n). crba must have run.
+inline auto mass_matrix_base(const Data& d) { return d.M.topLeftCorner<6, 6>(); }
+inline auto mass_matrix_base_joints(const Data& d) { return d.M.topRightCorner(6, d.M.cols() - 6); }
+
+enum class ReferenceFrame {
+  local,                // frame velocity expressed in the frame
+  world,                // spatial velocity at the world origin, world axes
+  local_world_aligned,  // linear velocity of the frame origin and angular velocity, world axes (mixed)
+};
+
+SE3 frame_placement(const Model& m, const Data& d, int frame);  // after forward_kinematics
+// Frame Jacobian into d.J (6 x nv), after forward_kinematics(q).
+const Matrix6X& frame_jacobian(const Model& m, Data& d, int frame, ReferenceFrame rf);
+// Classical acceleration of the frame [linear; angular] from d.v and d.a. After
+// forward_kinematics(q, v, 0) this is J̇ q̇ of the frame.
+Vector6 frame_classical_acceleration(const Model& m, const Data& d, int frame, ReferenceFrame rf);
+
+// Centre of mass (world) and its Jacobian (3 x nv, world axes), after forward_kinematics(q).
+const Vector3& center_of_mass(const Model& m, Data& d);
+const Matrix3X& com_jacobian(const Model& m, Data& d);
+
+}  // namespace skinwbc::model

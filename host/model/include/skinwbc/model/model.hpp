@@ -1,0 +1,89 @@
+// The kinematic tree: an immutable Model and a preallocated Data workspace (Pinocchio's split).
+#pragma once
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "skinwbc/model/spatial.hpp"
+
+namespace skinwbc::model {
+
+using VectorX = Eigen::VectorXd;
+using MatrixX = Eigen::MatrixXd;
+using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
+
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Revolute and continuous joints share a type (q is the angle; continuous has no limits).
+// The free flyer's q is [x y z qx qy qz qw] (position, unit quaternion of the base in the world) and
+// its velocity is [v; w] of the base in the base frame.
+enum class JointType { revolute, prismatic, free_flyer };
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::revolute;
+  Vector3 axis = Vector3::UnitZ();  // in the joint frame
+  int parent = 0;                   // parent body (0 = world)
+  SE3 placement;                    // joint frame in the parent body frame, at q = 0
+  int idx_q = 0, idx_v = 0, nq = 1, nv = 1;
+  double lower = -1e30, upper = 1e30, velocity_limit = 1e30, effort_limit = 1e30;
+};
+
+enum class FrameKind { body, fixed, sensor };
+
+struct Frame {
+  std::string name;
+  int body = 0;    // the moving body the frame is attached to (0 = world)
+  SE3 placement;   // in that body's frame
+  FrameKind kind = FrameKind::body;
+};
+
+// Body i (1..nbodies) moves with joint i; index 0 is the world.
+class Model {
+ public:
+  std::string name;
+  int nq = 0, nv = 0;
+  std::vector<Joint> joints;      // [0] is a placeholder for the world
+  std::vector<Inertia> inertias;  // per body, in the body frame (fixed children merged)
+  std::vector<std::string> body_names;
+  std::vector<Frame> frames;
+  std::vector<int> subtree_end;   // bodies i..subtree_end[i]-1 are i's subtree (depth-first order)
+  Vector3 gravity{0, 0, -9.81};
+
+  int nbodies() const { return static_cast<int>(joints.size()) - 1; }
+  bool floating() const { return nbodies() > 0 && joints[1].type == JointType::free_flyer; }
+  int frame_id(const std::string& n) const;  // throws ModelError when absent
+  int body_id(const std::string& n) const;   // throws ModelError when absent
+  double total_mass() const;
+  VectorX neutral() const;  // q with identity base orientation and zero joints
+
+  // Builder: bodies must be added parent first.
+  int add_body(const Joint& j, const Inertia& inertia, const std::string& body_name);
+  void add_frame(const Frame& f) { frames.push_back(f); }
+  void finalize();  // computes subtree_end; call after the last add_body
+};
+
+// Preallocated workspace for every algorithm; sized once from the model.
+struct Data {
+  explicit Data(const Model& m);
+
+  std::vector<SE3> liMi, oMi;       // body placement in parent / world
+  std::vector<Vector6> v, a, f;     // body velocity, acceleration, transmitted wrench (body frame)
+  std::vector<Inertia> Ycrb;        // composite inertias (crba)
+  std::vector<Matrix6> S;           // joint motion subspace columns (body frame), nv_i used
+  std::vector<double> subtree_mass;
+  std::vector<Vector3> subtree_moment;  // sum of m * com over the subtree, world frame
+  VectorX tau, nle, g;
+  VectorX zero;     // nv zeros, for the algorithms' own calls
+  MatrixX M;
+  Matrix6X J;       // frame Jacobian (frame_jacobian)
+  Matrix3X Jcom;    // COM Jacobian
+  Vector3 com = Vector3::Zero();
+};
+
+}  // namespace skinwbc::model

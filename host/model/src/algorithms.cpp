@@ -1,0 +1,202 @@
+#include "skinwbc/model/algorithms.hpp"
+
+namespace skinwbc::model {
+namespace {
+
+inline std::size_t u(int i) { return static_cast<std::size_t>(i); }
+
+// Placement of joint i's body in its parent, at configuration q.
+inline SE3 joint_placement(const Joint& j, ConstRefVector q) {
+  SE3 M;
+  switch (j.type) {
+    case JointType::revolute:
+      M.R = Eigen::AngleAxisd(q[j.idx_q], j.axis).toRotationMatrix();
+      break;
+    case JointType::prismatic:
+      M.p = j.axis * q[j.idx_q];
+      break;
+    case JointType::free_flyer: {
+      const Eigen::Quaterniond quat(q[j.idx_q + 6], q[j.idx_q + 3], q[j.idx_q + 4], q[j.idx_q + 5]);
+      M.R = quat.normalized().toRotationMatrix();
+      M.p = q.segment<3>(j.idx_q);
+      break;
+    }
+  }
+  return j.placement * M;
+}
+
+// S_i * x for the joint's nv columns.
+inline Vector6 motion(const Joint& j, const Matrix6& S, ConstRefVector x) {
+  if (j.nv == 1) return S.col(0) * x[j.idx_v];
+  return x.segment<6>(j.idx_v);
+}
+
+template <int Level>
+void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a) {
+  d.oMi[0] = SE3::identity();
+  d.v[0].setZero();
+  d.a[0].setZero();
+  for (int i = 1; i <= m.nbodies(); ++i) {
+    const Joint& j = m.joints[u(i)];
+    const int p = j.parent;
+    d.liMi[u(i)] = joint_placement(j, q);
+    d.oMi[u(i)] = d.oMi[u(p)] * d.liMi[u(i)];
+    if constexpr (Level >= 1) {
+      const Vector6 vj = motion(j, d.S[u(i)], v);
+      d.v[u(i)] = d.liMi[u(i)].act_inv_motion(d.v[u(p)]) + vj;
+      if constexpr (Level >= 2)
+        d.a[u(i)] = d.liMi[u(i)].act_inv_motion(d.a[u(p)]) + motion(j, d.S[u(i)], a) + cross_motion(d.v[u(i)], vj);
+    }
+  }
+}
+
+const VectorX& rnea_impl(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a,
+                         const std::vector<Vector6>* fext) {
+  fk<2>(m, d, q, v, a);
+  // Gravity as a base acceleration: a_0 = -g (world frame), carried through the transforms.
+  Vector6 a0 = Vector6::Zero();
+  a0.head<3>() = -m.gravity;
+  for (int i = 1; i <= m.nbodies(); ++i) {
+    const Inertia& I = m.inertias[u(i)];
+    const Vector6 ag = d.a[u(i)] + d.oMi[u(i)].act_inv_motion(a0);
+    d.f[u(i)] = I.apply(ag) + cross_force(d.v[u(i)], I.apply(d.v[u(i)]));
+    if (fext) d.f[u(i)] -= (*fext)[u(i)];
+  }
+  for (int i = m.nbodies(); i >= 1; --i) {
+    const Joint& j = m.joints[u(i)];
+    if (j.nv == 1) d.tau[j.idx_v] = d.S[u(i)].col(0).dot(d.f[u(i)]);
+    else d.tau.segment<6>(j.idx_v) = d.f[u(i)];
+    if (j.parent > 0) d.f[u(j.parent)] += d.liMi[u(i)].act_force(d.f[u(i)]);
+  }
+  return d.tau;
+}
+
+}  // namespace
+
+void forward_kinematics(const Model& m, Data& d, ConstRefVector q) { fk<0>(m, d, q, q, q); }
+void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVector v) { fk<1>(m, d, q, v, v); }
+void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a) {
+  fk<2>(m, d, q, v, a);
+}
+
+const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a) {
+  return rnea_impl(m, d, q, v, a, nullptr);
+}
+const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a,
+                    const std::vector<Vector6>& fext) {
+  return rnea_impl(m, d, q, v, a, &fext);
+}
+
+const VectorX& nonlinear_effects(const Model& m, Data& d, ConstRefVector q, ConstRefVector v) {
+  d.nle = rnea(m, d, q, v, d.zero);
+  return d.nle;
+}
+
+const VectorX& gravity_torques(const Model& m, Data& d, ConstRefVector q) {
+  d.g = rnea(m, d, q, d.zero, d.zero);
+  return d.g;
+}
+
+const MatrixX& crba(const Model& m, Data& d, ConstRefVector q) {
+  fk<0>(m, d, q, q, q);
+  for (int i = 1; i <= m.nbodies(); ++i) d.Ycrb[u(i)] = m.inertias[u(i)];
+  for (int i = m.nbodies(); i >= 1; --i) {
+    const int p = m.joints[u(i)].parent;
+    if (p > 0) d.Ycrb[u(p)] = d.Ycrb[u(p)] + d.Ycrb[u(i)].transformed(d.liMi[u(i)]);
+  }
+  for (int i = 1; i <= m.nbodies(); ++i) {
+    const Joint& ji = m.joints[u(i)];
+    for (int c = 0; c < ji.nv; ++c) {
+      Vector6 F = d.Ycrb[u(i)].apply(d.S[u(i)].col(c));
+      const int col = ji.idx_v + c;
+      for (int r = 0; r < ji.nv; ++r) d.M(ji.idx_v + r, col) = d.S[u(i)].col(r).dot(F);
+      int k = i;
+      while (m.joints[u(k)].parent > 0) {
+        F = d.liMi[u(k)].act_force(F);
+        k = m.joints[u(k)].parent;
+        const Joint& jk = m.joints[u(k)];
+        for (int r = 0; r < jk.nv; ++r) {
+          const double x = d.S[u(k)].col(r).dot(F);
+          d.M(jk.idx_v + r, col) = x;
+          d.M(col, jk.idx_v + r) = x;
+        }
+      }
+    }
+  }
+  return d.M;
+}
+
+SE3 frame_placement(const Model& m, const Data& d, int frame) {
+  const Frame& f = m.frames[u(frame)];
+  return d.oMi[u(f.body)] * f.placement;
+}
+
+const Matrix6X& frame_jacobian(const Model& m, Data& d, int frame, ReferenceFrame rf) {
+  const Frame& fr = m.frames[u(frame)];
+  const SE3 oMf = d.oMi[u(fr.body)] * fr.placement;
+  d.J.setZero();
+  for (int k = fr.body; k > 0; k = m.joints[u(k)].parent) {
+    const Joint& j = m.joints[u(k)];
+    for (int c = 0; c < j.nv; ++c) {
+      const Vector6 s0 = d.oMi[u(k)].act_motion(d.S[u(k)].col(c));  // world axes, at the world origin
+      auto col = d.J.col(j.idx_v + c);
+      switch (rf) {
+        case ReferenceFrame::world: col = s0; break;
+        case ReferenceFrame::local_world_aligned:
+          col.head<3>() = s0.head<3>() + s0.tail<3>().cross(oMf.p);
+          col.tail<3>() = s0.tail<3>();
+          break;
+        case ReferenceFrame::local: col = oMf.act_inv_motion(s0); break;
+      }
+    }
+  }
+  return d.J;
+}
+
+Vector6 frame_classical_acceleration(const Model& m, const Data& d, int frame, ReferenceFrame rf) {
+  const Frame& fr = m.frames[u(frame)];
+  const Vector6 vf = fr.placement.act_inv_motion(d.v[u(fr.body)]);
+  const Vector6 af = fr.placement.act_inv_motion(d.a[u(fr.body)]);
+  Vector6 r;
+  r.head<3>() = af.head<3>() + vf.tail<3>().cross(vf.head<3>());
+  r.tail<3>() = af.tail<3>();
+  if (rf == ReferenceFrame::local) return r;
+  const Matrix3 R = (d.oMi[u(fr.body)] * fr.placement).R;
+  if (rf == ReferenceFrame::local_world_aligned) {
+    r.head<3>() = R * r.head<3>();
+    r.tail<3>() = R * r.tail<3>();
+    return r;
+  }
+  return d.oMi[u(fr.body)].act_motion(d.a[u(fr.body)]);  // world: spatial acceleration
+}
+
+const Vector3& center_of_mass(const Model& m, Data& d) {
+  d.oMi[0] = SE3::identity();
+  for (int i = m.nbodies(); i >= 0; --i) {
+    d.subtree_mass[u(i)] = m.inertias[u(i)].mass;
+    d.subtree_moment[u(i)] = m.inertias[u(i)].mass * d.oMi[u(i)].act(m.inertias[u(i)].com);
+  }
+  for (int i = m.nbodies(); i >= 1; --i) {
+    const int p = m.joints[u(i)].parent;
+    d.subtree_mass[u(p)] += d.subtree_mass[u(i)];
+    d.subtree_moment[u(p)] += d.subtree_moment[u(i)];
+  }
+  d.com = d.subtree_mass[0] > 0 ? Vector3(d.subtree_moment[0] / d.subtree_mass[0]) : Vector3::Zero();
+  return d.com;
+}
+
+const Matrix3X& com_jacobian(const Model& m, Data& d) {
+  center_of_mass(m, d);
+  const double total = d.subtree_mass[0];
+  for (int k = 1; k <= m.nbodies(); ++k) {
+    const Joint& j = m.joints[u(k)];
+    for (int c = 0; c < j.nv; ++c) {
+      const Vector6 s0 = d.oMi[u(k)].act_motion(d.S[u(k)].col(c));
+      d.Jcom.col(j.idx_v + c) =
+          (d.subtree_mass[u(k)] * s0.head<3>() + s0.tail<3>().cross(d.subtree_moment[u(k)])) / total;
+    }
+  }
+  return d.Jcom;
+}
+
+}  // namespace skinwbc::model

@@ -1,0 +1,168 @@
+#include "skinwbc/model/urdf.hpp"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+namespace skinwbc::model {
+namespace {
+
+// Collects urdfdom's console messages so that they end up in our error text.
+class Capture : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors += (errors.empty() ? "" : "; ") + text;
+  }
+  std::string errors;
+};
+
+bool finite(double x) { return std::isfinite(x); }
+
+SE3 to_se3(const urdf::Pose& p) {
+  SE3 M;
+  const Eigen::Quaterniond q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
+  M.R = q.normalized().toRotationMatrix();
+  M.p = Vector3(p.position.x, p.position.y, p.position.z);
+  return M;
+}
+
+bool finite(const urdf::Pose& p) {
+  return finite(p.position.x) && finite(p.position.y) && finite(p.position.z) && finite(p.rotation.x) &&
+         finite(p.rotation.y) && finite(p.rotation.z) && finite(p.rotation.w);
+}
+
+Inertia to_inertia(const urdf::Inertial& in, const std::string& where) {
+  const double v[] = {in.mass, in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz};
+  for (double x : v)
+    if (!finite(x)) throw ModelError(where + ": inertial has a non-finite value");
+  if (!finite(in.origin)) throw ModelError(where + ": inertial origin has a non-finite value");
+  if (in.mass < 0) throw ModelError(where + ": negative mass");
+  Matrix3 I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  const SE3 o = to_se3(in.origin);
+  return {in.mass, o.p, o.R * I * o.R.transpose()};
+}
+
+}  // namespace
+
+Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, const std::string& origin) {
+  static std::mutex mu;  // console_bridge's handler is global
+  urdf::ModelInterfaceSharedPtr urdf;
+  std::string messages;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    Capture capture;
+    console_bridge::useOutputHandler(&capture);
+    urdf = urdf::parseURDF(xml);
+    console_bridge::restorePreviousOutputHandler();
+    messages = capture.errors;
+  }
+  // urdfdom may log an error and go on with defaults (e.g. a zeroed inertial): refuse that too.
+  if (!urdf || !messages.empty()) throw ModelError(origin + ": not a valid URDF" + (messages.empty() ? "" : ": " + messages));
+  const auto root = urdf->getRoot();
+  if (!root) throw ModelError(origin + ": no root link");
+
+  Model m;
+  m.name = urdf->getName();
+  const std::string where0 = origin + ": ";
+
+  // link placement in its moving body
+  struct Place {
+    int body;
+    SE3 M;
+  };
+  std::set<std::string> visited;
+  // Fixed links hanging from the world (a fixed base and what is welded to it) count in the
+  // robot's mass and COM, though no joint moves them.
+  Inertia world_inertia;
+  auto world_or_body_inertia = [&](int body) -> Inertia& {
+    return body == 0 ? world_inertia : m.inertias[static_cast<std::size_t>(body)];
+  };
+
+  std::function<void(const urdf::LinkConstSharedPtr&, Place)> visit = [&](const urdf::LinkConstSharedPtr& link, Place at) {
+    if (!visited.insert(link->name).second) throw ModelError(where0 + "kinematic loop through link '" + link->name + "'");
+    for (const auto& child : link->child_links) {
+      const auto& joint = child->parent_joint;
+      const std::string jw = where0 + "joint '" + joint->name + "'";
+      if (!finite(joint->parent_to_joint_origin_transform)) throw ModelError(jw + ": origin has a non-finite value");
+      const SE3 origin_M = at.M * to_se3(joint->parent_to_joint_origin_transform);
+      if (joint->type == urdf::Joint::FIXED) {
+        if (child->inertial) {
+          Inertia ci = to_inertia(*child->inertial, where0 + "link '" + child->name + "'");
+          world_or_body_inertia(at.body) = world_or_body_inertia(at.body) + ci.transformed(origin_M);
+        }
+        m.add_frame({child->name, at.body, origin_M, FrameKind::fixed});
+        visit(child, {at.body, origin_M});
+        continue;
+      }
+      Joint j;
+      j.name = joint->name;
+      j.parent = at.body;
+      j.placement = origin_M;
+      switch (joint->type) {
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS: j.type = JointType::revolute; break;
+        case urdf::Joint::PRISMATIC: j.type = JointType::prismatic; break;
+        case urdf::Joint::FLOATING:
+          if (link->name == "world" && at.body == 0 && !link->parent_joint) {
+            j.type = JointType::free_flyer;
+            break;
+          }
+          throw ModelError(jw + ": a floating joint is allowed only from the root link 'world'");
+        default: throw ModelError(jw + ": unsupported joint type (planar or unknown)");
+      }
+      if (j.type != JointType::free_flyer) {
+        const Vector3 axis(joint->axis.x, joint->axis.y, joint->axis.z);
+        if (!axis.allFinite() || axis.norm() < 1e-9) throw ModelError(jw + ": axis is zero or non-finite");
+        j.axis = axis.normalized();
+        if (joint->limits && joint->type != urdf::Joint::CONTINUOUS) {
+          j.lower = joint->limits->lower, j.upper = joint->limits->upper;
+          j.velocity_limit = joint->limits->velocity, j.effort_limit = joint->limits->effort;
+          if (!finite(j.lower) || !finite(j.upper) || j.lower > j.upper) throw ModelError(jw + ": bad limits");
+        }
+      }
+      if (!child->inertial) throw ModelError(where0 + "link '" + child->name + "' moves but has no <inertial>");
+      const Inertia in = to_inertia(*child->inertial, where0 + "link '" + child->name + "'");
+      if (!(in.mass > 0) || Eigen::SelfAdjointEigenSolver<Matrix3>(in.I).eigenvalues().minCoeff() < -1e-12)
+        throw ModelError(where0 + "link '" + child->name + "' moves but its mass is not positive or its inertia not positive semi-definite");
+      const int b = m.add_body(j, in, child->name);
+      m.add_frame({child->name, b, SE3::identity(), FrameKind::body});
+      visit(child, {b, SE3::identity()});
+    }
+  };
+
+  if (opt.floating_base && root->name != "world") {
+    if (!root->inertial) throw ModelError(where0 + "root link '" + root->name + "' has no <inertial>");
+    Joint ff;
+    ff.name = "root_joint";
+    ff.type = JointType::free_flyer;
+    const int b = m.add_body(ff, to_inertia(*root->inertial, where0 + "link '" + root->name + "'"), root->name);
+    m.add_frame({root->name, b, SE3::identity(), FrameKind::body});
+    visit(root, {b, SE3::identity()});
+  } else {
+    m.add_frame({root->name, 0, SE3::identity(), FrameKind::fixed});
+    if (root->inertial) world_inertia = to_inertia(*root->inertial, where0 + "link '" + root->name + "'");
+    visit(root, {0, SE3::identity()});
+  }
+  if (m.nbodies() == 0) throw ModelError(where0 + "the robot has no moving joint");
+  m.inertias[0] = world_inertia;
+  m.finalize();
+  return m;
+}
+
+Model model_from_urdf_file(const std::string& path, const UrdfOptions& opt) {
+  std::ifstream f(path);
+  if (!f) throw ModelError(path + ": cannot open");
+  std::stringstream s;
+  s << f.rdbuf();
+  return model_from_urdf_string(s.str(), opt, path);
+}
+
+}  // namespace skinwbc::model
