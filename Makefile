@@ -33,9 +33,13 @@ test: build
 demo: build
 	@CYCLONEDDS_URI=file://$(CURDIR)/docs/dds/loopback.xml $(HOST)/host/apps/demo/skinwbc-demo --seconds 10
 
+BENCH_REPS ?= 10
 bench: build
 	@mkdir -p build/bench
-	@echo "no benchmarks yet"
+	@for b in $(HOST)/tests/bench/bench_*; do n=$$(basename $$b); echo "== $$n"; \
+	  $$b --benchmark_repetitions=$(BENCH_REPS) --benchmark_report_aggregates_only=true \
+	    --benchmark_out=build/bench/$$n.json --benchmark_out_format=json || exit 1; done
+	@echo "JSON in build/bench/"
 
 fw: deps
 	@cmake --preset fw-arm > /dev/null && cmake --build --preset fw-arm -j $(JOBS)

@@ -1,5 +1,7 @@
 #include "skinwbc/model/algorithms.hpp"
 
+#include <cmath>
+
 namespace skinwbc::model {
 namespace {
 
@@ -10,6 +12,16 @@ inline SE3 joint_placement(const Joint& j, ConstRefVector q) {
   SE3 M;
   switch (j.type) {
     case JointType::revolute:
+      if (j.principal_axis >= 0) {  // placement * rotation about a principal axis: two columns change
+        const double s = std::sin(j.axis_sign * q[j.idx_q]), c = std::cos(j.axis_sign * q[j.idx_q]);
+        const int k = j.principal_axis, a = (k + 1) % 3, b = (k + 2) % 3;
+        SE3 out;
+        out.p = j.placement.p;
+        out.R.col(k) = j.placement.R.col(k);
+        out.R.col(a) = c * j.placement.R.col(a) + s * j.placement.R.col(b);
+        out.R.col(b) = c * j.placement.R.col(b) - s * j.placement.R.col(a);
+        return out;
+      }
       M.R = Eigen::AngleAxisd(q[j.idx_q], j.axis).toRotationMatrix();
       break;
     case JointType::prismatic:
@@ -31,16 +43,17 @@ inline Vector6 motion(const Joint& j, const Matrix6& S, ConstRefVector x) {
   return x.segment<6>(j.idx_v);
 }
 
-template <int Level>
-void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a) {
+// Level 0: placements; 1: + velocities; 2: + accelerations. World placements only when asked.
+template <int Level, bool World = true>
+void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a, const Vector6& a0 = Vector6::Zero()) {
   d.oMi[0] = SE3::identity();
   d.v[0].setZero();
-  d.a[0].setZero();
+  d.a[0] = a0;
   for (int i = 1; i <= m.nbodies(); ++i) {
     const Joint& j = m.joints[u(i)];
     const int p = j.parent;
     d.liMi[u(i)] = joint_placement(j, q);
-    d.oMi[u(i)] = d.oMi[u(p)] * d.liMi[u(i)];
+    if constexpr (World) d.oMi[u(i)] = d.oMi[u(p)] * d.liMi[u(i)];
     if constexpr (Level >= 1) {
       const Vector6 vj = motion(j, d.S[u(i)], v);
       d.v[u(i)] = d.liMi[u(i)].act_inv_motion(d.v[u(p)]) + vj;
@@ -52,14 +65,13 @@ void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVec
 
 const VectorX& rnea_impl(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a,
                          const std::vector<Vector6>* fext) {
-  fk<2>(m, d, q, v, a);
-  // Gravity as a base acceleration: a_0 = -g (world frame), carried through the transforms.
+  // Gravity as a base acceleration a_0 = -g, carried through the transforms (so d.a includes it).
   Vector6 a0 = Vector6::Zero();
   a0.head<3>() = -m.gravity;
+  fk<2, false>(m, d, q, v, a, a0);
   for (int i = 1; i <= m.nbodies(); ++i) {
     const Inertia& I = m.inertias[u(i)];
-    const Vector6 ag = d.a[u(i)] + d.oMi[u(i)].act_inv_motion(a0);
-    d.f[u(i)] = I.apply(ag) + cross_force(d.v[u(i)], I.apply(d.v[u(i)]));
+    d.f[u(i)] = I.apply(d.a[u(i)]) + cross_force(d.v[u(i)], I.apply(d.v[u(i)]));
     if (fext) d.f[u(i)] -= (*fext)[u(i)];
   }
   for (int i = m.nbodies(); i >= 1; --i) {
@@ -98,7 +110,7 @@ const VectorX& gravity_torques(const Model& m, Data& d, ConstRefVector q) {
 }
 
 const MatrixX& crba(const Model& m, Data& d, ConstRefVector q) {
-  fk<0>(m, d, q, q, q);
+  fk<0, false>(m, d, q, q, q);
   for (int i = 1; i <= m.nbodies(); ++i) d.Ycrb[u(i)] = m.inertias[u(i)];
   for (int i = m.nbodies(); i >= 1; --i) {
     const int p = m.joints[u(i)].parent;

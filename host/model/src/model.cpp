@@ -1,5 +1,7 @@
 #include "skinwbc/model/model.hpp"
 
+#include <cmath>
+
 namespace skinwbc::model {
 
 int Model::frame_id(const std::string& n) const {
@@ -37,6 +39,12 @@ int Model::add_body(const Joint& j, const Inertia& inertia, const std::string& b
   if (j.type == JointType::free_flyer && j.parent != 0)
     throw ModelError("body '" + body_name + "': a free flyer must be the root");
   Joint jj = j;
+  jj.principal_axis = -1;
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(std::abs(j.axis[k]) - 1.0) < 1e-15 && j.axis.norm() < 1.0 + 1e-15) {
+      jj.principal_axis = k;
+      jj.axis_sign = j.axis[k] > 0 ? 1.0 : -1.0;
+    }
   jj.nq = j.type == JointType::free_flyer ? 7 : 1;
   jj.nv = j.type == JointType::free_flyer ? 6 : 1;
   jj.idx_q = nq;

@@ -130,8 +130,7 @@ TEST_P(Identities, ComJacobianMatchesFiniteDifferences) {
   }
 }
 
-TEST_P(Identities, FloatingBaseBlocksAreTheTopRowsOfM) {
-  if (!GetParam()) GTEST_SKIP() << "fixed base has no base blocks";
+TEST(FloatingBase, BlocksAreTheTopRowsOfM) {
   const Model m = humanoid(true);
   Data d(m);
   std::mt19937_64 rng(5);

@@ -13,7 +13,8 @@ void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVecto
 
 // Inverse dynamics: d.tau = M(q) a + h(q, v) - sum_i J_i^T fext_i. fext[i] is the wrench applied on
 // body i, in body i's frame (size nbodies + 1, index 0 ignored). Also fills d.f: the wrench that
-// joint i transmits from body parent(i) to body i, in body i's frame.
+// joint i transmits from body parent(i) to body i, in body i's frame. rnea and crba update d.liMi
+// but not the world placements d.oMi; after rnea, d.a includes the gravity base acceleration.
 const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a);
 const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a,
                     const std::vector<Vector6>& fext);

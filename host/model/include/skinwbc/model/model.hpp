@@ -28,6 +28,8 @@ struct Joint {
   std::string name;
   JointType type = JointType::revolute;
   Vector3 axis = Vector3::UnitZ();  // in the joint frame
+  int principal_axis = -1;          // 0/1/2 when axis is +-x/y/z (fast path), else -1
+  double axis_sign = 1.0;
   int parent = 0;                   // parent body (0 = world)
   SE3 placement;                    // joint frame in the parent body frame, at q = 0
   int idx_q = 0, idx_v = 0, nq = 1, nv = 1;
