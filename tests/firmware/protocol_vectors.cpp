@@ -2,7 +2,7 @@
 // the host and for QEMU: the two outputs must be identical bit for bit.
 #include <cstdint>
 
-#include "skinwbc/proto/codec.hpp"
+#include "../common/schema_fill.hpp"
 #include "skinwbc_test_platform.hpp"
 
 using namespace skinwbc::proto;
@@ -20,27 +20,6 @@ std::int64_t in_range(std::int64_t lo, std::int64_t hi) {
   return lo + static_cast<std::int64_t>(next() % span);
 }
 
-template <class M>
-void fill(M& m) {
-  detail::for_each_field<M>([&](const auto& f) {
-    using T = std::remove_cvref_t<decltype(m.*(f.member))>;
-    using AT = detail::ArrayTraits<T>;
-    using E = typename AT::elem;
-    for (std::size_t i = 0; i < AT::size; ++i) {
-      E* e;
-      if constexpr (AT::is_array) e = &(m.*(f.member))[i];
-      else e = &(m.*(f.member));
-      if constexpr (detail::Record<E>) fill(*e);
-      else *e = detail::from_raw<E>(in_range(f.min, f.max));
-    }
-  });
-}
-void sanitize(SkinTrianglesFd& m) {
-  for (std::size_t i = m.count; i < kFdTrianglesPerFrame; ++i) m.tri[i] = SkinFdTriangle{};
-}
-template <class M>
-void sanitize(M&) {}
-
 char g_line[256];
 void put_hex(char*& p, unsigned v, int digits) {
   for (int i = digits - 1; i >= 0; --i) *p++ = "0123456789abcdef"[(v >> (4 * i)) & 0xFu];
@@ -52,8 +31,8 @@ template <class M>
 void emit(int n) {
   for (int k = 0; k < n; ++k) {
     M m{};
-    fill(m);
-    sanitize(m);
+    testing::fill_fields(m, in_range);
+    testing::sanitize(m);
     const bool to_board = M::info.dir == Direction::to_board;
     const auto src = to_board ? kHostAddress : static_cast<std::uint8_t>(in_range(1, 14));
     const auto dst = to_board ? static_cast<std::uint8_t>(in_range(1, 15)) : kHostAddress;

@@ -2,40 +2,14 @@
 #pragma once
 #include <random>
 
-#include "skinwbc/proto/codec.hpp"
+#include "../../common/schema_fill.hpp"
 
 namespace skinwbc::proto::testing {
 
 template <class M>
-void random_fill(M& m, std::mt19937_64& rng) {
-  detail::for_each_field<M>([&](const auto& f) {
-    using T = std::remove_cvref_t<decltype(m.*(f.member))>;
-    using AT = detail::ArrayTraits<T>;
-    using E = typename AT::elem;
-    for (std::size_t i = 0; i < AT::size; ++i) {
-      E* e;
-      if constexpr (AT::is_array) e = &(m.*(f.member))[i];
-      else e = &(m.*(f.member));
-      if constexpr (detail::Record<E>) {
-        random_fill(*e, rng);
-      } else {
-        std::uniform_int_distribution<std::int64_t> d(f.min, f.max);
-        *e = detail::from_raw<E>(d(rng));
-      }
-    }
-  });
-}
-
-inline void sanitize(SkinTrianglesFd& m) {
-  for (std::size_t i = m.count; i < kFdTrianglesPerFrame; ++i) m.tri[i] = SkinFdTriangle{};
-}
-template <class M>
-void sanitize(M&) {}
-
-template <class M>
 M random_message(std::mt19937_64& rng) {
   M m{};
-  random_fill(m, rng);
+  fill_fields(m, [&](std::int64_t lo, std::int64_t hi) { return std::uniform_int_distribution<std::int64_t>(lo, hi)(rng); });
   sanitize(m);
   return m;
 }
