@@ -7,34 +7,35 @@ namespace {
 
 inline std::size_t u(int i) { return static_cast<std::size_t>(i); }
 
-// Placement of joint i's body in its parent, at configuration q.
-inline SE3 joint_placement(const Joint& j, ConstRefVector q) {
-  SE3 M;
+// Placement of joint i's body in its parent, at configuration q, into `out`.
+inline void joint_placement(const Joint& j, ConstRefVector q, SE3& out) {
   switch (j.type) {
-    case JointType::revolute:
+    case JointType::revolute: {
       if (j.principal_axis >= 0) {  // placement * rotation about a principal axis: two columns change
         const double s = std::sin(j.axis_sign * q[j.idx_q]), c = std::cos(j.axis_sign * q[j.idx_q]);
         const int k = j.principal_axis, a = (k + 1) % 3, b = (k + 2) % 3;
-        SE3 out;
         out.p = j.placement.p;
         out.R.col(k) = j.placement.R.col(k);
         out.R.col(a) = c * j.placement.R.col(a) + s * j.placement.R.col(b);
         out.R.col(b) = c * j.placement.R.col(b) - s * j.placement.R.col(a);
-        return out;
+        return;
       }
-      M.R = Eigen::AngleAxisd(q[j.idx_q], j.axis).toRotationMatrix();
-      break;
+      out.R.noalias() = j.placement.R * Eigen::AngleAxisd(q[j.idx_q], j.axis).toRotationMatrix();
+      out.p = j.placement.p;
+      return;
+    }
     case JointType::prismatic:
-      M.p = j.axis * q[j.idx_q];
-      break;
+      out.R = j.placement.R;
+      out.p = j.placement.p + j.placement.R * (j.axis * q[j.idx_q]);
+      return;
     case JointType::free_flyer: {
       const Eigen::Quaterniond quat(q[j.idx_q + 6], q[j.idx_q + 3], q[j.idx_q + 4], q[j.idx_q + 5]);
-      M.R = quat.normalized().toRotationMatrix();
-      M.p = q.segment<3>(j.idx_q);
-      break;
+      const Matrix3 R = quat.normalized().toRotationMatrix();
+      out.R.noalias() = j.placement.R * R;
+      out.p = j.placement.p + j.placement.R * q.segment<3>(j.idx_q);
+      return;
     }
   }
-  return j.placement * M;
 }
 
 // S_i * x for the joint's nv columns.
@@ -52,9 +53,28 @@ void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVec
   for (int i = 1; i <= m.nbodies(); ++i) {
     const Joint& j = m.joints[u(i)];
     const int p = j.parent;
-    d.liMi[u(i)] = joint_placement(j, q);
+    joint_placement(j, q, d.liMi[u(i)]);
     if constexpr (World) d.oMi[u(i)] = d.oMi[u(p)] * d.liMi[u(i)];
     if constexpr (Level >= 1) {
+      if (j.principal_axis >= 0 && j.type == JointType::revolute) {  // S = sign * e_(3+k)
+        const int k = j.principal_axis;
+        const double qd = j.axis_sign * v[j.idx_v];
+        Vector6& vi = d.v[u(i)];
+        vi = d.liMi[u(i)].act_inv_motion(d.v[u(p)]);
+        vi[3 + k] += qd;
+        if constexpr (Level >= 2) {
+          Vector6& ai = d.a[u(i)];
+          ai = d.liMi[u(i)].act_inv_motion(d.a[u(p)]);
+          ai[3 + k] += j.axis_sign * a[j.idx_v];
+          // v_i x (qd e_k): x x e_k = (x_b, -x_a) on axes (a, b) = (k+1, k+2)
+          const int ia = (k + 1) % 3, ib = (k + 2) % 3;
+          ai[ia] += qd * vi[ib];
+          ai[ib] -= qd * vi[ia];
+          ai[3 + ia] += qd * vi[3 + ib];
+          ai[3 + ib] -= qd * vi[3 + ia];
+        }
+        continue;
+      }
       const Vector6 vj = motion(j, d.S[u(i)], v);
       d.v[u(i)] = d.liMi[u(i)].act_inv_motion(d.v[u(p)]) + vj;
       if constexpr (Level >= 2)
@@ -76,7 +96,8 @@ const VectorX& rnea_impl(const Model& m, Data& d, ConstRefVector q, ConstRefVect
   }
   for (int i = m.nbodies(); i >= 1; --i) {
     const Joint& j = m.joints[u(i)];
-    if (j.nv == 1) d.tau[j.idx_v] = d.S[u(i)].col(0).dot(d.f[u(i)]);
+    if (j.principal_axis >= 0 && j.type == JointType::revolute) d.tau[j.idx_v] = j.axis_sign * d.f[u(i)][3 + j.principal_axis];
+    else if (j.nv == 1) d.tau[j.idx_v] = d.S[u(i)].col(0).dot(d.f[u(i)]);
     else d.tau.segment<6>(j.idx_v) = d.f[u(i)];
     if (j.parent > 0) d.f[u(j.parent)] += d.liMi[u(i)].act_force(d.f[u(i)]);
   }
@@ -109,28 +130,33 @@ const VectorX& gravity_torques(const Model& m, Data& d, ConstRefVector q) {
   return d.g;
 }
 
+// Composite inertias and motion subspaces in world axes, so that each entry M(j, i) for an ancestor
+// j of i is one dot product S_j . (Ycrb_i S_i).
 const MatrixX& crba(const Model& m, Data& d, ConstRefVector q) {
-  fk<0, false>(m, d, q, q, q);
-  for (int i = 1; i <= m.nbodies(); ++i) d.Ycrb[u(i)] = m.inertias[u(i)];
-  for (int i = m.nbodies(); i >= 1; --i) {
-    const int p = m.joints[u(i)].parent;
-    if (p > 0) d.Ycrb[u(p)] = d.Ycrb[u(p)] + d.Ycrb[u(i)].transformed(d.liMi[u(i)]);
-  }
+  fk<0>(m, d, q, q, q);
   for (int i = 1; i <= m.nbodies(); ++i) {
-    const Joint& ji = m.joints[u(i)];
-    for (int c = 0; c < ji.nv; ++c) {
-      Vector6 F = d.Ycrb[u(i)].apply(d.S[u(i)].col(c));
-      const int col = ji.idx_v + c;
-      for (int r = 0; r < ji.nv; ++r) d.M(ji.idx_v + r, col) = d.S[u(i)].col(r).dot(F);
-      int k = i;
-      while (m.joints[u(k)].parent > 0) {
-        F = d.liMi[u(k)].act_force(F);
-        k = m.joints[u(k)].parent;
-        const Joint& jk = m.joints[u(k)];
-        for (int r = 0; r < jk.nv; ++r) {
-          const double x = d.S[u(k)].col(r).dot(F);
-          d.M(jk.idx_v + r, col) = x;
-          d.M(col, jk.idx_v + r) = x;
+    d.Ycrb[u(i)] = InertiaO::from(m.inertias[u(i)], d.oMi[u(i)]);
+    const Joint& j = m.joints[u(i)];
+    for (int c = 0; c < j.nv; ++c) d.J.col(j.idx_v + c) = d.oMi[u(i)].act_motion(d.S[u(i)].col(c));
+  }
+  for (int i = m.nbodies(); i >= 1; --i)
+    if (m.parents[u(i)] > 0) d.Ycrb[u(m.parents[u(i)])] += d.Ycrb[u(i)];
+  const int n = m.nv;
+  double* M = d.M.data();
+  const double* S = d.J.data();  // world-axes motion subspaces, 6 per column
+  const int* parent = m.parents.data();
+  const int* idx = m.idx_vs.data();
+  const int* nv = m.nvs.data();
+  for (int i = 1; i <= m.nbodies(); ++i) {
+    for (int c = 0; c < nv[i]; ++c) {
+      const int col = idx[i] + c;
+      const Vector6 F = d.Ycrb[u(i)].apply(Eigen::Map<const Vector6>(S + 6 * col));
+      for (int k = i; k > 0; k = parent[k]) {  // this body's own columns up to c, then every ancestor's
+        const int last = idx[k] + (k == i ? c : nv[k] - 1);
+        for (int r = idx[k]; r <= last; ++r) {
+          const double x = Eigen::Map<const Vector6>(S + 6 * r).dot(F);
+          M[r + col * n] = x;
+          M[col + r * n] = x;
         }
       }
     }

@@ -59,6 +59,14 @@ int Model::add_body(const Joint& j, const Inertia& inertia, const std::string& b
 
 void Model::finalize() {
   const int nb = nbodies();
+  parents.assign(static_cast<std::size_t>(nb + 1), 0);
+  idx_vs.assign(static_cast<std::size_t>(nb + 1), 0);
+  nvs.assign(static_cast<std::size_t>(nb + 1), 0);
+  for (int i = 1; i <= nb; ++i) {
+    parents[static_cast<std::size_t>(i)] = joints[static_cast<std::size_t>(i)].parent;
+    idx_vs[static_cast<std::size_t>(i)] = joints[static_cast<std::size_t>(i)].idx_v;
+    nvs[static_cast<std::size_t>(i)] = joints[static_cast<std::size_t>(i)].nv;
+  }
   subtree_end.assign(static_cast<std::size_t>(nb + 1), 0);
   for (int i = nb; i >= 0; --i) subtree_end[static_cast<std::size_t>(i)] = i + 1;
   for (int i = nb; i >= 1; --i) {

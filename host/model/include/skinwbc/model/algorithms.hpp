@@ -13,8 +13,8 @@ void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVecto
 
 // Inverse dynamics: d.tau = M(q) a + h(q, v) - sum_i J_i^T fext_i. fext[i] is the wrench applied on
 // body i, in body i's frame (size nbodies + 1, index 0 ignored). Also fills d.f: the wrench that
-// joint i transmits from body parent(i) to body i, in body i's frame. rnea and crba update d.liMi
-// but not the world placements d.oMi; after rnea, d.a includes the gravity base acceleration.
+// joint i transmits from body parent(i) to body i, in body i's frame. rnea updates d.liMi but not
+// the world placements d.oMi; after rnea, d.a includes the gravity base acceleration.
 const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a);
 const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a,
                     const std::vector<Vector6>& fext);
@@ -22,7 +22,8 @@ const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v,
 const VectorX& nonlinear_effects(const Model& m, Data& d, ConstRefVector q, ConstRefVector v);  // h(q, v)
 const VectorX& gravity_torques(const Model& m, Data& d, ConstRefVector q);                    // g(q)
 
-// Joint-space inertia matrix (both triangles filled).
+// Joint-space inertia matrix (both triangles filled). Also updates d.oMi and leaves the world-axes
+// motion subspaces in d.J (d.J is a scratch buffer: frame_jacobian overwrites it).
 const MatrixX& crba(const Model& m, Data& d, ConstRefVector q);
 
 // Floating-base blocks of M (§6.1.1): M_b (6x6) and M_bj (6 x n). crba must have run.

@@ -55,6 +55,7 @@ class Model {
   std::vector<std::string> body_names;
   std::vector<Frame> frames;
   std::vector<int> subtree_end;   // bodies i..subtree_end[i]-1 are i's subtree (depth-first order)
+  std::vector<int> parents, idx_vs, nvs;  // compact copies of joints[i].parent/idx_v/nv for the hot loops
   Vector3 gravity{0, 0, -9.81};
 
   int nbodies() const { return static_cast<int>(joints.size()) - 1; }
@@ -76,7 +77,7 @@ struct Data {
 
   std::vector<SE3> liMi, oMi;       // body placement in parent / world
   std::vector<Vector6> v, a, f;     // body velocity, acceleration, transmitted wrench (body frame)
-  std::vector<Inertia> Ycrb;        // composite inertias (crba)
+  std::vector<InertiaO> Ycrb;       // composite inertias about the world origin (crba)
   std::vector<Matrix6> S;           // joint motion subspace columns (body frame), nv_i used
   std::vector<double> subtree_mass;
   std::vector<Vector3> subtree_moment;  // sum of m * com over the subtree, world frame

@@ -113,4 +113,36 @@ struct Inertia {
   }
 };
 
+// An inertia about a frame's origin: mass, first moment h = m c, rotational inertia about the
+// origin. Composite inertias (crba) add in this form without any shift.
+struct InertiaO {
+  double mass = 0;
+  Vector3 h = Vector3::Zero();
+  Matrix3 Io = Matrix3::Zero();
+
+  // `in` (body frame) expressed about the origin of the frame in which M places the body.
+  static InertiaO from(const Inertia& in, const SE3& M) {
+    const Vector3 c = M.act(in.com);
+    InertiaO r;
+    r.mass = in.mass;
+    r.h = in.mass * c;
+    r.Io = M.R * in.I * M.R.transpose();  // -m [c]x[c]x = m (|c|^2 I - c c^T)
+    r.Io.noalias() -= r.h * c.transpose();
+    r.Io.diagonal().array() += r.h.dot(c);
+    return r;
+  }
+  Vector6 apply(const Vector6& v) const {
+    Vector6 f;
+    f.head<3>() = mass * v.head<3>() - h.cross(v.tail<3>());
+    f.tail<3>() = Io * v.tail<3>() + h.cross(v.head<3>());
+    return f;
+  }
+  InertiaO& operator+=(const InertiaO& o) {
+    mass += o.mass;
+    h += o.h;
+    Io += o.Io;
+    return *this;
+  }
+};
+
 }  // namespace skinwbc::model
