@@ -27,7 +27,8 @@ set_tests_properties(protocol_doc_up_to_date PROPERTIES LABELS protocol)
 # --- dynamics ---------------------------------------------------------------------------------------
 find_package(mujoco REQUIRED)
 skinwbc_gtest(test_dynamics dynamics unit/dynamics/mujoco_oracle_test.cpp unit/dynamics/identities_test.cpp
-              unit/dynamics/urdf_errors_test.cpp unit/dynamics/no_alloc_test.cpp)
+              unit/dynamics/urdf_errors_test.cpp unit/dynamics/no_alloc_test.cpp
+              unit/dynamics/wrench_propagation_test.cpp)
 target_link_libraries(test_dynamics PRIVATE skinwbc_model mujoco::mujoco)
 target_compile_definitions(test_dynamics PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 

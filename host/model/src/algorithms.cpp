@@ -208,6 +208,18 @@ Vector6 frame_classical_acceleration(const Model& m, const Data& d, int frame, R
   return d.oMi[u(fr.body)].act_motion(d.a[u(fr.body)]);  // world: spatial acceleration
 }
 
+Vector6 frame_transmitted_wrench(const Model& m, const Data& d, int frame) {
+  const Frame& fr = m.frames[u(frame)];
+  if (fr.kind == FrameKind::body) return d.f[u(fr.body)];
+  if (fr.body == 0) return Vector6::Zero();
+  // Newton-Euler of the distal part of the body (d.a includes gravity), plus what its child
+  // bodies draw through their joints, all in the body frame.
+  const Vector6& v = d.v[u(fr.body)];
+  Vector6 w = fr.distal.apply(d.a[u(fr.body)]) + cross_force(v, fr.distal.apply(v));
+  for (int c : fr.distal_bodies) w += d.liMi[u(c)].act_force(d.f[u(c)]);
+  return fr.placement.act_inv_force(w);
+}
+
 const Vector3& center_of_mass(const Model& m, Data& d) {
   d.oMi[0] = SE3::identity();
   for (int i = m.nbodies(); i >= 0; --i) {

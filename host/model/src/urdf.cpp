@@ -86,7 +86,9 @@ Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, con
     return body == 0 ? world_inertia : m.inertias[static_cast<std::size_t>(body)];
   };
 
-  std::function<void(const urdf::LinkConstSharedPtr&, Place)> visit = [&](const urdf::LinkConstSharedPtr& link, Place at) {
+  // Visits the links below `link`; returns the inertia merged into at.body below it (body frame).
+  std::function<Inertia(const urdf::LinkConstSharedPtr&, Place)> visit = [&](const urdf::LinkConstSharedPtr& link, Place at) {
+    Inertia merged;
     if (!visited.insert(link->name).second) throw ModelError(where0 + "kinematic loop through link '" + link->name + "'");
     for (const auto& child : link->child_links) {
       const auto& joint = child->parent_joint;
@@ -94,12 +96,19 @@ Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, con
       if (!finite(joint->parent_to_joint_origin_transform)) throw ModelError(jw + ": origin has a non-finite value");
       const SE3 origin_M = at.M * to_se3(joint->parent_to_joint_origin_transform);
       if (joint->type == urdf::Joint::FIXED) {
+        Inertia distal;
         if (child->inertial) {
-          Inertia ci = to_inertia(*child->inertial, where0 + "link '" + child->name + "'");
-          world_or_body_inertia(at.body) = world_or_body_inertia(at.body) + ci.transformed(origin_M);
+          distal = to_inertia(*child->inertial, where0 + "link '" + child->name + "'").transformed(origin_M);
+          world_or_body_inertia(at.body) = world_or_body_inertia(at.body) + distal;
         }
-        m.add_frame({child->name, at.body, origin_M, FrameKind::fixed});
-        visit(child, {at.body, origin_M});
+        const std::size_t frame = m.frames.size();
+        m.add_frame({child->name, at.body, origin_M, FrameKind::fixed, {}, {}});
+        const int first_new_body = m.nbodies() + 1;
+        distal = distal + visit(child, {at.body, origin_M});
+        m.frames[frame].distal = distal;
+        for (int b = first_new_body; b <= m.nbodies(); ++b)
+          if (m.joints[static_cast<std::size_t>(b)].parent == at.body) m.frames[frame].distal_bodies.push_back(b);
+        merged = merged + distal;
         continue;
       }
       Joint j;
@@ -133,9 +142,10 @@ Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, con
       if (!(in.mass > 0) || Eigen::SelfAdjointEigenSolver<Matrix3>(in.I).eigenvalues().minCoeff() < -1e-12)
         throw ModelError(where0 + "link '" + child->name + "' moves but its mass is not positive or its inertia not positive semi-definite");
       const int b = m.add_body(j, in, child->name);
-      m.add_frame({child->name, b, SE3::identity(), FrameKind::body});
+      m.add_frame({child->name, b, SE3::identity(), FrameKind::body, {}, {}});
       visit(child, {b, SE3::identity()});
     }
+    return merged;
   };
 
   if (opt.floating_base && root->name != "world") {
@@ -144,10 +154,10 @@ Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, con
     ff.name = "root_joint";
     ff.type = JointType::free_flyer;
     const int b = m.add_body(ff, to_inertia(*root->inertial, where0 + "link '" + root->name + "'"), root->name);
-    m.add_frame({root->name, b, SE3::identity(), FrameKind::body});
+    m.add_frame({root->name, b, SE3::identity(), FrameKind::body, {}, {}});
     visit(root, {b, SE3::identity()});
   } else {
-    m.add_frame({root->name, 0, SE3::identity(), FrameKind::fixed});
+    m.add_frame({root->name, 0, SE3::identity(), FrameKind::fixed, {}, {}});
     if (root->inertial) world_inertia = to_inertia(*root->inertial, where0 + "link '" + root->name + "'");
     visit(root, {0, SE3::identity()});
   }

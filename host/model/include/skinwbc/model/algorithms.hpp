@@ -43,6 +43,12 @@ const Matrix6X& frame_jacobian(const Model& m, Data& d, int frame, ReferenceFram
 // forward_kinematics(q, v, 0) this is J̇ q̇ of the frame.
 Vector6 frame_classical_acceleration(const Model& m, const Data& d, int frame, ReferenceFrame rf);
 
+// Wrench [force; torque] that the side of `frame` towards the root exerts on the side beyond it,
+// in the frame's axes at its origin: what an F/T sensor at that frame measures (ch. 3, w_0). For a
+// body frame it is the wrench its joint transmits. Reads d.v, d.a, d.f: call rnea (with any
+// external wrenches) first. External wrenches on a merged link beyond the cut are not seen.
+Vector6 frame_transmitted_wrench(const Model& m, const Data& d, int frame);
+
 // Centre of mass (world) and its Jacobian (3 x nv, world axes), after forward_kinematics(q).
 const Vector3& center_of_mass(const Model& m, Data& d);
 const Matrix3X& com_jacobian(const Model& m, Data& d);

@@ -43,6 +43,10 @@ struct Frame {
   int body = 0;    // the moving body the frame is attached to (0 = world)
   SE3 placement;   // in that body's frame
   FrameKind kind = FrameKind::body;
+  // For a fixed-joint frame (an F/T sensor splitting a link): what lies beyond the cut. The inertia
+  // of the links merged into `body` below it (in the body frame) and the bodies that hang from them.
+  Inertia distal;
+  std::vector<int> distal_bodies;
 };
 
 // Body i (1..nbodies) moves with joint i; index 0 is the world.
