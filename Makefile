@@ -3,7 +3,7 @@ SHELL := /bin/bash
 JOBS ?= $(shell nproc)
 HOST := build/host
 
-.PHONY: all deps configure build test demo bench fw hil fuzz results docs asan clean help
+.PHONY: all deps configure build test demo bench fw hil fuzz results docs twins asan clean help
 
 all: build
 
@@ -16,6 +16,7 @@ help:
 	@echo "make fuzz     longer fuzz runs (FUZZ_SECONDS=300 per target)"
 	@echo "make results  build/results/*.json"
 	@echo "make docs     regenerate docs/protocol.md from the packet definition"
+	@echo "make twins    regenerate the robots' MJCF twins from their URDF"
 	@echo "make asan     build and test with ASan + UBSan"
 
 deps:
@@ -61,6 +62,11 @@ results: build
 
 docs: build
 	@$(HOST)/host/tools/protogen/skinwbc-protogen --markdown docs/protocol.md && echo "docs/protocol.md regenerated"
+
+ROBOTS := host/model/robots
+twins: build
+	@for r in planar2 puma560 humanoid23; do $(HOST)/host/tools/mjcf_twin/skinwbc-mjcf-twin $(ROBOTS)/$$r.urdf $(ROBOTS)/$$r.xml || exit 1; done
+	@$(HOST)/host/tools/mjcf_twin/skinwbc-mjcf-twin --floating --root pelvis $(ROBOTS)/humanoid23.urdf $(ROBOTS)/humanoid23_floating.xml
 
 asan: deps
 	@cmake --preset host-asan > /dev/null && cmake --build --preset host-asan -j $(JOBS) && ctest --preset host-asan

@@ -2,6 +2,7 @@ find_package(CycloneDDS REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(tools/protogen)
+add_subdirectory(tools/mjcf_twin)
 add_subdirectory(msgs)
 add_subdirectory(io)
 add_subdirectory(model)

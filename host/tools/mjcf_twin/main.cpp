@@ -1,0 +1,66 @@
+// skinwbc-mjcf-twin: writes the MJCF twin of a URDF robot, as MuJoCo compiles it. With --floating
+// the robot gets a free joint at its root (MuJoCo's "world" link + floating joint convention).
+#include <CLI/CLI.hpp>
+#include <mujoco/mujoco.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"Writes the MJCF twin of a URDF robot (MuJoCo compiles the URDF, then saves MJCF)."};
+  std::string in, out, root;
+  bool floating = false;
+  app.add_option("urdf", in, "input URDF")->required()->check(CLI::ExistingFile);
+  app.add_option("mjcf", out, "output MJCF")->required();
+  app.add_flag("--floating", floating, "put the robot on a free joint");
+  app.add_option("--root", root, "root link for --floating (default: the URDF's first link)");
+  CLI11_PARSE(app, argc, argv);
+
+  std::ifstream f(in);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string urdf = ss.str();
+  if (floating) {
+    if (root.empty()) {
+      const auto at = urdf.find("<link name=\"");
+      if (at == std::string::npos) {
+        std::cerr << "skinwbc-mjcf-twin: " << in << ": no <link>\n";
+        return 1;
+      }
+      root = urdf.substr(at + 12, urdf.find('"', at + 12) - at - 12);
+    }
+    const std::string tag = "</mujoco>";
+    const auto at = urdf.find(tag);
+    if (at == std::string::npos) {
+      std::cerr << "skinwbc-mjcf-twin: " << in << ": needs a <mujoco> compiler block\n";
+      return 1;
+    }
+    urdf.insert(at + tag.size(), "\n  <link name=\"world\"/>\n  <joint name=\"root_joint\" type=\"floating\"><parent link=\"world\"/><child link=\"" +
+                                     root + "\"/></joint>");
+  }
+  char tmpl[] = "/tmp/skinwbc_twinXXXXXX.urdf";
+  const int fd = mkstemps(tmpl, 5);
+  if (fd < 0 || write(fd, urdf.data(), urdf.size()) != static_cast<ssize_t>(urdf.size())) {
+    std::perror("skinwbc-mjcf-twin: temporary file");
+    return 1;
+  }
+  close(fd);
+  char err[1000] = "";
+  mjModel* m = mj_loadXML(tmpl, nullptr, err, sizeof err);
+  std::remove(tmpl);
+  if (!m) {
+    std::cerr << "skinwbc-mjcf-twin: MuJoCo refused " << in << ": " << err << "\n";
+    return 1;
+  }
+  const int ok = mj_saveLastXML(out.c_str(), m, err, sizeof err);
+  std::printf("%s: nq %d, nv %d, %d bodies%s\n", out.c_str(), m->nq, m->nv, m->nbody, floating ? ", floating" : "");
+  mj_deleteModel(m);
+  if (!ok) {
+    std::cerr << "skinwbc-mjcf-twin: cannot save " << out << ": " << err << "\n";
+    return 1;
+  }
+  return 0;
+}
