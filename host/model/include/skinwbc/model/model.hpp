@@ -36,7 +36,7 @@ struct Joint {
   double lower = -1e30, upper = 1e30, velocity_limit = 1e30, effort_limit = 1e30;
 };
 
-enum class FrameKind { body, fixed, sensor };
+enum class FrameKind { body, fixed };  // a moving link, or a link (or sensor) merged by a fixed joint
 
 struct Frame {
   std::string name;
