@@ -14,6 +14,7 @@ option(SKINWBC_FUZZ "Build the libFuzzer targets with clang (host builds)" ON)
 option(SKINWBC_CROSS_CHECKS "Build the firmware cross builds from the host build and run their tests" ON)
 
 add_subdirectory(common)
+add_subdirectory(firmware)
 
 if(CMAKE_CROSSCOMPILING)
   # Firmware builds (fw-arm, fw-qemu).
@@ -21,7 +22,6 @@ if(CMAKE_CROSSCOMPILING)
   if(SKINWBC_QEMU_TESTS)
     enable_testing()
   endif()
-  add_subdirectory(firmware)
   add_subdirectory(boards)
   add_subdirectory(tests/firmware)
   return()

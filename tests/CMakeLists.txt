@@ -24,6 +24,12 @@ add_test(NAME protocol_doc_up_to_date
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/protocol.md -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc.cmake)
 set_tests_properties(protocol_doc_up_to_date PROPERTIES LABELS protocol)
 
+# --- firmware (host-run) -----------------------------------------------------------------------------
+skinwbc_gtest(test_firmware firmware unit/firmware/fixed_test.cpp unit/firmware/skin_app_test.cpp
+              unit/firmware/ft_app_test.cpp)
+target_link_libraries(test_firmware PRIVATE skinwbc_firmware)
+skinwbc_strict(test_firmware)
+
 # --- dynamics ---------------------------------------------------------------------------------------
 find_package(mujoco REQUIRED)
 skinwbc_gtest(test_dynamics dynamics unit/dynamics/mujoco_oracle_test.cpp unit/dynamics/identities_test.cpp
