@@ -27,6 +27,7 @@ if(CMAKE_CROSSCOMPILING)
   return()
 endif()
 
+add_subdirectory(boards)
 add_subdirectory(host)
 if(SKINWBC_TESTS)
   include(CTest)

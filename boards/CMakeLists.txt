@@ -1,4 +1,6 @@
 # One folder per board or target; each implements the HAL.
 if(CMAKE_CROSSCOMPILING)
   add_subdirectory(qemu-mps2-an386)
+else()
+  add_subdirectory(posix)
 endif()

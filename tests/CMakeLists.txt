@@ -74,10 +74,12 @@ elseif(SKINWBC_FUZZ)
 endif()
 
 # --- firmware cross builds, and on-target programs under QEMU checked against the host build -----------
-add_executable(protocol_vectors_host firmware/protocol_vectors.cpp firmware/host_platform.cpp)
-target_include_directories(protocol_vectors_host PRIVATE firmware)
-target_link_libraries(protocol_vectors_host PRIVATE skinwbc_common)
-skinwbc_strict(protocol_vectors_host)
+foreach(p protocol_vectors skin_pipeline ft_pipeline)
+  add_executable(${p}_host firmware/${p}.cpp firmware/host_platform.cpp)
+  target_include_directories(${p}_host PRIVATE firmware)
+  target_link_libraries(${p}_host PRIVATE skinwbc_firmware)
+  skinwbc_strict(${p}_host)
+endforeach()
 
 find_program(ARM_GXX arm-none-eabi-g++)
 find_program(QEMU_ARM qemu-system-arm)
@@ -98,11 +100,15 @@ if(SKINWBC_CROSS_CHECKS AND ARM_GXX AND QEMU_ARM)
       BUILD_ALWAYS ON)
   endforeach()
   set(FWQ ${PROJECT_BINARY_DIR}/fw-qemu)
-  add_test(NAME qemu_protocol_vectors_match_host
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/compare-with-host $<TARGET_FILE:protocol_vectors_host>
-                   ${FWQ}/tests/firmware/protocol_vectors.elf)
+  foreach(p protocol_vectors skin_pipeline ft_pipeline)
+    add_test(NAME qemu_${p}_match_host
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/compare-with-host $<TARGET_FILE:${p}_host>
+                     ${FWQ}/tests/firmware/${p}.elf)
+    set_tests_properties(qemu_${p}_match_host PROPERTIES LABELS qemu)
+  endforeach()
   set_tests_properties(qemu_protocol_vectors_match_host PROPERTIES LABELS "qemu;protocol")
 elseif(SKINWBC_CROSS_CHECKS)
   message(WARNING "arm-none-eabi-g++ or qemu-system-arm missing: firmware cross builds and QEMU tests are skipped")
 endif()
 add_subdirectory(bench)
+add_subdirectory(hil)

@@ -68,11 +68,13 @@ void not_supported(const BoardCommon& b, FrameQueue<N>& out) {
     out.emit(proto::ErrorReply{M::info.disc_value, proto::BoardError::not_supported}, *b.address, proto::kHostAddress);
 }
 
-// Period bookkeeping: true once per period; catches up at most one period, then resynchronises.
+// Period bookkeeping: true once per elapsed period. A caller that woke late gets the missed
+// periods one call at a time (up to kMaxCatchUp); further behind, the schedule restarts from now.
+inline constexpr std::uint32_t kMaxCatchUp = 32;
 inline bool due(std::uint32_t& next_us, std::uint32_t now_us, std::uint32_t period_us) {
-  if (static_cast<std::int32_t>(now_us - next_us) < 0) return false;
-  next_us += period_us;
-  if (static_cast<std::int32_t>(now_us - next_us) >= 0) next_us = now_us + period_us;
+  const std::int32_t late = static_cast<std::int32_t>(now_us - next_us);
+  if (late < 0) return false;
+  next_us = static_cast<std::uint32_t>(late) >= kMaxCatchUp * period_us ? now_us + period_us : next_us + period_us;
   return true;
 }
 

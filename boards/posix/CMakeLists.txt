@@ -1,0 +1,12 @@
+# posix: the board apps as Linux processes on SocketCAN (the vcan bench, or a PC on a real bus).
+find_package(CLI11 REQUIRED)
+add_library(board_posix STATIC socketcan.cpp stimulus.cpp board.cpp)
+target_include_directories(board_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(board_posix PUBLIC skinwbc_firmware CLI11::CLI11)
+skinwbc_strict(board_posix)
+foreach(app skin ft)
+  add_executable(skinwbc-${app}-board ${app}_board.cpp)
+  target_link_libraries(skinwbc-${app}-board PRIVATE board_posix)
+  skinwbc_strict(skinwbc-${app}-board)
+  install(TARGETS skinwbc-${app}-board)
+endforeach()

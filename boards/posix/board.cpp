@@ -1,0 +1,27 @@
+#include "board.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace skinwbc::posix {
+
+bool FileNv::read(std::uint8_t* buf, std::size_t n) {
+  const int fd = open(path_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const ssize_t r = ::read(fd, buf, n);
+  close(fd);
+  return r == static_cast<ssize_t>(n);
+}
+
+bool FileNv::write(const std::uint8_t* buf, std::size_t n) {
+  const std::string tmp = path_ + ".tmp";
+  const int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return false;
+  const bool ok = ::write(fd, buf, n) == static_cast<ssize_t>(n) && fsync(fd) == 0;
+  close(fd);
+  return ok && std::rename(tmp.c_str(), path_.c_str()) == 0;
+}
+
+}  // namespace skinwbc::posix

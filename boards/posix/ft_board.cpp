@@ -1,0 +1,54 @@
+// skinwbc-ft-board: the F/T board firmware as a Linux process on SocketCAN.
+#include <cstdio>
+
+#include "board.hpp"
+#include "ft/ft_app.hpp"
+#include "options.hpp"
+#include "stimulus.hpp"
+
+using namespace skinwbc;
+
+int main(int argc, char** argv) {
+  CLI::App cli{"F/T board firmware (posix build): samples a scripted stimulus and speaks the skinwbc protocol on SocketCAN."};
+  posix::BoardOptions o;
+  o.add_to(cli);
+  CLI11_PARSE(cli, argc, argv);
+  try {
+    posix::SocketCan can(o.can);
+    // Lock-step waits on the bus (wakes on SYNC); free-running sleeps on the absolute clock: in UML
+    // a relative poll timeout loses ~20 % of 1 ms periods, clock_nanosleep(TIMER_ABSTIME) none.
+    posix::Clock clock(o.lock_step ? &can : nullptr);
+    posix::FileNv nv(o.nv);
+    posix::NoWatchdog wd;
+    const posix::Stimulus stim = o.stimulus.empty() ? posix::Stimulus{} : posix::Stimulus::from_file(o.stimulus);
+    fw::FtConfig cfg;
+    const bool from_nv = !o.nv.empty() && fw::load_config(nv, cfg);
+    if (!from_nv) {
+      cfg = fw::FtConfig::identity_matrix();
+      cfg.address = static_cast<std::uint8_t>(o.address);
+    }
+    fw::FtApp app(o.identity(), cfg);
+    std::fprintf(stderr, "ft board: serial %u, address %d (%s), %s, on %s\n", o.serial, app.address(), from_nv ? "from NV" : "default",
+                 o.lock_step ? "lock-step" : "free-running", o.can.c_str());
+    posix::install_stop_handlers();
+    const std::uint32_t end_us = o.seconds > 0 ? static_cast<std::uint32_t>(o.seconds * 1e6) : 0;
+    fw::LoopOptions lo;
+    lo.lock_step = o.lock_step;
+    const auto st = fw::run_loop(
+        app, can, clock, wd, lo,
+        [&](fw::FtApp& a, fw::FtApp::Out& out, std::uint32_t now) {
+          const auto raw = stim.strain_raw(now / 1000);
+          std::uint16_t r[6];
+          for (int j = 0; j < 6; ++j) r[j] = raw[static_cast<std::size_t>(j)];
+          a.process(r, out);
+        },
+        [&](const fw::FtConfig& c) { return !o.nv.empty() && fw::save_config(nv, c); },
+        [&] { return posix::g_stop || (end_us && clock.now_us() >= end_us); });
+    std::fprintf(stderr, "ft board: stopped: %u samples, %u frames sent, %u SYNCs, %u TX retries\n", st.samples, st.tx, st.syncs,
+                 st.tx_retries);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skinwbc-ft-board: %s\n", e.what());
+    return 1;
+  }
+}

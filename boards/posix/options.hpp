@@ -1,0 +1,36 @@
+// Command-line options shared by the posix boards.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "skinwbc/fw/hal.hpp"
+#include "skinwbc/fw/loop.hpp"
+
+namespace skinwbc::posix {
+
+struct BoardOptions {
+  std::string can = "vcan0";
+  int address = 1;
+  std::uint32_t serial = 1;
+  int hw_rev = 1;
+  std::string nv;        // empty: no NV file (defaults every start)
+  std::string stimulus;  // empty: resting values
+  bool lock_step = false;
+  double seconds = 0;    // 0: run until SIGTERM
+
+  void add_to(CLI::App& app) {
+    app.add_option("--can", can, "SocketCAN interface (can0, vcan0, ...)")->capture_default_str();
+    app.add_option("--address", address, "default CAN address (1-14), used when NV has none")->check(CLI::Range(1, 14))->capture_default_str();
+    app.add_option("--serial", serial, "board serial number")->capture_default_str();
+    app.add_option("--hw-rev", hw_rev, "hardware revision")->check(CLI::Range(0, 255));
+    app.add_option("--nv", nv, "file holding the board's non-volatile config");
+    app.add_option("--stimulus", stimulus, "scripted stimulus file (see boards/posix/stimulus.hpp)")->check(CLI::ExistingFile);
+    app.add_flag("--lock-step", lock_step, "sample and send on SYNC frames (the bench's lock-step mode)");
+    app.add_option("--seconds", seconds, "stop after this many seconds of wall time (0: run until SIGTERM)")->check(CLI::NonNegativeNumber);
+  }
+  fw::hal::Identity identity() const {
+    return {serial, static_cast<std::uint8_t>(hw_rev), 1, 0, 0, static_cast<std::uint8_t>(address)};
+  }
+};
+
+}  // namespace skinwbc::posix
