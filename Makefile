@@ -11,7 +11,7 @@ help:
 	@echo "make demo     install what is missing, build, run the main demo"
 	@echo "make test     install what is missing, build, run every test (unit, firmware, QEMU, HIL, fuzz)"
 	@echo "make bench    Google Benchmark JSON into build/bench/"
-	@echo "make fw       all board firmware (MCU, QEMU)"
+	@echo "make fw       all board firmware (STM32L4 MCU, QEMU, posix)"
 	@echo "make hil      the HIL tests only (User-Mode Linux vcan bench)"
 	@echo "make fuzz     longer fuzz runs (FUZZ_SECONDS=300 per target)"
 	@echo "make results  build/results/*.json"
@@ -45,6 +45,7 @@ bench: build
 fw: deps
 	@cmake --preset fw-arm > /dev/null && cmake --build --preset fw-arm -j $(JOBS)
 	@cmake --preset fw-qemu > /dev/null && cmake --build --preset fw-qemu -j $(JOBS)
+	@cmake --preset host > /dev/null && cmake --build --preset host -j $(JOBS) --target skinwbc-skin-board skinwbc-ft-board
 
 hil: build
 	@ctest --preset host -L hil

@@ -26,8 +26,9 @@ set_tests_properties(protocol_doc_up_to_date PROPERTIES LABELS protocol)
 
 # --- firmware (host-run) -----------------------------------------------------------------------------
 skinwbc_gtest(test_firmware firmware unit/firmware/fixed_test.cpp unit/firmware/skin_app_test.cpp
-              unit/firmware/ft_app_test.cpp)
+              unit/firmware/ft_app_test.cpp unit/firmware/stm32_drivers_test.cpp)
 target_link_libraries(test_firmware PRIVATE skinwbc_firmware)
+target_include_directories(test_firmware PRIVATE ${PROJECT_SOURCE_DIR}/boards/stm32l4)
 skinwbc_strict(test_firmware)
 
 # --- dynamics ---------------------------------------------------------------------------------------
@@ -100,6 +101,12 @@ if(SKINWBC_CROSS_CHECKS AND ARM_GXX AND QEMU_ARM)
       BUILD_ALWAYS ON)
   endforeach()
   set(FWQ ${PROJECT_BINARY_DIR}/fw-qemu)
+  foreach(app skin ft)  # issue budget: 32 KiB flash, 8 KiB RAM, no heap
+    add_test(NAME fw_budget_${app}_board
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check-budget
+                     ${PROJECT_BINARY_DIR}/fw-arm/boards/stm32l4/${app}_board_stm32l4.elf 32768 8192)
+    set_tests_properties(fw_budget_${app}_board PROPERTIES LABELS firmware)
+  endforeach()
   foreach(p protocol_vectors skin_pipeline ft_pipeline)
     add_test(NAME qemu_${p}_match_host
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/compare-with-host $<TARGET_FILE:${p}_host>

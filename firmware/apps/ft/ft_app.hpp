@@ -99,9 +99,11 @@ class FtApp {
   const std::array<std::int16_t, 6>& output() const { return y_; }
   const std::array<std::int16_t, 6>& strain() const { return x_; }
 
+  using Commands = proto::TypeList<proto::Ping, proto::GetSerial, proto::SetAddress, proto::SetTxMode, proto::GetTxMode,
+                                   proto::FtSetMatrix, proto::FtGetMatrix, proto::FtSetFullScale, proto::FtGetFullScale,
+                                   proto::FtSetTare, proto::FtGetTare, proto::FtTareNow, proto::SaveConfig>;
   void on_frame(const proto::CanFrame& f, Out& out) {
-    if (!addressed_to(f, cfg_.address)) return;
-    proto::dispatch(f, [&](const auto& d) { command(d, out); });
+    dispatch_commands<Commands>(f, common_, out, [&](const auto& d) { command(d, out); });
   }
   void tick(std::uint32_t now_us, std::uint8_t can_errors, Out& out) { heartbeat(common_, now_us, can_errors, out); }
 
@@ -111,9 +113,7 @@ class FtApp {
     using M = decltype(D::msg);
     using namespace proto;
     const std::uint8_t me = cfg_.address;
-    if constexpr (M::info.dir != Direction::to_board) {
-      return;
-    } else if (handle_common(d, common_, out)) {
+    if (handle_common(d, common_, out)) {
       return;
     } else if constexpr (std::is_same_v<M, SetTxMode>) {
       cfg_.mode = d.msg.mode;
@@ -144,8 +144,6 @@ class FtApp {
       }
       for (std::size_t j = 0; j < 6; ++j) cfg_.tare[j] = sat16(static_cast<std::int32_t>(raw_[j]) - 32768);
       out.emit(Ack{M::info.disc_value}, me, kHostAddress);
-    } else {
-      not_supported<M>(common_, out);
     }
   }
 

@@ -108,9 +108,11 @@ class SkinApp {
   }
 
   // A received frame: management commands for this board.
+  using Commands = proto::TypeList<proto::Ping, proto::GetSerial, proto::SetAddress, proto::SetTxMode, proto::GetTxMode,
+                                   proto::SkinSetBoard, proto::SkinGetBoard, proto::SkinSetTriangle, proto::SkinGetTriangle,
+                                   proto::SaveConfig>;
   void on_frame(const proto::CanFrame& f, Out& out) {
-    if (!addressed_to(f, cfg_.address)) return;
-    proto::dispatch(f, [&](const auto& d) { command(d, out); });
+    dispatch_commands<Commands>(f, common_, out, [&](const auto& d) { command(d, out); });
   }
 
   void tick(std::uint32_t now_us, std::uint8_t can_errors, Out& out) { heartbeat(common_, now_us, can_errors, out); }
@@ -147,9 +149,7 @@ class SkinApp {
   void command(const D& d, Out& out) {
     using M = decltype(D::msg);
     using namespace proto;
-    if constexpr (M::info.dir != Direction::to_board) {
-      return;
-    } else if (handle_common(d, common_, out)) {
+    if (handle_common(d, common_, out)) {
       return;
     } else if constexpr (std::is_same_v<M, SetTxMode> || std::is_same_v<M, GetTxMode>) {
       if constexpr (std::is_same_v<M, SetTxMode>) {
@@ -178,8 +178,6 @@ class SkinApp {
       reply_triangle(d.msg.triangle, out);
     } else if constexpr (std::is_same_v<M, SkinGetTriangle>) {
       reply_triangle(d.msg.triangle, out);
-    } else {
-      not_supported<M>(common_, out);
     }
   }
   static std::uint32_t clamp_u32(std::uint32_t v, std::uint32_t lo, std::uint32_t hi) { return v < lo ? lo : v > hi ? hi : v; }

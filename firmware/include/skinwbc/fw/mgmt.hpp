@@ -61,11 +61,22 @@ void heartbeat(BoardCommon& b, std::uint32_t now_us, std::uint8_t can_errors, Fr
   out.emit(proto::Heartbeat{b.state, now_us / 1000u, can_errors}, *b.address, proto::kHostAddress);
 }
 
-// Answers a command this board type does not implement.
-template <class M, std::size_t N>
-void not_supported(const BoardCommon& b, FrameQueue<N>& out) {
-  if constexpr (M::info.cls == proto::MsgClass::board_mgmt && M::info.dir == proto::Direction::to_board)
-    out.emit(proto::ErrorReply{M::info.disc_value, proto::BoardError::not_supported}, *b.address, proto::kHostAddress);
+// Decodes a management frame addressed to this board against the board's own command list, and
+// answers anything else with ErrorReply: not supported (a command of another board type), unknown
+// command, or bad argument (malformed). Only the listed commands' decoders are instantiated.
+template <class Commands, class Handle, std::size_t N>
+void dispatch_commands(const proto::CanFrame& f, const BoardCommon& b, FrameQueue<N>& out, Handle&& handle) {
+  if (!addressed_to(f, *b.address)) return;
+  const proto::Error e = proto::dispatch_in(f, handle, Commands{});
+  if (e == proto::Error::none || f.len == 0) return;
+  const auto opcode = static_cast<std::uint8_t>(f.data[0] & 0x7Fu);
+  if (f.data[0] & 0x80u) return;  // a reply from another board: not for us to answer
+  proto::BoardError why = proto::BoardError::bad_argument;
+  if (e == proto::Error::unknown_message) {
+    const proto::MessageInfo* info = proto::identify(f);
+    why = info ? proto::BoardError::not_supported : proto::BoardError::unknown_command;
+  }
+  out.emit(proto::ErrorReply{opcode, why}, *b.address, proto::kHostAddress);
 }
 
 // Period bookkeeping: true once per elapsed period. A caller that woke late gets the missed

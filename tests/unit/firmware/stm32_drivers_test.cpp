@@ -1,0 +1,120 @@
+// Register-level STM32L4 drivers against a fake register block in memory.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "bxcan.hpp"
+#include "flash_nv.hpp"
+#include "iwdg.hpp"
+#include "skinwbc/common/crc32.hpp"
+
+using namespace skinwbc;
+using namespace skinwbc::stm32;
+
+TEST(Crc32, CheckValue) {
+  const char* s = "123456789";
+  EXPECT_EQ(crc32(reinterpret_cast<const std::uint8_t*>(s), 9), 0xCBF43926u);  // the CRC-32 check value
+  EXPECT_EQ(crc32_update(crc32(reinterpret_cast<const std::uint8_t*>(s), 4), reinterpret_cast<const std::uint8_t*>(s) + 4, 5),
+            0xCBF43926u);
+}
+
+TEST(BxCan, InitTimesOutOnDeadHardwareAndSetsBitTiming) {
+  CanRegs r{};
+  BxCan can(r);
+  EXPECT_FALSE(can.init());  // INAK never rises: no hang, a clear failure
+  r.MSR = BxCan::kInak;      // INAK up, but it never drops: still a failure, bounded
+  EXPECT_FALSE(can.init());
+  EXPECT_EQ(r.BTR, BxCan::kBtr1M);
+  // 1 Mbit/s from 80 MHz: BRP 5, 1 + TS1 13 + TS2 2 = 16 tq
+  EXPECT_EQ((r.BTR & 0x3FFu) + 1, 5u);
+  EXPECT_EQ(((r.BTR >> 16) & 0xFu) + 1, 13u);
+  EXPECT_EQ(((r.BTR >> 20) & 0x7u) + 1, 2u);
+  EXPECT_EQ(r.MCR, BxCan::kTxfp | BxCan::kAbom);  // out of init mode, auto bus-off recovery
+}
+
+TEST(BxCan, SendFillsAFreeMailbox) {
+  CanRegs r{};
+  BxCan can(r);
+  proto::CanFrame f;
+  f.id = 0x35A;
+  f.len = 8;
+  for (std::uint8_t i = 0; i < 8; ++i) f.data[i] = static_cast<std::uint8_t>(0x10 + i);
+  EXPECT_FALSE(can.send(f));  // no mailbox empty
+  r.TSR = 1u << 27;           // mailbox 1 empty
+  ASSERT_TRUE(can.send(f));
+  EXPECT_EQ(r.tx[1].TIR, (0x35Au << 21) | 1u);  // STID, TXRQ
+  EXPECT_EQ(r.tx[1].TDTR, 8u);
+  EXPECT_EQ(r.tx[1].TDLR, 0x13121110u);
+  EXPECT_EQ(r.tx[1].TDHR, 0x17161514u);
+  f.flags = proto::kFlagFd;
+  EXPECT_FALSE(can.send(f));  // bxCAN has no FD
+}
+
+TEST(BxCan, ReceiveParsesAndReleases) {
+  CanRegs r{};
+  BxCan can(r);
+  proto::CanFrame f;
+  EXPECT_FALSE(can.receive(f));
+  r.RF0R = 1;  // one pending
+  r.rx[0].RIR = 0x423u << 21;
+  r.rx[0].RDTR = 8;
+  r.rx[0].RDLR = 0x04030205;
+  r.rx[0].RDHR = 0x08070605;
+  ASSERT_TRUE(can.receive(f));
+  EXPECT_EQ(f.id, 0x423u);
+  EXPECT_EQ(f.len, 8);
+  EXPECT_EQ(f.data[0], 0x05);
+  EXPECT_EQ(f.data[7], 0x08);
+  EXPECT_TRUE(r.RF0R & BxCan::kRfom);
+  r.rx[0].RIR = (0x1ABCDu << 3) | 4u;  // extended
+  ASSERT_TRUE(can.receive(f));
+  EXPECT_EQ(f.flags & proto::kFlagEff, proto::kFlagEff);
+  EXPECT_EQ(f.id, 0x1ABCDu);
+}
+
+TEST(BxCan, FiltersAndErrorState) {
+  CanRegs r{};
+  BxCan can(r);
+  ASSERT_TRUE(can.set_filter(3, {0x200, 0x700}));
+  EXPECT_EQ(r.filter[3].R1, 0x200u << 21);
+  EXPECT_EQ(r.filter[3].R2, (0x700u << 21) | 6u);
+  EXPECT_TRUE(r.FA1R & (1u << 3));
+  EXPECT_TRUE(r.FS1R & (1u << 3));
+  EXPECT_FALSE(r.FM1R & (1u << 3));
+  EXPECT_EQ(r.FMR & 1u, 0u);  // left filter init
+  EXPECT_FALSE(can.set_filter(14, {}));
+  r.ESR = (130u << 16) | 2u;
+  EXPECT_EQ(can.state(), fw::hal::BusState::passive);
+  EXPECT_EQ(can.error_count(), 130);
+  r.ESR = 4u;
+  EXPECT_EQ(can.state(), fw::hal::BusState::bus_off);
+}
+
+TEST(Iwdg, StartSequence) {
+  IwdgRegs r{};
+  Iwdg w(r);
+  w.start(3, 100);
+  EXPECT_EQ(r.PR, 3u);
+  EXPECT_EQ(r.RLR, 100u);
+  EXPECT_EQ(r.KR, 0xAAAAu);  // last: reload
+  w.kick();
+  EXPECT_EQ(r.KR, 0xAAAAu);
+}
+
+TEST(FlashNv, ErasesPageProgramsAndLocks) {
+  FlashRegs r{};
+  r.CR = FlashNv::kLock;
+  alignas(8) std::uint8_t page[FlashNv::kPageSize];
+  std::memset(page, 0xFF, sizeof page);
+  FlashNv nv(r, page, 127);
+  const std::uint8_t data[13] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13};
+  ASSERT_TRUE(nv.write(data, sizeof data));
+  EXPECT_EQ(r.KEYR, 0xCDEF89ABu);  // unlocked with the second key last
+  EXPECT_EQ(r.CR, FlashNv::kLock); // locked again
+  std::uint8_t back[13];
+  ASSERT_TRUE(nv.read(back, sizeof back));
+  EXPECT_EQ(std::memcmp(back, data, sizeof data), 0);
+  EXPECT_EQ(page[13], 0xFF);  // the rest of the last double word stays erased
+  r.SR = 1u << 7;             // PGSERR stuck: the write reports failure
+  EXPECT_FALSE(nv.write(data, sizeof data));
+}
