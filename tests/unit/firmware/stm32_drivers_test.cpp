@@ -118,3 +118,40 @@ TEST(FlashNv, ErasesPageProgramsAndLocks) {
   r.SR = 1u << 7;             // PGSERR stuck: the write reports failure
   EXPECT_FALSE(nv.write(data, sizeof data));
 }
+
+#include "ad7147.hpp"
+#include "strain_adc.hpp"
+
+TEST(I2cAd7147, ReadsTwelveStagesOrReportsNoAck) {
+  I2cRegs r{};
+  I2c bus(r);
+  Ad7147FrontEnd fe(bus);
+  fw::hal::TriangleReading t{};
+  r.ISR = I2c::kNackf;  // nobody answers
+  fe.read(5, t);
+  EXPECT_FALSE(t.connected);
+  EXPECT_FALSE(t.acked);
+  EXPECT_EQ(t.raw[0], 0);
+  r.ISR = I2c::kTxis | I2c::kTc | I2c::kRxne;  // everything ready, every byte reads 0x4E
+  r.RXDR = 0x4E;
+  fe.read(5, t);
+  EXPECT_TRUE(t.connected && t.acked);
+  for (auto v : t.raw) EXPECT_EQ(v, 0x4E4E);
+  // The last transfer was the read of 24 bytes from the chip of triangle 5 (0x2C + 1).
+  EXPECT_EQ((r.CR2 >> 1) & 0x7Fu, 0x2Du);
+  EXPECT_EQ((r.CR2 >> 16) & 0xFFu, 24u);
+  EXPECT_TRUE(r.CR2 & (1u << 10));  // read
+}
+
+TEST(StrainAdc, ScalesTwelveBitsAndTimesOutToARail) {
+  AdcRegs r{};
+  StrainAdc adc(r);
+  std::uint16_t raw[6];
+  adc.read(raw);  // EOC never comes
+  for (auto v : raw) EXPECT_EQ(v, 0);
+  r.ISR = StrainAdc::kEoc;
+  r.DR = 0x800;  // mid-scale
+  adc.read(raw);
+  for (auto v : raw) EXPECT_EQ(v, 0x8000);
+  EXPECT_TRUE(r.CR & StrainAdc::kAdstart);
+}
