@@ -7,6 +7,8 @@ add_subdirectory(msgs)
 add_subdirectory(io)
 add_subdirectory(model)
 add_subdirectory(apps/demo)
+add_subdirectory(apps/candump)
+add_subdirectory(apps/boards)
 
 # Umbrella target for downstream projects: find_package(skinwbc) + skinwbc::host.
 add_library(skinwbc_host INTERFACE)

@@ -10,7 +10,7 @@ endfunction()
 
 # --- protocol ---------------------------------------------------------------------------------------
 skinwbc_gtest(test_protocol protocol unit/protocol/golden_test.cpp unit/protocol/property_test.cpp
-              unit/protocol/malformed_test.cpp unit/protocol/assemble_test.cpp)
+              unit/protocol/malformed_test.cpp unit/protocol/assemble_test.cpp unit/protocol/bus_test.cpp)
 target_link_libraries(test_protocol PRIVATE skinwbc_common)
 skinwbc_strict(test_protocol)
 

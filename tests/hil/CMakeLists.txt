@@ -3,6 +3,9 @@ add_executable(skinwbc-uml-poweroff poweroff.cpp)
 install(TARGETS skinwbc-uml-poweroff)
 
 add_executable(hil_board_rates board_rates.cpp)
+add_executable(skinwbc-sync-master sync_master.cpp)
+target_link_libraries(skinwbc-sync-master PRIVATE board_posix)
+install(PROGRAMS skinwbc-bench uml-run uml-init bench-inner DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/skinwbc)
 target_link_libraries(hil_board_rates PRIVATE board_posix)
 
 find_program(LINUX_UML linux.uml)
@@ -20,6 +23,19 @@ if(LINUX_UML)
     set_tests_properties(hil_posix_boards_${mode} PROPERTIES LABELS "hil;firmware" TIMEOUT 180 RUN_SERIAL TRUE
                          ENVIRONMENT "SKINWBC_POWEROFF=$<TARGET_FILE:skinwbc-uml-poweroff>")
   endforeach()
+  set(B ${PROJECT_BINARY_DIR})
+  set(bench ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 150)
+  set(skin "skin=${B}/boards/posix/skinwbc-skin-board --address 2 --serial 100")
+  set(ft "ft=${B}/boards/posix/skinwbc-ft-board --address 5 --serial 200")
+  add_test(NAME hil_bench_discovery_params
+           COMMAND ${bench} --start "${skin} --nv \$SKINWBC_BENCH_LOGS/skin.nv" --start "${ft}"
+                   -- ${CMAKE_CURRENT_SOURCE_DIR}/scenario-params.sh)
+  add_test(NAME hil_bench_missing_board COMMAND ${bench} --start ${skin} --start ${ft} -- ${CMAKE_CURRENT_SOURCE_DIR}/scenario-missing.sh)
+  add_test(NAME hil_bench_bus_load COMMAND ${bench} --start "${ft} --lock-step" -- ${CMAKE_CURRENT_SOURCE_DIR}/scenario-busload.sh)
+  add_test(NAME hil_bench_two_at_once COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenario-two-benches.sh)
+  set_tests_properties(hil_bench_discovery_params hil_bench_missing_board hil_bench_bus_load hil_bench_two_at_once
+                       PROPERTIES LABELS hil TIMEOUT 200 RUN_SERIAL TRUE
+                       ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_POWEROFF=$<TARGET_FILE:skinwbc-uml-poweroff>")
 else()
   message(WARNING "linux.uml not found: HIL tests are skipped (toolchain/install-deps installs user-mode-linux)")
 endif()
