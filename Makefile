@@ -32,7 +32,7 @@ test: build
 	@ctest --preset host
 
 demo: build
-	@CYCLONEDDS_URI=file://$(CURDIR)/docs/dds/loopback.xml $(HOST)/host/apps/demo/skinwbc-demo --seconds 10
+	@tests/hil/demo.sh
 
 BENCH_REPS ?= 10
 bench: build

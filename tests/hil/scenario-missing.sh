@@ -3,7 +3,6 @@
 set -uo pipefail
 : "${SKINWBC_BIN:?}" "${SKINWBC_BENCH_LOGS:?}"
 boards=$SKINWBC_BIN/host/apps/boards/skinwbc-boards
-t0=$(date +%s.%N)
 $boards watch --expect 2,5 --seconds 3 > "$SKINWBC_BENCH_LOGS/watch.out" &
 watch=$!
 sleep 1
@@ -14,8 +13,8 @@ cat "$SKINWBC_BENCH_LOGS/watch.out"
 line=$(grep 'board 5 MISSING' "$SKINWBC_BENCH_LOGS/watch.out" | head -n 1)
 [ -n "$line" ] || { echo "FAIL: board 5 never reported missing"; exit 1; }
 grep -q 'board 2 MISSING' "$SKINWBC_BENCH_LOGS/watch.out" && { echo "FAIL: board 2 reported missing"; exit 1; }
-t_rel=$(awk '{print $1}' <<<"$line")
-delay=$(awk -v a="$t0" -v r="$t_rel" -v k="$t_kill" 'BEGIN { printf "%.3f", a + r - k }')
+t_seen=$(awk '{print $NF}' <<<"$line")  # wall-clock time of the report
+delay=$(awk -v s="$t_seen" -v k="$t_kill" 'BEGIN { printf "%.3f", s - k }')
 echo "reported missing $delay s after the kill"
 awk -v d="$delay" 'BEGIN { exit !(d > 0 && d < 1.0) }' || { echo "FAIL: not within 1 s"; exit 1; }
 echo "1 passed, 0 failed"

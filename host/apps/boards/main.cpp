@@ -220,8 +220,9 @@ int main(int argc, char** argv) {
           if (!missing[b] && Clock::now() - last[b] > std::chrono::milliseconds(missing_ms)) {
             missing[b] = true;
             rc = kMissing;
-            std::printf("%8.3f board %d MISSING (no heartbeat for %d ms)\n", std::chrono::duration<double>(Clock::now() - t0).count(), b,
-                        missing_ms);
+            std::printf("%8.3f board %d MISSING (no heartbeat for %d ms) at %.3f\n",
+                        std::chrono::duration<double>(Clock::now() - t0).count(), b, missing_ms,
+                        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
           }
         std::fflush(stdout);
       }

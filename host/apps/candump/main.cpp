@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
   std::optional<int> board, cls;
   double seconds = 0, bitrate = 1e6, stats_every = 0;
   long count = 0;
+  int throttle_ms = 0;
   bool stats = false, quiet = false;
   auto* src = app.add_option_group("source");
   src->add_option("--can", can, "SocketCAN interface to read (can0, vcan0, ...)");
@@ -103,11 +105,13 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "do not print frames");
   app.add_option("--seconds", seconds, "stop after this many seconds (interface)")->check(CLI::NonNegativeNumber);
   app.add_option("--count", count, "stop after this many frames")->check(CLI::NonNegativeNumber);
+  app.add_option("--throttle-ms", throttle_ms, "print each message type at most once per this many ms (a readable live view)");
   app.add_option("--bitrate", bitrate, "nominal bit rate for the load")->check(CLI::PositiveNumber)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   Load load, window;
   long shown = 0, total = 0;
+  std::map<std::string, double> last_print;  // message name -> time (throttle)
   auto accept = [&](const proto::CanFrame& f) {
     if (cls && static_cast<int>(proto::id_class(f.id)) != *cls) return false;
     if (board) {
@@ -127,7 +131,15 @@ int main(int argc, char** argv) {
     if (proto::dispatch(f, [](const auto&) {}) != proto::Error::none) ++load.errors, ++window.errors;
     if (!accept(f)) return;
     ++shown;
-    if (!quiet) std::printf("%14.6f  %-6s %03X  %s\n", t, iface.c_str(), f.id, io::describe(f).c_str());
+    if (quiet) return;
+    if (throttle_ms > 0) {
+      const auto* info = proto::identify(f);
+      const std::string key = (info ? info->name : "?") + std::to_string(proto::id_source(f.id));
+      auto it = last_print.find(key);
+      if (it != last_print.end() && t - it->second < throttle_ms * 1e-3) return;
+      last_print[key] = t;
+    }
+    std::printf("%14.6f  %-6s %03X  %s\n", t, iface.c_str(), f.id, io::describe(f).c_str());
   };
 
   if (!log.empty()) {
