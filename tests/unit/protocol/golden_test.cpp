@@ -139,7 +139,25 @@ void board_management() {
   golden(ErrorReply{0x10, BoardError::not_supported}, 2, H, 0x220, {0xFF, 0x10, 0x03});
 }
 
+void bootloader() {
+  golden(BootEnter{kBootUnlock}, H, 4, 0x704, {0x01, 0xA5, 0xF1, 0x07, 0xB0});
+  golden(BootGetState{}, H, 4, 0x704, {0x02});
+  golden(BootState{BoardState::bootloader, BootPhase::receiving, 1, 3, 2, 5, 7}, 4, H, 0x740,
+         {0x82, 0x01, 0x01, 0x01, 0x03, 0x02, 0x05, 0x07});
+  golden(BootBegin{0x012345, 0xDEADBEEF}, H, 4, 0x704, {0x03, 0x45, 0x23, 0x01, 0xEF, 0xBE, 0xAD, 0xDE});
+  golden(BootData{5, {1, 2, 3, 4, 5, 6, 7}}, H, 4, 0x704, {0x45, 1, 2, 3, 4, 5, 6, 7});
+  golden(BootQuery{}, H, 4, 0x704, {0x04});
+  golden(BootAck{0x000100, 32}, 4, H, 0x740, {0x84, 0x00, 0x01, 0x00, 0x20});
+  golden(BootEnd{}, H, 4, 0x704, {0x05});
+  golden(BootVerified{0x12345678, 1}, 4, H, 0x740, {0x85, 0x78, 0x56, 0x34, 0x12, 0x01});
+  golden(BootCommit{}, H, 4, 0x704, {0x06});
+  golden(BootRollback{}, H, 4, 0x704, {0x07});
+  golden(BootReboot{}, H, 4, 0x704, {0x08});
+  golden(BootError{3, BootResult::too_large, 0x00020000}, 4, H, 0x740, {0xFF, 0x03, 0x02, 0x00, 0x00, 0x02, 0x00});
+}
+
 TEST(Golden, PeriodicMotorAndSync) { motor_and_sync(); }
+TEST(Golden, Bootloader) { bootloader(); }
 TEST(Golden, ForceTorque) { force_torque(); }
 TEST(Golden, Skin) { skin(); }
 TEST(Golden, BoardManagement) { board_management(); }
@@ -153,6 +171,7 @@ TEST(Golden, EveryMessageHasAGoldenFrame) {
   force_torque();
   skin();
   board_management();
+  bootloader();
   EXPECT_EQ(covered(), names(AllMessages{}));
   EXPECT_EQ(covered().size(), AllMessages::size);
 }

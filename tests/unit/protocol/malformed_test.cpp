@@ -51,7 +51,8 @@ TEST(Malformed, UnknownMessage) {
   EXPECT_EQ(rejected(frame(0x13F, {0, 0, 0, 0, 0, 0, 0, 0})), Error::unknown_message);  // motor type 0xF
   EXPECT_EQ(rejected(frame(0x205, {0x7E})), Error::unknown_message);                    // unknown opcode
   EXPECT_EQ(rejected(frame(0x205, {})), Error::unknown_message);                        // no opcode byte
-  EXPECT_EQ(rejected(frame(0x701, {0x01})), Error::unknown_message);                    // bootloader: reserved
+  EXPECT_EQ(rejected(frame(0x701, {0x3F})), Error::unknown_message);                    // unknown bootloader opcode
+  EXPECT_EQ(rejected(frame(0x701, {0x01})), Error::bad_length);                         // BootEnter without its unlock word
   EXPECT_EQ(rejected(frame(0x501, {0, 0, 0, 0})), Error::unknown_message);              // sync type 1
 }
 

@@ -17,7 +17,8 @@ using AllMessages =
              SerialReply, SetAddress, AddressReply, SetTxMode, GetTxMode, TxModeReply, FtSetMatrix, FtGetMatrix,
              FtMatrixReply, FtSetFullScale, FtGetFullScale, FtFullScaleReply, FtSetTare, FtGetTare, FtTareReply,
              FtTareNow, SkinSetBoard, SkinGetBoard, SkinBoardReply, SkinSetTriangle, SkinGetTriangle,
-             SkinTriangleReply, SaveConfig, Ack, Heartbeat, ErrorReply>;
+             SkinTriangleReply, SaveConfig, Ack, Heartbeat, ErrorReply, BootEnter, BootGetState, BootState, BootBegin,
+             BootData, BootQuery, BootAck, BootEnd, BootVerified, BootCommit, BootRollback, BootReboot, BootError>;
 
 namespace detail {
 
@@ -63,9 +64,17 @@ constexpr bool same_identity() {
   if (!is_polling(A::info.cls) && A::info.id_low != kAnyLow && B::info.id_low != kAnyLow &&
       A::info.id_low != B::info.id_low)
     return false;
-  if (A::info.disc_bits && B::info.disc_bits && A::info.disc_bit == B::info.disc_bit &&
-      A::info.disc_bits == B::info.disc_bits && A::info.disc_value != B::info.disc_value)
-    return false;
+  if (A::info.disc_bits && B::info.disc_bits) {
+    // Distinct when the two discriminators disagree on a payload bit they both fix.
+    const unsigned lo = A::info.disc_bit > B::info.disc_bit ? A::info.disc_bit : B::info.disc_bit;
+    const unsigned ha = A::info.disc_bit + A::info.disc_bits, hb = B::info.disc_bit + B::info.disc_bits;
+    const unsigned hi = ha < hb ? ha : hb;
+    for (unsigned bit = lo; bit < hi; ++bit) {
+      const unsigned a = (A::info.disc_value >> (bit - A::info.disc_bit)) & 1u;
+      const unsigned b = (B::info.disc_value >> (bit - B::info.disc_bit)) & 1u;
+      if (a != b) return false;
+    }
+  }
   return true;
 }
 

@@ -81,7 +81,7 @@ void dispatch_commands(const proto::CanFrame& f, const BoardCommon& b, FrameQueu
 
 // Period bookkeeping: true once per elapsed period. A caller that woke late gets the missed
 // periods one call at a time (up to kMaxCatchUp); further behind, the schedule restarts from now.
-inline constexpr std::uint32_t kMaxCatchUp = 32;
+inline constexpr std::uint32_t kMaxCatchUp = 64;
 inline bool due(std::uint32_t& next_us, std::uint32_t now_us, std::uint32_t period_us) {
   const std::int32_t late = static_cast<std::int32_t>(now_us - next_us);
   if (late < 0) return false;
