@@ -3,12 +3,14 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(tools/protogen)
 add_subdirectory(tools/mjcf_twin)
+add_subdirectory(tools/image)
 add_subdirectory(msgs)
 add_subdirectory(io)
 add_subdirectory(model)
 add_subdirectory(apps/demo)
 add_subdirectory(apps/candump)
 add_subdirectory(apps/boards)
+add_subdirectory(apps/flash)
 
 # Umbrella target for downstream projects: find_package(skinwbc) + skinwbc::host.
 add_library(skinwbc_host INTERFACE)

@@ -26,9 +26,9 @@ set_tests_properties(protocol_doc_up_to_date PROPERTIES LABELS protocol)
 
 # --- firmware (host-run) -----------------------------------------------------------------------------
 skinwbc_gtest(test_firmware firmware unit/firmware/fixed_test.cpp unit/firmware/skin_app_test.cpp
-              unit/firmware/ft_app_test.cpp unit/firmware/stm32_drivers_test.cpp)
+              unit/firmware/ft_app_test.cpp unit/firmware/stm32_drivers_test.cpp unit/firmware/bootloader_test.cpp)
 target_link_libraries(test_firmware PRIVATE skinwbc_firmware)
-target_include_directories(test_firmware PRIVATE ${PROJECT_SOURCE_DIR}/boards/stm32l4)
+target_include_directories(test_firmware PRIVATE ${PROJECT_SOURCE_DIR}/boards/stm32l4 ${PROJECT_SOURCE_DIR}/host/io/include)
 skinwbc_strict(test_firmware)
 
 # --- dynamics ---------------------------------------------------------------------------------------

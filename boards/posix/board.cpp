@@ -4,6 +4,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
 
 namespace skinwbc::posix {
 
@@ -22,6 +25,25 @@ bool FileNv::write(const std::uint8_t* buf, std::size_t n) {
   const bool ok = ::write(fd, buf, n) == static_cast<ssize_t>(n) && fsync(fd) == 0;
   close(fd);
   return ok && std::rename(tmp.c_str(), path_.c_str()) == 0;
+}
+
+void enter_bootloader() {
+  const char* exe = std::getenv("SKINWBC_BOOTLOADER");
+  const char* args = std::getenv("SKINWBC_BOOTLOADER_ARGS");
+  if (!exe || !args) return;
+  std::vector<std::string> parts{exe};
+  std::string cur;
+  for (const char* p = args; *p; ++p) {
+    if (*p == '\x1f') parts.push_back(cur), cur.clear();
+    else cur += *p;
+  }
+  parts.push_back("--stay");
+  std::vector<char*> argv;
+  for (auto& s : parts) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  std::fprintf(stderr, "board: entering the bootloader\n");
+  execv(exe, argv.data());
+  std::perror("board: exec bootloader");
 }
 
 }  // namespace skinwbc::posix

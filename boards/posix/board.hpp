@@ -53,6 +53,10 @@ struct NoWatchdog {
   void kick() {}
 };
 
+// BootEnter on a posix board: exec the bootloader that started us (SKINWBC_BOOTLOADER and its
+// arguments), telling it to stay. Without one, BootEnter is ignored.
+void enter_bootloader();
+
 // SIGINT/SIGTERM end the loop.
 inline volatile std::sig_atomic_t g_stop = 0;
 inline void install_stop_handlers() {

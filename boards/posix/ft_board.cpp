@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     fw::FtApp app(o.identity(), cfg);
     std::fprintf(stderr, "ft board: serial %u, address %d (%s), %s, on %s\n", o.serial, app.address(), from_nv ? "from NV" : "default",
                  o.lock_step ? "lock-step" : "free-running", o.can.c_str());
+    app.common().enter_bootloader = posix::enter_bootloader;
     posix::install_stop_handlers();
     const std::uint32_t end_us = o.seconds > 0 ? static_cast<std::uint32_t>(o.seconds * 1e6) : 0;
     fw::LoopOptions lo;

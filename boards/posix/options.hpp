@@ -1,6 +1,7 @@
 // Command-line options shared by the posix boards.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <string>
 
 #include "skinwbc/fw/hal.hpp"
@@ -26,10 +27,16 @@ struct BoardOptions {
     app.add_option("--nv", nv, "file holding the board's non-volatile config");
     app.add_option("--stimulus", stimulus, "scripted stimulus file (see boards/posix/stimulus.hpp)")->check(CLI::ExistingFile);
     app.add_flag("--lock-step", lock_step, "sample and send on SYNC frames (the bench's lock-step mode)");
+    app.add_option("--version", version, "firmware version reported (MAJOR.MINOR.PATCH)")->capture_default_str();
     app.add_option("--seconds", seconds, "stop after this many seconds of wall time (0: run until SIGTERM)")->check(CLI::NonNegativeNumber);
   }
+  std::string version = "1.0.0";  // what PingReply reports (a flashed image is built with its own)
+
   fw::hal::Identity identity() const {
-    return {serial, static_cast<std::uint8_t>(hw_rev), 1, 0, 0, static_cast<std::uint8_t>(address)};
+    unsigned ma = 1, mi = 0, pa = 0;
+    std::sscanf(version.c_str(), "%u.%u.%u", &ma, &mi, &pa);
+    return {serial, static_cast<std::uint8_t>(hw_rev), static_cast<std::uint8_t>(ma), static_cast<std::uint8_t>(mi),
+            static_cast<std::uint8_t>(pa), static_cast<std::uint8_t>(address)};
   }
 };
 

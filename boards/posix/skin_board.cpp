@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "skin board: serial %u, address %d (%s), %s, triangles 0x%04x, on %s%s\n", o.serial, app.address(),
                  from_nv ? "from NV" : "default", o.lock_step ? "lock-step" : "free-running", cfg.enable_mask, o.can.c_str(),
                  can.fd_capable() ? " (FD)" : "");
+    app.common().enter_bootloader = posix::enter_bootloader;
     posix::install_stop_handlers();
     const std::uint32_t end_us = o.seconds > 0 ? static_cast<std::uint32_t>(o.seconds * 1e6) : 0;
     fw::SkinApp::Readings r{};

@@ -483,9 +483,9 @@ struct BootData {
   std::uint8_t seq = 0;
   std::array<std::uint8_t, kBootDataBytes> data{};
   static constexpr MessageInfo info{"BootData", MsgClass::bootloader, 0, 1, 2, 6, 8, false, Direction::to_board, "while flashing",
-                                    "7 image bytes; seq counts frames mod 64 from the last acked offset."};
+                                    "7 image bytes at offset 7 x n; seq = n mod 64 (a resent window never passes for the next)."};
   static constexpr auto schema() {
-    return std::tuple{field(&BootData::seq, "seq", 0, 6, 0, 63, "frame counter"),
+    return std::tuple{field(&BootData::seq, "seq", 0, 6, 0, 63, "(offset / 7) mod 64"),
                       field(&BootData::data, "data", 8, 8, 0, 255, "image bytes (the last frame is zero-padded)")};
   }
 };
@@ -496,7 +496,7 @@ struct BootQuery {
 struct BootAck {
   std::uint32_t next_offset = 0;
   std::uint8_t window = kBootWindow;
-  SKINWBC_BOOT("BootAck", 0x84, to_host, 5, "Everything before next_offset is written; send the next window from there, seq 0.");
+  SKINWBC_BOOT("BootAck", 0x84, to_host, 5, "Everything before next_offset is written; send the next window from there.");
   static constexpr auto schema() {
     return std::tuple{field(&BootAck::next_offset, "next_offset", 8, 24, 0, 0xFFFFFF, "bytes written"),
                       field(&BootAck::window, "window", 32, 8, 1, 63, "frames per window")};

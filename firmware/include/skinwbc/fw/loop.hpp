@@ -69,6 +69,13 @@ LoopStats run_loop(App& app, Can& can, Clk& clock, Wd& wd, const LoopOptions& op
         }
         continue;
       }
+      if (proto::id_class(f.id) == proto::MsgClass::bootloader) {
+        // BootEnter with the unlock word, to this board: hand over to the bootloader.
+        const auto e = proto::decode<proto::BootEnter>(f);
+        if (e && e->dst == app.address() && e->msg.unlock == proto::kBootUnlock && app.common().enter_bootloader)
+          app.common().enter_bootloader();
+        continue;
+      }
       app.on_frame(f, out);
     }
     if (!opt.lock_step) step(clock.now_us());

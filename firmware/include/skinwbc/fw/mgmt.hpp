@@ -16,6 +16,7 @@ struct BoardCommon {
   std::uint8_t* address = nullptr;  // lives in the app's config (saved with it)
   proto::BoardState state = proto::BoardState::app;
   bool save_requested = false;
+  void (*enter_bootloader)() = nullptr;  // the board's way into its bootloader (BootEnter); null: none
   std::uint32_t next_heartbeat_us = 0;
 };
 
