@@ -31,13 +31,12 @@ void enter_bootloader() {
   const char* exe = std::getenv("SKINWBC_BOOTLOADER");
   const char* args = std::getenv("SKINWBC_BOOTLOADER_ARGS");
   if (!exe || !args) return;
-  std::vector<std::string> parts{exe};
+  std::vector<std::string> parts{exe, "--stay"};  // before the bootloader's "--" and the app's arguments
   std::string cur;
   for (const char* p = args; *p; ++p) {
     if (*p == '\x1f') parts.push_back(cur), cur.clear();
     else cur += *p;
   }
-  parts.push_back("--stay");
   std::vector<char*> argv;
   for (auto& s : parts) argv.push_back(s.data());
   argv.push_back(nullptr);

@@ -135,7 +135,10 @@ int main(int argc, char** argv) {
       if (bus.wait_readable(window_open ? 10000 : 100000)) {
         proto::CanFrame f;
         while (bus.receive(f)) {
-          if (proto::id_class(f.id) == proto::MsgClass::bootloader) stay = true;  // someone is talking to us
+          // A host command addressed to us (not another board's flashing traffic): stay.
+          if (proto::id_class(f.id) == proto::MsgClass::bootloader && proto::id_source(f.id) == proto::kHostAddress &&
+              (proto::id_low(f.id) == address || proto::id_low(f.id) == proto::kBroadcastAddress))
+            stay = true;
           if (bl.on_frame(f, out) == fw::BootAction::reboot) {
             drain();
             std::fprintf(stderr, "bootloader: reboot\n");

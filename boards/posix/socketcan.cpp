@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -58,6 +59,10 @@ SocketCan::SocketCan(const std::string& ifname, int rcvbuf_bytes) {
   if (bind(sock_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0) {
     close(sock_);
     fail(ifname, "bind");
+  }
+  if (const char* d = std::getenv("SKINWBC_CAN_RX_DROP")) {
+    rx_drop_ = std::atof(d);
+    rng_ = static_cast<std::uint64_t>(getpid()) * 0x9E3779B97F4A7C15ull + 1;
   }
 }
 
@@ -121,6 +126,10 @@ bool SocketCan::receive(proto::CanFrame& f) {
       else if (c.can_id & CAN_ERR_RESTARTED) state_ = fw::hal::BusState::active;
       else if (c.can_id & CAN_ERR_CRTL) state_ = fw::hal::BusState::passive;
       continue;
+    }
+    if (rx_drop_ > 0) {  // xorshift64
+      rng_ ^= rng_ << 13, rng_ ^= rng_ >> 7, rng_ ^= rng_ << 17;
+      if (static_cast<double>(rng_ >> 11) / 9007199254740992.0 < rx_drop_) continue;
     }
     f = {};
     f.id = c.can_id & (c.can_id & CAN_EFF_FLAG ? CAN_EFF_MASK : CAN_SFF_MASK);

@@ -32,6 +32,9 @@ class SocketCan {
   bool fd_ = false;
   fw::hal::BusState state_ = fw::hal::BusState::active;
   std::uint32_t errors_ = 0, drops_ = 0;
+  // Drop injection for tests: SKINWBC_CAN_RX_DROP=0.05 loses 5 % of received frames at random.
+  double rx_drop_ = 0;
+  std::uint64_t rng_ = 0;
   bool known_empty_ = false;  // the last poll timed out: skip one recvmsg (UML syscalls are slow)
   // Frames read ahead by one recvmmsg.
   static constexpr int kBatch = 32;

@@ -33,6 +33,20 @@ if(LINUX_UML)
   add_test(NAME hil_bench_missing_board COMMAND ${bench} --start ${skin} --start ${ft} -- ${CMAKE_CURRENT_SOURCE_DIR}/scenario-missing.sh)
   add_test(NAME hil_bench_bus_load COMMAND ${bench} --start "${ft} --lock-step" -- ${CMAKE_CURRENT_SOURCE_DIR}/scenario-busload.sh)
   add_test(NAME hil_bench_two_at_once COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenario-two-benches.sh)
+  set(boot "${B}/boards/posix/skinwbc-posix-boot --board-type skin")
+  foreach(a 4 5 6)
+    set(boot${a} "boot${a}=${boot} --flash \$SKINWBC_BENCH_LOGS/b${a}.flash --address ${a} -- --address ${a} --serial ${a}")
+  endforeach()
+  set(s ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME hil_flash_upgrade COMMAND ${bench} --start ${boot4} -- ${s}/scenario-flash-upgrade.sh)
+  add_test(NAME hil_flash_bad_images COMMAND ${bench} --start ${boot4} -- ${s}/scenario-flash-bad.sh)
+  add_test(NAME hil_flash_power_loss COMMAND ${bench} --timeout 400 --start ${boot4} -- ${s}/scenario-flash-powerloss.sh)
+  set(boot4_lossy "boot4=env SKINWBC_CAN_RX_DROP=0.05 ${boot} --flash \$SKINWBC_BENCH_LOGS/b4.flash --address 4 -- --address 4 --serial 4")
+  add_test(NAME hil_flash_lossy_bus COMMAND ${bench} --start ${boot4_lossy} -- ${s}/scenario-flash-lossy.sh)
+  add_test(NAME hil_flash_parallel COMMAND ${bench} --start ${boot4} --start ${boot5} --start ${boot6} -- ${s}/scenario-flash-parallel.sh)
+  set_tests_properties(hil_flash_upgrade hil_flash_bad_images hil_flash_power_loss hil_flash_lossy_bus hil_flash_parallel
+                       PROPERTIES LABELS "flash;hil" TIMEOUT 450 RUN_SERIAL TRUE
+                       ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_POWEROFF=$<TARGET_FILE:skinwbc-uml-poweroff>")
   set_tests_properties(hil_bench_discovery_params hil_bench_missing_board hil_bench_bus_load hil_bench_two_at_once
                        PROPERTIES LABELS hil TIMEOUT 200 RUN_SERIAL TRUE
                        ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_POWEROFF=$<TARGET_FILE:skinwbc-uml-poweroff>")

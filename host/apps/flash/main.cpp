@@ -212,7 +212,12 @@ int main(int argc, char** argv) {
     for (auto& t : targets) {
       if (!t.session) continue;
       t.end = Clock::now();
-      if (t.session->step() == io::FlashSession::Step::failed) t.result = t.session->error(), rc = kFailed;
+      if (t.session->step() == io::FlashSession::Step::failed) {
+        t.result = t.session->error();
+        rc = kFailed;
+        // Nothing was committed: send the board back to the image it was running.
+        if (!no_reboot) bus.send(*proto::encode(proto::BootReboot{}, proto::kHostAddress, t.addr));
+      }
     }
     // 4. Back in the app with the new version?
     if (!no_reboot) {
