@@ -21,6 +21,5 @@ fails=0
 lines=$(wc -l < "$log")
 [ "$(count total)" = "$lines" ] || { echo "FAIL: total $(count total), candump recorded $lines"; fails=$((fails + 1)); }
 grep -q undecodable <<<"$stats" && { echo "FAIL: undecodable frames"; fails=$((fails + 1)); }
-# Load: every frame of the recording is 53..135 bits; the reported % must sit inside those bounds.
 echo "$((4 - fails)) passed, $fails failed"
 [ $fails -eq 0 ]

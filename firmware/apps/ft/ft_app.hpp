@@ -47,7 +47,7 @@ class FtApp {
   BoardCommon& common() { return common_; }
   std::uint8_t address() const { return cfg_.address; }
 
-  bool sample_due(std::uint32_t now_us) { return cfg_.mode != proto::TxMode::off && due(schedule(next_us_, now_us), now_us, cfg_.period_us); }
+  bool sample_due(std::uint32_t now_us) { return cfg_.mode != proto::TxMode::off && schedule_.due_at(now_us, cfg_.period_us); }
 
   // One sample of the 6 channels.
   void process(const Raw& raw, Out& out) {
@@ -117,7 +117,7 @@ class FtApp {
       return;
     } else if constexpr (std::is_same_v<M, SetTxMode>) {
       cfg_.mode = d.msg.mode;
-      scheduled_ = false;
+      schedule_.restart();
       cfg_.period_us = d.msg.period_us;
       out.emit(TxModeReply{{cfg_.mode, cfg_.period_us}}, me, kHostAddress);
     } else if constexpr (std::is_same_v<M, GetTxMode>) {
@@ -153,12 +153,7 @@ class FtApp {
   std::array<IirQ15, 6> filter_{};
   std::array<std::uint16_t, 6> raw_{};
   bool last_raw_ok_ = false;
-  std::uint32_t next_us_ = 0;
-  bool scheduled_ = false;  // the schedule starts at the first call
-  std::uint32_t& schedule(std::uint32_t& next, std::uint32_t now) {
-    if (!scheduled_) next = now, scheduled_ = true;
-    return next;
-  }
+  Schedule schedule_;
   std::uint8_t seq_ = 0;
 };
 

@@ -82,7 +82,7 @@ class SkinApp {
   }
   // True when a sample is due at now_us (then read the front-end and call process()).
   bool sample_due(std::uint32_t now_us) {
-    return baseline_ready() && cfg_.mode != proto::TxMode::off && due(schedule(next_sample_us_, now_us), now_us, period_us());
+    return baseline_ready() && cfg_.mode != proto::TxMode::off && schedule_.due_at(now_us, period_us());
   }
 
   // One sample of every enabled triangle: compensation, then the frames of the current mode.
@@ -158,7 +158,7 @@ class SkinApp {
           return;
         }
         cfg_.mode = d.msg.mode;
-        scheduled_ = false;
+        schedule_.restart();
         // The period applies to the mode being set.
         if (d.msg.mode == TxMode::average_or_raw)
           cfg_.average_period_100us = static_cast<std::uint8_t>(clamp_u32(d.msg.period_us / 100u, 1, 255));
@@ -195,12 +195,7 @@ class SkinApp {
   std::array<std::array<std::uint32_t, proto::kTaxelsPerTriangle>, proto::kTrianglesPerBoard> sum_{};
   std::array<std::array<std::uint32_t, proto::kTaxelsPerTriangle>, proto::kTrianglesPerBoard> baseline_q16_{};
   int baseline_n_ = 0;
-  std::uint32_t next_sample_us_ = 0;
-  bool scheduled_ = false;  // the schedule starts at the first call
-  std::uint32_t& schedule(std::uint32_t& next, std::uint32_t now) {
-    if (!scheduled_) next = now, scheduled_ = true;
-    return next;
-  }
+  Schedule schedule_;
   std::uint8_t seq_ = 0;
 };
 

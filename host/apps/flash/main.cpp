@@ -99,14 +99,20 @@ int main(int argc, char** argv) {
     }
     io::CanBus bus(can);
     // 1. Find the boards.
-    bus.send(*proto::encode(proto::Ping{}, proto::kHostAddress, proto::kBroadcastAddress));
-    bus.send(*proto::encode(proto::BootGetState{}, proto::kHostAddress, proto::kBroadcastAddress));
+    // Up to 3 rounds: on a lossy bus one Ping or its reply can be lost.
     std::map<int, proto::PingReply> found;
     std::set<int> in_boot;
-    listen(bus, 300, [&](const proto::CanFrame& f) {
-      if (const auto r = proto::decode<proto::PingReply>(f)) found[r->src] = r->msg;
-      if (const auto r = proto::decode<proto::BootState>(f)) in_boot.insert(r->src);
-    });
+    for (int round = 0; round < 3; ++round) {
+      bus.send(*proto::encode(proto::Ping{}, proto::kHostAddress, proto::kBroadcastAddress));
+      bus.send(*proto::encode(proto::BootGetState{}, proto::kHostAddress, proto::kBroadcastAddress));
+      listen(bus, 300, [&](const proto::CanFrame& f) {
+        if (const auto r = proto::decode<proto::PingReply>(f)) found[r->src] = r->msg;
+        if (const auto r = proto::decode<proto::BootState>(f)) in_boot.insert(r->src);
+      });
+      bool all = !boards.empty();
+      for (int a : boards) all = all && (found.count(a) || in_boot.count(a));
+      if (all) break;
+    }
     std::vector<Target> targets;
     std::set<int> want(boards.begin(), boards.end());
     if (!type_filter.empty())

@@ -90,4 +90,16 @@ inline bool due(std::uint32_t& next_us, std::uint32_t now_us, std::uint32_t peri
   return true;
 }
 
+// A periodic schedule that starts at its first call (so the first step after a start or a mode
+// change samples at once instead of catching up from time 0).
+struct Schedule {
+  std::uint32_t next_us = 0;
+  bool started = false;
+  bool due_at(std::uint32_t now_us, std::uint32_t period_us) {
+    if (!started) next_us = now_us, started = true;
+    return due(next_us, now_us, period_us);
+  }
+  void restart() { started = false; }
+};
+
 }  // namespace skinwbc::fw
