@@ -106,6 +106,10 @@ if(SKINWBC_CROSS_CHECKS AND ARM_GXX AND QEMU_ARM)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check-budget
                      ${PROJECT_BINARY_DIR}/fw-arm/boards/stm32l4/${app}_board_stm32l4.elf 32768 8192)
     set_tests_properties(fw_budget_${app}_board PROPERTIES LABELS firmware)
+    add_test(NAME fw_budget_${app}_bootloader  # issue budget: 16 KiB flash
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check-budget
+                     ${PROJECT_BINARY_DIR}/fw-arm/boards/stm32l4/${app}_boot_stm32l4.elf 16384 8192)
+    set_tests_properties(fw_budget_${app}_bootloader PROPERTIES LABELS "flash;firmware")
   endforeach()
   foreach(p protocol_vectors skin_pipeline ft_pipeline)
     add_test(NAME qemu_${p}_match_host

@@ -25,7 +25,7 @@ class FlashNv {
     r_.SR = r_.SR & kErrors;  // clear the error flags that are set (write 1 to clear)
     r_.CR = kPer | (pnb_ << 3);
     r_.CR = r_.CR | kStrt;
-    bool ok = wait_for([&] { return (r_.SR & kBsy) == 0; }) && (r_.SR & kErrors) == 0;
+    bool ok = wait_for([&] { return (r_.SR & kBsy) == 0; }, 8000000) && (r_.SR & kErrors) == 0;  // erase: ~25 ms
     r_.CR = kPg;
     for (std::size_t o = 0; ok && o < n; o += 8) {
       std::uint32_t w[2] = {0xFFFFFFFFu, 0xFFFFFFFFu};

@@ -1,5 +1,6 @@
 // F/T board configuration: STM32L443, bxCAN at 1 Mbit/s, six strain channels on ADC1.
 #include "board.hpp"
+#include "layout.hpp"
 #include "ft/ft_app.hpp"
 #include "skinwbc/fw/loop.hpp"
 #include "strain_adc.hpp"
@@ -20,6 +21,7 @@ using namespace skinwbc::stm32;
   fw::FtConfig cfg;
   if (!fw::load_config(nv, cfg)) cfg = fw::FtConfig::identity_matrix();
   static fw::FtApp app(identity(cfg.address), cfg);
+  app.common().enter_bootloader = [] { enter_bootloader(); };
   fw::run_loop(
       app, can, clock, wd, fw::LoopOptions{},
       [&](fw::FtApp& a, fw::FtApp::Out& out, std::uint32_t) {

@@ -1,6 +1,7 @@
 // Skin board configuration: STM32L443, bxCAN at 1 Mbit/s, 16 AD7147 on I2C1.
 #include "ad7147.hpp"
 #include "board.hpp"
+#include "layout.hpp"
 #include "skin/skin_app.hpp"
 #include "skinwbc/fw/loop.hpp"
 
@@ -25,6 +26,7 @@ fw::SkinApp::Readings g_readings;
   fw::SkinConfig cfg;
   if (!fw::load_config(nv, cfg)) cfg = fw::SkinConfig{};
   static fw::SkinApp app(identity(cfg.address), cfg);
+  app.common().enter_bootloader = [] { enter_bootloader(); };
   auto read_all = [&] {
     for (std::uint8_t t = 0; t < 16; ++t)
       if (app.config().enable_mask & (1u << t)) fe.read(t, g_readings[t]);

@@ -11,6 +11,8 @@ void Reset_Handler();
 void Default_Handler();
 void SysTick_Handler();
 }
+using Vector = void (*)();
+extern const Vector kVectors[16];
 [[noreturn]] void firmware_main();
 
 namespace skinwbc::stm32 {
@@ -25,6 +27,7 @@ extern "C" void Default_Handler() {
 }
 
 extern "C" void Reset_Handler() {
+  skinwbc::stm32::at<std::uint32_t>(0xE000ED08) = reinterpret_cast<std::uint32_t>(&kVectors);  // VTOR: ours
   for (std::uint32_t *s = &_sidata, *d = &_sdata; d < &_edata;) *d++ = *s++;
   for (std::uint32_t* d = &_sbss; d < &_ebss;) *d++ = 0;
   skinwbc::stm32::at<std::uint32_t>(0xE000ED88) = skinwbc::stm32::at<std::uint32_t>(0xE000ED88) | (0xFu << 20);  // FPU
@@ -33,7 +36,6 @@ extern "C" void Reset_Handler() {
   firmware_main();
 }
 
-using Vector = void (*)();
 __attribute__((section(".isr_vector"), used)) const Vector kVectors[16] = {
     reinterpret_cast<Vector>(&_stack_top), Reset_Handler, Default_Handler, Default_Handler, Default_Handler,
     Default_Handler, Default_Handler, nullptr, nullptr, nullptr, nullptr, Default_Handler, Default_Handler, nullptr,

@@ -1,25 +1,10 @@
-/* STM32L443 (Cortex-M4F): 256 KiB flash, 64 KiB SRAM. The apps are held to 32 KiB flash and
-   8 KiB RAM (docs/benchmarks.md); the last flash page keeps the NV config. */
+/* STM32L443 (Cortex-M4F), 256 KiB flash, 64 KiB SRAM. An app runs from the execution region the
+   bootloader copies it to (layout.hpp); the apps are held to 32 KiB flash and 8 KiB RAM
+   (docs/benchmarks.md). RAM starts after the boot-request word at 0x20000000. */
 MEMORY
 {
-  FLASH (rx)  : ORIGIN = 0x08000000, LENGTH = 254K
+  FLASH (rx)  : ORIGIN = 0x08005000, LENGTH = 76K
   NVPAGE (r)  : ORIGIN = 0x0803F800, LENGTH = 2K
-  RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 8K
+  RAM   (rwx) : ORIGIN = 0x20000008, LENGTH = 8K - 8
 }
-ENTRY(Reset_Handler)
-_stack_top = ORIGIN(RAM) + LENGTH(RAM);
-_nv_page = ORIGIN(NVPAGE);
-_stack_size = 2K;
-
-SECTIONS
-{
-  .isr_vector : { KEEP(*(.isr_vector)) } > FLASH
-  .text : { *(.text*) *(.rodata*) KEEP(*(.init)) KEEP(*(.fini)) } > FLASH
-  .ARM.exidx : { *(.ARM.exidx*) } > FLASH
-  .init_array : { __init_array_start = .; KEEP(*(SORT(.init_array.*))) KEEP(*(.init_array)) __init_array_end = .; } > FLASH
-  _sidata = LOADADDR(.data);
-  .data : { _sdata = .; *(.data*) _edata = .; } > RAM AT > FLASH
-  .bss (NOLOAD) : { _sbss = .; *(.bss*) *(COMMON) _ebss = .; } > RAM
-  .stack (NOLOAD) : { . = ALIGN(8); . += _stack_size; } > RAM
-  /DISCARD/ : { *(.ARM.attributes) }
-}
+INCLUDE sections.ld

@@ -2,3 +2,6 @@ find_package(benchmark REQUIRED)
 add_executable(bench_dynamics bench_dynamics.cpp)
 target_link_libraries(bench_dynamics PRIVATE skinwbc_model benchmark::benchmark)
 target_compile_definitions(bench_dynamics PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+
+add_executable(bench_flash bench_flash.cpp)
+target_link_libraries(bench_flash PRIVATE skinwbc_firmware skinwbc_io benchmark::benchmark)

@@ -132,19 +132,16 @@ class Bootloader {
       if (phase_ != BootPhase::receiving) return BootAction::none;
       // seq is the frame's index in the image (offset / 7) mod 64, so a retransmitted window (after a
       // stale or duplicated ack) can never pass for the next one.
-      if (d.msg.seq != expected_seq()) {  // lost or stale: say once where to resume
-        if (!nacked_) ack(out);
-        nacked_ = true;
-        return BootAction::none;
-      }
+      // lost, stale or duplicated: ignore; the window's BootQuery says where to resume
+      if (d.msg.seq != expected_seq()) return BootAction::none;
       const std::uint32_t n = size_ - offset_ < kBootDataBytes ? size_ - offset_ : kBootDataBytes;
-      for (std::uint32_t i = 0; i < n; ++i) {
-        buf_[fill_++] = d.msg.data[i];
-        if (fill_ == buf_.size() && !flush()) return error<BootData>(out, BootResult::flash_error, offset_);
-      }
+      for (std::uint32_t i = 0; i < n; ++i) buf_[fill_++] = d.msg.data[i];
       offset_ += n;
-      if (++since_ack_ == kBootWindow || offset_ == size_) ack(out);
+      if (fill_ + kBootDataBytes > buf_.size() && !flush(false)) return error<BootData>(out, BootResult::flash_error, offset_);
     } else if constexpr (std::is_same_v<M, BootQuery>) {
+      // The end of a window: program it now, while the host waits for this ack (a single-bank MCU
+      // stalls during programming, so nothing should be arriving).
+      if (phase_ == BootPhase::receiving && !flush(false)) return error<M>(out, BootResult::flash_error, offset_);
       ack(out);
     } else if constexpr (std::is_same_v<M, BootEnd>) {
       if (phase_ == BootPhase::verified) {  // a retransmitted BootEnd: same answer
@@ -152,7 +149,7 @@ class Bootloader {
         return BootAction::none;
       }
       if (phase_ != BootPhase::receiving || offset_ != size_) return error<M>(out, BootResult::truncated, offset_);
-      if (fill_ && !flush()) return error<M>(out, BootResult::flash_error, offset_);
+      if (fill_ && !flush(true)) return error<M>(out, BootResult::flash_error, offset_);
       const std::uint32_t crc = crc_of(layout_.slot_offset[target_], size_);
       proto::ImageHeader h;
       flash_.read(layout_.slot_offset[target_], reinterpret_cast<std::uint8_t*>(&h), sizeof h);
@@ -193,17 +190,19 @@ class Bootloader {
   }
   std::uint8_t expected_seq() const { return static_cast<std::uint8_t>((offset_ / proto::kBootDataBytes) & 63u); }
   void ack(Out& out) {
-    since_ack_ = 0;
-    nacked_ = false;
     out.emit(proto::BootAck{offset_, proto::kBootWindow}, address_, proto::kHostAddress);
   }
-  // Programs the buffered bytes (8-byte units, the tail padded with 0xFF).
-  bool flush() {
-    const std::uint32_t at = written_;
-    while (fill_ % 8) buf_[fill_++] = 0xFF;
-    const bool ok = flash_.program(layout_.slot_offset[target_] + at, buf_.data(), fill_);
-    written_ += fill_;
-    fill_ = 0;
+  // Programs the buffered bytes in 8-byte units and keeps the rest; at the end the tail is padded
+  // with 0xFF.
+  bool flush(bool last) {
+    if (last)
+      while (fill_ % 8) buf_[fill_++] = 0xFF;
+    const std::uint32_t n = fill_ & ~7u;
+    if (n == 0) return true;
+    const bool ok = flash_.program(layout_.slot_offset[target_] + written_, buf_.data(), n);
+    written_ += n;
+    for (std::uint32_t i = n; i < fill_; ++i) buf_[i - n] = buf_[i];
+    fill_ -= n;
     return ok;
   }
   std::uint32_t crc_of(std::uint32_t off, std::uint32_t n) const {
@@ -249,10 +248,10 @@ class Bootloader {
   proto::BootPhase phase_ = proto::BootPhase::idle;
   std::uint8_t target_ = 0;
   std::uint32_t size_ = 0, crc_ = 0, offset_ = 0, written_ = 0;
-  std::uint8_t since_ack_ = 0;
-  bool nacked_ = false, committed_ = false;
+  bool committed_ = false;
   std::uint32_t verified_crc_ = 0;
-  std::array<std::uint8_t, 64> buf_{};
+  // One window (kBootWindow x 7 bytes) plus a partial double word.
+  std::array<std::uint8_t, (proto::kBootWindow * proto::kBootDataBytes + 7 + 7) / 8 * 8> buf_{};
   std::uint32_t fill_ = 0;
 };
 

@@ -183,3 +183,33 @@ TEST(Bootloader, LossyBusStillCompletes) {
     EXPECT_GT(frames, 7064u / 7);  // resent frames show up
   }
 }
+
+#include "flash_throughput.hpp"
+
+// The goal: >= 30 KiB/s-equivalent at 1 Mbit/s, from frame bit lengths; canLoader's scheme
+// computed the same way for comparison (docs/benchmarks.md has the figures from `make bench`).
+TEST(FlashThroughput, WindowedProtocolBeatsThirtyKiBPerSecondAndCanLoader) {
+  const auto img = flashbench::random_image(16 * 1024 - 64);
+  bool ok = false;
+  const auto ours = flashbench::ours(img, 0, 1, nullptr, &ok);
+  ASSERT_TRUE(ok);
+  const auto cl = flashbench::canloader(img);
+  // 7 bytes a frame, a query and an ack per 32 frames: 1024 / 7 x 34 / 32 = 155.4 frames per KiB.
+  EXPECT_NEAR(ours.frames_per_kib(), 1024.0 / 7 * 34 / 32, 1.0);
+  EXPECT_GE(ours.kib_per_s(), 30.0);
+  // canLoader: 3 data frames and an ack per 16 bytes (256 frames per KiB), 5 ms a line.
+  EXPECT_NEAR(cl.frames_per_kib(), 256.0, 0.5);
+  EXPECT_LT(cl.kib_per_s(), 3.2);  // the 5 ms gaps alone cap it at 16 B / 5 ms = 3.125 KiB/s
+  EXPECT_GT(ours.kib_per_s(), 10 * cl.kib_per_s());
+}
+
+TEST(FlashThroughput, FivePercentLossStillCompletesWithBoundedOverhead) {
+  const auto img = flashbench::random_image(16 * 1024 - 64);
+  bool ok = false;
+  int timeouts = 0;
+  const auto lossy = flashbench::ours(img, 0.05, 3, &timeouts, &ok);
+  ASSERT_TRUE(ok);
+  // Go-back-N at 5 % loss: about half a window resent per window, a timeout when a query or its ack is lost.
+  EXPECT_LT(lossy.frames_per_kib(), 3 * 155.4);
+  EXPECT_LT(timeouts, 2 * 0.1 * 16 * 1024 / 224.0 + 5);
+}

@@ -155,3 +155,46 @@ TEST(StrainAdc, ScalesTwelveBitsAndTimesOutToARail) {
   for (auto v : raw) EXPECT_EQ(v, 0x8000);
   EXPECT_TRUE(r.CR & StrainAdc::kAdstart);
 }
+
+#include "internal_flash.hpp"
+#include "layout.hpp"
+
+TEST(InternalFlash, ErasesThePagesTouchedProgramsDoubleWordsAndLocks) {
+  FlashRegs r{};
+  r.CR = InternalFlash::kLock;
+  static std::uint8_t mem[8 * InternalFlash::kPage];
+  std::memset(mem, 0xFF, sizeof mem);
+  int kicks = 0;
+  static int* k = &kicks;
+  InternalFlash fl(r, mem, sizeof mem, [] { ++*k; });
+  ASSERT_TRUE(fl.erase(3000, 3000));  // pages 1 and 2
+  EXPECT_EQ(kicks, 2);
+  EXPECT_EQ(r.CR, InternalFlash::kLock);
+  EXPECT_EQ(r.KEYR, 0xCDEF89ABu);
+  const std::uint8_t data[16] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+  ASSERT_TRUE(fl.program(4096, data, 16));
+  std::uint8_t back[16];
+  ASSERT_TRUE(fl.read(4096, back, 16));
+  EXPECT_EQ(std::memcmp(back, data, 16), 0);
+  EXPECT_FALSE(fl.program(4100, data, 8));  // not 8-byte aligned
+  EXPECT_FALSE(fl.program(4096, data, 12));  // not whole double words
+  EXPECT_FALSE(fl.read(sizeof mem - 4, back, 8));  // past the end
+  EXPECT_FALSE(fl.erase(sizeof mem, 1));
+  r.SR = 1u << 7;  // PGSERR stuck
+  EXPECT_FALSE(fl.program(0, data, 8));
+}
+
+TEST(McuLayout, SlotsExecutionRegionAndNvPageDoNotOverlap) {
+  // bootloader | meta 0 | meta 1 | exec | slot A | slot B | (free) | NV page, all page aligned
+  const std::uint32_t starts[] = {0, kMcuLayout.meta_offset[0], kMcuLayout.meta_offset[1], kExecOffset,
+                                  kMcuLayout.slot_offset[0], kMcuLayout.slot_offset[1], 0x3F800};
+  const std::uint32_t sizes[] = {16384, 2048, 2048, kSlotSize, kSlotSize, kSlotSize, 2048};
+  for (std::size_t i = 0; i < std::size(starts); ++i) {
+    EXPECT_EQ(starts[i] % InternalFlash::kPage, 0u) << i;
+    if (i + 1 < std::size(starts)) {
+      EXPECT_LE(starts[i] + sizes[i], starts[i + 1]) << i;
+    }
+  }
+  EXPECT_EQ(starts[6] + sizes[6], kFlashSize);
+  EXPECT_EQ(0x08000000u + starts[6], 0x0803F800u);  // the NV page the apps' linker script names
+}

@@ -430,8 +430,9 @@ struct ErrorReply {
 
 // ---------------------------------------------------------------------------------------------------
 // Class 7: bootloader (flashing over CAN). Payload byte 0: opcode (< 0x40), data frame (0x40 | seq),
-// or reply (0x80 | opcode). The data frame carries 7 bytes of image; the board acks every window
-// (kBootWindow frames) with its next expected offset, and at once on a sequence gap (go-back-N).
+// or reply (0x80 | opcode). The data frame carries 7 bytes of image. The host sends up to
+// kBootWindow data frames and a BootQuery; the board programs the window and answers with its next
+// expected offset (go-back-N: frames after a gap are ignored).
 #define SKINWBC_BOOT(Name, Op, Dir, Len, Doc) \
   static constexpr MessageInfo info{Name, MsgClass::bootloader, 0, Op, 8, 0, Len, false, Direction::Dir, "while flashing", Doc}
 
@@ -490,7 +491,7 @@ struct BootData {
   }
 };
 struct BootQuery {
-  SKINWBC_BOOT("BootQuery", 0x04, to_board, 1, "Ask for the next expected offset (resume after loss). Answered by BootAck.");
+  SKINWBC_BOOT("BootQuery", 0x04, to_board, 1, "Closes a window (and resumes after loss): program it, answer with BootAck.");
   static constexpr auto schema() { return std::tuple{}; }
 };
 struct BootAck {

@@ -1,6 +1,7 @@
 // The host side of flashing one board, without any transport: feed it the board's frames and the
-// time, send what it returns. Windows of kBootWindow data frames, go-back-N on a lost frame (the
-// board's BootAck says where to resume), BootQuery after a silent timeout, a bounded number of
+// time, send what it returns. A window is kBootWindow data frames closed by a BootQuery; the
+// board's one BootAck says where the next window starts (go-back-N: a lost frame means resending
+// from it). A lost query or ack: BootQuery again after a silent timeout, a bounded number of
 // retries, then a clear failure.
 #pragma once
 #include <cstdint>
@@ -48,6 +49,7 @@ class FlashSession {
           ++data_frames_;
         }
         sent_end_ = off;
+        push(tx, proto::BootQuery{});  // closes the window: the board programs it and acks
         break;
       }
       case Step::end: push(tx, proto::BootEnd{}); break;
