@@ -1,0 +1,125 @@
+// skinwbc-calibrate: skin spatial calibration (ch. 2) of a poke dataset: taxel file out; with a
+// reference, the error table of Fig. 2.6 / 2.9 (per dataset and cumulative).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "skinwbc/estimation/skin_calibration.hpp"
+#include "skinwbc/model/urdf.hpp"
+
+using namespace skinwbc;
+using namespace skinwbc::estimation;
+
+namespace {
+std::vector<MeshTriangle> read_mesh(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw EstimationError(path + ": cannot open the mesh");
+  std::vector<MeshTriangle> mesh;
+  std::string line;
+  for (int no = 1; std::getline(in, line); ++no) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    MeshTriangle t;
+    for (auto& v : t.v)
+      if (!(ls >> v.x() >> v.y() >> v.z())) throw EstimationError(path + ":" + std::to_string(no) + ": expected 9 numbers");
+    mesh.push_back(t);
+  }
+  return mesh;
+}
+void json_stats(std::ostream& o, const char* name, const ErrorStats& s) {
+  o << "\"" << name << "\": {\"mean_mm\": " << 1e3 * s.mean << ", \"std_mm\": " << 1e3 * s.std << ", \"max_mm\": " << 1e3 * s.max
+    << ", \"taxels\": " << s.n << ", \"missing\": " << s.missing << "}";
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Skin spatial calibration (thesis ch. 2): taxel positions from poking events, F/T wrenches and joint angles."};
+  std::string dataset, out, reference, mesh_path, json, csv, urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
+  bool use_mesh_output = true, generated_mesh = false;
+  CalibrationOptions o;
+  app.add_option("dataset", dataset, "poke dataset (skinwbc-skin-dataset)")->required()->check(CLI::ExistingFile);
+  app.add_option("-o,--output", out, "taxel file to write (mesh-constrained estimates, or unconstrained without a mesh)");
+  app.add_option("--reference", reference, "true taxel file: print the error table")->check(CLI::ExistingFile);
+  app.add_option("--mesh", mesh_path, "surface mesh (9 numbers a triangle) for (2.9)")->check(CLI::ExistingFile);
+  app.add_flag("--forearm-mesh", generated_mesh, "use the generated forearm patch's mesh");
+  app.add_flag("!--unconstrained-output", use_mesh_output, "write the unconstrained estimates");
+  app.add_option("--json", json, "write the error table as JSON");
+  app.add_option("--csv", csv, "write the error table as CSV");
+  app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
+  app.add_option("--max-active", o.max_active, "drop events with more active taxels")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--axis-offset-max", o.axis_offset_max, "(2.3) filter: drop events with |f.m|/|f|^2 above this (m)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--candidates", o.candidate_triangles, "triangles tried per taxel in (2.9)")->capture_default_str()->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const model::Model m = model::model_from_urdf_file(urdf);
+    std::fprintf(stderr, "reading %s ...\n", dataset.c_str());
+    const PokeDataset d = read_dataset_file(dataset);
+    std::vector<MeshTriangle> mesh;
+    if (!mesh_path.empty()) mesh = read_mesh(mesh_path);
+    else if (generated_mesh) mesh = make_forearm_patch().mesh;
+    std::vector<Taxel> ref;
+    if (!reference.empty()) ref = read_taxel_file(reference);
+    const CalibrationReport rep = run_calibration(m, d, mesh, reference.empty() ? nullptr : &ref, o, [](int k, int n) {
+      if (k < n) std::fprintf(stderr, "  dataset %d/%d\n", k + 1, n);
+    });
+    if (!out.empty()) {
+      write_taxel_file(out, estimated_taxels(use_mesh_output && !mesh.empty() ? rep.mesh : rep.unconstrained, mesh));
+      std::fprintf(stderr, "wrote %s\n", out.c_str());
+    }
+    if (!reference.empty()) {
+      std::printf("%-8s %6s %6s | %-24s | %-24s | %-24s | %-24s\n", "dataset", "used", "drop", "unconstrained mean/std/max",
+                  "mesh mean/std/max", "cumul. unconstrained", "cumul. mesh");
+      auto cell = [](const ErrorStats& s) {
+        char b[64];
+        std::snprintf(b, sizeof b, "%5.1f %5.1f %5.1f mm (%d)", 1e3 * s.mean, 1e3 * s.std, 1e3 * s.max, s.n);
+        return std::string(b);
+      };
+      for (const auto& r : rep.rows)
+        std::printf("%-8d %6d %6d | %-24s | %-24s | %-24s | %-24s\n", r.dataset + 1, r.events_used, r.events_dropped, cell(r.unconstrained).c_str(),
+                    cell(r.mesh).c_str(), cell(r.cumulative_unconstrained).c_str(), cell(r.cumulative_mesh).c_str());
+      std::printf("thesis (Fig. 2.9, all datasets): 7.2 mm unconstrained, 6.6 mm mesh-constrained (max 18.5 / 19.4 mm)\n");
+    }
+    if (!json.empty() && !reference.empty()) {
+      std::ofstream js(json);
+      const auto& last = rep.rows.back();
+      js << "{\n  \"mean_error_mm_unconstrained\": " << 1e3 * last.cumulative_unconstrained.mean
+         << ",\n  \"mean_error_mm_mesh\": " << 1e3 * last.cumulative_mesh.mean
+         << ",\n  \"max_error_mm_unconstrained\": " << 1e3 * last.cumulative_unconstrained.max
+         << ",\n  \"max_error_mm_mesh\": " << 1e3 * last.cumulative_mesh.max
+         << ",\n  \"std_error_mm_unconstrained\": " << 1e3 * last.cumulative_unconstrained.std
+         << ",\n  \"std_error_mm_mesh\": " << 1e3 * last.cumulative_mesh.std << ",\n  \"taxels\": " << d.ntaxels
+         << ",\n  \"thesis\": {\"mean_error_mm_unconstrained\": 7.2, \"mean_error_mm_mesh\": 6.6, \"max_error_mm_unconstrained\": 18.5, \"max_error_mm_mesh\": 19.4},\n  \"datasets\": [\n";
+      for (std::size_t k = 0; k < rep.rows.size(); ++k) {
+        const auto& r = rep.rows[k];
+        js << "    {\"dataset\": " << r.dataset + 1 << ", \"events_used\": " << r.events_used << ", \"events_dropped\": " << r.events_dropped << ", ";
+        json_stats(js, "unconstrained", r.unconstrained);
+        js << ", ";
+        json_stats(js, "mesh", r.mesh);
+        js << ", ";
+        json_stats(js, "cumulative_unconstrained", r.cumulative_unconstrained);
+        js << ", ";
+        json_stats(js, "cumulative_mesh", r.cumulative_mesh);
+        js << "}" << (k + 1 < rep.rows.size() ? "," : "") << "\n";
+      }
+      js << "  ]\n}\n";
+      if (!js) throw EstimationError(json + ": write failed");
+    }
+    if (!csv.empty() && !reference.empty()) {
+      std::ofstream cs(csv);
+      cs << "dataset,events_used,events_dropped,unc_mean_mm,unc_std_mm,unc_max_mm,mesh_mean_mm,mesh_std_mm,mesh_max_mm,"
+            "cum_unc_mean_mm,cum_unc_std_mm,cum_unc_max_mm,cum_mesh_mean_mm,cum_mesh_std_mm,cum_mesh_max_mm\n";
+      for (const auto& r : rep.rows) {
+        cs << r.dataset + 1 << ',' << r.events_used << ',' << r.events_dropped;
+        for (const ErrorStats* s : {&r.unconstrained, &r.mesh, &r.cumulative_unconstrained, &r.cumulative_mesh})
+          cs << ',' << 1e3 * s->mean << ',' << 1e3 * s->std << ',' << 1e3 * s->max;
+        cs << '\n';
+      }
+    }
+    if ((!json.empty() || !csv.empty()) && reference.empty()) std::fprintf(stderr, "note: --json/--csv need --reference\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skinwbc-calibrate: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

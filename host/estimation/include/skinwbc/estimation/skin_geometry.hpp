@@ -1,0 +1,67 @@
+// Skin geometry (ch. 2): taxels (position and normal in a link frame), triangle modules of 12
+// taxels, and the triangle surface mesh of a skin patch. The taxel file is iCub's format: one line
+// "x y z nx ny nz" per taxel, metres, in the link frame.
+#pragma once
+#include <array>
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "skinwbc/model/spatial.hpp"
+
+namespace skinwbc::estimation {
+
+using model::Matrix3;
+using model::Vector3;
+using model::Vector6;
+
+struct EstimationError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kTaxelsPerModule = 12;
+inline constexpr double kTaxelPitch = 0.0055;  // m, between neighbouring taxel centres
+
+struct Taxel {
+  Vector3 p = Vector3::Zero();
+  Vector3 n = Vector3::UnitZ();  // outward surface normal
+};
+
+struct MeshTriangle {
+  std::array<Vector3, 3> v;
+  Vector3 centroid() const { return (v[0] + v[1] + v[2]) / 3.0; }
+};
+
+// A skin patch on one link: module k holds taxels 12k .. 12k + 11.
+struct SkinPatch {
+  std::string name;
+  std::string frame;  // the model frame the coordinates are in
+  std::vector<Taxel> taxels;
+  std::vector<MeshTriangle> mesh;
+  int modules() const { return static_cast<int>(taxels.size()) / kTaxelsPerModule; }
+};
+
+// The point of the triangle nearest to x.
+Vector3 closest_point(const MeshTriangle& t, const Vector3& x);
+// The nearest point of the mesh to x, and that triangle's index.
+Vector3 project_to_mesh(const std::vector<MeshTriangle>& mesh, const Vector3& x, int* triangle = nullptr);
+
+// Taxel files. Blank lines and '#' comments are skipped; a line of six zeros is a taxel that is
+// not there (iCub's convention; its normal is zero); anything else that is not six finite numbers
+// with a unit normal (±1 %) throws EstimationError naming file and line.
+std::vector<Taxel> parse_taxels(std::istream& in, const std::string& origin);
+std::vector<Taxel> read_taxel_file(const std::string& path);
+void write_taxels(std::ostream& out, const std::vector<Taxel>& taxels);
+void write_taxel_file(const std::string& path, const std::vector<Taxel>& taxels);
+
+// The 12-taxel layout of one triangle module in its own plane (metres, centroid at the origin):
+// a triangular lattice of pitch kTaxelPitch, four pitches a side, without its three corners.
+std::array<Eigen::Vector2d, kTaxelsPerModule> module_layout();
+
+// The generated forearm patch of §2.3: 7 modules (84 taxels) on the humanoid's right forearm,
+// modelled as a cylinder of radius 32 mm about the link's z axis, on its +x side around
+// z = -0.10 m; with a surface mesh of ~4 mm triangles covering the patch and a margin.
+SkinPatch make_forearm_patch();
+
+}  // namespace skinwbc::estimation

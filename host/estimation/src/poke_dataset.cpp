@@ -1,0 +1,215 @@
+#include "skinwbc/estimation/poke_dataset.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "skinwbc/model/algorithms.hpp"
+
+namespace skinwbc::estimation {
+
+int PokeDataset::datasets() const {
+  int n = 0;
+  for (const auto& e : events) n = std::max(n, e.dataset + 1);
+  return n;
+}
+
+const std::vector<ArmPose> kTable21Poses = {
+    {{-10, 20, 20, 94, 0}, 13}, {{-30, 30, 0, 15, -90}, 5}, {{-30, 30, 0, 35, -40}, 4}, {{-10, 20, 20, 94, 0}, 7},
+    {{-30, 30, 0, 94, 0}, 7},   {{-10, 20, 20, 45, 0}, 7},  {{-10, 20, 20, 94, -90}, 7},
+};
+
+void write_dataset(std::ostream& out, const PokeDataset& d) {
+  out << "skinwbc-pokes 1\nrobot " << d.robot << "\nsensor " << d.sensor_frame << "\nskin " << d.skin_frame << "\ntaxels "
+      << d.ntaxels << "\njoints " << d.joints.size();
+  for (const auto& j : d.joints) out << ' ' << j;
+  out << '\n' << std::setprecision(9);
+  for (const auto& e : d.events) {
+    out << "e " << e.dataset;
+    for (double q : e.q) out << ' ' << q;
+    for (int i = 0; i < 6; ++i) out << ' ' << e.wrench[i];
+    out << ' ' << e.taxels.size();
+    for (const auto& [id, v] : e.taxels) out << ' ' << id << ':' << static_cast<int>(v);
+    out << '\n';
+  }
+}
+
+PokeDataset read_dataset(std::istream& in, const std::string& origin) {
+  PokeDataset d;
+  std::string line;
+  int no = 0;
+  auto fail = [&](const std::string& why) { throw EstimationError(origin + ":" + std::to_string(no) + ": " + why); };
+  auto header = [&](const char* key) {
+    ++no;
+    if (!std::getline(in, line)) fail(std::string("missing '") + key + "' line");
+    std::istringstream ls(line);
+    std::string k;
+    ls >> k;
+    if (k != key) fail(std::string("expected '") + key + "', got '" + line + "'");
+    std::string rest;
+    std::getline(ls, rest);
+    return rest.empty() ? rest : rest.substr(1);
+  };
+  if (header("skinwbc-pokes") != "1") fail("not a version 1 poke dataset");
+  d.robot = header("robot");
+  d.sensor_frame = header("sensor");
+  d.skin_frame = header("skin");
+  try {
+    d.ntaxels = std::stoi(header("taxels"));
+  } catch (const std::logic_error&) {
+    fail("bad taxel count");
+  }
+  {
+    std::istringstream ls(header("joints"));
+    std::size_t n = 0;
+    if (!(ls >> n) || n > 64) fail("bad joint count");
+    d.joints.resize(n);
+    for (auto& j : d.joints)
+      if (!(ls >> j)) fail("fewer joint names than the count");
+  }
+  while (std::getline(in, line)) {
+    ++no;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string tag;
+    PokeEvent e;
+    std::size_t n = 0;
+    ls >> tag >> e.dataset;
+    if (tag != "e" || !ls || e.dataset < 0) fail("expected 'e DATASET ...'");
+    e.q.resize(d.joints.size());
+    for (auto& q : e.q)
+      if (!(ls >> q) || !std::isfinite(q)) fail("bad joint position");
+    for (int i = 0; i < 6; ++i)
+      if (!(ls >> e.wrench[i]) || !std::isfinite(e.wrench[i])) fail("bad wrench");
+    if (!(ls >> n) || n > static_cast<std::size_t>(d.ntaxels)) fail("bad active-taxel count");
+    for (std::size_t k = 0; k < n; ++k) {
+      int id = -1, v = -1;
+      char colon = 0;
+      if (!(ls >> id >> colon >> v) || colon != ':' || id < 0 || id >= d.ntaxels || v < 0 || v > 255) fail("bad 'taxel:value' pair");
+      e.taxels.emplace_back(static_cast<std::uint16_t>(id), static_cast<std::uint8_t>(v));
+    }
+    std::string extra;
+    if (ls >> extra) fail("trailing text '" + extra + "'");
+    d.events.push_back(std::move(e));
+  }
+  return d;
+}
+
+void write_dataset_file(const std::string& path, const PokeDataset& d) {
+  std::ofstream out(path);
+  if (!out) throw EstimationError(path + ": cannot write the dataset");
+  write_dataset(out, d);
+  if (!out) throw EstimationError(path + ": write failed");
+}
+
+PokeDataset read_dataset_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw EstimationError(path + ": cannot open the dataset");
+  return read_dataset(in, path);
+}
+
+namespace {
+int joint_index_q(const model::Model& m, const std::string& name) {
+  for (const auto& j : m.joints)
+    if (j.name == name) return j.idx_q;
+  throw EstimationError("the model has no joint '" + name + "'");
+}
+Vector3 any_perpendicular(const Vector3& n) {
+  const Vector3 a = std::abs(n.x()) < 0.9 ? Vector3::UnitX() : Vector3::UnitY();
+  return n.cross(a).normalized();
+}
+}  // namespace
+
+Eigen::VectorXd event_configuration(const model::Model& m, const PokeDataset& d, const PokeEvent& e) {
+  Eigen::VectorXd q = m.neutral();
+  for (std::size_t k = 0; k < d.joints.size(); ++k) q[joint_index_q(m, d.joints[k])] = e.q[k];
+  return q;
+}
+
+PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const PokeSimulatorOptions& o) {
+  PokeDataset d;
+  d.robot = m.name;
+  d.skin_frame = patch.frame;
+  d.ntaxels = static_cast<int>(patch.taxels.size());
+  d.joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"};  // j0..j3; j4 (pronation) is not in the model
+  const int sensor = m.frame_id(d.sensor_frame);
+  const auto& skin = m.frames[static_cast<std::size_t>(m.frame_id(d.skin_frame))];
+  model::Data data(m);
+  std::vector<Vector6> fext(static_cast<std::size_t>(m.nbodies() + 1), Vector6::Zero());
+  std::mt19937 rng(o.seed);
+  std::normal_distribution<double> N(0, 1);
+  std::uniform_real_distribution<double> U(0, 1);
+  const double deg = M_PI / 180;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.nv);
+
+  // One poke: the contact point on the cover near a random taxel, its force and moment.
+  struct Poke { Vector3 c, f, mu; };
+  auto poke_near = [&](int taxel) {
+    const Taxel& t = patch.taxels[static_cast<std::size_t>(taxel)];
+    const Vector3 u = any_perpendicular(t.n), v = t.n.cross(u);
+    const double r = kTaxelPitch / 2 * std::sqrt(U(rng)), a = 2 * M_PI * U(rng);
+    int tri = -1;
+    Poke p;
+    p.c = project_to_mesh(patch.mesh, t.p + r * (std::cos(a) * u + std::sin(a) * v), &tri);
+    const auto& T = patch.mesh[static_cast<std::size_t>(tri)];
+    Vector3 n = (T.v[1] - T.v[0]).cross(T.v[2] - T.v[0]).normalized();
+    if (n.dot(t.n) < 0) n = -n;
+    const double tilt = o.tilt_max_deg * deg * std::sqrt(U(rng)), az = 2 * M_PI * U(rng);
+    const Vector3 tu = any_perpendicular(n), tv = n.cross(tu);
+    const Vector3 dir = -std::cos(tilt) * n + std::sin(tilt) * (std::cos(az) * tu + std::sin(az) * tv);
+    p.f = (o.force_min + (o.force_max - o.force_min) * U(rng)) * dir;
+    p.mu = o.moment_arm * p.f.norm() * Vector3(N(rng), N(rng), N(rng));
+    return p;
+  };
+
+  for (std::size_t pose = 0; pose < kTable21Poses.size(); ++pose) {
+    const ArmPose& P = kTable21Poses[pose];
+    Eigen::VectorXd q = m.neutral();
+    const double joints[4] = {P.j[0] * deg, P.j[1] * deg, P.j[2] * deg, -P.j[3] * deg};  // our elbow flexes negative
+    for (int k = 0; k < 4; ++k) q[joint_index_q(m, d.joints[static_cast<std::size_t>(k)])] = joints[k];
+    Vector6 offset;
+    for (int i = 0; i < 6; ++i) offset[i] = (2 * U(rng) - 1) * (i < 3 ? o.force_offset : o.torque_offset);
+    const int pokes = static_cast<int>(std::lround(o.pokes_per_minute * P.minutes));
+    for (int k = 0; k < o.rest_samples + pokes; ++k) {
+      std::vector<Poke> pokes_now;
+      if (k >= o.rest_samples) {
+        const int t0 = static_cast<int>(U(rng) * d.ntaxels) % d.ntaxels;
+        pokes_now.push_back(poke_near(t0));
+        if (U(rng) < o.double_contact_rate) {
+          int t1 = t0;
+          for (int tries = 0; tries < 100 && (patch.taxels[static_cast<std::size_t>(t1)].p - patch.taxels[static_cast<std::size_t>(t0)].p).norm() < 0.025; ++tries)
+            t1 = static_cast<int>(U(rng) * d.ntaxels) % d.ntaxels;
+          pokes_now.push_back(poke_near(t1));
+        }
+      }
+      PokeEvent e;
+      e.dataset = static_cast<int>(pose);
+      // Taxels: the response of every poke, summed, with noise, 8 bits.
+      for (int j = 0; j < d.ntaxels; ++j) {
+        double t = o.taxel_noise * N(rng);
+        for (const auto& p : pokes_now)
+          t += o.gain_per_newton * p.f.norm() * std::exp(-(patch.taxels[static_cast<std::size_t>(j)].p - p.c).squaredNorm() / (2 * o.sigma * o.sigma));
+        const long v = std::clamp(std::lround(t), 0L, 255L);
+        if (v >= o.threshold) e.taxels.emplace_back(static_cast<std::uint16_t>(j), static_cast<std::uint8_t>(v));
+      }
+      // F/T: what the sensor measures with these contacts on the link, by RNEA.
+      std::fill(fext.begin(), fext.end(), Vector6::Zero());
+      for (const auto& p : pokes_now) {
+        const Vector3 c = skin.placement.act(p.c), f = skin.placement.R * p.f, mu = skin.placement.R * p.mu;
+        fext[static_cast<std::size_t>(skin.body)].head<3>() += f;
+        fext[static_cast<std::size_t>(skin.body)].tail<3>() += c.cross(f) + mu;
+      }
+      model::rnea(m, data, q, zero, zero, fext);
+      e.wrench = model::frame_transmitted_wrench(m, data, sensor) + offset;
+      for (int i = 0; i < 6; ++i) e.wrench[i] += (i < 3 ? o.force_noise : o.torque_noise) * N(rng);
+      for (int kq = 0; kq < 4; ++kq) e.q.push_back(joints[kq] + o.encoder_noise_deg * deg * N(rng));
+      d.events.push_back(std::move(e));
+    }
+  }
+  return d;
+}
+
+}  // namespace skinwbc::estimation

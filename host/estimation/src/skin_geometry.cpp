@@ -1,0 +1,140 @@
+#include "skinwbc/estimation/skin_geometry.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace skinwbc::estimation {
+
+std::vector<Taxel> parse_taxels(std::istream& in, const std::string& origin) {
+  std::vector<Taxel> out;
+  std::string line;
+  for (int no = 1; std::getline(in, line); ++no) {
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    std::istringstream ls(line);
+    double x[6];
+    int k = 0;
+    while (k < 6 && ls >> x[k]) ++k;
+    std::string rest;
+    if (k == 0 && !(ls.clear(), ls >> rest)) continue;  // blank
+    ls.clear();
+    if (k != 6 || (ls >> rest)) throw EstimationError(origin + ":" + std::to_string(no) + ": expected 'x y z nx ny nz', got '" + line + "'");
+    Taxel t{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}};
+    if (!t.p.allFinite() || !t.n.allFinite()) throw EstimationError(origin + ":" + std::to_string(no) + ": not a finite number");
+    if (t.p.isZero(0) && t.n.isZero(0)) {  // iCub's convention: a line of zeros is no taxel
+      out.push_back(t);
+      continue;
+    }
+    if (std::abs(t.n.norm() - 1.0) > 0.01) throw EstimationError(origin + ":" + std::to_string(no) + ": the normal is not unit length");
+    t.n.normalize();
+    out.push_back(t);
+  }
+  return out;
+}
+
+std::vector<Taxel> read_taxel_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw EstimationError(path + ": cannot open the taxel file");
+  return parse_taxels(in, path);
+}
+
+void write_taxels(std::ostream& out, const std::vector<Taxel>& taxels) {
+  out << std::setprecision(9);
+  for (const auto& t : taxels)
+    out << t.p.x() << ' ' << t.p.y() << ' ' << t.p.z() << ' ' << t.n.x() << ' ' << t.n.y() << ' ' << t.n.z() << '\n';
+}
+
+void write_taxel_file(const std::string& path, const std::vector<Taxel>& taxels) {
+  std::ofstream out(path);
+  if (!out) throw EstimationError(path + ": cannot write the taxel file");
+  write_taxels(out, taxels);
+  if (!out) throw EstimationError(path + ": write failed");
+}
+
+std::array<Eigen::Vector2d, kTaxelsPerModule> module_layout() {
+  const double h = kTaxelPitch;
+  const Eigen::Vector2d e1(h, 0), e2(h / 2, h * std::sqrt(3.0) / 2);
+  const Eigen::Vector2d centroid = (4 * e1 + 4 * e2) / 3.0;  // of the lattice triangle (0,0), (4,0), (0,4)
+  std::array<Eigen::Vector2d, kTaxelsPerModule> out;
+  int k = 0;
+  for (int b = 0; b <= 4; ++b)
+    for (int a = 0; a + b <= 4; ++a) {
+      const bool corner = (a == 0 && b == 0) || (a == 4 && b == 0) || (a == 0 && b == 4);
+      if (!corner) out[static_cast<std::size_t>(k++)] = a * e1 + b * e2 - centroid;
+    }
+  return out;
+}
+
+Vector3 closest_point(const MeshTriangle& t, const Vector3& x) {
+  // Ericson, Real-Time Collision Detection, 5.1.5: by Voronoi region.
+  const Vector3 &a = t.v[0], &b = t.v[1], &c = t.v[2];
+  const Vector3 ab = b - a, ac = c - a, ap = x - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vector3 bp = x - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Vector3 cp = x - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+Vector3 project_to_mesh(const std::vector<MeshTriangle>& mesh, const Vector3& x, int* triangle) {
+  Vector3 best = x;
+  double bd = 1e300;
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    const Vector3 p = closest_point(mesh[i], x);
+    const double d = (p - x).squaredNorm();
+    if (d < bd) bd = d, best = p, triangle ? (void)(*triangle = static_cast<int>(i)) : void();
+  }
+  return best;
+}
+
+SkinPatch make_forearm_patch() {
+  constexpr double kRadius = 0.032, kZ0 = -0.10;
+  const double h = kTaxelPitch, height = 2 * std::sqrt(3.0) * h;  // of the lattice triangle
+  SkinPatch patch;
+  patch.name = "r_forearm";
+  patch.frame = "r_forearm";
+  // Flat patch coordinates (s along the circumference, z along the axis) -> the cylinder.
+  auto on_cylinder = [&](double s, double z) {
+    const double th = s / kRadius;
+    return Taxel{{kRadius * std::cos(th), kRadius * std::sin(th), z}, {std::cos(th), std::sin(th), 0}};
+  };
+  const auto layout = module_layout();
+  // Two strips of alternating up/down triangles: 4 modules, then 3 offset by half a module.
+  struct Place { double s, z; bool up; };
+  std::vector<Place> places;
+  const double pitch = 3 * h, row = height + 1.2 * h;
+  for (int k = 0; k < 4; ++k) places.push_back({(k - 1.5) * pitch, kZ0 + row / 2 + (k % 2 ? height / 6 : -height / 6), k % 2 == 0});
+  for (int k = 0; k < 3; ++k) places.push_back({(k - 1.0) * pitch, kZ0 - row / 2 + (k % 2 ? -height / 6 : height / 6), k % 2 == 1});
+  double smin = 1e9, smax = -1e9, zmin = 1e9, zmax = -1e9;
+  for (const auto& pl : places)
+    for (const auto& l : layout) {
+      const double s = pl.s + l.x(), z = pl.z + (pl.up ? l.y() : -l.y());
+      patch.taxels.push_back(on_cylinder(s, z));
+      smin = std::min(smin, s), smax = std::max(smax, s), zmin = std::min(zmin, z), zmax = std::max(zmax, z);
+    }
+  // The cover's mesh: a grid of ~4 mm cells on the cylinder, two triangles each, 8 mm margin.
+  const double margin = 0.008, cell = 0.004;
+  const int ns = static_cast<int>(std::ceil((smax - smin + 2 * margin) / cell)), nz = static_cast<int>(std::ceil((zmax - zmin + 2 * margin) / cell));
+  auto vertex = [&](int i, int j) { return on_cylinder(smin - margin + i * cell, zmin - margin + j * cell).p; };
+  for (int i = 0; i < ns; ++i)
+    for (int j = 0; j < nz; ++j) {
+      patch.mesh.push_back({{vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1)}});
+      patch.mesh.push_back({{vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1)}});
+    }
+  return patch;
+}
+
+}  // namespace skinwbc::estimation
