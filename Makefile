@@ -59,7 +59,7 @@ fuzz: build
 
 results: build
 	@mkdir -p build/results
-	@echo "no result generators yet"
+	@tests/results/skin-calibration.sh $(HOST) build/results
 
 docs: build
 	@$(HOST)/host/tools/protogen/skinwbc-protogen --markdown docs/protocol.md && echo "docs/protocol.md regenerated"

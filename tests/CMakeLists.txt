@@ -31,6 +31,17 @@ target_link_libraries(test_firmware PRIVATE skinwbc_firmware)
 target_include_directories(test_firmware PRIVATE ${PROJECT_SOURCE_DIR}/boards/stm32l4 ${PROJECT_SOURCE_DIR}/host/io/include)
 skinwbc_strict(test_firmware)
 
+# --- estimation -------------------------------------------------------------------------------------
+skinwbc_gtest(test_estimation estimation unit/estimation/geometry_test.cpp unit/estimation/calibration_test.cpp
+              unit/estimation/contacts_test.cpp unit/estimation/wrench_test.cpp)
+target_link_libraries(test_estimation PRIVATE skinwbc_estimation)
+target_include_directories(test_estimation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/dynamics)
+target_compile_definitions(test_estimation PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+skinwbc_gtest(test_estimation_no_alloc estimation unit/estimation/no_alloc_test.cpp)
+target_link_libraries(test_estimation_no_alloc PRIVATE skinwbc_estimation)
+target_include_directories(test_estimation_no_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/dynamics)
+target_compile_definitions(test_estimation_no_alloc PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+
 # --- dynamics ---------------------------------------------------------------------------------------
 find_package(mujoco REQUIRED)
 skinwbc_gtest(test_dynamics dynamics unit/dynamics/mujoco_oracle_test.cpp unit/dynamics/identities_test.cpp

@@ -5,3 +5,7 @@ target_compile_definitions(bench_dynamics PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_
 
 add_executable(bench_flash bench_flash.cpp)
 target_link_libraries(bench_flash PRIVATE skinwbc_firmware skinwbc_io benchmark::benchmark)
+
+add_executable(bench_estimation bench_estimation.cpp)
+target_link_libraries(bench_estimation PRIVATE skinwbc_estimation benchmark::benchmark)
+target_compile_definitions(bench_estimation PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")

@@ -31,6 +31,44 @@ void json_stats(std::ostream& o, const char* name, const ErrorStats& s) {
   o << "\"" << name << "\": {\"mean_mm\": " << 1e3 * s.mean << ", \"std_mm\": " << 1e3 * s.std << ", \"max_mm\": " << 1e3 * s.max
     << ", \"taxels\": " << s.n << ", \"missing\": " << s.missing << "}";
 }
+// Fig. 2.6 / 2.9 as SVG: per dataset (left) and cumulative (right) mean error with a std whisker,
+// blue unconstrained, red mesh-constrained.
+void write_svg(const std::string& path, const CalibrationReport& rep) {
+  std::ofstream o(path);
+  const int W = 900, H = 360, n = static_cast<int>(rep.rows.size());
+  double top = 1;
+  for (const auto& r : rep.rows)
+    for (const ErrorStats* s : {&r.unconstrained, &r.mesh, &r.cumulative_unconstrained, &r.cumulative_mesh}) top = std::max(top, 1e3 * (s->mean + s->std));
+  top = std::ceil(top / 5) * 5;
+  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' font-family='sans-serif' font-size='12'>\n"
+    << "<rect width='100%' height='100%' fill='white'/>\n";
+  auto panel = [&](int x0, const char* title, bool cumulative) {
+    const int pw = 400, ph = 260, y0 = 50;
+    o << "<text x='" << x0 + pw / 2 << "' y='30' text-anchor='middle'>" << title << "</text>\n";
+    o << "<line x1='" << x0 << "' y1='" << y0 + ph << "' x2='" << x0 + pw << "' y2='" << y0 + ph << "' stroke='black'/>\n";
+    o << "<line x1='" << x0 << "' y1='" << y0 << "' x2='" << x0 << "' y2='" << y0 + ph << "' stroke='black'/>\n";
+    for (int t = 0; t <= static_cast<int>(top); t += 5) {
+      const double y = y0 + ph - ph * t / top;
+      o << "<text x='" << x0 - 6 << "' y='" << y + 4 << "' text-anchor='end'>" << t << "</text>\n";
+    }
+    for (int k = 0; k < n; ++k) {
+      const auto& r = rep.rows[static_cast<std::size_t>(k)];
+      const ErrorStats* s[2] = {cumulative ? &r.cumulative_unconstrained : &r.unconstrained, cumulative ? &r.cumulative_mesh : &r.mesh};
+      const char* colour[2] = {"#3060c0", "#c03030"};
+      for (int m = 0; m < 2; ++m) {
+        const double bw = pw / (n * 2.5), x = x0 + 10 + k * pw / n + m * bw;
+        const double hm = ph * 1e3 * s[m]->mean / top, hs = ph * 1e3 * s[m]->std / top;
+        o << "<rect x='" << x << "' y='" << y0 + ph - hm << "' width='" << bw << "' height='" << hm << "' fill='" << colour[m] << "'/>\n";
+        o << "<line x1='" << x + bw / 2 << "' y1='" << y0 + ph - hm - hs << "' x2='" << x + bw / 2 << "' y2='" << y0 + ph - hm + hs << "' stroke='black'/>\n";
+      }
+      o << "<text x='" << x0 + 10 + k * pw / n + pw / (n * 2.5) << "' y='" << y0 + ph + 16 << "' text-anchor='middle'>" << k + 1 << "</text>\n";
+    }
+  };
+  panel(60, "per dataset (Fig. 2.6), mm", false);
+  panel(500, "cumulative average (Fig. 2.9), mm", true);
+  o << "<text x='60' y='350' fill='#3060c0'>unconstrained</text><text x='180' y='350' fill='#c03030'>mesh-constrained</text>\n</svg>\n";
+  if (!o) throw EstimationError(path + ": write failed");
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -46,6 +84,8 @@ int main(int argc, char** argv) {
   app.add_flag("!--unconstrained-output", use_mesh_output, "write the unconstrained estimates");
   app.add_option("--json", json, "write the error table as JSON");
   app.add_option("--csv", csv, "write the error table as CSV");
+  std::string svg;
+  app.add_option("--svg", svg, "plot the error table (Fig. 2.6 / 2.9) as SVG");
   app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--max-active", o.max_active, "drop events with more active taxels")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--axis-offset-max", o.axis_offset_max, "(2.3) filter: drop events with |f.m|/|f|^2 above this (m)")->capture_default_str()->check(CLI::PositiveNumber);
@@ -116,7 +156,8 @@ int main(int argc, char** argv) {
         cs << '\n';
       }
     }
-    if ((!json.empty() || !csv.empty()) && reference.empty()) std::fprintf(stderr, "note: --json/--csv need --reference\n");
+    if (!svg.empty() && !reference.empty()) write_svg(svg, rep);
+    if ((!json.empty() || !csv.empty() || !svg.empty()) && reference.empty()) std::fprintf(stderr, "note: --json, --csv and --svg need --reference\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-calibrate: %s\n", e.what());
     return 1;

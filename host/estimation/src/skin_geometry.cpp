@@ -100,24 +100,33 @@ Vector3 project_to_mesh(const std::vector<MeshTriangle>& mesh, const Vector3& x,
   return best;
 }
 
-SkinPatch make_forearm_patch() {
-  constexpr double kRadius = 0.032, kZ0 = -0.10;
-  const double h = kTaxelPitch, height = 2 * std::sqrt(3.0) * h;  // of the lattice triangle
+SkinPatch make_forearm_patch() { return make_cylinder_patch({}); }
+
+SkinPatch make_cylinder_patch(const CylinderPatchSpec& spec) {
+  const double R = spec.radius, h = kTaxelPitch, height = 2 * std::sqrt(3.0) * h;  // of the lattice triangle
   SkinPatch patch;
-  patch.name = "r_forearm";
-  patch.frame = "r_forearm";
+  patch.name = spec.name;
+  patch.frame = spec.frame;
   // Flat patch coordinates (s along the circumference, z along the axis) -> the cylinder.
   auto on_cylinder = [&](double s, double z) {
-    const double th = s / kRadius;
-    return Taxel{{kRadius * std::cos(th), kRadius * std::sin(th), z}, {std::cos(th), std::sin(th), 0}};
+    const double th = s / R;
+    return Taxel{{R * std::cos(th), R * std::sin(th), z}, {std::cos(th), std::sin(th), 0}};
   };
   const auto layout = module_layout();
-  // Two strips of alternating up/down triangles: 4 modules, then 3 offset by half a module.
+  // Strips of alternating up/down triangles, 3 pitches apart (edge taxels 4.8 mm from the next
+  // module's), the strips 1.2 pitches apart; each strip starts opposite to the one before.
   struct Place { double s, z; bool up; };
   std::vector<Place> places;
   const double pitch = 3 * h, row = height + 1.2 * h;
-  for (int k = 0; k < 4; ++k) places.push_back({(k - 1.5) * pitch, kZ0 + row / 2 + (k % 2 ? height / 6 : -height / 6), k % 2 == 0});
-  for (int k = 0; k < 3; ++k) places.push_back({(k - 1.0) * pitch, kZ0 - row / 2 + (k % 2 ? -height / 6 : height / 6), k % 2 == 1});
+  const int strips = static_cast<int>(spec.modules_per_strip.size());
+  for (int r = 0; r < strips; ++r) {
+    const int n = spec.modules_per_strip[static_cast<std::size_t>(r)];
+    const double zc = spec.z_centre + (0.5 * (strips - 1) - r) * row;
+    for (int k = 0; k < n; ++k) {
+      const bool up = (k + r) % 2 == 0;
+      places.push_back({(k - 0.5 * (n - 1)) * pitch, zc + (up ? -height / 6 : height / 6), up});
+    }
+  }
   double smin = 1e9, smax = -1e9, zmin = 1e9, zmax = -1e9;
   for (const auto& pl : places)
     for (const auto& l : layout) {
@@ -125,6 +134,7 @@ SkinPatch make_forearm_patch() {
       patch.taxels.push_back(on_cylinder(s, z));
       smin = std::min(smin, s), smax = std::max(smax, s), zmin = std::min(zmin, z), zmax = std::max(zmax, z);
     }
+  if (smax - smin + 0.016 > 2 * M_PI * R) throw EstimationError("the patch does not fit around the cylinder");
   // The cover's mesh: a grid of ~4 mm cells on the cylinder, two triangles each, 8 mm margin.
   const double margin = 0.008, cell = 0.004;
   const int ns = static_cast<int>(std::ceil((smax - smin + 2 * margin) / cell)), nz = static_cast<int>(std::ceil((zmax - zmin + 2 * margin) / cell));

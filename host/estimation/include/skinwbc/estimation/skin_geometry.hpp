@@ -59,9 +59,18 @@ void write_taxel_file(const std::string& path, const std::vector<Taxel>& taxels)
 // a triangular lattice of pitch kTaxelPitch, four pitches a side, without its three corners.
 std::array<Eigen::Vector2d, kTaxelsPerModule> module_layout();
 
+// A patch on a cylinder about a link's z axis: strips of alternating up/down modules along the
+// circumference (centred on the +x side), the strips stacked along z around z_centre; and a
+// surface mesh of ~4 mm triangles covering it with a margin.
+struct CylinderPatchSpec {
+  std::string name = "r_forearm", frame = "r_forearm";
+  double radius = 0.032, z_centre = -0.10;
+  std::vector<int> modules_per_strip = {4, 3};
+};
+SkinPatch make_cylinder_patch(const CylinderPatchSpec& spec);
+
 // The generated forearm patch of §2.3: 7 modules (84 taxels) on the humanoid's right forearm,
-// modelled as a cylinder of radius 32 mm about the link's z axis, on its +x side around
-// z = -0.10 m; with a surface mesh of ~4 mm triangles covering the patch and a margin.
+// modelled as a cylinder of radius 32 mm, on its +x side around z = -0.10 m.
 SkinPatch make_forearm_patch();
 
 }  // namespace skinwbc::estimation
