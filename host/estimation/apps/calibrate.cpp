@@ -89,6 +89,8 @@ int main(int argc, char** argv) {
   app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--max-active", o.max_active, "drop events with more active taxels")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--axis-offset-max", o.axis_offset_max, "(2.3) filter: drop events with |f.m|/|f|^2 above this (m)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--smoothness", o.smoothness_weight, "(2.4) smooth-surface penalty weight")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--spacing", o.spacing_weight, "(2.4) 4-6 mm neighbour-spacing penalty weight")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--candidates", o.candidate_triangles, "triangles tried per taxel in (2.9)")->capture_default_str()->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
@@ -119,6 +121,8 @@ int main(int argc, char** argv) {
         std::printf("%-8d %6d %6d | %-24s | %-24s | %-24s | %-24s\n", r.dataset + 1, r.events_used, r.events_dropped, cell(r.unconstrained).c_str(),
                     cell(r.mesh).c_str(), cell(r.cumulative_unconstrained).c_str(), cell(r.cumulative_mesh).c_str());
       std::printf("thesis (Fig. 2.9, all datasets): 7.2 mm unconstrained, 6.6 mm mesh-constrained (max 18.5 / 19.4 mm)\n");
+      std::printf("beyond the thesis, all events in one solve: unconstrained %s, mesh %s; with neighbour spacing and smoothness (2.4): %s\n",
+                  cell(rep.pooled_unconstrained_error).c_str(), cell(rep.pooled_mesh_error).c_str(), cell(rep.neighbour_constrained_error).c_str());
     }
     if (!json.empty() && !reference.empty()) {
       std::ofstream js(json);
@@ -128,7 +132,13 @@ int main(int argc, char** argv) {
          << ",\n  \"max_error_mm_unconstrained\": " << 1e3 * last.cumulative_unconstrained.max
          << ",\n  \"max_error_mm_mesh\": " << 1e3 * last.cumulative_mesh.max
          << ",\n  \"std_error_mm_unconstrained\": " << 1e3 * last.cumulative_unconstrained.std
-         << ",\n  \"std_error_mm_mesh\": " << 1e3 * last.cumulative_mesh.std << ",\n  \"taxels\": " << d.ntaxels
+         << ",\n  \"std_error_mm_mesh\": " << 1e3 * last.cumulative_mesh.std << ",\n  \"taxels\": " << d.ntaxels << ",\n  ";
+      json_stats(js, "pooled_unconstrained", rep.pooled_unconstrained_error);
+      js << ",\n  ";
+      json_stats(js, "pooled_mesh", rep.pooled_mesh_error);
+      js << ",\n  ";
+      json_stats(js, "neighbour_constrained", rep.neighbour_constrained_error);
+      js
          << ",\n  \"thesis\": {\"mean_error_mm_unconstrained\": 7.2, \"mean_error_mm_mesh\": 6.6, \"max_error_mm_unconstrained\": 18.5, \"max_error_mm_mesh\": 19.4},\n  \"datasets\": [\n";
       for (std::size_t k = 0; k < rep.rows.size(); ++k) {
         const auto& r = rep.rows[k];

@@ -31,6 +31,14 @@ Vector3 minimise_on_triangle(const TaxelNormalEquations& ne, const MeshTriangle&
   return t.v[0] + E * best;
 }
 
+namespace {
+bool solvable(const TaxelNormalEquations& n, int min_events) {
+  if (n.events < min_events) return false;
+  Eigen::JacobiSVD<Matrix3> svd(n.H);
+  return svd.singularValues()[2] >= 1e-9 * svd.singularValues()[0];  // rank([F x]) = 3
+}
+}  // namespace
+
 SkinCalibrator::SkinCalibrator(const model::Model& m, const PokeDataset& meta, const std::vector<MeshTriangle>& mesh,
                                CalibrationOptions o)
     : m_(m), data_(m), sensor_(m.frame_id(meta.sensor_frame)), skin_(m.frame_id(meta.skin_frame)), mesh_(mesh), o_(o),
@@ -71,25 +79,117 @@ DatasetCalibration SkinCalibrator::calibrate(const PokeDataset& d, int dataset) 
   }
   r.unconstrained.resize(ne.size());
   r.mesh.resize(ne.size());
-  std::vector<std::pair<double, int>> order(mesh_.size());
   for (std::size_t j = 0; j < ne.size(); ++j) {
     const auto& n = ne[j];
-    if (n.events < o_.min_events) continue;
-    Eigen::JacobiSVD<Matrix3> svd(n.H);
-    if (svd.singularValues()[2] < 1e-9 * svd.singularValues()[0]) continue;  // rank([F x]) < 3
+    if (!solvable(n, o_.min_events)) continue;
     r.unconstrained[j] = {true, n.H.ldlt().solve(n.g), n.weight};            // (2.7)
-    if (mesh_.empty()) continue;
-    // (2.9) on the candidate triangles: those whose centroid fits the force axes best.
-    for (std::size_t t = 0; t < mesh_.size(); ++t) order[t] = {n.cost(mesh_[t].centroid()), static_cast<int>(t)};
-    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(o_.candidate_triangles), order.size());
-    std::partial_sort(order.begin(), order.begin() + static_cast<long>(k), order.end());
-    double best = 1e300;
-    for (std::size_t c = 0; c < k; ++c) {
-      const Vector3 p = minimise_on_triangle(n, mesh_[static_cast<std::size_t>(order[c].second)]);
-      if (const double v = n.cost(p); v < best) best = v, r.mesh[j] = {true, p, n.weight};
-    }
+    if (!mesh_.empty()) r.mesh[j] = solve_mesh(n, r.unconstrained[j].p);
+  }
+  if (pooled_.size() != ne.size()) pooled_.assign(ne.size(), {});
+  for (std::size_t j = 0; j < ne.size(); ++j) {
+    pooled_[j].H += ne[j].H, pooled_[j].g += ne[j].g, pooled_[j].c += ne[j].c;
+    pooled_[j].weight += ne[j].weight, pooled_[j].events += ne[j].events;
   }
   return r;
+}
+
+// (2.9) on the candidate triangles: those whose centroid fits the force axes best.
+TaxelEstimate SkinCalibrator::solve_mesh(const TaxelNormalEquations& n, const Vector3&) const {
+  std::vector<std::pair<double, int>> order(mesh_.size());
+  for (std::size_t t = 0; t < mesh_.size(); ++t) order[t] = {n.cost(mesh_[t].centroid()), static_cast<int>(t)};
+  const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(o_.candidate_triangles), order.size());
+  std::partial_sort(order.begin(), order.begin() + static_cast<long>(k), order.end());
+  TaxelEstimate best;
+  double bc = 1e300;
+  for (std::size_t c = 0; c < k; ++c) {
+    const Vector3 p = minimise_on_triangle(n, mesh_[static_cast<std::size_t>(order[c].second)]);
+    if (const double v = n.cost(p); v < bc) bc = v, best = {true, p, n.weight};
+  }
+  return best;
+}
+
+std::vector<TaxelEstimate> SkinCalibrator::pooled_unconstrained() const {
+  std::vector<TaxelEstimate> out(pooled_.size());
+  for (std::size_t j = 0; j < pooled_.size(); ++j)
+    if (solvable(pooled_[j], o_.min_events)) out[j] = {true, pooled_[j].H.ldlt().solve(pooled_[j].g), pooled_[j].weight};
+  return out;
+}
+
+std::vector<TaxelEstimate> SkinCalibrator::pooled_mesh() const {
+  std::vector<TaxelEstimate> out(pooled_.size());
+  if (mesh_.empty()) return out;
+  for (std::size_t j = 0; j < pooled_.size(); ++j)
+    if (solvable(pooled_[j], o_.min_events)) out[j] = solve_mesh(pooled_[j], Vector3::Zero());
+  return out;
+}
+
+std::vector<TaxelEstimate> SkinCalibrator::neighbour_constrained(double smoothness, double spacing) const {
+  std::vector<TaxelEstimate> out = pooled_unconstrained();
+  // The module's lattice: neighbour pairs (one pitch apart) and lines of three (i, j, k).
+  const auto L = module_layout();
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<std::array<int, 3>> lines;
+  for (int i = 0; i < kTaxelsPerModule; ++i)
+    for (int k = 0; k < kTaxelsPerModule; ++k) {
+      const double d = (L[static_cast<std::size_t>(i)] - L[static_cast<std::size_t>(k)]).norm();
+      if (i < k && std::abs(d - kTaxelPitch) < 1e-9) pairs.push_back({i, k});
+      if (i < k && std::abs(d - 2 * kTaxelPitch) < 1e-9)
+        for (int j = 0; j < kTaxelsPerModule; ++j)
+          if ((L[static_cast<std::size_t>(j)] - (L[static_cast<std::size_t>(i)] + L[static_cast<std::size_t>(k)]) / 2).norm() < 1e-9) lines.push_back({i, j, k});
+    }
+  constexpr int n = 3 * kTaxelsPerModule;
+  const int modules = static_cast<int>(pooled_.size()) / kTaxelsPerModule;
+  for (int mod = 0; mod < modules; ++mod) {
+    const int base = mod * kTaxelsPerModule;
+    bool all = true;
+    double scale = 0;
+    for (int i = 0; i < kTaxelsPerModule; ++i) {
+      all = all && out[static_cast<std::size_t>(base + i)].valid;
+      scale += pooled_[static_cast<std::size_t>(base + i)].H.trace() / (3 * kTaxelsPerModule);
+    }
+    if (!all) continue;  // a module with an unlocated taxel keeps the pooled solution
+    Eigen::Matrix<double, n, 1> x;
+    for (int i = 0; i < kTaxelsPerModule; ++i) x.segment<3>(3 * i) = out[static_cast<std::size_t>(base + i)].p;
+    for (int it = 0; it < 20; ++it) {
+      Eigen::Matrix<double, n, n> H = Eigen::Matrix<double, n, n>::Zero();
+      Eigen::Matrix<double, n, 1> g = Eigen::Matrix<double, n, 1>::Zero();  // -gradient / 2
+      for (int i = 0; i < kTaxelsPerModule; ++i) {
+        const auto& ne = pooled_[static_cast<std::size_t>(base + i)];
+        H.block<3, 3>(3 * i, 3 * i) += ne.H;
+        g.segment<3>(3 * i) += ne.g - ne.H * x.segment<3>(3 * i);
+      }
+      // Smoothness: |p_i - 2 p_j + p_k|^2, linear.
+      const double ws = smoothness * scale;
+      for (const auto& l : lines) {
+        const double c[3] = {1, -2, 1};
+        Vector3 r = Vector3::Zero();
+        for (int a = 0; a < 3; ++a) r += c[a] * x.segment<3>(3 * l[static_cast<std::size_t>(a)]);
+        for (int a = 0; a < 3; ++a) {
+          g.segment<3>(3 * l[static_cast<std::size_t>(a)]) -= ws * c[a] * r;
+          for (int b = 0; b < 3; ++b) H.block<3, 3>(3 * l[static_cast<std::size_t>(a)], 3 * l[static_cast<std::size_t>(b)]) += ws * c[a] * c[b] * Matrix3::Identity();
+        }
+      }
+      // Spacing: neighbours 4-6 mm apart, a hinge on |p_i - p_k| (Gauss-Newton on the distance).
+      const double wd = spacing * scale;
+      for (const auto& [i, k] : pairs) {
+        const Vector3 d = x.segment<3>(3 * i) - x.segment<3>(3 * k);
+        const double len = d.norm();
+        const double viol = len < 0.004 ? len - 0.004 : len > 0.006 ? len - 0.006 : 0.0;
+        if (viol == 0 || len < 1e-9) continue;
+        const Vector3 u = d / len;
+        const Matrix3 uu = u * u.transpose();
+        g.segment<3>(3 * i) -= wd * viol * u, g.segment<3>(3 * k) += wd * viol * u;
+        H.block<3, 3>(3 * i, 3 * i) += wd * uu, H.block<3, 3>(3 * k, 3 * k) += wd * uu;
+        H.block<3, 3>(3 * i, 3 * k) -= wd * uu, H.block<3, 3>(3 * k, 3 * i) -= wd * uu;
+      }
+      const Eigen::Matrix<double, n, 1> step = H.ldlt().solve(g);
+      if (!step.allFinite()) break;
+      x += step;
+      if (step.norm() < 1e-8) break;
+    }
+    for (int i = 0; i < kTaxelsPerModule; ++i) out[static_cast<std::size_t>(base + i)].p = x.segment<3>(3 * i);
+  }
+  return out;
 }
 
 void SkinCalibrator::accumulate(const DatasetCalibration& r) {
@@ -149,6 +249,14 @@ CalibrationReport run_calibration(const model::Model& m, const PokeDataset& d, c
   if (progress) progress(n, n);
   rep.unconstrained = cal.averaged_unconstrained();
   rep.mesh = cal.averaged_mesh();
+  rep.pooled_unconstrained = cal.pooled_unconstrained();
+  rep.pooled_mesh = cal.pooled_mesh();
+  rep.neighbour_constrained = cal.neighbour_constrained(o.smoothness_weight, o.spacing_weight);
+  if (reference) {
+    rep.pooled_unconstrained_error = position_errors(rep.pooled_unconstrained, *reference);
+    rep.pooled_mesh_error = position_errors(rep.pooled_mesh, *reference);
+    rep.neighbour_constrained_error = position_errors(rep.neighbour_constrained, *reference);
+  }
   return rep;
 }
 

@@ -154,6 +154,11 @@ TEST(SkinCalibration, IcubLikeNoiseMeetsFigure29) {
   double single = 0;
   for (const auto& r : rep.rows) single += r.unconstrained.mean / static_cast<double>(rep.rows.size());
   EXPECT_LT(last.cumulative_unconstrained.mean, single);
+  // Beyond the thesis (§2.4): neighbour spacing and smoothness, no surface model. Its weights were
+  // chosen on the default seed; this is another one.
+  EXPECT_EQ(rep.neighbour_constrained_error.missing, 0);
+  EXPECT_LT(rep.neighbour_constrained_error.mean, 0.8 * last.cumulative_unconstrained.mean);
+  std::printf("  neighbour-constrained %.2f mm (max %.1f)\n", 1e3 * rep.neighbour_constrained_error.mean, 1e3 * rep.neighbour_constrained_error.max);
   std::printf("  cumulative: unconstrained %.2f mm (max %.1f), mesh %.2f mm (max %.1f)\n", 1e3 * last.cumulative_unconstrained.mean,
               1e3 * last.cumulative_unconstrained.max, 1e3 * last.cumulative_mesh.mean, 1e3 * last.cumulative_mesh.max);
 }

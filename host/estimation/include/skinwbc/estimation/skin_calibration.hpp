@@ -20,6 +20,8 @@ struct CalibrationOptions {
   double axis_offset_max = 0.012;  // (2.3): |f.m| / |f|^2 above this (m) is no single pure force
   int candidate_triangles = 8;    // (2.9) is solved on this many triangles nearest the force axes
   double min_force = 0.5;         // N
+  // §2.4 penalties, relative to a taxel's mean data weight.
+  double smoothness_weight = 1.0, spacing_weight = 10.0;
 };
 
 struct TaxelEstimate {
@@ -66,6 +68,15 @@ class SkinCalibrator {
   const std::vector<TaxelEstimate>& averaged_unconstrained() const { return avg_unc_; }
   const std::vector<TaxelEstimate>& averaged_mesh() const { return avg_mesh_; }
 
+  // Beyond (e): every dataset's normal equations summed (they share the link frame, (2.8)), one
+  // solve over all events; unconstrained and (2.9).
+  std::vector<TaxelEstimate> pooled_unconstrained() const;
+  std::vector<TaxelEstimate> pooled_mesh() const;
+  // §2.4's future work on the pooled equations: neighbouring taxels of a module 4-6 mm apart and a
+  // smooth surface (second differences along the module's lattice lines small), as penalties,
+  // solved module by module by Gauss-Newton from the pooled unconstrained solution.
+  std::vector<TaxelEstimate> neighbour_constrained(double smoothness = 1.0, double spacing = 10.0) const;
+
  private:
   const model::Model& m_;
   model::Data data_;
@@ -73,6 +84,8 @@ class SkinCalibrator {
   const std::vector<MeshTriangle>& mesh_;
   CalibrationOptions o_;
   std::vector<TaxelEstimate> avg_unc_, avg_mesh_;
+  std::vector<TaxelNormalEquations> pooled_;
+  TaxelEstimate solve_mesh(const TaxelNormalEquations& n, const Vector3& start) const;
 };
 
 struct ErrorStats {
@@ -91,6 +104,8 @@ struct CalibrationRow {
 struct CalibrationReport {
   std::vector<CalibrationRow> rows;
   std::vector<TaxelEstimate> unconstrained, mesh;  // the final averages, (e)
+  std::vector<TaxelEstimate> pooled_unconstrained, pooled_mesh, neighbour_constrained;  // beyond the thesis
+  ErrorStats pooled_unconstrained_error, pooled_mesh_error, neighbour_constrained_error;  // with a reference
 };
 CalibrationReport run_calibration(const model::Model& m, const PokeDataset& d, const std::vector<MeshTriangle>& mesh,
                                   const std::vector<Taxel>* reference = nullptr, const CalibrationOptions& o = {},
