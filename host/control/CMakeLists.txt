@@ -1,0 +1,13 @@
+add_library(skinwbc_control STATIC src/tasks.cpp src/solvers.cpp src/simulator.cpp src/experiments.cpp)
+set_target_properties(skinwbc_control PROPERTIES EXPORT_NAME control POSITION_INDEPENDENT_CODE ON)
+target_include_directories(skinwbc_control PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(skinwbc_control PUBLIC skinwbc_model)
+target_compile_options(skinwbc_control PRIVATE -Wall -Wextra -Werror -Wno-array-bounds -Wno-stringop-overflow)  # GCC 12 false positives in Eigen
+install(TARGETS skinwbc_control EXPORT skinwbcTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+add_executable(skinwbc-table-5-3 apps/table53.cpp)
+target_link_libraries(skinwbc-table-5-3 PRIVATE skinwbc_control CLI11::CLI11)
+target_compile_definitions(skinwbc-table-5-3 PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+install(TARGETS skinwbc-table-5-3)

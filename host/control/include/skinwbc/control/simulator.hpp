@@ -1,0 +1,46 @@
+// A small deterministic simulator for tests and benchmarks (fixed base): our dynamics,
+// M q̈ + h = τ + Σ J_k^T f_k, integrated by semi-implicit Euler at a fixed step, with spring-damper
+// contacts (k = 2e5 N/m, d = 1e3 N s/m, §5.6.1): a point of a frame held to an anchor in the world,
+// f_robot_on_env = k (x - anchor) + d ẋ on the selected axes. MuJoCo stays the oracle.
+#pragma once
+#include <Eigen/Cholesky>
+#include <array>
+#include <vector>
+
+#include "skinwbc/model/algorithms.hpp"
+
+namespace skinwbc::control {
+
+struct SpringContact {
+  int frame = -1;
+  model::Vector3 anchor = model::Vector3::Zero();  // world
+  std::array<bool, 3> axes = {true, true, true};    // world axes it acts on
+  double k = 2e5, d = 1e3;
+  bool active = true;
+  model::Vector3 force = model::Vector3::Zero();  // robot on environment, world, last step
+};
+
+class Simulator {
+ public:
+  explicit Simulator(const model::Model& m, double dt = 1e-4);
+  void reset(const model::VectorX& q, const model::VectorX& v);
+  // Advances `duration` seconds under the constant torques tau (zero-order hold).
+  void advance(const model::VectorX& tau, double duration);
+  // A contact anchored where the frame is now.
+  SpringContact& add_contact_here(int frame, std::array<bool, 3> axes = {true, true, true});
+  const model::VectorX& q() const { return q_; }
+  const model::VectorX& v() const { return v_; }
+  const model::VectorX& qdd() const { return qdd_; }
+  double time() const { return t_; }
+  std::vector<SpringContact> contacts;
+
+ private:
+  void step(const model::VectorX& tau);
+  const model::Model& m_;
+  model::Data d_;
+  double dt_, t_ = 0;
+  model::VectorX q_, v_, qdd_, rhs_;
+  Eigen::LDLT<model::MatrixX> ldlt_;
+};
+
+}  // namespace skinwbc::control

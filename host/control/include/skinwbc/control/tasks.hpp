@@ -1,0 +1,138 @@
+// Tasks (§5.1.2): a Jacobian J, a drift J̇q̇ and a desired acceleration ẍ* (J q̈ + J̇q̇ = ẍ*), from a
+// reference (x_r, ẋ_r, ẍ_r) and PD gains: ẍ* = ẍ_r + K_d (ẋ_r - ẋ) + K_p (x_r - x).
+// Tasks are objects added to a TaskSet at a priority level; update() fills their terms after
+// forward_kinematics(q, v, 0) (so that frame accelerations are the drifts). No allocation.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "skinwbc/control/types.hpp"
+#include "skinwbc/model/algorithms.hpp"
+
+namespace skinwbc::control {
+
+struct RobotState {
+  Eigen::Ref<const model::VectorX> q, v;
+};
+
+class Task {
+ public:
+  explicit Task(std::string name) : name_(std::move(name)) {}
+  virtual ~Task() = default;
+  // Fill J, drift, xdd for state (q, v); d holds forward_kinematics(q, v, 0).
+  virtual void update(const model::Model& m, model::Data& d, const RobotState& s) = 0;
+  const std::string& name() const { return name_; }
+  int dim() const { return static_cast<int>(J.rows()); }
+  bool enabled = true;
+
+  TaskJacobian J;
+  TaskVector drift, xdd;
+  TaskVector error;  // x_r - x after update (for reports)
+
+ private:
+  std::string name_;
+};
+
+// Position (world axes) and/or orientation of a frame, any selection of the 6 axes
+// [x y z rx ry rz]. Orientation error: log of R_r R^T (world axes).
+class FrameTask : public Task {
+ public:
+  FrameTask(std::string name, const model::Model& m, int frame, std::array<bool, 6> axes = {true, true, true, false, false, false});
+  void update(const model::Model& m, model::Data& d, const RobotState& s) override;
+  void set_reference(const Vector3& p, const Vector3& v = Vector3::Zero(), const Vector3& a = Vector3::Zero()) { p_r = p, v_r = v, a_r = a; }
+  Vector3 p_r = Vector3::Zero(), v_r = Vector3::Zero(), a_r = Vector3::Zero();
+  Matrix3 R_r = Matrix3::Identity();
+  Vector3 w_r = Vector3::Zero(), dw_r = Vector3::Zero();
+  double kp = 10, kd = 5;  // §5.6.2
+  int frame() const { return frame_; }
+  Vector3 position = Vector3::Zero();  // after update
+
+ private:
+  int frame_;
+  std::array<int, 6> rows_{};
+  int n_ = 0;
+};
+
+// Centre of mass (world), any selection of x y z.
+class ComTask : public Task {
+ public:
+  ComTask(std::string name, const model::Model& m, std::array<bool, 3> axes = {true, true, true});
+  void update(const model::Model& m, model::Data& d, const RobotState& s) override;
+  Vector3 p_r = Vector3::Zero(), v_r = Vector3::Zero(), a_r = Vector3::Zero();
+  double kp = 10, kd = 5;
+
+ private:
+  std::array<int, 3> rows_{};
+  int n_ = 0;
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs> Jc_;
+};
+
+// The lowest-priority stabiliser (§5.4.3): q̈_0* = q̈_r + K_p (q_r - q) - K_d (q̇ - q̇_r), J = I.
+class PostureTask {
+ public:
+  explicit PostureTask(const model::Model& m) : q_r(m.neutral()), v_r(model::VectorX::Zero(m.nv)), a_r(model::VectorX::Zero(m.nv)) {}
+  const DofVector& desired(const RobotState& s) {
+    qdd.resize(s.v.size());
+    qdd = a_r + kp * (q_r - s.q) - kd * (s.v - v_r);  // fixed base: q and v have the same size
+    return qdd;
+  }
+  model::VectorX q_r, v_r, a_r;
+  double kp = 10, kd = 5;
+  DofVector qdd;
+};
+
+// Force tasks on a contact point (a frame, linear, world axes; `force` is what the robot exerts on
+// the environment).
+//   rigid (§5.5.3.2): J_c q̈ + J̇_c q̇ = 0 and τ gets J_c^T f_d; always at the top priority.
+//   soft (§5.5.3.1): a linear spring of estimated stiffness k_s: ẍ* = k_s^-1 f̈*,
+//     f̈* = f̈_d + K_d (ḟ_d - ḟ) + K_p (f_d - f), with f measured and ḟ = k_s J_c q̇.
+class ForceTask : public Task {
+ public:
+  enum class Kind { rigid, soft };
+  ForceTask(std::string name, const model::Model& m, int frame, Kind kind, std::array<bool, 3> axes = {true, true, true});
+  void update(const model::Model& m, model::Data& d, const RobotState& s) override;
+  Kind kind() const { return kind_; }
+  int frame() const { return frame_; }
+  Vector3 f_d = Vector3::Zero(), df_d = Vector3::Zero(), ddf_d = Vector3::Zero();  // desired force and derivatives
+  Vector3 f_measured = Vector3::Zero();
+  double k_s = 1e3, kp = 50, kd = 25;  // §5.6.4
+  TaskVector desired_force() const;    // the selected rows of f_d
+  // The full 3 x nv contact Jacobian after update (for τ += J^T f).
+  const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs>& contact_jacobian() const { return Jc_; }
+
+ private:
+  int frame_;
+  Kind kind_;
+  std::array<int, 3> rows_{};
+  int n_ = 0;
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs> Jc_;
+};
+
+// Tasks at priority levels (larger = higher), plus the posture. At most kMaxTaskDim rows a level.
+class TaskSet {
+ public:
+  void add(Task& t, int priority);
+  void set_posture(PostureTask& p) { posture_ = &p; }
+  // Levels from the highest priority down; filled by update().
+  struct Level {
+    int priority = 0;
+    std::vector<Task*> tasks;
+    TaskJacobian J;
+    TaskVector drift, xdd;
+    bool rigid = false;  // holds the rigid contact
+  };
+  // Updates every task (forward_kinematics(q, v, 0) first) and stacks each level.
+  void update(const model::Model& m, model::Data& d, const RobotState& s);
+  std::vector<Level>& levels() { return levels_; }
+  PostureTask* posture() const { return posture_; }
+  // τ's contact terms: J_c^T f_d for the rigid contact (5.21), J_c^T f for soft ones (the measured
+  // force the spring takes, (5.20)).
+  void add_contact_torques(DofVector& tau) const;
+
+ private:
+  std::vector<Level> levels_;
+  PostureTask* posture_ = nullptr;
+};
+
+}  // namespace skinwbc::control

@@ -1,0 +1,169 @@
+#include "skinwbc/control/tasks.hpp"
+
+#include <Eigen/Geometry>
+#include <stdexcept>
+
+namespace skinwbc::control {
+
+namespace {
+Vector3 log3(const Matrix3& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+}  // namespace
+
+FrameTask::FrameTask(std::string name, const model::Model& m, int frame, std::array<bool, 6> axes) : Task(std::move(name)), frame_(frame) {
+  for (int k = 0; k < 6; ++k)
+    if (axes[static_cast<std::size_t>(k)]) rows_[static_cast<std::size_t>(n_++)] = k;
+  if (n_ == 0) throw std::invalid_argument(this->name() + ": no axis selected");
+  J.resize(n_, m.nv);
+  drift.resize(n_);
+  xdd.resize(n_);
+  error.resize(n_);
+}
+
+void FrameTask::update(const model::Model& m, model::Data& d, const RobotState& s) {
+  const model::SE3 X = model::frame_placement(m, d, frame_);
+  const auto& Jf = model::frame_jacobian(m, d, frame_, model::ReferenceFrame::local_world_aligned);
+  const Vector6 acc = model::frame_classical_acceleration(m, d, frame_, model::ReferenceFrame::local_world_aligned);
+  Vector6 vel;
+  vel.noalias() = Jf * s.v;
+  position = X.p;
+  Vector6 e, de, a;
+  e.head<3>() = p_r - X.p;
+  e.tail<3>() = log3(R_r * X.R.transpose());
+  de.head<3>() = v_r - vel.head<3>();
+  de.tail<3>() = w_r - vel.tail<3>();
+  a.head<3>() = a_r;
+  a.tail<3>() = dw_r;
+  for (int i = 0; i < n_; ++i) {
+    const int r = rows_[static_cast<std::size_t>(i)];
+    J.row(i) = Jf.row(r);
+    drift[i] = acc[r];
+    error[i] = e[r];
+    xdd[i] = a[r] + kd * de[r] + kp * e[r];
+  }
+}
+
+ComTask::ComTask(std::string name, const model::Model& m, std::array<bool, 3> axes) : Task(std::move(name)) {
+  for (int k = 0; k < 3; ++k)
+    if (axes[static_cast<std::size_t>(k)]) rows_[static_cast<std::size_t>(n_++)] = k;
+  if (n_ == 0) throw std::invalid_argument(this->name() + ": no axis selected");
+  J.resize(n_, m.nv);
+  drift.resize(n_);
+  xdd.resize(n_);
+  error.resize(n_);
+  Jc_.resize(3, m.nv);
+}
+
+void ComTask::update(const model::Model& m, model::Data& d, const RobotState& s) {
+  Jc_ = model::com_jacobian(m, d);
+  const Vector3 c = d.com;
+  const Vector3 vc = Jc_ * s.v;
+  // Drift: the mass-weighted classical acceleration of every body's COM at q̈ = 0 (d.a, d.v are
+  // body-frame spatial quantities from forward_kinematics(q, v, 0)).
+  Vector3 drift3 = Vector3::Zero();
+  double mass = 0;
+  for (int i = 1; i <= m.nbodies(); ++i) {
+    const auto& I = m.inertias[static_cast<std::size_t>(i)];
+    const Vector6& v = d.v[static_cast<std::size_t>(i)];
+    const Vector6& a = d.a[static_cast<std::size_t>(i)];
+    const Vector3 w = v.tail<3>(), vp = v.head<3>() + w.cross(I.com);
+    const Vector3 ap = a.head<3>() + a.tail<3>().cross(I.com) + w.cross(vp);
+    drift3 += I.mass * (d.oMi[static_cast<std::size_t>(i)].R * ap);
+    mass += I.mass;
+  }
+  mass += m.inertias[0].mass;
+  drift3 /= mass;
+  for (int i = 0; i < n_; ++i) {
+    const int r = rows_[static_cast<std::size_t>(i)];
+    J.row(i) = Jc_.row(r);
+    drift[i] = drift3[r];
+    error[i] = p_r[r] - c[r];
+    xdd[i] = a_r[r] + kd * (v_r[r] - vc[r]) + kp * error[i];
+  }
+}
+
+ForceTask::ForceTask(std::string name, const model::Model& m, int frame, Kind kind, std::array<bool, 3> axes)
+    : Task(std::move(name)), frame_(frame), kind_(kind) {
+  for (int k = 0; k < 3; ++k)
+    if (axes[static_cast<std::size_t>(k)]) rows_[static_cast<std::size_t>(n_++)] = k;
+  if (n_ == 0) throw std::invalid_argument(this->name() + ": no axis selected");
+  J.resize(n_, m.nv);
+  drift.resize(n_);
+  xdd.resize(n_);
+  error.resize(n_);
+  Jc_.resize(3, m.nv);
+}
+
+TaskVector ForceTask::desired_force() const {
+  TaskVector f(n_);
+  for (int i = 0; i < n_; ++i) f[i] = f_d[rows_[static_cast<std::size_t>(i)]];
+  return f;
+}
+
+void ForceTask::update(const model::Model& m, model::Data& d, const RobotState& s) {
+  const auto& Jf = model::frame_jacobian(m, d, frame_, model::ReferenceFrame::local_world_aligned);
+  Jc_ = Jf.topRows<3>();
+  const Vector3 acc = model::frame_classical_acceleration(m, d, frame_, model::ReferenceFrame::local_world_aligned).head<3>();
+  const Vector3 vel = Jc_ * s.v;
+  const Vector3 df = k_s * vel;  // the spring's force rate
+  for (int i = 0; i < n_; ++i) {
+    const int r = rows_[static_cast<std::size_t>(i)];
+    J.row(i) = Jc_.row(r);
+    drift[i] = acc[r];
+    error[i] = f_d[r] - f_measured[r];
+    xdd[i] = kind_ == Kind::rigid ? 0.0 : (ddf_d[r] + kd * (df_d[r] - df[r]) + kp * error[i]) / k_s;
+  }
+}
+
+void TaskSet::add(Task& t, int priority) {
+  auto* ft = dynamic_cast<ForceTask*>(&t);
+  const bool rigid = ft && ft->kind() == ForceTask::Kind::rigid;
+  auto it = levels_.begin();
+  while (it != levels_.end() && it->priority > priority) ++it;
+  if (!levels_.empty() && levels_.front().rigid && it == levels_.begin() && it->priority != priority)
+    throw std::invalid_argument(t.name() + ": nothing can rank above the rigid contact");
+  if (rigid && it != levels_.end() && it->priority == priority && !it->rigid)
+    throw std::invalid_argument(t.name() + ": the rigid contact's level is its own");
+  if (it == levels_.end() || it->priority != priority) it = levels_.insert(it, Level{priority, {}, {}, {}, {}, false});
+  int rows = t.dim();
+  for (auto* o : it->tasks) rows += o->dim();
+  if (rows > kMaxTaskDim) throw std::invalid_argument("priority " + std::to_string(priority) + ": more than 6 rows");
+  if (rigid && it != levels_.begin()) throw std::invalid_argument(t.name() + ": a rigid force task must have the top priority");
+  if (!rigid && levels_.front().rigid && it == levels_.begin()) throw std::invalid_argument(t.name() + ": the rigid contact's level is its own");
+  it->rigid = it->rigid || rigid;
+  it->tasks.push_back(&t);
+}
+
+void TaskSet::update(const model::Model& m, model::Data& d, const RobotState& s) {
+  model::forward_kinematics(m, d, s.q, s.v, d.zero);
+  for (auto& L : levels_) {
+    int rows = 0;
+    for (auto* t : L.tasks)
+      if (t->enabled) t->update(m, d, s), rows += t->dim();
+    L.J.resize(rows, m.nv);
+    L.drift.resize(rows);
+    L.xdd.resize(rows);
+    int r = 0;
+    for (auto* t : L.tasks) {
+      if (!t->enabled) continue;
+      L.J.middleRows(r, t->dim()) = t->J;
+      L.drift.segment(r, t->dim()) = t->drift;
+      L.xdd.segment(r, t->dim()) = t->xdd;
+      r += t->dim();
+    }
+  }
+}
+
+void TaskSet::add_contact_torques(DofVector& tau) const {
+  for (const auto& L : levels_)
+    for (auto* t : L.tasks) {
+      auto* f = dynamic_cast<ForceTask*>(t);
+      if (!f || !f->enabled) continue;
+      if (f->kind() == ForceTask::Kind::rigid) tau.noalias() += f->J.transpose() * f->desired_force();  // (5.21)
+      else tau.noalias() += f->contact_jacobian().transpose() * f->f_measured;  // (5.20): what the spring takes
+    }
+}
+
+}  // namespace skinwbc::control
