@@ -42,6 +42,14 @@ target_link_libraries(test_estimation_no_alloc PRIVATE skinwbc_estimation)
 target_include_directories(test_estimation_no_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/dynamics)
 target_compile_definitions(test_estimation_no_alloc PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 
+# --- control ----------------------------------------------------------------------------------------
+foreach(t control_test ch4_test no_alloc_test)
+  skinwbc_gtest(test_${t} control unit/control/${t}.cpp)
+  target_link_libraries(test_${t} PRIVATE skinwbc_control)
+  target_include_directories(test_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/dynamics)
+  target_compile_definitions(test_${t} PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+endforeach()
+
 # --- dynamics ---------------------------------------------------------------------------------------
 find_package(mujoco REQUIRED)
 skinwbc_gtest(test_dynamics dynamics unit/dynamics/mujoco_oracle_test.cpp unit/dynamics/identities_test.cpp

@@ -1,9 +1,9 @@
-add_library(skinwbc_control STATIC src/tasks.cpp src/solvers.cpp src/simulator.cpp src/experiments.cpp)
+add_library(skinwbc_control STATIC src/tasks.cpp src/solvers.cpp src/simulator.cpp src/experiments.cpp src/force_control.cpp)
 set_target_properties(skinwbc_control PROPERTIES EXPORT_NAME control POSITION_INDEPENDENT_CODE ON)
 target_include_directories(skinwbc_control PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(skinwbc_control PUBLIC skinwbc_model)
-target_compile_options(skinwbc_control PRIVATE -Wall -Wextra -Werror -Wno-array-bounds -Wno-stringop-overflow)  # GCC 12 false positives in Eigen
+target_compile_options(skinwbc_control PRIVATE -Wall -Wextra -Werror -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)  # GCC 12 false positives in Eigen
 install(TARGETS skinwbc_control EXPORT skinwbcTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 

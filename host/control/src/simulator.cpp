@@ -1,5 +1,6 @@
 #include "skinwbc/control/simulator.hpp"
 
+#include <Eigen/Geometry>
 #include <stdexcept>
 
 namespace skinwbc::control {
@@ -20,6 +21,7 @@ SpringContact& Simulator::add_contact_here(int frame, std::array<bool, 3> axes) 
   c.frame = frame;
   c.axes = axes;
   c.anchor = model::frame_placement(m_, d_, frame).p;
+  c.R_anchor = model::frame_placement(m_, d_, frame).R;
   contacts.push_back(c);
   return contacts.back();
 }
@@ -36,12 +38,19 @@ void Simulator::step(const model::VectorX& tau) {
   model::forward_kinematics(m_, d_, q_);
   for (auto& c : contacts) {
     c.force.setZero();
+    c.moment.setZero();
     if (!c.active) continue;
     const auto& J = model::frame_jacobian(m_, d_, c.frame, model::ReferenceFrame::local_world_aligned);
-    const model::Vector3 x = model::frame_placement(m_, d_, c.frame).p, xd = J.topRows<3>() * v_;
-    for (int a = 0; a < 3; ++a)
-      if (c.axes[static_cast<std::size_t>(a)]) c.force[a] = c.k * (x[a] - c.anchor[a]) + c.d * xd[a];
-    rhs_.noalias() -= J.topRows<3>().transpose() * c.force;  // the environment pushes back: -force
+    const model::SE3 X = model::frame_placement(m_, d_, c.frame);
+    const model::Vector3 xd = J.topRows<3>() * v_, w = J.bottomRows<3>() * v_;
+    const Eigen::AngleAxisd aa(X.R * c.R_anchor.transpose());
+    const model::Vector3 rot = aa.angle() * aa.axis();
+    for (int a = 0; a < 3; ++a) {
+      if (c.axes[static_cast<std::size_t>(a)]) c.force[a] = c.k * (X.p[a] - c.anchor[a]) + c.d * xd[a];
+      if (c.rot_axes[static_cast<std::size_t>(a)]) c.moment[a] = c.k_rot * rot[a] + c.d_rot * w[a];
+    }
+    // The environment pushes back: -force, -moment.
+    rhs_.noalias() -= J.topRows<3>().transpose() * c.force + J.bottomRows<3>().transpose() * c.moment;
   }
   qdd_ = ldlt_.solve(rhs_);
   v_ += dt_ * qdd_;

@@ -32,22 +32,31 @@ const DofVector& Tsid::solve(const model::Model& m, model::Data& d, const RobotS
 const DofVector& UnifiedFramework::solve(const model::Model& m, model::Data& d, const RobotState& s, TaskSet& tasks) {
   tasks.update(m, d, s);
   const int n = m.nv;
+  // In y = W^-1/2 q̈ the W-weighted pseudoinverses and projectors are the ordinary ones.
+  tmp_.setOnes(n);
+  if (weight.size() == n) tmp_ = weight.cwiseSqrt();
+  const DofVector S = tmp_;
   qdd_.setZero(n);
   N_.setIdentity(n, n);
-  TaskJacobian A;
+  TaskJacobian A, Js;
   TaskVector r;
   for (auto& L : tasks.levels()) {
     if (L.J.rows() == 0) continue;
-    // The task alone, q̈_i = J_i^+ (ẍ_i* - J̇_i q̇), then projected: q̈ += N_p(i) q̈_i.
+    // The task alone, y_i = (J S)^+ (ẍ_i* - J̇_i q̇), then projected: y += N_p(i) y_i.
+    Js = L.J * S.asDiagonal();
     r = L.xdd - L.drift;
-    pinv_.compute(L.J);
-    pinv_.solve_damped(L.J, r, damping, tmp_);
+    pinv_.compute(Js);
+    pinv_.solve_damped(Js, r, damping, tmp_);
     qdd_.noalias() += N_ * tmp_;
-    A.noalias() = L.J * N_;
+    A.noalias() = Js * N_;
     pinv_.compute(A);
     pinv_.remove_row_space(A, N_);
   }
-  if (auto* p = tasks.posture()) qdd_.noalias() += N_ * p->desired(s);
+  if (auto* p = tasks.posture()) {
+    tmp_ = p->desired(s).cwiseQuotient(S);
+    qdd_.noalias() += N_ * tmp_;
+  }
+  qdd_ = qdd_.cwiseProduct(S);
   tau_ = model::rnea(m, d, s.q, s.v, qdd_);  // τ = M q̈ + h
   tasks.add_contact_torques(tau_);
   return tau_;

@@ -16,8 +16,14 @@ struct SpringContact {
   model::Vector3 anchor = model::Vector3::Zero();  // world
   std::array<bool, 3> axes = {true, true, true};    // world axes it acts on
   double k = 2e5, d = 1e3;
+  // Optionally the frame's orientation too (a fully constrained end-effector): a rotational
+  // spring-damper on the world axes selected, on log(R R_anchor^T).
+  std::array<bool, 3> rot_axes = {false, false, false};
+  double k_rot = 2e4, d_rot = 1e2;
+  model::Matrix3 R_anchor = model::Matrix3::Identity();
   bool active = true;
-  model::Vector3 force = model::Vector3::Zero();  // robot on environment, world, last step
+  model::Vector3 force = model::Vector3::Zero();   // robot on environment, world, last step
+  model::Vector3 moment = model::Vector3::Zero();  // likewise, about the frame's origin
 };
 
 class Simulator {

@@ -2,7 +2,7 @@
 // on each (ch. 5):
 //   Tsid              (5.19)/(5.21): null-space recursion with orthogonal projectors, then
 //                     τ = M q̈* + h + J_c^T f_d by one RNEA call (no M, no Λ).
-//   UnifiedFramework  (5.7) with V = M² (W = I): each task solved alone, projected into the
+//   UnifiedFramework  (5.7) with V = M² W (W = I by default): each task solved alone, projected into the
 //                     higher tasks' null space (approach B, (5.16)); sound, not optimal.
 //   Wbcf              (5.8) Sentis & Khatib 2005, with its hybrid force (§5.3.2): task-space
 //                     inertias Λ_p(i) and dynamically consistent projectors; needs M and M^-1.
@@ -38,6 +38,9 @@ class Tsid final : public TaskSolver {
 
 class UnifiedFramework final : public TaskSolver {
  public:
+  // W of (5.6), diagonal (empty: I). The pseudoinverses and projectors are W-weighted.
+  DofVector weight;
+  const DofVector& qdd() const { return qdd_; }
   const DofVector& solve(const model::Model& m, model::Data& d, const RobotState& s, TaskSet& tasks) override;
   const char* name() const override { return "UF"; }
 };

@@ -1,0 +1,57 @@
+// The controllers allocate nothing per cycle: operator new is counted over 10 000 cycles of TSID,
+// UF and WBCF on Table 5.3's task set.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "robots.hpp"
+#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/model/urdf.hpp"
+
+namespace {
+std::atomic<long> g_allocs{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocs;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace skinwbc;
+using namespace skinwbc::control;
+
+TEST(ControlNoAlloc, SolversAllocateNothingPerCycle) {
+  const model::Model m = model::model_from_urdf_file(robot_path("humanoid23"));
+  model::Data d(m);
+  ForceTask F("F", m, m.frame_id("r_hand"), ForceTask::Kind::rigid);
+  F.f_d = Vector3(10, 0, 0);
+  FrameTask T2("T2", m, m.frame_id("l_hand")), T1("T1", m, m.frame_id("neck_base"), {true, false, false, false, false, false});
+  ComTask com("com", m, {true, true, false});
+  ForceTask soft("soft", m, m.frame_id("l_hand"), ForceTask::Kind::soft, {false, false, true});
+  PostureTask P(m);
+  TaskSet tasks;
+  tasks.add(F, 4);
+  tasks.add(T2, 3);
+  tasks.add(T1, 2);
+  tasks.add(com, 1);
+  tasks.add(soft, 0);
+  tasks.set_posture(P);
+  Tsid tsid;
+  UnifiedFramework uf;
+  Wbcf wbcf;
+  model::VectorX q = table53_posture(m), v = model::VectorX::Constant(m.nv, 0.1);
+  TaskSolver* solvers[3] = {&tsid, &uf, &wbcf};
+  for (auto* s : solvers) s->solve(m, d, RobotState{q, v}, tasks);  // warm up
+  const long before = g_allocs.load();
+  double sink = 0;
+  for (int k = 0; k < 10000; ++k) {
+    T2.set_reference(Vector3(0.1, 0.2, 0.3 + 1e-5 * k));
+    sink += solvers[k % 3]->solve(m, d, RobotState{q, v}, tasks)[0];
+  }
+  EXPECT_EQ(g_allocs.load() - before, 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
