@@ -92,8 +92,9 @@ const DofVector& Wbcf::solve(const model::Model& m, model::Data& d, const RobotS
     for (int j = 0; j < 6; ++j) {
       const double lam = std::max(e6.eigenvalues()[j], 0.0);
       const auto v = e6.eigenvectors().col(j);
+      if (lam <= 1e-12 * top) continue;  // outside the numerical range (and the padding)
       Ld.noalias() += v * v.transpose() / (lam + damping * damping);
-      if (lam > 1e-12 * top) Lu.noalias() += v * v.transpose() / lam;
+      Lu.noalias() += v * v.transpose() / lam;
     }
     TaskVector F = Ld.topLeftCorner(k, k) * rhs;
     tau_.noalias() += Jp_.transpose() * F;
