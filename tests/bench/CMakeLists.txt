@@ -9,3 +9,7 @@ target_link_libraries(bench_flash PRIVATE skinwbc_firmware skinwbc_io benchmark:
 add_executable(bench_estimation bench_estimation.cpp)
 target_link_libraries(bench_estimation PRIVATE skinwbc_estimation benchmark::benchmark)
 target_compile_definitions(bench_estimation PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+
+add_executable(bench_control bench_control.cpp)
+target_link_libraries(bench_control PRIVATE skinwbc_control benchmark::benchmark)
+target_compile_definitions(bench_control PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
         const auto& r = rows[k].r;
         js << "  \"" << rows[k].key << "\": {\"err_F_N\": " << r.err_F_N << ", \"err_T2_mm\": " << r.err_T2_mm << ", \"err_T1_mm\": " << r.err_T1_mm
            << ", \"err_P_deg\": " << r.err_P_deg << ", \"time_us_median\": " << percentile(r.time_us, 0.5)
-           << ", \"time_us_p99\": " << percentile(r.time_us, 0.99) << ", \"finite\": " << (r.finite ? "true" : "false") << "}"
+           << ", \"time_us_p99\": " << percentile(r.time_us, 0.99) << "}"
            << (k + 1 < rows.size() ? "," : "") << "\n";
       }
       js << "}\n";

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# make results: Table 5.3 (TSID, UF, WBCF on F, T2, T1, P; 10 s each) and the Fig. 5.4 sweep:
+# build/results/table-5-3.{json,csv}, build/results/fig-5-4.csv.
+set -euo pipefail
+build=${1:?usage: table-5-3.sh BUILD_DIR OUT_DIR}
+out=${2:?usage: table-5-3.sh BUILD_DIR OUT_DIR}
+mkdir -p "$out"
+"$build/host/control/skinwbc-table-5-3" --duration 10 --json "$out/table-5-3.json" --csv "$out/table-5-3.csv" --fig54 "$out/fig-5-4.csv"
+echo "wrote $out/table-5-3.json (.csv) and $out/fig-5-4.csv"
