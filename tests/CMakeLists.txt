@@ -50,6 +50,12 @@ foreach(t control_test ch4_test no_alloc_test)
   target_compile_definitions(test_${t} PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 endforeach()
 
+# --- runtime ----------------------------------------------------------------------------------------
+skinwbc_gtest(test_rt runtime unit/runtime/rt_test.cpp)
+target_link_libraries(test_rt PRIVATE skinwbc_rt)
+skinwbc_gtest(test_config runtime unit/runtime/config_test.cpp)
+target_link_libraries(test_config PRIVATE skinwbc_rt)
+
 # --- dynamics ---------------------------------------------------------------------------------------
 find_package(mujoco REQUIRED)
 skinwbc_gtest(test_dynamics dynamics unit/dynamics/mujoco_oracle_test.cpp unit/dynamics/identities_test.cpp
@@ -82,12 +88,18 @@ if(SKINWBC_FUZZ AND CLANGXX)
     INSTALL_COMMAND ""
     BUILD_ALWAYS ON)
   set(SKINWBC_FUZZ_SECONDS 7 CACHE STRING "Seconds per fuzz target in make test")
-  foreach(t fuzz_can_dispatch fuzz_skin_assembler fuzz_ft_assembler)
+  foreach(t fuzz_can_dispatch fuzz_skin_assembler fuzz_ft_assembler fuzz_config)
+    set(area protocol)
+    set(seeds "")
+    if(t STREQUAL "fuzz_config")
+      set(area runtime)
+      set(seeds _config)
+    endif()
     file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz/corpus/${t})
     add_test(NAME ${t}
              COMMAND ${CMAKE_CURRENT_BINARY_DIR}/fuzz/${t} -max_total_time=${SKINWBC_FUZZ_SECONDS} -rss_limit_mb=2048
-                     -print_final_stats=1 ${CMAKE_CURRENT_BINARY_DIR}/fuzz/corpus/${t} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds)
-    set_tests_properties(${t} PROPERTIES LABELS "protocol;fuzz" TIMEOUT 120)
+                     -print_final_stats=1 ${CMAKE_CURRENT_BINARY_DIR}/fuzz/corpus/${t} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds${seeds})
+    set_tests_properties(${t} PROPERTIES LABELS "${area};fuzz" TIMEOUT 120)
   endforeach()
 elseif(SKINWBC_FUZZ)
   message(WARNING "clang++ not found: fuzz targets are not built (toolchain/install-deps installs clang)")

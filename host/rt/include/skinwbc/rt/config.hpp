@@ -1,0 +1,97 @@
+// The controller's one configuration file (YAML): the robot, its buses and boards, the F/T sensors
+// and skin patches, the task set, the real-time and safety settings. Every error names the file,
+// the line and the key; unknown keys are errors (a typo never silently falls back to a default).
+// The model-dependent checks (frames exist) are check_against_model's.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace skinwbc::rt {
+
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class BoardKind { skin, ft, motor };
+enum class LoopMode { periodic, sync };
+enum class SafeMode { gravity_damping, zero_torque };
+enum class SolverKind { tsid, uf, wbcf };
+enum class TaskKind { frame, com, force_rigid, force_soft };
+
+struct BoardConfig {
+  std::uint8_t address = 0;
+  BoardKind kind = BoardKind::skin;
+};
+struct BusConfig {
+  std::string interface;
+  bool fd = false;
+  std::vector<BoardConfig> boards;
+};
+struct FtSensorConfig {
+  std::string name, frame, bus;
+  std::uint8_t address = 0;
+};
+struct SkinPatchConfig {
+  std::string name, frame, taxels, bus;  // taxels: a taxel file, resolved against the config's folder
+  std::vector<std::uint8_t> addresses;
+  int threshold = 10;
+  double cluster_radius = 0.012;
+};
+struct TaskConfig {
+  std::string name, frame;
+  TaskKind kind = TaskKind::frame;
+  int priority = 0;
+  std::array<bool, 6> axes = {true, true, true, false, false, false};
+  double kp = 10, kd = 5, k_s = 1e3;
+};
+struct SafetyConfig {
+  double stale_ft_ms = 3, stale_board_ms = 50;
+  SafeMode safe_mode = SafeMode::gravity_damping;
+  double damping = 1.0;                   // N m s/rad, in safe mode
+  double torque_limit = 30, torque_rate_limit = 3000;  // N m, N m/s
+  double motor_watchdog_ms = 50;
+};
+struct RtConfig {
+  double rate_hz = 1000;
+  int priority = 80, cpu = -1;
+  bool lock_memory = true;
+  LoopMode mode = LoopMode::periodic;
+};
+struct ControllerConfig {
+  std::string path;  // the file it came from
+  std::string urdf;  // resolved
+  bool floating_base = false;
+  RtConfig rt;
+  std::vector<BusConfig> buses;
+  std::vector<FtSensorConfig> ft_sensors;
+  std::vector<SkinPatchConfig> skin;
+  SolverKind solver = SolverKind::tsid;
+  std::vector<TaskConfig> tasks;
+  double posture_kp = 10, posture_kd = 5;
+  SafetyConfig safety;
+  const TaskConfig* task(const std::string& name) const;
+};
+
+// Parses and validates. `origin` names the text in errors; relative paths resolve against
+// `base_dir`; with check_files, the URDF and taxel files must exist.
+ControllerConfig parse_config(const std::string& yaml, const std::string& origin, const std::string& base_dir = ".",
+                              bool check_files = true);
+ControllerConfig load_config(const std::string& path);
+
+// A task reference from outside (DDS): checked before it can reach the loop.
+struct TaskReference {
+  enum class Field : std::uint8_t { position, velocity, acceleration, gains, force, enable };
+  char task[32] = {};
+  Field field = Field::position;
+  std::uint8_t count = 0;  // values used
+  double values[6] = {};
+};
+// nullopt when acceptable, else why not: unknown task, wrong count for the task, not finite, or
+// out of range (|x| <= 10 m, |v| <= 10 m/s, |a| <= 100 m/s², gains 0..1e4, |f| <= 500 N).
+std::optional<std::string> validate_reference(const ControllerConfig& c, const TaskReference& r);
+
+}  // namespace skinwbc::rt

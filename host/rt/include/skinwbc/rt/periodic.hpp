@@ -1,0 +1,64 @@
+// The real-time thread's set-up and its clock, following ros2_control's practice: SCHED_FIFO at a
+// priority when permitted (else one clear warning and it runs on), mlockall when permitted, CPU
+// affinity when asked; a periodic wake-up on clock_nanosleep(TIMER_ABSTIME) with wake-up latency,
+// overrun and missed-cycle counting. Nothing here allocates after set-up.
+#pragma once
+#include <time.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "skinwbc/rt/loop_stats.hpp"
+
+namespace skinwbc::rt {
+
+struct RtOptions {
+  int priority = 80;         // SCHED_FIFO 1..99; 0: leave the scheduler alone
+  int cpu = -1;              // pin to this CPU; -1: no affinity
+  bool lock_memory = true;   // mlockall(MCL_CURRENT | MCL_FUTURE)
+  std::int64_t period_ns = 1'000'000;  // 1 kHz
+};
+
+// Applies the options to the calling thread. Returns one warning per thing not permitted.
+std::vector<std::string> configure_current_thread(const RtOptions& o);
+
+inline std::int64_t now_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
+}
+
+class PeriodicClock {
+ public:
+  explicit PeriodicClock(std::int64_t period_ns) : period_(period_ns), next_(now_ns() + period_ns) {}
+  // Sleeps until the next period; records the wake-up latency; skips (and counts) whole periods
+  // already missed. Returns the wake-up time (pass it to done()).
+  std::int64_t wait(LoopStats& s) {
+    timespec t{static_cast<time_t>(next_ / 1'000'000'000), static_cast<long>(next_ % 1'000'000'000)};
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &t, nullptr) != 0) {
+    }
+    const std::int64_t woke = now_ns();
+    s.wakeup.add(woke - next_);
+    next_ += period_;
+    if (woke > next_) {  // whole periods lost: resynchronise
+      const std::int64_t lost = (woke - next_) / period_ + 1;
+      s.missed += static_cast<std::uint64_t>(lost);
+      next_ += lost * period_;
+    }
+    return woke;
+  }
+  // Records the compute time of a cycle that woke at `woke`.
+  void done(LoopStats& s, std::int64_t woke) {
+    const std::int64_t c = now_ns() - woke;
+    s.compute.add(c);
+    ++s.cycles;
+    if (c > period_) ++s.overruns;
+  }
+  std::int64_t period_ns() const { return period_; }
+
+ private:
+  std::int64_t period_, next_;
+};
+
+}  // namespace skinwbc::rt

@@ -1,0 +1,325 @@
+#include "skinwbc/rt/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace skinwbc::rt {
+
+namespace {
+namespace fs = std::filesystem;
+
+class Parser {
+ public:
+  Parser(std::string origin, std::string base, bool check_files) : origin_(std::move(origin)), base_(std::move(base)), files_(check_files) {}
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& why) const {
+    const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+    throw ConfigError(origin_ + ":" + std::to_string(line) + ": " + key + ": " + why);
+  }
+  // Keys of a map: all known, the required ones present.
+  void keys(const YAML::Node& n, const std::string& where, std::initializer_list<const char*> known,
+            std::initializer_list<const char*> required = {}) const {
+    if (!n.IsMap()) fail(n, where, "expected a map");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      bool ok = false;
+      for (const char* c : known) ok = ok || k == c;
+      if (!ok) fail(kv.first, where.empty() ? k : where + "." + k, "unknown key");
+    }
+    for (const char* r : required)
+      if (!n[r]) fail(n, where.empty() ? r : where + "." + r, "missing");
+  }
+  template <class T>
+  T scalar(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "expected a value");
+    try {
+      return n.as<T>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "not a valid " + std::string(std::is_same_v<T, bool> ? "boolean" : std::is_integral_v<T> ? "integer" : std::is_floating_point_v<T> ? "number" : "string"));
+    }
+  }
+  double number(const YAML::Node& n, const std::string& key, double lo, double hi) const {
+    const double v = scalar<double>(n, key);
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      std::ostringstream s;
+      s << "must be in [" << lo << ", " << hi << "], got " << n.Scalar();
+      fail(n, key, s.str());
+    }
+    return v;
+  }
+  int integer(const YAML::Node& n, const std::string& key, int lo, int hi) const {
+    const long v = scalar<long>(n, key);
+    if (v < lo || v > hi) fail(n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + n.Scalar());
+    return static_cast<int>(v);
+  }
+  std::string text(const YAML::Node& n, const std::string& key) const {
+    const std::string s = scalar<std::string>(n, key);
+    if (s.empty()) fail(n, key, "must not be empty");
+    return s;
+  }
+  template <class E>
+  E choice(const YAML::Node& n, const std::string& key, std::initializer_list<std::pair<const char*, E>> options) const {
+    const std::string s = scalar<std::string>(n, key);
+    std::string all;
+    for (const auto& [name, v] : options) {
+      if (s == name) return v;
+      all += (all.empty() ? "" : ", ") + std::string(name);
+    }
+    fail(n, key, "must be one of " + all + ", got '" + s + "'");
+  }
+  std::string file(const YAML::Node& n, const std::string& key) const {
+    const std::string s = text(n, key);
+    const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : fs::path(base_) / s;
+    if (files_ && !fs::exists(p)) fail(n, key, "no such file: " + p.string());
+    return p.string();
+  }
+  const std::string& origin() const { return origin_; }
+
+ private:
+  std::string origin_, base_;
+  bool files_;
+};
+
+std::string at(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
+}  // namespace
+
+const TaskConfig* ControllerConfig::task(const std::string& name) const {
+  for (const auto& t : tasks)
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+namespace {
+ControllerConfig parse(const std::string& yaml, const std::string& origin, const std::string& base_dir, bool check_files);
+}
+
+ControllerConfig parse_config(const std::string& yaml, const std::string& origin, const std::string& base_dir, bool check_files) {
+  try {
+    return parse(yaml, origin, base_dir, check_files);
+  } catch (const YAML::Exception& e) {  // anything yaml-cpp refuses below the checks (odd keys, depth)
+    throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+namespace {
+ControllerConfig parse(const std::string& yaml, const std::string& origin, const std::string& base_dir, bool check_files) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  const Parser p(origin, base_dir, check_files);
+  ControllerConfig c;
+  c.path = origin;
+  if (!root || root.IsNull()) throw ConfigError(origin + ": empty configuration");
+  p.keys(root, "", {"robot", "rt", "buses", "ft_sensors", "skin", "control", "safety"}, {"robot", "buses"});
+
+  const YAML::Node robot = root["robot"];
+  p.keys(robot, "robot", {"urdf", "floating_base"}, {"urdf"});
+  c.urdf = p.file(robot["urdf"], "robot.urdf");
+  if (robot["floating_base"]) c.floating_base = p.scalar<bool>(robot["floating_base"], "robot.floating_base");
+
+  if (const YAML::Node rt = root["rt"]) {
+    p.keys(rt, "rt", {"rate_hz", "priority", "cpu", "lock_memory", "mode"});
+    if (rt["rate_hz"]) c.rt.rate_hz = p.number(rt["rate_hz"], "rt.rate_hz", 1, 10000);
+    if (rt["priority"]) c.rt.priority = p.integer(rt["priority"], "rt.priority", 0, 99);
+    if (rt["cpu"]) c.rt.cpu = p.integer(rt["cpu"], "rt.cpu", -1, 1023);
+    if (rt["lock_memory"]) c.rt.lock_memory = p.scalar<bool>(rt["lock_memory"], "rt.lock_memory");
+    if (rt["mode"]) c.rt.mode = p.choice<LoopMode>(rt["mode"], "rt.mode", {{"periodic", LoopMode::periodic}, {"sync", LoopMode::sync}});
+  }
+
+  const YAML::Node buses = root["buses"];
+  if (!buses.IsSequence() || buses.size() == 0) p.fail(buses, "buses", "expected a list of at least one bus");
+  for (std::size_t i = 0; i < buses.size(); ++i) {
+    const YAML::Node b = buses[i];
+    const std::string w = at("buses", i);
+    p.keys(b, w, {"interface", "fd", "boards"}, {"interface", "boards"});
+    BusConfig bc;
+    bc.interface = p.text(b["interface"], w + ".interface");
+    if (bc.interface.size() > 15) p.fail(b["interface"], w + ".interface", "longer than an interface name can be (15)");
+    for (const auto& o : c.buses)
+      if (o.interface == bc.interface) p.fail(b["interface"], w + ".interface", "'" + bc.interface + "' listed twice");
+    if (b["fd"]) bc.fd = p.scalar<bool>(b["fd"], w + ".fd");
+    const YAML::Node boards = b["boards"];
+    if (!boards.IsSequence()) p.fail(boards, w + ".boards", "expected a list");
+    std::set<int> seen;
+    for (std::size_t k = 0; k < boards.size(); ++k) {
+      const std::string wk = at(w + ".boards", k);
+      p.keys(boards[k], wk, {"address", "type"}, {"address", "type"});
+      BoardConfig bd;
+      bd.address = static_cast<std::uint8_t>(p.integer(boards[k]["address"], wk + ".address", 1, 14));
+      bd.kind = p.choice<BoardKind>(boards[k]["type"], wk + ".type", {{"skin", BoardKind::skin}, {"ft", BoardKind::ft}, {"motor", BoardKind::motor}});
+      if (!seen.insert(bd.address).second) p.fail(boards[k]["address"], wk + ".address", "two boards at address " + std::to_string(bd.address));
+      bc.boards.push_back(bd);
+    }
+    c.buses.push_back(bc);
+  }
+  auto board = [&](const YAML::Node& n, const std::string& key, const std::string& bus, int address, BoardKind kind) {
+    for (const auto& b : c.buses)
+      if (b.interface == bus) {
+        for (const auto& bd : b.boards)
+          if (bd.address == address) {
+            if (bd.kind != kind) p.fail(n, key, "board " + std::to_string(address) + " on " + bus + " is not of this type");
+            return;
+          }
+        p.fail(n, key, "no board " + std::to_string(address) + " on bus " + bus);
+      }
+    p.fail(n, key, "no bus '" + bus + "'");
+  };
+
+  if (const YAML::Node fts = root["ft_sensors"]) {
+    if (!fts.IsSequence()) p.fail(fts, "ft_sensors", "expected a list");
+    for (std::size_t i = 0; i < fts.size(); ++i) {
+      const std::string w = at("ft_sensors", i);
+      p.keys(fts[i], w, {"name", "frame", "bus", "address"}, {"name", "frame", "bus", "address"});
+      FtSensorConfig f;
+      f.name = p.text(fts[i]["name"], w + ".name");
+      f.frame = p.text(fts[i]["frame"], w + ".frame");
+      f.bus = p.text(fts[i]["bus"], w + ".bus");
+      f.address = static_cast<std::uint8_t>(p.integer(fts[i]["address"], w + ".address", 1, 14));
+      board(fts[i]["address"], w + ".address", f.bus, f.address, BoardKind::ft);
+      c.ft_sensors.push_back(f);
+    }
+  }
+  if (const YAML::Node skin = root["skin"]) {
+    if (!skin.IsSequence()) p.fail(skin, "skin", "expected a list");
+    for (std::size_t i = 0; i < skin.size(); ++i) {
+      const std::string w = at("skin", i);
+      p.keys(skin[i], w, {"name", "frame", "taxels", "bus", "addresses", "threshold", "cluster_radius"},
+             {"name", "frame", "taxels", "bus", "addresses"});
+      SkinPatchConfig s;
+      s.name = p.text(skin[i]["name"], w + ".name");
+      s.frame = p.text(skin[i]["frame"], w + ".frame");
+      s.taxels = p.file(skin[i]["taxels"], w + ".taxels");
+      s.bus = p.text(skin[i]["bus"], w + ".bus");
+      const YAML::Node a = skin[i]["addresses"];
+      if (!a.IsSequence() || a.size() == 0) p.fail(a, w + ".addresses", "expected a list of board addresses");
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        const int addr = p.integer(a[k], at(w + ".addresses", k), 1, 14);
+        board(a[k], at(w + ".addresses", k), s.bus, addr, BoardKind::skin);
+        s.addresses.push_back(static_cast<std::uint8_t>(addr));
+      }
+      if (skin[i]["threshold"]) s.threshold = p.integer(skin[i]["threshold"], w + ".threshold", 1, 255);
+      if (skin[i]["cluster_radius"]) s.cluster_radius = p.number(skin[i]["cluster_radius"], w + ".cluster_radius", 1e-3, 0.2);
+      c.skin.push_back(s);
+    }
+  }
+  if (const YAML::Node ctl = root["control"]) {
+    p.keys(ctl, "control", {"solver", "tasks", "posture"});
+    if (ctl["solver"])
+      c.solver = p.choice<SolverKind>(ctl["solver"], "control.solver", {{"tsid", SolverKind::tsid}, {"uf", SolverKind::uf}, {"wbcf", SolverKind::wbcf}});
+    if (const YAML::Node post = ctl["posture"]) {
+      p.keys(post, "control.posture", {"kp", "kd"});
+      if (post["kp"]) c.posture_kp = p.number(post["kp"], "control.posture.kp", 0, 1e4);
+      if (post["kd"]) c.posture_kd = p.number(post["kd"], "control.posture.kd", 0, 1e4);
+    }
+    if (const YAML::Node tasks = ctl["tasks"]) {
+      if (!tasks.IsSequence()) p.fail(tasks, "control.tasks", "expected a list");
+      for (std::size_t i = 0; i < tasks.size(); ++i) {
+        const YAML::Node t = tasks[i];
+        const std::string w = at("control.tasks", i);
+        p.keys(t, w, {"name", "type", "frame", "priority", "axes", "kp", "kd", "k_s"}, {"name", "type", "priority"});
+        TaskConfig tc;
+        tc.name = p.text(t["name"], w + ".name");
+        if (tc.name.size() >= sizeof(TaskReference::task)) p.fail(t["name"], w + ".name", "longer than 31 characters");
+        if (c.task(tc.name)) p.fail(t["name"], w + ".name", "a second task named '" + tc.name + "'");
+        tc.kind = p.choice<TaskKind>(t["type"], w + ".type",
+                                     {{"frame", TaskKind::frame}, {"com", TaskKind::com}, {"force_rigid", TaskKind::force_rigid}, {"force_soft", TaskKind::force_soft}});
+        if (tc.kind != TaskKind::com) {
+          if (!t["frame"]) p.fail(t, w + ".frame", "missing");
+          tc.frame = p.text(t["frame"], w + ".frame");
+        } else if (t["frame"]) {
+          p.fail(t["frame"], w + ".frame", "a COM task has no frame");
+        }
+        tc.priority = p.integer(t["priority"], w + ".priority", 0, 100);
+        if (const YAML::Node ax = t["axes"]) {
+          if (!ax.IsSequence() || ax.size() == 0) p.fail(ax, w + ".axes", "expected a list such as [x, y, z]");
+          tc.axes = {};
+          const bool rot_ok = tc.kind == TaskKind::frame;
+          for (std::size_t k = 0; k < ax.size(); ++k) {
+            const int a = p.choice<int>(ax[k], at(w + ".axes", k), {{"x", 0}, {"y", 1}, {"z", 2}, {"rx", 3}, {"ry", 4}, {"rz", 5}});
+            if (a >= 3 && !rot_ok) p.fail(ax[k], at(w + ".axes", k), "this task has linear axes only");
+            tc.axes[static_cast<std::size_t>(a)] = true;
+          }
+        }
+        if (t["kp"]) tc.kp = p.number(t["kp"], w + ".kp", 0, 1e4);
+        if (t["kd"]) tc.kd = p.number(t["kd"], w + ".kd", 0, 1e4);
+        if (t["k_s"]) tc.k_s = p.number(t["k_s"], w + ".k_s", 1, 1e8);
+        c.tasks.push_back(tc);
+      }
+      // A rigid contact sits alone at the top.
+      int top = -1;
+      for (const auto& t : c.tasks) top = std::max(top, t.priority);
+      for (std::size_t i = 0; i < c.tasks.size(); ++i)
+        if (c.tasks[i].kind == TaskKind::force_rigid)
+          for (const auto& o : c.tasks)
+            if (&o != &c.tasks[i] && o.kind != TaskKind::force_rigid && o.priority >= c.tasks[i].priority)
+              p.fail(tasks[i]["priority"], at("control.tasks", i) + ".priority", "a rigid force task needs the top priority alone");
+    }
+  }
+  if (const YAML::Node s = root["safety"]) {
+    p.keys(s, "safety", {"stale_ft_ms", "stale_board_ms", "safe_mode", "damping", "torque_limit", "torque_rate_limit", "motor_watchdog_ms"});
+    if (s["stale_ft_ms"]) c.safety.stale_ft_ms = p.number(s["stale_ft_ms"], "safety.stale_ft_ms", 0.1, 1000);
+    if (s["stale_board_ms"]) c.safety.stale_board_ms = p.number(s["stale_board_ms"], "safety.stale_board_ms", 0.1, 10000);
+    if (s["safe_mode"])
+      c.safety.safe_mode = p.choice<SafeMode>(s["safe_mode"], "safety.safe_mode", {{"gravity_damping", SafeMode::gravity_damping}, {"zero_torque", SafeMode::zero_torque}});
+    if (s["damping"]) c.safety.damping = p.number(s["damping"], "safety.damping", 0, 1e3);
+    if (s["torque_limit"]) c.safety.torque_limit = p.number(s["torque_limit"], "safety.torque_limit", 0.01, 1e4);
+    if (s["torque_rate_limit"]) c.safety.torque_rate_limit = p.number(s["torque_rate_limit"], "safety.torque_rate_limit", 0.01, 1e7);
+    if (s["motor_watchdog_ms"]) c.safety.motor_watchdog_ms = p.number(s["motor_watchdog_ms"], "safety.motor_watchdog_ms", 1, 10000);
+  }
+  return c;
+}
+}  // namespace
+
+ControllerConfig load_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the configuration");
+  std::stringstream s;
+  s << in.rdbuf();
+  return parse_config(s.str(), path, fs::path(path).parent_path().empty() ? "." : fs::path(path).parent_path().string());
+}
+
+std::optional<std::string> validate_reference(const ControllerConfig& c, const TaskReference& r) {
+  std::size_t len = 0;
+  while (len < sizeof r.task && r.task[len]) ++len;
+  if (len == sizeof r.task) return "task name not terminated";
+  const std::string name(r.task, len);
+  const TaskConfig* t = c.task(name);
+  if (!t) return "unknown task '" + name + "'";
+  int dim = 0;
+  for (bool a : t->axes) dim += a;
+  if (t->kind == TaskKind::com || t->kind == TaskKind::force_rigid || t->kind == TaskKind::force_soft) dim = std::min(dim, 3);
+  using F = TaskReference::Field;
+  const bool force = t->kind == TaskKind::force_rigid || t->kind == TaskKind::force_soft;
+  int want = dim;
+  double lo = -1, hi = 1;
+  switch (r.field) {
+    case F::position: lo = -10, hi = 10; if (force) return "'" + name + "' is a force task: set its force"; break;
+    case F::velocity: lo = -10, hi = 10; if (force) return "'" + name + "' is a force task: set its force"; break;
+    case F::acceleration: lo = -100, hi = 100; if (force) return "'" + name + "' is a force task: set its force"; break;
+    case F::gains: want = 2, lo = 0, hi = 1e4; break;
+    case F::force: lo = -500, hi = 500; if (!force) return "'" + name + "' is not a force task"; break;
+    case F::enable: want = 1, lo = 0, hi = 1; break;
+    default: return "unknown field";
+  }
+  if (r.count != want) return "'" + name + "' takes " + std::to_string(want) + " values, got " + std::to_string(r.count);
+  for (int i = 0; i < r.count; ++i) {
+    if (!std::isfinite(r.values[i])) return "value " + std::to_string(i) + " is not finite";
+    if (r.values[i] < lo || r.values[i] > hi) {
+      std::ostringstream s;
+      s << "value " << i << " = " << r.values[i] << " is outside [" << lo << ", " << hi << "]";
+      return s.str();
+    }
+  }
+  if (r.field == F::enable && r.values[0] != 0 && r.values[0] != 1) return "enable takes 0 or 1";
+  return std::nullopt;
+}
+
+}  // namespace skinwbc::rt

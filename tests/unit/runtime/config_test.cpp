@@ -1,0 +1,143 @@
+// The controller configuration: a full example parses; every kind of mistake is an error naming
+// the line and the key; references from DDS are validated.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "skinwbc/rt/config.hpp"
+
+using namespace skinwbc::rt;
+
+namespace {
+const std::string kGood = R"(robot:
+  urdf: humanoid23.urdf
+rt:
+  rate_hz: 1000
+  priority: 80
+  mode: sync
+buses:
+  - interface: vcan0
+    boards:
+      - {address: 2, type: skin}
+      - {address: 3, type: skin}
+      - {address: 5, type: ft}
+      - {address: 9, type: motor}
+ft_sensors:
+  - {name: r_arm, frame: r_upper_arm_ft, bus: vcan0, address: 5}
+skin:
+  - {name: r_forearm, frame: r_forearm, taxels: forearm.txt, bus: vcan0, addresses: [2, 3], threshold: 12}
+control:
+  solver: tsid
+  posture: {kp: 10, kd: 5}
+  tasks:
+    - {name: wall, type: force_rigid, frame: r_hand, priority: 3}
+    - {name: circle, type: frame, frame: l_hand, priority: 2, axes: [x, y, z]}
+    - {name: neck, type: frame, frame: neck_base, priority: 1, axes: [x], kp: 20}
+    - {name: com, type: com, priority: 0, axes: [x, y]}
+safety:
+  stale_ft_ms: 3
+  safe_mode: zero_torque
+  torque_limit: 25
+)";
+
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_config(yaml, "c.yaml", ".", false);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto k = s.find(from);
+  EXPECT_NE(k, std::string::npos) << from;
+  return s.replace(k, from.size(), to);
+}
+}  // namespace
+
+TEST(Config, TheExampleParses) {
+  const ControllerConfig c = parse_config(kGood, "c.yaml", "/robot", false);
+  EXPECT_EQ(c.urdf, "/robot/humanoid23.urdf");
+  EXPECT_EQ(c.rt.mode, LoopMode::sync);
+  ASSERT_EQ(c.buses.size(), 1u);
+  EXPECT_EQ(c.buses[0].boards.size(), 4u);
+  ASSERT_EQ(c.skin.size(), 1u);
+  EXPECT_EQ(c.skin[0].addresses, (std::vector<std::uint8_t>{2, 3}));
+  EXPECT_EQ(c.skin[0].threshold, 12);
+  EXPECT_EQ(c.skin[0].taxels, "/robot/forearm.txt");
+  ASSERT_EQ(c.tasks.size(), 4u);
+  EXPECT_EQ(c.task("neck")->kp, 20);
+  EXPECT_EQ(c.task("neck")->axes, (std::array<bool, 6>{true, false, false, false, false, false}));
+  EXPECT_EQ(c.task("wall")->kind, TaskKind::force_rigid);
+  EXPECT_EQ(c.safety.safe_mode, SafeMode::zero_torque);
+  EXPECT_EQ(c.safety.torque_limit, 25);
+}
+
+TEST(Config, ErrorsNameTheLineAndTheKey) {
+  struct Case { std::string from, to, expect; };
+  const Case cases[] = {
+      {"rate_hz: 1000", "rate_hz: 0", "c.yaml:4: rt.rate_hz: must be in [1, 10000], got 0"},
+      {"rate_hz: 1000", "rate_hz: fast", "c.yaml:4: rt.rate_hz: not a valid number"},
+      {"  priority: 80", "  priorty: 80", "c.yaml:5: rt.priorty: unknown key"},
+      {"mode: sync", "mode: lockstep", "c.yaml:6: rt.mode: must be one of periodic, sync, got 'lockstep'"},
+      {"{address: 3, type: skin}", "{address: 2, type: skin}", "c.yaml:11: buses[0].boards[1].address: two boards at address 2"},
+      {"{address: 9, type: motor}", "{address: 15, type: motor}", "c.yaml:13: buses[0].boards[3].address: must be in [1, 14], got 15"},
+      {"{address: 9, type: motor}", "{address: 9, type: servo}", "buses[0].boards[3].type: must be one of skin, ft, motor"},
+      {"bus: vcan0, address: 5}", "bus: vcan0, address: 2}", "c.yaml:15: ft_sensors[0].address: board 2 on vcan0 is not of this type"},
+      {"bus: vcan0, address: 5}", "bus: can1, address: 5}", "ft_sensors[0].address: no bus 'can1'"},
+      {"addresses: [2, 3]", "addresses: [2, 4]", "skin[0].addresses[1]: no board 4 on bus vcan0"},
+      {"{name: neck, type: frame", "{name: circle, type: frame", "c.yaml:24: control.tasks[2].name: a second task named 'circle'"},
+      {"axes: [x, y]}", "axes: [x, rz]}", "control.tasks[3].axes[1]: this task has linear axes only"},
+      {"frame: r_hand, priority: 3}", "frame: r_hand, priority: 2}", "control.tasks[0].priority: a rigid force task needs the top priority alone"},
+      {"safe_mode: zero_torque", "safe_mode: off", "safety.safe_mode: must be one of gravity_damping, zero_torque"},
+      {"robot:\n  urdf: humanoid23.urdf\n", "robot:\n  floating_base: true\n", "c.yaml:2: robot.urdf: missing"},
+      {"  - interface: vcan0", "  - interface: a_very_long_interface0", "buses[0].interface: longer than an interface name can be"},
+      {"torque_limit: 25", "torque_limit: [1, 2]", "c.yaml:29: safety.torque_limit: expected a value"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = error_of(replace(kGood, c.from, c.to));
+    EXPECT_NE(e.find(c.expect), std::string::npos) << "got: " << e << "\nwanted: " << c.expect;
+  }
+  EXPECT_NE(error_of("robot: [1, 2").find("c.yaml:1"), std::string::npos);  // not YAML
+  EXPECT_NE(error_of("").find("empty configuration"), std::string::npos);
+  EXPECT_NE(error_of("- 1\n- 2\n").find("expected a map"), std::string::npos);
+}
+
+TEST(Config, MissingFilesAreNamed) {
+  try {
+    parse_config(kGood, "c.yaml", "/nonexistent", true);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.urdf: no such file: /nonexistent/humanoid23.urdf"), std::string::npos) << e.what();
+  }
+}
+
+TEST(References, OnlyValidOnesPass) {
+  const ControllerConfig c = parse_config(kGood, "c.yaml", ".", false);
+  auto ref = [](const char* task, TaskReference::Field f, std::initializer_list<double> v) {
+    TaskReference r;
+    std::snprintf(r.task, sizeof r.task, "%s", task);
+    r.field = f;
+    r.count = static_cast<std::uint8_t>(v.size());
+    std::copy(v.begin(), v.end(), r.values);
+    return r;
+  };
+  using F = TaskReference::Field;
+  EXPECT_FALSE(validate_reference(c, ref("circle", F::position, {0.1, 0.2, 0.3})));
+  EXPECT_FALSE(validate_reference(c, ref("neck", F::position, {0.05})));
+  EXPECT_FALSE(validate_reference(c, ref("wall", F::force, {10, 0, 0})));
+  EXPECT_FALSE(validate_reference(c, ref("neck", F::gains, {20, 8})));
+  EXPECT_FALSE(validate_reference(c, ref("com", F::enable, {0})));
+  EXPECT_EQ(*validate_reference(c, ref("elbow", F::position, {0})), "unknown task 'elbow'");
+  EXPECT_EQ(*validate_reference(c, ref("circle", F::position, {0.1, 0.2})), "'circle' takes 3 values, got 2");
+  EXPECT_EQ(*validate_reference(c, ref("circle", F::position, {0.1, std::nan(""), 0})), "value 1 is not finite");
+  EXPECT_EQ(*validate_reference(c, ref("circle", F::position, {0.1, 50, 0})), "value 1 = 50 is outside [-10, 10]");
+  EXPECT_EQ(*validate_reference(c, ref("wall", F::position, {0, 0, 0})), "'wall' is a force task: set its force");
+  EXPECT_EQ(*validate_reference(c, ref("circle", F::force, {0, 0, 0})), "'circle' is not a force task");
+  EXPECT_EQ(*validate_reference(c, ref("neck", F::gains, {-1, 5})), "value 0 = -1 is outside [0, 10000]");
+  EXPECT_EQ(*validate_reference(c, ref("com", F::enable, {0.5})), "enable takes 0 or 1");
+  TaskReference unterminated;
+  std::memset(unterminated.task, 'a', sizeof unterminated.task);
+  EXPECT_EQ(*validate_reference(c, unterminated), "task name not terminated");
+}

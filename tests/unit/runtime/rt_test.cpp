@@ -1,0 +1,138 @@
+// The real-time primitives: the SPSC queue and the latest-value exchange across two threads, the
+// histograms against a sorted oracle, the periodic clock's accounting; none allocates.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+#include <thread>
+
+#include "skinwbc/rt/periodic.hpp"
+#include "skinwbc/rt/spsc_queue.hpp"
+
+namespace {
+std::atomic<long> g_allocs{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocs;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace skinwbc::rt;
+
+TEST(SpscQueue, EveryItemArrivesOnceInOrderAcrossThreads) {
+  static SpscQueue<std::uint64_t, 1024> q;
+  constexpr std::uint64_t kItems = 2'000'000;
+  std::thread producer([] {
+    for (std::uint64_t i = 0; i < kItems;)
+      if (q.push(i)) ++i;
+  });
+  std::uint64_t expected = 0, v = 0;
+  while (expected < kItems)
+    if (q.pop(v)) {
+      ASSERT_EQ(v, expected);
+      ++expected;
+    }
+  producer.join();
+  EXPECT_FALSE(q.pop(v));
+}
+
+TEST(SpscQueue, AFullQueueRefusesAndCounts) {
+  SpscQueue<int, 4> q;
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(q.push(i));
+  EXPECT_FALSE(q.push(9));
+  EXPECT_EQ(q.dropped(), 1u);
+  int v = -1;
+  EXPECT_TRUE(q.pop(v));
+  EXPECT_EQ(v, 0);
+  EXPECT_TRUE(q.push(4));
+  EXPECT_EQ(q.size(), 4u);
+}
+
+struct Snapshot {
+  std::uint64_t seq;
+  std::uint64_t check[15];  // every word = seq: a torn read shows
+};
+
+TEST(Latest, TheReaderOnlySeesWholeAndNewerValues) {
+  static Latest<Snapshot> box;
+  std::atomic<bool> stop{false};
+  std::thread writer([&] {
+    Snapshot s{};
+    for (std::uint64_t i = 1; !stop.load(std::memory_order_relaxed); ++i) {
+      s.seq = i;
+      std::fill(std::begin(s.check), std::end(s.check), i);
+      box.write(s);
+    }
+  });
+  std::uint64_t last = 0, reads = 0;
+  Snapshot s{};
+  for (int k = 0; k < 2'000'000; ++k)
+    if (box.read(s)) {
+      for (auto c : s.check) ASSERT_EQ(c, s.seq);
+      ASSERT_GT(s.seq, last);
+      last = s.seq;
+      ++reads;
+    }
+  stop = true;
+  writer.join();
+  EXPECT_GT(reads, 10u);
+  EXPECT_FALSE(box.read(s) && s.seq <= last);
+}
+
+TEST(Histogram, QuantilesMatchASortedOracleToTheBin) {
+  std::mt19937 rng(1);
+  std::lognormal_distribution<double> L(3.0, 1.0);  // µs
+  Histogram h;
+  std::vector<std::int64_t> xs;
+  for (int i = 0; i < 20000; ++i) {
+    const auto ns = static_cast<std::int64_t>(L(rng) * 1000);
+    xs.push_back(ns);
+    h.add(ns);
+  }
+  std::sort(xs.begin(), xs.end());
+  for (double q : {0.0, 0.5, 0.9, 0.99}) {
+    const double oracle = static_cast<double>(xs[static_cast<std::size_t>(q * (xs.size() - 1))]) / 1000.0;
+    if (oracle < Histogram::kBins) EXPECT_NEAR(h.quantile_us(q), oracle, 1.0) << q;
+  }
+  EXPECT_EQ(h.min_ns(), xs.front());
+  EXPECT_EQ(h.max_ns(), xs.back());
+  EXPECT_EQ(h.count(), xs.size());
+  h.add(9'000'000'000);  // 9 s: the overflow bin reports the maximum
+  EXPECT_DOUBLE_EQ(h.quantile_us(1.0), 9e6);
+}
+
+TEST(PeriodicClock, CountsMissedPeriodsAndOverruns) {
+  LoopStats s;
+  PeriodicClock clock(1'000'000);  // 1 ms
+  const long before = g_allocs.load();
+  for (int k = 0; k < 50; ++k) {
+    const std::int64_t woke = clock.wait(s);
+    if (k == 20) {  // one cycle of ~3.5 ms: an overrun, and 2 or 3 whole periods lost
+      const std::int64_t until = now_ns() + 3'500'000;
+      while (now_ns() < until) {
+      }
+    }
+    clock.done(s, woke);
+  }
+  EXPECT_EQ(g_allocs.load() - before, 0);
+  EXPECT_EQ(s.cycles, 50u);
+  EXPECT_GE(s.overruns, 1u);
+  EXPECT_GE(s.missed, 2u);
+  EXPECT_EQ(s.wakeup.count(), 50u);
+}
+
+TEST(RtThread, UnpermittedSettingsGiveWarningsNotFailures) {
+  RtOptions o;
+  o.priority = 1;  // permitted or not, the call returns
+  o.cpu = 0;
+  o.lock_memory = false;  // a test process should not pin all its future memory
+  const auto warnings = configure_current_thread(o);
+  for (const auto& w : warnings) EXPECT_FALSE(w.empty());
+  std::printf("  %zu warning(s) here%s%s\n", warnings.size(), warnings.empty() ? "" : ": ", warnings.empty() ? "" : warnings[0].c_str());
+}
