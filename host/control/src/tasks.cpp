@@ -6,6 +6,15 @@
 namespace skinwbc::control {
 
 namespace {
+// The selected axes' indices; throws when none is.
+template <std::size_t N>
+int select_axes(const std::array<bool, N>& axes, std::array<int, N>& rows, const std::string& name) {
+  int n = 0;
+  for (std::size_t k = 0; k < N; ++k)
+    if (axes[k]) rows[static_cast<std::size_t>(n++)] = static_cast<int>(k);
+  if (n == 0) throw std::invalid_argument(name + ": no axis selected");
+  return n;
+}
 Vector3 log3(const Matrix3& R) {
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();
@@ -13,9 +22,7 @@ Vector3 log3(const Matrix3& R) {
 }  // namespace
 
 FrameTask::FrameTask(std::string name, const model::Model& m, int frame, std::array<bool, 6> axes) : Task(std::move(name)), frame_(frame) {
-  for (int k = 0; k < 6; ++k)
-    if (axes[static_cast<std::size_t>(k)]) rows_[static_cast<std::size_t>(n_++)] = k;
-  if (n_ == 0) throw std::invalid_argument(this->name() + ": no axis selected");
+  n_ = select_axes(axes, rows_, this->name());
   J.resize(n_, m.nv);
   drift.resize(n_);
   xdd.resize(n_);
@@ -46,9 +53,7 @@ void FrameTask::update(const model::Model& m, model::Data& d, const RobotState& 
 }
 
 ComTask::ComTask(std::string name, const model::Model& m, std::array<bool, 3> axes) : Task(std::move(name)) {
-  for (int k = 0; k < 3; ++k)
-    if (axes[static_cast<std::size_t>(k)]) rows_[static_cast<std::size_t>(n_++)] = k;
-  if (n_ == 0) throw std::invalid_argument(this->name() + ": no axis selected");
+  n_ = select_axes(axes, rows_, this->name());
   J.resize(n_, m.nv);
   drift.resize(n_);
   xdd.resize(n_);
@@ -86,9 +91,7 @@ void ComTask::update(const model::Model& m, model::Data& d, const RobotState& s)
 
 ForceTask::ForceTask(std::string name, const model::Model& m, int frame, Kind kind, std::array<bool, 3> axes)
     : Task(std::move(name)), frame_(frame), kind_(kind) {
-  for (int k = 0; k < 3; ++k)
-    if (axes[static_cast<std::size_t>(k)]) rows_[static_cast<std::size_t>(n_++)] = k;
-  if (n_ == 0) throw std::invalid_argument(this->name() + ": no axis selected");
+  n_ = select_axes(axes, rows_, this->name());
   J.resize(n_, m.nv);
   drift.resize(n_);
   xdd.resize(n_);

@@ -2,6 +2,8 @@
 // UF and WBCF on Table 5.3's task set.
 #include <gtest/gtest.h>
 
+#include "../count_allocations.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -10,16 +12,6 @@
 #include "skinwbc/control/experiments.hpp"
 #include "skinwbc/model/urdf.hpp"
 
-namespace {
-std::atomic<long> g_allocs{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocs;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace skinwbc;
 using namespace skinwbc::control;

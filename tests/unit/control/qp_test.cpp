@@ -2,6 +2,8 @@
 // the KKT conditions (problems of whole-body size); infeasibility is reported; no allocation.
 #include <gtest/gtest.h>
 
+#include "../count_allocations.hpp"
+
 #include <Eigen/Dense>
 #include <atomic>
 #include <cstdlib>
@@ -10,16 +12,6 @@
 
 #include "skinwbc/control/qp.hpp"
 
-namespace {
-std::atomic<long> g_allocs{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocs;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace skinwbc::control;
 using Qp = QpSolver<64, 128>;

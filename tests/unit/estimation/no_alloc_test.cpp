@@ -2,6 +2,8 @@
 // F/T compensation, contact detection and wrench estimation (both solvers).
 #include <gtest/gtest.h>
 
+#include "../count_allocations.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -12,16 +14,6 @@
 #include "skinwbc/estimation/skin_contacts.hpp"
 #include "skinwbc/model/urdf.hpp"
 
-namespace {
-std::atomic<long> g_allocs{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocs;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace skinwbc;
 using namespace skinwbc::estimation;

@@ -2,6 +2,8 @@
 // histograms against a sorted oracle, the periodic clock's accounting; none allocates.
 #include <gtest/gtest.h>
 
+#include "../count_allocations.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
@@ -12,16 +14,6 @@
 #include "skinwbc/rt/periodic.hpp"
 #include "skinwbc/rt/spsc_queue.hpp"
 
-namespace {
-std::atomic<long> g_allocs{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocs;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace skinwbc::rt;
 
