@@ -64,7 +64,9 @@ TEST(Latest, TheReaderOnlySeesWholeAndNewerValues) {
   });
   std::uint64_t last = 0, reads = 0;
   Snapshot s{};
-  for (int k = 0; k < 2'000'000; ++k)
+  // Until 10 000 values were seen (the writer may start late on a loaded machine), at most 20 s.
+  const std::int64_t deadline = now_ns() + 20'000'000'000;
+  while (reads < 10000 && now_ns() < deadline)
     if (box.read(s)) {
       for (auto c : s.check) ASSERT_EQ(c, s.seq);
       ASSERT_GT(s.seq, last);
@@ -73,7 +75,7 @@ TEST(Latest, TheReaderOnlySeesWholeAndNewerValues) {
     }
   stop = true;
   writer.join();
-  EXPECT_GT(reads, 10u);
+  EXPECT_EQ(reads, 10000u);
   EXPECT_FALSE(box.read(s) && s.seq <= last);
 }
 
