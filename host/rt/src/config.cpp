@@ -177,13 +177,17 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
     if (!fts.IsSequence()) p.fail(fts, "ft_sensors", "expected a list");
     for (std::size_t i = 0; i < fts.size(); ++i) {
       const std::string w = at("ft_sensors", i);
-      p.keys(fts[i], w, {"name", "frame", "bus", "address"}, {"name", "frame", "bus", "address"});
+      p.keys(fts[i], w, {"name", "frame", "bus", "address", "full_scale"}, {"name", "frame", "bus", "address"});
       FtSensorConfig f;
       f.name = p.text(fts[i]["name"], w + ".name");
       f.frame = p.text(fts[i]["frame"], w + ".frame");
       f.bus = p.text(fts[i]["bus"], w + ".bus");
       f.address = static_cast<std::uint8_t>(p.integer(fts[i]["address"], w + ".address", 1, 14));
       board(fts[i]["address"], w + ".address", f.bus, f.address, BoardKind::ft);
+      if (const YAML::Node fs = fts[i]["full_scale"]) {
+        if (!fs.IsSequence() || fs.size() != 6) p.fail(fs, w + ".full_scale", "expected 6 numbers: Fx Fy Fz (N) Tx Ty Tz (N m)");
+        for (std::size_t k = 0; k < 6; ++k) f.full_scale[k] = p.number(fs[k], at(w + ".full_scale", k), 0.1, 6553.5);
+      }
       c.ft_sensors.push_back(f);
     }
   }

@@ -147,6 +147,54 @@ TEST(Tsid, EqualsTheDirectLexicographicLeastSquaresSolve) {
   }
 }
 
+TEST(UnifiedFramework, EqualsEachTaskSolvedAloneThenProjectedDirectly) {
+  // (5.16) by explicit least squares: q̈_i = argmin-norm |J_i q̈ - r_i| (SVD), projected onto the
+  // null space of the stacked higher tasks (an explicit orthonormal basis), summed; posture last.
+  const auto& m = humanoid();
+  model::Data d(m);
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> U(-1, 1);
+  FrameTask a("r_hand", m, m.frame_id("r_hand")), b("l_hand", m, m.frame_id("l_hand"));
+  ComTask c("com", m, {true, true, false});
+  PostureTask p(m);
+  TaskSet tasks;
+  tasks.add(a, 3);
+  tasks.add(b, 2);
+  tasks.add(c, 1);
+  tasks.set_posture(p);
+  UnifiedFramework uf;
+  uf.damping = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    model::VectorX q = m.neutral(), v(m.nv);
+    for (int i = 0; i < m.nv; ++i) q[i] = 0.8 * U(rng), v[i] = U(rng), p.q_r[i] = U(rng);
+    a.set_reference(Vector3(U(rng), U(rng), U(rng)));
+    b.set_reference(Vector3(U(rng), U(rng), U(rng)));
+    const RobotState s{q, v};
+    uf.solve(m, d, s, tasks);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(m.nv);
+    Eigen::MatrixXd stacked(0, m.nv);
+    auto null_basis = [&](const Eigen::MatrixXd& A) {
+      if (A.rows() == 0) return Eigen::MatrixXd(Eigen::MatrixXd::Identity(m.nv, m.nv));
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+      svd.setThreshold(1e-6);
+      return Eigen::MatrixXd(svd.matrixV().rightCols(m.nv - svd.rank()));
+    };
+    for (auto& L : tasks.levels()) {
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(L.J), Eigen::ComputeFullU | Eigen::ComputeFullV);
+      svd.setThreshold(1e-6);
+      const Eigen::VectorXd alone = svd.solve(Eigen::VectorXd(L.xdd - L.drift));
+      const Eigen::MatrixXd Z = null_basis(stacked);
+      x += Z * Z.transpose() * alone;
+      Eigen::MatrixXd grown(stacked.rows() + L.J.rows(), m.nv);
+      grown << stacked, Eigen::MatrixXd(L.J);
+      stacked = grown;
+    }
+    const Eigen::MatrixXd Z = null_basis(stacked);
+    x += Z * Z.transpose() * Eigen::VectorXd(p.desired(s));
+    EXPECT_LT((Eigen::VectorXd(uf.qdd()) - x).norm(), 1e-8 * (1 + x.norm()));
+  }
+}
+
 TEST(MinJerkFilter, MatchesTheTriplePoleClosedForm) {
   const double T = 1.0, dt = 1e-3, p = 5.35 / T;
   MinJerkFilter<1> f(T, dt);

@@ -34,6 +34,7 @@ struct BusConfig {
 struct FtSensorConfig {
   std::string name, frame, bus;
   std::uint8_t address = 0;
+  std::array<double, 6> full_scale = {100, 100, 100, 100, 100, 100};  // N, N m: the board's Q15 full scale
 };
 struct SkinPatchConfig {
   std::string name, frame, taxels, bus;  // taxels: a taxel file, resolved against the config's folder
