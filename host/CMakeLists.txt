@@ -15,6 +15,8 @@ add_subdirectory(apps/candump)
 add_subdirectory(apps/boards)
 add_subdirectory(apps/flash)
 add_subdirectory(apps/rt_probe)
+add_subdirectory(apps/motor_sim)
+add_subdirectory(apps/controller)
 
 # Umbrella target for downstream projects: find_package(skinwbc) + skinwbc::host.
 add_library(skinwbc_host INTERFACE)

@@ -44,6 +44,16 @@ if(LINUX_UML)
   set(boot4_lossy "boot4=env SKINWBC_CAN_RX_DROP=0.05 ${boot} --flash \$SKINWBC_BENCH_LOGS/b4.flash --address 4 -- --address 4 --serial 4")
   add_test(NAME hil_flash_lossy_bus COMMAND ${bench} --start ${boot4_lossy} -- ${s}/scenario-flash-lossy.sh)
   add_test(NAME hil_flash_parallel COMMAND ${bench} --start ${boot4} --start ${boot5} --start ${boot6} -- ${s}/scenario-flash-parallel.sh)
+  # The host controller over CAN with the simulated motor boards (lock step, the controller the SYNC master).
+  set(motor "motor=${B}/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 50 --arms-forward")
+  set(controller "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-bench.yaml")
+  add_test(NAME hil_controller_holds_and_watchdog COMMAND ${bench} --start ${motor} --start ${controller} -- ${s}/scenario-controller.sh)
+  add_test(NAME hil_controller_ft_safe_mode
+           COMMAND ${bench} --start ${motor} --start "${ft} --lock-step"
+                   --start "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-ft-bench.yaml"
+                   -- ${s}/scenario-controller-ft.sh)
+  set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode PROPERTIES LABELS "runtime;hil" TIMEOUT 200
+                       RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")
   set_tests_properties(hil_flash_upgrade hil_flash_bad_images hil_flash_power_loss hil_flash_lossy_bus hil_flash_parallel
                        PROPERTIES LABELS "flash;hil" TIMEOUT 450 RUN_SERIAL TRUE
                        ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_POWEROFF=$<TARGET_FILE:skinwbc-uml-poweroff>")

@@ -13,6 +13,8 @@
 
 namespace skinwbc::rt {
 
+inline constexpr std::int64_t kNever = INT64_MIN;  // a time that never was
+
 struct RtOptions {
   int priority = 80;         // SCHED_FIFO 1..99; 0: leave the scheduler alone
   int cpu = -1;              // pin to this CPU; -1: no affinity

@@ -12,10 +12,11 @@
 #include "skinwbc/proto/assemble.hpp"
 #include "skinwbc/proto/can_frame.hpp"
 #include "skinwbc/rt/config.hpp"
+#include "skinwbc/rt/periodic.hpp"
 
 namespace skinwbc::rt {
 
-inline constexpr std::int64_t kNever = INT64_MIN;
+
 
 class SensorHub {
  public:

@@ -1,0 +1,139 @@
+// skinwbc-motor-sim: a minimal stand-in for the robot's motor boards until the MuJoCo plant lands.
+// Each board drives 3 joints (in the model's joint order, boards by address); commanded torques
+// (TorqueCommand) are integrated with our dynamics (fixed base); joint states go out after every
+// SYNC (lock step) or at --free-run-hz. A board whose commands stop for --watchdog-ms zeroes its
+// torques and flags a fault until commands return.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+
+#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/control/simulator.hpp"
+#include "skinwbc/io/can_bus.hpp"
+#include "skinwbc/model/urdf.hpp"
+#include "skinwbc/proto/codec.hpp"
+#include "skinwbc/rt/periodic.hpp"
+
+using namespace skinwbc;
+
+namespace {
+volatile std::sig_atomic_t g_stop = 0;
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"Simulated motor boards on CAN: torque commands in, joint states out, with a torque watchdog."};
+  std::string can = "vcan0", urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
+  std::vector<int> addresses;
+  double watchdog_ms = 50, free_hz = 0;
+  std::vector<double> q0;
+  app.add_option("--can", can)->capture_default_str();
+  app.add_option("--urdf", urdf)->capture_default_str()->check(CLI::ExistingFile);
+  app.add_option("--addresses", addresses, "motor board addresses, 3 joints each in model order")->required()->delimiter(',')->check(CLI::Range(1, 14));
+  app.add_option("--watchdog-ms", watchdog_ms, "zero a board's torque when its commands stop this long")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--free-run-hz", free_hz, "send states at this rate instead of on SYNC (0: lock step)")->capture_default_str();
+  app.add_option("--q0", q0, "initial joint positions (rad), model order")->delimiter(',');
+  bool arms_forward = false;
+  app.add_flag("--arms-forward", arms_forward, "start in Table 5.3's posture (arms forward and bent: gravity loads them)");
+  CLI11_PARSE(app, argc, argv);
+  std::signal(SIGTERM, [](int) { g_stop = 1; });
+  std::signal(SIGINT, [](int) { g_stop = 1; });
+  try {
+    const model::Model m = model::model_from_urdf_file(urdf);
+    if (static_cast<int>(addresses.size()) * 3 < m.nv)
+      throw std::runtime_error(std::to_string(addresses.size()) + " boards drive " + std::to_string(3 * addresses.size()) + " joints; the model has " + std::to_string(m.nv));
+    control::Simulator sim(m, 1e-4);
+    model::VectorX q = arms_forward ? control::table53_posture(m) : m.neutral();
+    if (!q0.empty()) {
+      if (static_cast<int>(q0.size()) != m.nq) throw std::runtime_error("--q0 needs " + std::to_string(m.nq) + " values");
+      for (int i = 0; i < m.nq; ++i) q[i] = q0[static_cast<std::size_t>(i)];
+    }
+    sim.reset(q, model::VectorX::Zero(m.nv));
+    const model::VectorX q_start = q;
+    io::CanBus bus(can);
+    const std::size_t nb = addresses.size();
+    model::VectorX tau_cmd = model::VectorX::Zero(m.nv), tau = tau_cmd;
+    std::vector<std::int64_t> last_cmd(nb, rt::kNever);
+    std::vector<bool> tripped(nb, true);
+    std::uint32_t cycle = 0;
+    std::int64_t next_free = rt::now_ns(), last_status = rt::now_ns();
+    std::uint64_t steps = 0, commands = 0;
+    std::fprintf(stderr, "motor-sim: %zu boards, %d joints, watchdog %.0f ms, %s\n", nb, m.nv, watchdog_ms,
+                 free_hz > 0 ? "free-running" : "lock step on SYNC");
+    // The watchdog runs on wall time, SYNC or not (a dead host stops the SYNCs too).
+    auto check_watchdog = [&] {
+      const std::int64_t now = rt::now_ns();
+      for (std::size_t b = 0; b < nb; ++b) {
+        const bool dead = last_cmd[b] == rt::kNever || now - last_cmd[b] > static_cast<std::int64_t>(watchdog_ms * 1e6);
+        if (dead && !tripped[b]) std::printf("motor-sim: board %d watchdog: torque zeroed\n", addresses[b]), std::fflush(stdout);
+        if (!dead && tripped[b]) std::printf("motor-sim: board %d commands resumed\n", addresses[b]), std::fflush(stdout);
+        tripped[b] = dead;
+        for (int j = 0; j < 3; ++j) {
+          const int k = static_cast<int>(3 * b) + j;
+          if (k < m.nv) tau[k] = dead ? 0.0 : tau_cmd[k];
+        }
+      }
+    };
+    auto step_and_send = [&](std::uint32_t cyc) {
+      check_watchdog();
+      sim.advance(tau, 1e-3);
+      ++steps;
+      for (std::size_t b = 0; b < nb; ++b) {
+        proto::JointPosition p;
+        proto::JointVelocity v;
+        proto::JointTorque t;
+        p.cycle = v.cycle = t.cycle = static_cast<std::uint8_t>(cyc);
+        for (int j = 0; j < 3; ++j) {
+          const int k = static_cast<int>(3 * b) + j;
+          if (k >= m.nv) continue;
+          const auto sat = [](double x) { return static_cast<std::int16_t>(std::clamp(std::lround(x), -32767L, 32767L)); };
+          p.value[static_cast<std::size_t>(j)] = sat(sim.q()[k] / 1e-4);
+          v.value[static_cast<std::size_t>(j)] = sat(sim.v()[k] / 1e-3);
+          t.value[static_cast<std::size_t>(j)] = sat(tau[k] / 1e-2);
+          p.valid_mask = v.valid_mask = t.valid_mask = static_cast<std::uint8_t>(p.valid_mask | (1u << j));
+        }
+        p.fault = v.fault = t.fault = tripped[b];
+        const auto addr = static_cast<std::uint8_t>(addresses[b]);
+        bus.send(*proto::encode(p, addr));
+        bus.send(*proto::encode(v, addr));
+        bus.send(*proto::encode(t, addr));
+      }
+    };
+    proto::CanFrame f;
+    while (!g_stop) {
+      const std::int64_t now = rt::now_ns();
+      if (free_hz > 0 && now >= next_free) {
+        step_and_send(++cycle);
+        next_free += static_cast<std::int64_t>(1e9 / free_hz);
+      }
+      if (now - last_status > 1'000'000'000) {
+        std::printf("motor-sim: t=%.3f s, max |q - q0| = %.2f deg, %llu commands\n", sim.time(),
+                    (sim.q() - q_start).cwiseAbs().maxCoeff() * 180 / M_PI, static_cast<unsigned long long>(commands));
+        std::fflush(stdout);
+        last_status = now;
+      }
+      check_watchdog();
+      if (!bus.wait(1000)) continue;
+      while (bus.receive(f)) {
+        proto::dispatch(f, [&](const auto& d) {
+          using M = std::remove_cvref_t<decltype(d.msg)>;
+          if constexpr (std::is_same_v<M, proto::TorqueCommand>) {
+            for (std::size_t b = 0; b < nb; ++b)
+              if (d.dst == addresses[b]) {
+                for (int j = 0; j < 3; ++j)
+                  if (static_cast<int>(3 * b) + j < m.nv) tau_cmd[static_cast<int>(3 * b) + j] = d.msg.torque[static_cast<std::size_t>(j)] * 1e-2;
+                last_cmd[b] = rt::now_ns();
+                ++commands;
+              }
+          } else if constexpr (std::is_same_v<M, proto::Sync>) {
+            if (free_hz <= 0) step_and_send(d.msg.cycle);
+          }
+        });
+      }
+    }
+    std::printf("motor-sim: %llu steps, %llu commands\n", static_cast<unsigned long long>(steps), static_cast<unsigned long long>(commands));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skinwbc-motor-sim: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,31 @@
+# The HIL bench's controller: the 23-DoF humanoid, base fixed, its 8 simulated motor boards
+# (skinwbc-motor-sim, 3 joints each) on vcan0; the controller is the SYNC master.
+robot:
+  urdf: ../../host/model/robots/humanoid23.urdf
+rt:
+  rate_hz: 1000
+  priority: 0
+  lock_memory: false
+  mode: sync
+buses:
+  - interface: vcan0
+    boards:
+      - {address: 6, type: motor}
+      - {address: 7, type: motor}
+      - {address: 8, type: motor}
+      - {address: 9, type: motor}
+      - {address: 10, type: motor}
+      - {address: 11, type: motor}
+      - {address: 12, type: motor}
+      - {address: 13, type: motor}
+control:
+  solver: tsid
+  posture: {kp: 100, kd: 20}
+  tasks:
+    - {name: r_hand, type: frame, frame: r_hand, priority: 2, axes: [x, y, z], kp: 100, kd: 20}
+    - {name: l_hand, type: frame, frame: l_hand, priority: 1, axes: [x, y, z], kp: 100, kd: 20}
+safety:
+  stale_board_ms: 200   # wall time; UML runs the lock step at ~100 Hz, with pauses
+  safe_mode: gravity_damping
+  torque_limit: 60
+  torque_rate_limit: 20000
