@@ -53,6 +53,10 @@ endforeach()
 # --- runtime ----------------------------------------------------------------------------------------
 skinwbc_gtest(test_rt runtime unit/runtime/rt_test.cpp)
 target_link_libraries(test_rt PRIVATE skinwbc_rt)
+skinwbc_gtest(test_controller_loop runtime unit/runtime/controller_loop_test.cpp)
+target_link_libraries(test_controller_loop PRIVATE skinwbc_control skinwbc_rt)
+target_include_directories(test_controller_loop PRIVATE ${PROJECT_SOURCE_DIR}/host/apps/controller)
+target_compile_definitions(test_controller_loop PRIVATE SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil")
 skinwbc_gtest(test_config runtime unit/runtime/config_test.cpp unit/runtime/safety_test.cpp unit/runtime/sensor_hub_test.cpp)
 target_link_libraries(test_config PRIVATE skinwbc_rt)
 
