@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
     while (!g_stop && (seconds <= 0 || rt::now_ns() - t0 < static_cast<std::int64_t>(seconds * 1e9))) {
       // Read: in lock step, SYNC then the motor boards' answers for this cycle (or 5 periods).
       std::int64_t woke;
-      if (lock_step) {
-        woke = rt::now_ns();
+      if (lock_step) {  // paced at the rate too: a SYNC per period, never faster
+        woke = clock.wait(stats);
         ++cycle;
         for (auto& b : buses) b->send(*proto::encode(proto::Sync{cycle}, proto::kHostAddress));
         const std::int64_t deadline = woke + 5 * ro.period_ns;
@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
       }
       // Write.
       for (std::size_t i = 0; i < loop.frames().size(); ++i) buses[static_cast<std::size_t>(loop.bus_of(i))]->send(loop.frames()[i]);
-      if (!lock_step) clock.done(stats, woke);
+      clock.done(stats, woke);
       if (rt::now_ns() - last_status > 1'000'000'000) {  // the DDS side will take this over
         std::printf("controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us compute median %.1f us limited=%llu non-finite=%llu\n",
                     (rt::now_ns() - t0) / 1e9, loop.state() == rt::LoopState::safe ? "SAFE" : "normal", cycle ? cycle : static_cast<std::uint32_t>(stats.cycles),
