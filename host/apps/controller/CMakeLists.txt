@@ -1,3 +1,4 @@
 add_executable(skinwbc-controller main.cpp)
-target_link_libraries(skinwbc-controller PRIVATE skinwbc_control skinwbc_io skinwbc_rt CLI11::CLI11)
+find_package(Threads REQUIRED)
+target_link_libraries(skinwbc-controller PRIVATE skinwbc_control skinwbc_io skinwbc_rt CLI11::CLI11 Threads::Threads)
 install(TARGETS skinwbc-controller)

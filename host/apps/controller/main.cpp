@@ -7,16 +7,32 @@
 // (docs/runtime.md). Stale inputs switch to the configured safe mode within the cycle; it resumes
 // by itself when they return.
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <csignal>
+#include <thread>
 
 #include "controller_loop.hpp"
 #include "skinwbc/io/can_bus.hpp"
+#include "skinwbc/rt/spsc_queue.hpp"
 
 using namespace skinwbc;
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
-}
+
+// What the loop hands to the reporting thread: it never prints itself (no I/O in the loop).
+struct StateChange {
+  rt::LoopState state;
+  std::uint32_t stale_mask;
+  double t_s;
+};
+struct Status {
+  double t_s = 0, wakeup_median_us = 0, compute_median_us = 0;
+  rt::LoopState state = rt::LoopState::safe;
+  std::uint32_t cycles = 0;
+  std::uint64_t limited = 0, non_finite = 0;
+};
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"The host controller: CAN in, task-space torque control, CAN out (see docs/runtime.md)."};
@@ -57,6 +73,26 @@ int main(int argc, char** argv) {
     std::printf("controller: %d DoF, %zu tasks, %s at %.0f Hz, %s\n", m.nv, cfg.tasks.size(), loop.controller().solver->name(), cfg.rt.rate_hz,
                 lock_step ? "lock step (SYNC master)" : "periodic");
     std::fflush(stdout);
+    // The reporting thread (the DDS side will take this over).
+    rt::SpscQueue<StateChange, 64> changes;
+    rt::Latest<Status> status;
+    std::atomic<bool> done{false};
+    std::thread reporter([&] {
+      StateChange c;
+      Status st;
+      while (!done.load(std::memory_order_relaxed)) {
+        while (changes.pop(c))
+          std::printf("controller: state %s (stale mask 0x%x) at %.3f s\n", c.state == rt::LoopState::safe ? "SAFE" : "normal", c.stale_mask, c.t_s);
+        if (status.read(st))
+          std::printf("controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us compute median %.1f us limited=%llu non-finite=%llu\n",
+                      st.t_s, st.state == rt::LoopState::safe ? "SAFE" : "normal", st.cycles, st.wakeup_median_us, st.compute_median_us,
+                      static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite));
+        std::fflush(stdout);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      while (changes.pop(c))
+        std::printf("controller: state %s (stale mask 0x%x) at %.3f s\n", c.state == rt::LoopState::safe ? "SAFE" : "normal", c.stale_mask, c.t_s);
+    });
     proto::CanFrame f;
     while (!g_stop && (seconds <= 0 || rt::now_ns() - t0 < static_cast<std::int64_t>(seconds * 1e9))) {
       // Read: in lock step, SYNC then the motor boards' answers for this cycle (or 5 periods).
@@ -82,23 +118,18 @@ int main(int argc, char** argv) {
       }
       // Check and control.
       loop.step(rt::now_ns());
-      if (loop.changed()) {
-        std::printf("controller: state %s (stale mask 0x%x) at %.3f s\n", loop.state() == rt::LoopState::safe ? "SAFE" : "normal", loop.stale_mask(),
-                    (rt::now_ns() - t0) / 1e9);
-        std::fflush(stdout);
-      }
+      if (loop.changed()) changes.push({loop.state(), loop.stale_mask(), (rt::now_ns() - t0) / 1e9});
       // Write.
       for (std::size_t i = 0; i < loop.frames().size(); ++i) buses[static_cast<std::size_t>(loop.bus_of(i))]->send(loop.frames()[i]);
       clock.done(stats, woke);
-      if (rt::now_ns() - last_status > 1'000'000'000) {  // the DDS side will take this over
-        std::printf("controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us compute median %.1f us limited=%llu non-finite=%llu\n",
-                    (rt::now_ns() - t0) / 1e9, loop.state() == rt::LoopState::safe ? "SAFE" : "normal", cycle ? cycle : static_cast<std::uint32_t>(stats.cycles),
-                    stats.wakeup.quantile_us(0.5), stats.compute.quantile_us(0.5), static_cast<unsigned long long>(loop.limited()),
-                    static_cast<unsigned long long>(loop.non_finite()));
-        std::fflush(stdout);
+      if (rt::now_ns() - last_status > 1'000'000'000) {  // once a second
+        status.write({(rt::now_ns() - t0) / 1e9, stats.wakeup.quantile_us(0.5), stats.compute.quantile_us(0.5), loop.state(),
+                      cycle ? cycle : static_cast<std::uint32_t>(stats.cycles), loop.limited(), loop.non_finite()});
         last_status = rt::now_ns();
       }
     }
+    done = true;
+    reporter.join();
     std::printf("controller: stopped after %u cycles\n", cycle ? cycle : static_cast<std::uint32_t>(stats.cycles));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-controller: %s\n", e.what());
