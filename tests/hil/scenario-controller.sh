@@ -15,10 +15,15 @@ after=$(awk '/state normal/ {on = 1} on' "$L/controller.log")
 check "it stayed there" "! grep -q 'state SAFE' <<<\"\$after\""
 dev=$(grep -o 'max |q - q0| = [0-9.]*' "$L/motor.log" | tail -n 1 | awk '{print $NF}')
 check "the robot holds its posture (max joint deviation ${dev:-?} deg < 3)" "awk -v d='${dev:-99}' 'BEGIN { exit !(d < 3) }'"
-before=$(grep -c 'watchdog: torque zeroed' "$L/motor.log")
+# State, not counts: a VM pause can trip a watchdog (and resume it) while the controller runs.
+last_events() {
+  for b in 6 7 8 9 10 11 12 13; do grep -E "board $b (watchdog|commands)" "$L/motor.log" | tail -n 1; done
+}
+for _ in $(seq 20); do [ "$(last_events | grep -c resumed)" -eq 8 ] && break; sleep 0.1; done
+check "all 8 boards are driven by the controller" "[ \"\$(last_events | grep -c resumed)\" -eq 8 ]"
 kill -9 "$(cat "$L/controller.pid")"
 sleep 1
-zeroed=$(($(grep -c 'watchdog: torque zeroed' "$L/motor.log") - before))
+zeroed=$(last_events | grep -c zeroed)
 check "killing the controller zeroes the torque on all 8 boards ($zeroed)" "[ '$zeroed' -eq 8 ]"
 [ $fail -eq 0 ] && echo "passed" || echo "failed"
 exit $fail

@@ -27,7 +27,7 @@ struct StateChange {
   double t_s;
 };
 struct Status {
-  double t_s = 0, wakeup_median_us = 0, compute_median_us = 0;
+  double t_s = 0, wakeup_median_us = 0, read_median_us = 0, compute_median_us = 0;
   rt::LoopState state = rt::LoopState::safe;
   std::uint32_t cycles = 0;
   std::uint64_t limited = 0, non_finite = 0;
@@ -84,8 +84,9 @@ int main(int argc, char** argv) {
         while (changes.pop(c))
           std::printf("controller: state %s (stale mask 0x%x) at %.3f s\n", c.state == rt::LoopState::safe ? "SAFE" : "normal", c.stale_mask, c.t_s);
         if (status.read(st))
-          std::printf("controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us compute median %.1f us limited=%llu non-finite=%llu\n",
-                      st.t_s, st.state == rt::LoopState::safe ? "SAFE" : "normal", st.cycles, st.wakeup_median_us, st.compute_median_us,
+          std::printf("controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us read median %.1f us compute median %.1f us limited=%llu non-finite=%llu\n",
+                      st.t_s, st.state == rt::LoopState::safe ? "SAFE" : "normal", st.cycles, st.wakeup_median_us, st.read_median_us,
+                      st.compute_median_us,
                       static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite));
         std::fflush(stdout);
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -117,13 +118,15 @@ int main(int argc, char** argv) {
           while (buses[b]->receive(f)) hub.on_frame(static_cast<int>(b), f, woke);
       }
       // Check and control.
-      loop.step(rt::now_ns());
+      const std::int64_t read_done = rt::now_ns();
+      stats.read.add(read_done - woke);
+      loop.step(read_done);
       if (loop.changed()) changes.push({loop.state(), loop.stale_mask(), (rt::now_ns() - t0) / 1e9});
       // Write.
       for (std::size_t i = 0; i < loop.frames().size(); ++i) buses[static_cast<std::size_t>(loop.bus_of(i))]->send(loop.frames()[i]);
-      clock.done(stats, woke);
+      clock.done(stats, woke, read_done);
       if (rt::now_ns() - last_status > 1'000'000'000) {  // once a second
-        status.write({(rt::now_ns() - t0) / 1e9, stats.wakeup.quantile_us(0.5), stats.compute.quantile_us(0.5), loop.state(),
+        status.write({(rt::now_ns() - t0) / 1e9, stats.wakeup.quantile_us(0.5), stats.read.quantile_us(0.5), stats.compute.quantile_us(0.5), loop.state(),
                       cycle ? cycle : static_cast<std::uint32_t>(stats.cycles), loop.limited(), loop.non_finite()});
         last_status = rt::now_ns();
       }

@@ -230,8 +230,15 @@ int main(int argc, char** argv) {
       std::set<int> waiting;
       for (auto& t : targets)
         if (t.result.empty()) waiting.insert(t.addr);
-      const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+      // BootReboot is not acknowledged (the board is gone): a board not back in its app after
+      // 1.5 s gets it again (a lost frame leaves it waiting in its bootloader; the app ignores it).
+      const auto deadline = Clock::now() + std::chrono::milliseconds(3 * timeout_ms);
+      auto rebooted = Clock::now();
       while (!waiting.empty() && Clock::now() < deadline) {
+        if (Clock::now() - rebooted > std::chrono::milliseconds(1500)) {
+          for (const int a : waiting) bus.send(*proto::encode(proto::BootReboot{}, proto::kHostAddress, static_cast<std::uint8_t>(a)));
+          rebooted = Clock::now();
+        }
         bus.send(*proto::encode(proto::Ping{}, proto::kHostAddress, proto::kBroadcastAddress));
         listen(bus, 200, [&](const proto::CanFrame& f) {
           if (const auto r = proto::decode<proto::PingReply>(f); r && waiting.count(r->src))

@@ -92,13 +92,27 @@ TEST(Histogram, QuantilesMatchASortedOracleToTheBin) {
   std::sort(xs.begin(), xs.end());
   for (double q : {0.0, 0.5, 0.9, 0.99}) {
     const double oracle = static_cast<double>(xs[static_cast<std::size_t>(q * (xs.size() - 1))]) / 1000.0;
-    if (oracle < Histogram::kBins) EXPECT_NEAR(h.quantile_us(q), oracle, 1.0) << q;
+    if (oracle < Histogram::kFine) EXPECT_NEAR(h.quantile_us(q), oracle, 1.0) << q;
   }
   EXPECT_EQ(h.min_ns(), xs.front());
   EXPECT_EQ(h.max_ns(), xs.back());
   EXPECT_EQ(h.count(), xs.size());
   h.add(9'000'000'000);  // 9 s: the overflow bin reports the maximum
   EXPECT_DOUBLE_EQ(h.quantile_us(1.0), 9e6);
+}
+
+TEST(Histogram, MillisecondBinsAbove5ms) {
+  // A loop that runs late (UML under load): medians of 8.3 ms and 47.9 ms must read as such, not as
+  // the overflow maximum.
+  Histogram h;
+  for (int i = 0; i < 99; ++i) h.add(8'300'000);
+  h.add(900'000'000);
+  EXPECT_NEAR(h.quantile_us(0.5), 8300.0, 500.0);
+  Histogram g;
+  for (int i = 0; i < 10; ++i) g.add(47'900'000 + i * 10'000);
+  EXPECT_NEAR(g.quantile_us(0.5), 47900.0, 500.0);
+  g.add(4'999'999);  // the last fine bin
+  EXPECT_DOUBLE_EQ(g.quantile_us(0.0), 4999.5);
 }
 
 TEST(PeriodicClock, CountsMissedPeriodsAndOverruns) {

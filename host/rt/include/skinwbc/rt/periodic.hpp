@@ -50,12 +50,13 @@ class PeriodicClock {
     }
     return woke;
   }
-  // Records the compute time of a cycle that woke at `woke`.
-  void done(LoopStats& s, std::int64_t woke) {
-    const std::int64_t c = now_ns() - woke;
-    s.compute.add(c);
+  // Records the compute time of a cycle that woke at `woke` and began computing at `start` (after
+  // its read); an overrun is a cycle longer than the period.
+  void done(LoopStats& s, std::int64_t woke, std::int64_t start = -1) {
+    const std::int64_t t = now_ns();
+    s.compute.add(t - (start < 0 ? woke : start));
     ++s.cycles;
-    if (c > period_) ++s.overruns;
+    if (t - woke > period_) ++s.overruns;
   }
   std::int64_t period_ns() const { return period_; }
 
