@@ -17,6 +17,7 @@ add_subdirectory(apps/flash)
 add_subdirectory(apps/rt_probe)
 add_subdirectory(apps/motor_sim)
 add_subdirectory(apps/controller)
+add_subdirectory(apps/monitor)
 
 # Umbrella target for downstream projects: find_package(skinwbc) + skinwbc::host.
 add_library(skinwbc_host INTERFACE)

@@ -52,7 +52,20 @@ if(LINUX_UML)
            COMMAND ${bench} --start ${motor} --start "${ft} --lock-step"
                    --start "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-ft-bench.yaml"
                    -- ${s}/scenario-controller-ft.sh)
-  set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode PROPERTIES LABELS "runtime;hil" TIMEOUT 200
+  # The whole robot with DDS: skin and F/T boards, motors, the controller publishing; the monitor
+  # must see every topic, a bad reference must be rejected. In lock step, and free-running (the
+  # boards at their own rates, the motors at 200 Hz, the controller periodic at 100 Hz).
+  set(full "${B}/host/apps/controller/skinwbc-controller ${s}/controller-full.yaml")
+  set(skin_dds "skin=${B}/boards/posix/skinwbc-skin-board --address 2 --serial 100 --triangles 0x0003 --stimulus ${s}/controller-dds-skin")
+  set(ft_dds "ft=${B}/boards/posix/skinwbc-ft-board --address 5 --serial 200 --stimulus ${s}/controller-dds-ft")
+  add_test(NAME hil_controller_dds_lock_step
+           COMMAND ${bench} --start ${motor} --start "${ft_dds}.txt --lock-step" --start "${skin_dds}.txt --lock-step"
+                   --start "controller=${full}" -- ${s}/scenario-controller-dds.sh)
+  add_test(NAME hil_controller_dds_free_running
+           COMMAND ${bench} --start "${motor} --free-run-hz 1000" --start "${ft_dds}-free.txt" --start "${skin_dds}-free.txt"
+                   --start "controller=${full} --mode periodic --rate-hz 100" -- ${s}/scenario-controller-dds.sh)
+  set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode hil_controller_dds_lock_step
+                       hil_controller_dds_free_running PROPERTIES LABELS "runtime;hil" TIMEOUT 200
                        RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")
   set_tests_properties(hil_flash_upgrade hil_flash_bad_images hil_flash_power_loss hil_flash_lossy_bus hil_flash_parallel
                        PROPERTIES LABELS "flash;hil" TIMEOUT 450 RUN_SERIAL TRUE

@@ -1,11 +1,16 @@
-// The controller's cycle without the I/O: check -> control -> torque frames, on the SensorHub
-// that the read stage filled. All buffers are sized at construction: a cycle allocates nothing
-// (tests/unit/runtime/controller_loop_test.cpp counts it).
+// The controller's cycle without the I/O: check -> estimate -> control -> torque frames, on the
+// SensorHub that the read stage filled; task references from outside (already validated) between
+// cycles; a Snapshot of it all for the DDS side. All buffers are sized at construction: a cycle
+// allocates nothing (tests/unit/runtime/controller_loop_test.cpp counts it).
 #pragma once
 #include <cstdio>
 #include <memory>
 #include <vector>
 
+#include <cstring>
+
+#include "estimator.hpp"
+#include "snapshot.hpp"
 #include "skinwbc/control/experiments.hpp"
 #include "skinwbc/control/solvers.hpp"
 #include "skinwbc/model/urdf.hpp"
@@ -73,6 +78,12 @@ class ControlLoop {
     for (std::size_t i = 0; i < c.ft_sensors.size(); ++i) sup_.add_source(static_cast<std::int64_t>(c.safety.stale_ft_ms * 1e6));
     for (std::size_t i = 0; i < hub_.motors().size(); ++i) sup_.add_source(static_cast<std::int64_t>(c.safety.stale_board_ms * 1e6));
     q_ = v_ = tau_ = prev_ = safe_ = model::VectorX::Zero(m.nv);
+    if (m.nv > Snapshot::kJoints || static_cast<int>(c.ft_sensors.size()) > Snapshot::kFt || c.tasks.size() > Snapshot::kTasks)
+      throw rt::ConfigError(c.path + ": more joints, F/T sensors or tasks than the controller's snapshot holds");
+    int boards = 0;
+    for (const auto& p : c.skin) boards += static_cast<int>(p.addresses.size());
+    if (boards > Snapshot::kSkinBoards) throw rt::ConfigError(c.path + ": skin: at most 16 boards");
+    est_ = std::make_unique<Estimator>(c, m, hub_);
     frames_.resize(hub_.motors().size());
     buses_.resize(hub_.motors().size());
   }
@@ -84,6 +95,98 @@ class ControlLoop {
   std::uint64_t limited() const { return limited_; }
   std::uint64_t non_finite() const { return non_finite_; }
   const model::VectorX& tau() const { return tau_; }
+  const Estimator& estimator() const { return *est_; }
+
+  // A validated reference (rt::validate_reference): applied before the next cycle. A frame task's
+  // values follow its axes [x y z rx ry rz]; rotational positions are a rotation vector (world).
+  // Returns false for a task it does not know (never, once validated).
+  bool apply(const rt::TaskReference& r) {
+    control::Task* t = nullptr;
+    for (auto& o : ctl_.owned)
+      if (std::strncmp(o->name().c_str(), r.task, sizeof r.task) == 0) t = o.get();
+    if (!t) return false;
+    using F = rt::TaskReference::Field;
+    if (r.field == F::enable) {
+      t->enabled = r.values[0] != 0;
+      return true;
+    }
+    auto* f = dynamic_cast<control::FrameTask*>(t);
+    auto* c = dynamic_cast<control::ComTask*>(t);
+    if (r.field == F::gains) {
+      if (f) f->kp = r.values[0], f->kd = r.values[1];
+      if (c) c->kp = r.values[0], c->kd = r.values[1];
+      return true;
+    }
+    const rt::TaskConfig& tc = *cfg_.task(t->name());  // not in the loop: a reference is rare
+    model::Vector3 lin = model::Vector3::Zero(), ang = model::Vector3::Zero();
+    model::Vector3* target = nullptr;
+    int k = 0;
+    for (int a = 0; a < 6 && k < r.count; ++a)
+      if (tc.axes[static_cast<std::size_t>(a)]) (a < 3 ? lin[a] : ang[a - 3]) = r.values[k++];
+    if (f) {
+      model::Vector3 *pl = r.field == F::position ? &f->p_r : r.field == F::velocity ? &f->v_r : &f->a_r;
+      model::Vector3 *pa = r.field == F::velocity ? &f->w_r : r.field == F::acceleration ? &f->dw_r : nullptr;
+      for (int a = 0; a < 3; ++a)
+        if (tc.axes[static_cast<std::size_t>(a)]) (*pl)[a] = lin[a];
+      if (r.field == F::position && (tc.axes[3] || tc.axes[4] || tc.axes[5])) {
+        const double th = ang.norm();
+        f->R_r = th > 0 ? Eigen::AngleAxisd(th, ang / th).toRotationMatrix() : model::Matrix3::Identity();
+      } else if (pa) {
+        for (int a = 0; a < 3; ++a)
+          if (tc.axes[static_cast<std::size_t>(a + 3)]) (*pa)[a] = ang[a];
+      }
+      return true;
+    }
+    if (c) target = r.field == F::position ? &c->p_r : r.field == F::velocity ? &c->v_r : &c->a_r;
+    if (target)
+      for (int a = 0; a < 3; ++a)
+        if (tc.axes[static_cast<std::size_t>(a)]) (*target)[a] = lin[a];
+    return target != nullptr;
+  }
+
+  // The last cycle's state, for the DDS side (no allocation).
+  void fill(Snapshot& s) const {
+    s.state = state_, s.stale_mask = sup_.stale_mask(), s.seq = seq_, s.limited = limited_, s.non_finite = non_finite_;
+    s.joints = m_.nv;
+    for (int i = 0; i < m_.nv; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      s.q[k] = q_[i], s.v[k] = v_[i], s.tau_command[k] = tau_[i];
+      s.tau_measured[k] = i < hub_.tau().size() ? hub_.tau()[i] : 0.0;
+    }
+    s.ft_count = static_cast<int>(hub_.ft().size());
+    for (std::size_t i = 0; i < hub_.ft().size(); ++i) {
+      const auto& f = hub_.ft()[i];
+      for (int j = 0; j < 6; ++j) s.ft[i].wrench[static_cast<std::size_t>(j)] = f.wrench[j];
+      s.ft[i].samples = f.samples, s.ft[i].lost = f.lost, s.ft[i].saturated = f.saturated, s.ft[i].t_ns = f.t_ns;
+    }
+    s.skin_count = 0;
+    for (std::size_t p = 0; p < cfg_.skin.size(); ++p) {
+      const auto& sc = cfg_.skin[p];
+      const auto& hs = hub_.skin()[p];
+      for (std::size_t b = 0; b < sc.addresses.size(); ++b) {
+        auto& o = s.skin[static_cast<std::size_t>(s.skin_count++)];
+        o.bus = static_cast<std::uint8_t>(bus_index(sc.bus)), o.address = sc.addresses[b], o.t_ns = hs.board_t_ns[b];
+        std::memcpy(o.taxels.data(), hs.taxels.data() + b * Snapshot::kTaxelsPerBoard, Snapshot::kTaxelsPerBoard);
+      }
+    }
+    const auto cs = est_->contacts();
+    s.contact_count = static_cast<int>(std::min<std::size_t>(cs.size(), Snapshot::kContacts));
+    for (int k = 0; k < s.contact_count; ++k) {
+      const auto& e = cs[static_cast<std::size_t>(k)];
+      auto& o = s.contacts[static_cast<std::size_t>(k)];
+      o.frame = e.skin.frame, o.pressure = e.skin.pressure, o.type = static_cast<std::uint8_t>(e.type), o.has_wrench = e.has_wrench;
+      for (int j = 0; j < 3; ++j) o.cop[static_cast<std::size_t>(j)] = e.skin.cop[j], o.normal[static_cast<std::size_t>(j)] = e.skin.normal[j];
+      for (int j = 0; j < 6; ++j) o.wrench[static_cast<std::size_t>(j)] = e.wrench[j];
+      o.ntaxels = std::min(e.skin.ntaxels, Snapshot::kContactTaxels);
+      for (int j = 0; j < o.ntaxels; ++j) o.taxels[static_cast<std::size_t>(j)] = e.skin.taxels[static_cast<std::size_t>(j)];
+    }
+    s.task_count = static_cast<int>(ctl_.owned.size());
+    for (std::size_t i = 0; i < ctl_.owned.size(); ++i) {
+      const auto& t = *ctl_.owned[i];
+      s.tasks[i].enabled = t.enabled;
+      s.tasks[i].error = t.enabled && t.error.size() > 0 ? t.error.norm() : 0.0;
+    }
+  }
   // Torque frames of the last cycle, and the bus of each.
   const std::vector<proto::CanFrame>& frames() const { return frames_; }
   int bus_of(std::size_t i) const { return buses_[i]; }
@@ -95,6 +198,7 @@ class ControlLoop {
     const rt::LoopState s = sup_.update(now_ns);
     q_ = hub_.q().head(m_.nv);
     v_ = hub_.v().head(m_.nv);
+    est_->step(hub_, q_, v_);
     changed_ = s != state_;
     if (changed_ && s == rt::LoopState::normal) ctl_.latch(q_);
     state_ = s;
@@ -138,6 +242,13 @@ class ControlLoop {
   std::uint64_t limited_ = 0, non_finite_ = 0;
   std::vector<proto::CanFrame> frames_;
   std::vector<int> buses_;
+  std::unique_ptr<Estimator> est_;
+
+  int bus_index(const std::string& name) const {
+    for (std::size_t i = 0; i < cfg_.buses.size(); ++i)
+      if (cfg_.buses[i].interface == name) return static_cast<int>(i);
+    return 0;
+  }
 };
 
 }  // namespace skinwbc::app

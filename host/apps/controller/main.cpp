@@ -2,16 +2,18 @@
 // set with TSID (or UF, WBCF) and sends the joint torques: read -> check -> control -> write, at
 // the configured rate or in lock step, where it is the SYNC master.
 //
-// This first version controls frame, COM and posture tasks with references latched where the robot
-// is when control starts; force tasks, skin contacts, estimation and the DDS side are still to come
-// (docs/runtime.md). Stale inputs switch to the configured safe mode within the cycle; it resumes
-// by itself when they return.
+// Frame, COM and posture tasks, with references latched where the robot is when control starts and
+// then set over DDS (validated first); skin contacts and their wrenches are estimated each cycle;
+// everything is published on DDS from a side thread (docs/runtime.md). Force tasks are still to
+// come. Stale inputs switch to the configured safe mode within the cycle; it resumes by itself when
+// they return.
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <thread>
 
 #include "controller_loop.hpp"
+#include "dds_side.hpp"
 #include "skinwbc/io/can_bus.hpp"
 #include "skinwbc/rt/spsc_queue.hpp"
 
@@ -42,11 +44,17 @@ int main(int argc, char** argv) {
   app.add_option("config", path, "the controller's YAML configuration")->required();
   app.add_flag("--check", check, "validate the configuration and the model, then exit");
   app.add_option("--seconds", seconds, "stop after this long (0: until SIGINT/SIGTERM)")->check(CLI::NonNegativeNumber);
+  std::string mode;
+  double rate_hz = 0;
+  app.add_option("--mode", mode, "override rt.mode: periodic or sync (lock step, the SYNC master)")->check(CLI::IsMember({"periodic", "sync"}));
+  app.add_option("--rate-hz", rate_hz, "override rt.rate_hz")->check(CLI::Range(1.0, 10000.0));
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });
   try {
-    const rt::ControllerConfig cfg = rt::load_config(path);
+    rt::ControllerConfig cfg = rt::load_config(path);
+    if (!mode.empty()) cfg.rt.mode = mode == "sync" ? rt::LoopMode::sync : rt::LoopMode::periodic;
+    if (rate_hz > 0) cfg.rt.rate_hz = rate_hz;
     if (cfg.floating_base) throw rt::ConfigError(path + ": robot.floating_base: the floating-base controller is not in yet");
     const model::Model m = model::model_from_urdf_file(cfg.urdf);
     for (const auto& f : cfg.ft_sensors) m.frame_id(f.frame);
@@ -59,7 +67,14 @@ int main(int argc, char** argv) {
       return 0;
     }
     std::vector<std::unique_ptr<io::CanBus>> buses;
-    for (const auto& b : cfg.buses) buses.push_back(std::make_unique<io::CanBus>(b.interface));
+    for (const auto& b : cfg.buses) {
+      buses.push_back(std::make_unique<io::CanBus>(b.interface));
+      // Kernel acceptance filters: only frames whose source is one of this bus's boards.
+      std::vector<std::uint32_t> ids, masks;
+      for (const auto& bd : b.boards) ids.push_back(proto::make_id(proto::MsgClass{}, bd.address, 0)), masks.push_back(0x0F0);
+      if (!buses.back()->set_filters(ids.data(), masks.data(), static_cast<int>(ids.size())))
+        std::fprintf(stderr, "controller: warning: %s: acceptance filters refused; filtering in software\n", b.interface.c_str());
+    }
     rt::RtOptions ro;
     ro.priority = cfg.rt.priority, ro.cpu = cfg.rt.cpu, ro.lock_memory = cfg.rt.lock_memory;
     ro.period_ns = static_cast<std::int64_t>(1e9 / cfg.rt.rate_hz);
@@ -73,27 +88,55 @@ int main(int argc, char** argv) {
     std::printf("controller: %d DoF, %zu tasks, %s at %.0f Hz, %s\n", m.nv, cfg.tasks.size(), loop.controller().solver->name(), cfg.rt.rate_hz,
                 lock_step ? "lock step (SYNC master)" : "periodic");
     std::fflush(stdout);
-    // The reporting thread (the DDS side will take this over).
+    // The side thread: prints state changes and the status, and runs the DDS side (publishes the
+    // loop's snapshots, validates references). The loop never waits for it.
     rt::SpscQueue<StateChange, 64> changes;
     rt::Latest<Status> status;
+    auto snapshots = std::make_unique<rt::Latest<app::Snapshot>>();
+    rt::SpscQueue<rt::TaskReference, 64> references;
+    std::unique_ptr<app::DdsSide> dds_side;
+    if (cfg.dds.enabled) dds_side = std::make_unique<app::DdsSide>(cfg, m);
+    const auto snapshot_ns = static_cast<std::int64_t>(1e9 / cfg.dds.rate_hz);  // on time: the lock step's rate varies
+    std::int64_t last_snapshot = 0;
     std::atomic<bool> done{false};
-    std::thread reporter([&] {
+    std::thread side([&] {
       StateChange c;
       Status st;
-      while (!done.load(std::memory_order_relaxed)) {
+      auto snap = std::make_unique<app::Snapshot>();
+      std::string last_message;
+      auto print_changes = [&] {
         while (changes.pop(c))
           std::printf("controller: state %s (stale mask 0x%x) at %.3f s\n", c.state == rt::LoopState::safe ? "SAFE" : "normal", c.stale_mask, c.t_s);
+      };
+      const auto period = std::chrono::microseconds(static_cast<long>(1e6 / cfg.dds.rate_hz));
+      auto next = std::chrono::steady_clock::now();
+      while (!done.load(std::memory_order_relaxed)) {
+        print_changes();
         if (status.read(st))
           std::printf("controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us read median %.1f us compute median %.1f us limited=%llu non-finite=%llu\n",
                       st.t_s, st.state == rt::LoopState::safe ? "SAFE" : "normal", st.cycles, st.wakeup_median_us, st.read_median_us,
-                      st.compute_median_us,
-                      static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite));
+                      st.compute_median_us, static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite));
+        if (dds_side) {
+          dds_side->take_references([&](const rt::TaskReference& r) { return references.push(r); });
+          if (dds_side->message() != last_message) {
+            last_message = dds_side->message();
+            std::printf("controller: %s\n", last_message.c_str());
+          }
+          if (snapshots->read(*snap)) dds_side->publish(*snap);
+        }
         std::fflush(stdout);
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        next += period;
+        std::this_thread::sleep_until(next);
+        if (std::chrono::steady_clock::now() > next + 10 * period) next = std::chrono::steady_clock::now();
       }
-      while (changes.pop(c))
-        std::printf("controller: state %s (stale mask 0x%x) at %.3f s\n", c.state == rt::LoopState::safe ? "SAFE" : "normal", c.stale_mask, c.t_s);
+      print_changes();
     });
+    std::array<double, 4> wake_q{}, read_q{}, compute_q{};
+    std::int64_t last_quantiles = 0;
+    auto quantiles = [](const rt::Histogram& h, std::array<double, 4>& q) {
+      q = {h.min_ns() / 1e3, h.quantile_us(0.5), h.quantile_us(0.99), h.max_ns() / 1e3};
+    };
+    rt::TaskReference ref;
     proto::CanFrame f;
     while (!g_stop && (seconds <= 0 || rt::now_ns() - t0 < static_cast<std::int64_t>(seconds * 1e9))) {
       // Read: in lock step, SYNC then the motor boards' answers for this cycle (or 5 periods).
@@ -117,7 +160,9 @@ int main(int argc, char** argv) {
         for (std::size_t b = 0; b < buses.size(); ++b)
           while (buses[b]->receive(f)) hub.on_frame(static_cast<int>(b), f, woke);
       }
-      // Check and control.
+      // References that the DDS side validated.
+      while (references.pop(ref)) loop.apply(ref);
+      // Check, estimate and control.
       const std::int64_t read_done = rt::now_ns();
       stats.read.add(read_done - woke);
       loop.step(read_done);
@@ -125,6 +170,18 @@ int main(int argc, char** argv) {
       // Write.
       for (std::size_t i = 0; i < loop.frames().size(); ++i) buses[static_cast<std::size_t>(loop.bus_of(i))]->send(loop.frames()[i]);
       clock.done(stats, woke, read_done);
+      if (dds_side && read_done - last_snapshot >= snapshot_ns) {
+        last_snapshot = read_done;
+        if (read_done - last_quantiles > 100'000'000) {  // 10 Hz: a pass over the histograms
+          quantiles(stats.wakeup, wake_q), quantiles(stats.read, read_q), quantiles(stats.compute, compute_q);
+          last_quantiles = read_done;
+        }
+        app::Snapshot& s = snapshots->back();
+        loop.fill(s);
+        s.t_ns = read_done, s.cycles = stats.cycles, s.overruns = stats.overruns, s.missed = stats.missed;
+        s.wakeup_us = wake_q, s.read_us = read_q, s.compute_us = compute_q;
+        snapshots->publish();
+      }
       if (rt::now_ns() - last_status > 1'000'000'000) {  // once a second
         status.write({(rt::now_ns() - t0) / 1e9, stats.wakeup.quantile_us(0.5), stats.read.quantile_us(0.5), stats.compute.quantile_us(0.5), loop.state(),
                       cycle ? cycle : static_cast<std::uint32_t>(stats.cycles), loop.limited(), loop.non_finite()});
@@ -132,7 +189,7 @@ int main(int argc, char** argv) {
       }
     }
     done = true;
-    reporter.join();
+    side.join();
     std::printf("controller: stopped after %u cycles\n", cycle ? cycle : static_cast<std::uint32_t>(stats.cycles));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-controller: %s\n", e.what());

@@ -49,7 +49,13 @@ int main(int argc, char** argv) {
     }
     sim.reset(q, model::VectorX::Zero(m.nv));
     const model::VectorX q_start = q;
+    model::VectorX q_first = q;  // where the first torque command found the robot (free-running, it sags before)
+    double held = 0;             // max |q - q_first| since then, rad
     io::CanBus bus(can);
+    {  // only the host's frames (SYNC, torque commands): the other boards' streams are not ours to wake on
+      const std::uint32_t id = 0, mask = 0x0F0;
+      if (!bus.set_filters(&id, &mask, 1)) std::fprintf(stderr, "motor-sim: warning: acceptance filter refused\n");
+    }
     const std::size_t nb = addresses.size();
     model::VectorX tau_cmd = model::VectorX::Zero(m.nv), tau = tau_cmd;
     std::vector<std::int64_t> last_cmd(nb, rt::kNever);
@@ -76,6 +82,7 @@ int main(int argc, char** argv) {
     auto step_and_send = [&](std::uint32_t cyc) {
       check_watchdog();
       sim.advance(tau, 1e-3);
+      if (commands > 0) held = std::max(held, (sim.q() - q_first).cwiseAbs().maxCoeff());
       ++steps;
       for (std::size_t b = 0; b < nb; ++b) {
         proto::JointPosition p;
@@ -99,21 +106,11 @@ int main(int argc, char** argv) {
       }
     };
     proto::CanFrame f;
+    // Each turn: drain the bus first (a torque command waiting in the socket is not a silent host),
+    // then the watchdog, then the free-running step when it is due.
     while (!g_stop) {
-      const std::int64_t now = rt::now_ns();
-      if (free_hz > 0 && now >= next_free) {
-        step_and_send(++cycle);
-        next_free += static_cast<std::int64_t>(1e9 / free_hz);
-      }
-      if (now - last_status > 1'000'000'000) {
-        std::printf("motor-sim: t=%.3f s, max |q - q0| = %.2f deg, %llu commands\n", sim.time(),
-                    (sim.q() - q_start).cwiseAbs().maxCoeff() * 180 / M_PI, static_cast<unsigned long long>(commands));
-        std::fflush(stdout);
-        last_status = now;
-      }
-      check_watchdog();
-      if (!bus.wait(1000)) continue;
-      while (bus.receive(f)) {
+      const bool readable = bus.wait(free_hz > 0 ? 500 : 1000);
+      while (readable && bus.receive(f)) {
         proto::dispatch(f, [&](const auto& d) {
           using M = std::remove_cvref_t<decltype(d.msg)>;
           if constexpr (std::is_same_v<M, proto::TorqueCommand>) {
@@ -122,12 +119,26 @@ int main(int argc, char** argv) {
                 for (int j = 0; j < 3; ++j)
                   if (static_cast<int>(3 * b) + j < m.nv) tau_cmd[static_cast<int>(3 * b) + j] = d.msg.torque[static_cast<std::size_t>(j)] * 1e-2;
                 last_cmd[b] = rt::now_ns();
-                ++commands;
+                if (commands++ == 0) q_first = sim.q();
               }
           } else if constexpr (std::is_same_v<M, proto::Sync>) {
             if (free_hz <= 0) step_and_send(d.msg.cycle);
           }
         });
+      }
+      check_watchdog();
+      const std::int64_t now = rt::now_ns();
+      if (free_hz > 0 && now >= next_free) {
+        step_and_send(++cycle);
+        const auto period = static_cast<std::int64_t>(1e9 / free_hz);
+        next_free += period;
+        if (now - next_free > 5 * period) next_free = now + period;  // after a stall: resynchronise, no burst of steps
+      }
+      if (now - last_status > 1'000'000'000) {
+        std::printf("motor-sim: t=%.3f s, max |q - q0| = %.2f deg, since the first command %.2f deg, %llu commands\n", sim.time(),
+                    (sim.q() - q_start).cwiseAbs().maxCoeff() * 180 / M_PI, held * 180 / M_PI, static_cast<unsigned long long>(commands));
+        std::fflush(stdout);
+        last_status = now;
       }
     }
     std::printf("motor-sim: %llu steps, %llu commands\n", static_cast<unsigned long long>(steps), static_cast<unsigned long long>(commands));

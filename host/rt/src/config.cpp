@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <cstring>
 #include <sstream>
 
 namespace skinwbc::rt {
@@ -118,7 +119,7 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
   ControllerConfig c;
   c.path = origin;
   if (!root || root.IsNull()) throw ConfigError(origin + ": empty configuration");
-  p.keys(root, "", {"robot", "rt", "buses", "ft_sensors", "skin", "control", "safety"}, {"robot", "buses"});
+  p.keys(root, "", {"robot", "rt", "buses", "ft_sensors", "skin", "control", "safety", "dds"}, {"robot", "buses"});
 
   const YAML::Node robot = root["robot"];
   p.keys(robot, "robot", {"urdf", "floating_base"}, {"urdf"});
@@ -267,6 +268,12 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
               p.fail(tasks[i]["priority"], at("control.tasks", i) + ".priority", "a rigid force task needs the top priority alone");
     }
   }
+  if (const YAML::Node n = root["dds"]) {
+    p.keys(n, "dds", {"enabled", "domain", "rate_hz"});
+    if (n["enabled"]) c.dds.enabled = p.scalar<bool>(n["enabled"], "dds.enabled");
+    if (n["domain"]) c.dds.domain = p.integer(n["domain"], "dds.domain", 0, 232);
+    if (n["rate_hz"]) c.dds.rate_hz = p.number(n["rate_hz"], "dds.rate_hz", 1, 1000);
+  }
   if (const YAML::Node s = root["safety"]) {
     p.keys(s, "safety", {"stale_ft_ms", "stale_board_ms", "safe_mode", "damping", "torque_limit", "torque_rate_limit", "motor_watchdog_ms"});
     if (s["stale_ft_ms"]) c.safety.stale_ft_ms = p.number(s["stale_ft_ms"], "safety.stale_ft_ms", 0.1, 1000);
@@ -324,6 +331,48 @@ std::optional<std::string> validate_reference(const ControllerConfig& c, const T
   }
   if (r.field == F::enable && r.values[0] != 0 && r.values[0] != 1) return "enable takes 0 or 1";
   return std::nullopt;
+}
+
+std::optional<std::string> references_from_message(const ControllerConfig& c, const ReferenceMessage& m, ReferenceBatch& out) {
+  out.count = 0;
+  if (m.task.size() >= sizeof(TaskReference{}.task)) return "task name longer than 31 characters";
+  const TaskConfig* t = c.task(std::string(m.task));
+  if (!t) return "unknown task '" + std::string(m.task) + "'";
+  const bool force = t->kind == TaskKind::force_rigid || t->kind == TaskKind::force_soft;
+  auto add = [&](TaskReference::Field f, std::span<const double> v) -> std::optional<std::string> {
+    TaskReference& r = out.items[static_cast<std::size_t>(out.count)];
+    r = TaskReference{};
+    std::memcpy(r.task, m.task.data(), m.task.size());
+    r.field = f;
+    if (v.size() > std::size(r.values)) return "'" + t->name + "': " + std::to_string(v.size()) + " values, at most 6";
+    r.count = static_cast<std::uint8_t>(v.size());
+    std::copy(v.begin(), v.end(), r.values);
+    if (auto e = validate_reference(c, r)) return e;
+    ++out.count;
+    return std::nullopt;
+  };
+  using F = TaskReference::Field;
+  if (m.action == 1 || m.action == 2) {
+    if (!m.position.empty() || !m.velocity.empty() || !m.acceleration.empty() || !m.kp.empty() || !m.kd.empty())
+      return "enable/disable carries no values";
+    const double on = m.action == 1 ? 1.0 : 0.0;
+    auto e = add(F::enable, {&on, 1});
+    if (e) out.count = 0;
+    return e;
+  }
+  if (m.action != 0) return "unknown action " + std::to_string(m.action) + " (0 set, 1 enable, 2 disable)";
+  if (m.kp.size() != m.kd.size() || m.kp.size() > 1) return "gains: one kp and one kd, or neither";
+  if (m.position.empty() && m.velocity.empty() && m.acceleration.empty() && m.kp.empty()) return "nothing to set";
+  std::optional<std::string> e;
+  if (!e && !m.position.empty()) e = add(force ? F::force : F::position, m.position);  // a force task's set point is its force
+  if (!e && !m.velocity.empty()) e = add(F::velocity, m.velocity);
+  if (!e && !m.acceleration.empty()) e = add(F::acceleration, m.acceleration);
+  if (!e && !m.kp.empty()) {
+    const double g[2] = {m.kp[0], m.kd[0]};
+    e = add(F::gains, g);
+  }
+  if (e) out.count = 0;  // all or nothing
+  return e;
 }
 
 }  // namespace skinwbc::rt

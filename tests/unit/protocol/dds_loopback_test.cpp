@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 
@@ -198,4 +200,20 @@ TEST(DdsLoopback, EveryTopicCrossesProcesses) {
     EXPECT_EQ(got[i], 1) << names[i];
     EXPECT_EQ(good[i], 1) << names[i] << " arrived altered";
   }
+}
+
+// The shipped network configuration is one Cyclone DDS accepts (a domain made from it, and a
+// participant on it); the loopback one is used by the test above.
+TEST(DdsConfigs, TheNetworkConfigIsValid) {
+  std::ifstream in(std::string(SKINWBC_SOURCE_DIR) + "/docs/dds/network.xml");
+  ASSERT_TRUE(in);
+  const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const dds_entity_t domain = dds_create_domain(kDomain + 1, xml.c_str());
+  ASSERT_GT(domain, 0) << dds_strretcode(domain);
+  const dds_entity_t p = dds_create_participant(kDomain + 1, nullptr, nullptr);
+  EXPECT_GT(p, 0) << dds_strretcode(p);
+  dds_delete(domain);
+  // A broken one is refused, so the check above can fail.
+  const dds_entity_t bad = dds_create_domain(kDomain + 2, "<CycloneDDS><Domain><General><NoSuchElement/></General></Domain></CycloneDDS>");
+  EXPECT_LT(bad, 0);
 }

@@ -141,3 +141,49 @@ TEST(References, OnlyValidOnesPass) {
   std::memset(unterminated.task, 'a', sizeof unterminated.task);
   EXPECT_EQ(*validate_reference(c, unterminated), "task name not terminated");
 }
+
+TEST(References, FromAMessageAllOrNothing) {
+  const ControllerConfig c = parse_config(kGood, "c.yaml", ".", false);
+  using F = TaskReference::Field;
+  const double p[3] = {0.1, 0.2, 0.3}, v[3] = {0, 0, 0.1}, bad[3] = {0.1, std::nan(""), 0}, kp[1] = {50}, kd[1] = {10}, f[3] = {0, 0, -5};
+  ReferenceBatch b;
+  ReferenceMessage m;
+  m.task = "circle", m.position = p, m.velocity = v, m.kp = kp, m.kd = kd;
+  ASSERT_FALSE(references_from_message(c, m, b));
+  ASSERT_EQ(b.count, 3);
+  EXPECT_EQ(b.items[0].field, F::position);
+  EXPECT_EQ(b.items[0].values[2], 0.3);
+  EXPECT_EQ(b.items[1].field, F::velocity);
+  EXPECT_EQ(b.items[2].field, F::gains);
+  EXPECT_EQ(b.items[2].values[1], 10);
+  EXPECT_STREQ(b.items[2].task, "circle");
+  // One bad value: nothing passes.
+  m.velocity = bad;
+  EXPECT_EQ(*references_from_message(c, m, b), "value 1 is not finite");
+  EXPECT_EQ(b.count, 0);
+  // A force task's set point is its force.
+  ReferenceMessage w;
+  w.task = "wall", w.position = f;
+  ASSERT_FALSE(references_from_message(c, w, b));
+  EXPECT_EQ(b.items[0].field, F::force);
+  ReferenceMessage e;
+  e.task = "com", e.action = 2;
+  ASSERT_FALSE(references_from_message(c, e, b));
+  EXPECT_EQ(b.items[0].field, F::enable);
+  EXPECT_EQ(b.items[0].values[0], 0);
+  e.position = p;
+  EXPECT_EQ(*references_from_message(c, e, b), "enable/disable carries no values");
+  e = ReferenceMessage{};
+  e.task = "com", e.action = 7;
+  EXPECT_EQ(*references_from_message(c, e, b), "unknown action 7 (0 set, 1 enable, 2 disable)");
+  e.action = 0;
+  EXPECT_EQ(*references_from_message(c, e, b), "nothing to set");
+  e.kp = kp;
+  EXPECT_EQ(*references_from_message(c, e, b), "gains: one kp and one kd, or neither");
+  e = ReferenceMessage{};
+  e.task = "a_task_name_that_is_far_too_long_to_fit";
+  e.position = p;
+  EXPECT_EQ(*references_from_message(c, e, b), "task name longer than 31 characters");
+  e.task = "nobody";
+  EXPECT_EQ(*references_from_message(c, e, b), "unknown task 'nobody'");
+}

@@ -75,3 +75,114 @@ TEST(ControlLoop, NormalSafeAndBackWithoutAllocating) {
   loop.step(t);
   EXPECT_EQ(loop.state(), rt::LoopState::normal);
 }
+
+namespace {
+// One skin triangle of board `addr`, every taxel at `value`.
+void feed_triangle(app::ControlLoop& loop, std::uint8_t addr, int triangle, std::uint8_t value, std::uint8_t seq, std::int64_t t) {
+  proto::SkinTaxelsLo lo;
+  proto::SkinTaxelsHi hi;
+  lo.triangle = hi.triangle = static_cast<std::uint8_t>(triangle);
+  lo.seq = hi.seq = seq;
+  lo.taxel.fill(value);
+  hi.taxel.fill(value);
+  loop.hub().on_frame(0, *proto::encode(lo, addr), t);
+  loop.hub().on_frame(0, *proto::encode(hi, addr), t);
+}
+// An F/T sample of board 5 in Q15 of the 100 N / 100 N m full scale.
+void feed_ft(app::ControlLoop& loop, const model::Vector6& w, std::uint8_t seq, std::int64_t t) {
+  proto::FtForce f;
+  proto::FtTorque m;
+  for (int i = 0; i < 3; ++i) {
+    f.value[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(std::lround(w[i] / 100.0 * 32768.0));
+    m.value[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(std::lround(w[3 + i] / 100.0 * 32768.0));
+  }
+  f.seq = m.seq = seq;
+  loop.hub().on_frame(0, *proto::encode(f, 5), t);
+  loop.hub().on_frame(0, *proto::encode(m, 5), t);
+}
+}  // namespace
+
+// The estimate stage on the whole bench robot: a press on module 0 of the forearm skin becomes one
+// contact at the module's taxels' centroid, and the F/T change (after the tare) becomes its wrench:
+// a wrench w_ext = [f; p x f] at the sensor must come back as the force f at p with no moment
+// (one contact: a full wrench, §3.2.1). References change the tasks; no cycle allocates.
+TEST(ControlLoop, ContactWrenchFromSkinAndFtAndReferencesWithoutAllocating) {
+  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-full.yaml");
+  const model::Model m = model::model_from_urdf_file(cfg.urdf);
+  app::ControlLoop loop(cfg, m);
+  const model::VectorX q = control::table53_posture(m);
+  constexpr std::int64_t ms = 1'000'000;
+  const model::Vector6 raw0 = (model::Vector6() << 1.5, -2.0, 8.0, 0.1, 0.05, -0.2).finished();  // any resting reading
+  std::int64_t t = 0;
+  std::uint32_t k = 0;
+  auto cycle = [&](const model::Vector6& ft, std::uint8_t skin_value) {
+    t += ms, ++k;
+    feed(loop, q, k, t);
+    feed_ft(loop, ft, static_cast<std::uint8_t>(k), t);
+    for (int tri = 0; tri < 16; ++tri) feed_triangle(loop, 2, tri, tri == 0 ? skin_value : 0, static_cast<std::uint8_t>(k & 63), t);
+    loop.step(t);
+  };
+  for (int i = 0; i < app::Estimator::kTareCycles + 5; ++i) cycle(raw0, 0);
+  ASSERT_TRUE(loop.estimator().tared(0));
+  EXPECT_EQ(loop.estimator().contacts().size(), 0u);
+  EXPECT_LT(loop.estimator().external_wrench(0).norm(), 0.01);
+
+  // The oracle: module 0's taxel centroid and mean normal, in the sensor frame, by kinematics.
+  const auto taxels = estimation::read_taxel_file(SKINWBC_HIL_DIR "/r_forearm.taxels");
+  model::Vector3 c = model::Vector3::Zero(), nrm = model::Vector3::Zero();
+  for (int i = 0; i < 12; ++i) c += taxels[static_cast<std::size_t>(i)].p / 12.0, nrm += taxels[static_cast<std::size_t>(i)].n;
+  nrm.normalize();
+  model::Data d(m);
+  model::forward_kinematics(m, d, q);
+  const model::SE3 Xs = model::frame_placement(m, d, m.frame_id("r_upper_arm_ft"));
+  const model::SE3 Xsc = Xs.inverse() * model::frame_placement(m, d, m.frame_id("r_forearm"));
+  const model::Vector3 p = Xsc.act(c);
+  const model::Vector3 f = -6.0 * (Xsc.R * nrm) + model::Vector3(0.5, -0.3, 0.2);  // pushing in, a little sideways
+  model::Vector6 w_ext;
+  w_ext << f, p.cross(f);
+  for (int i = 0; i < 3; ++i) cycle(raw0 - w_ext, 120);
+
+  const auto contacts = loop.estimator().contacts();
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].skin.ntaxels, 12);
+  EXPECT_LT((contacts[0].skin.cop - c).norm(), 1e-9);
+  ASSERT_TRUE(contacts[0].has_wrench);
+  EXPECT_EQ(contacts[0].type, estimation::ContactType::wrench);
+  EXPECT_LT((contacts[0].wrench.head<3>() - Xs.R * f).norm(), 0.02);  // Q15 of 100 N: 3 mN a step
+  EXPECT_LT(contacts[0].wrench.tail<3>().norm(), 0.01);
+
+  // A reference moves the right hand's target on its three axes.
+  rt::ReferenceBatch b;
+  const double target[3] = {0.30, -0.20, 0.90};
+  rt::ReferenceMessage msg;
+  msg.task = "r_hand";
+  msg.position = target;
+  ASSERT_FALSE(rt::references_from_message(cfg, msg, b));
+  ASSERT_EQ(b.count, 1);
+  auto snap = std::make_unique<app::Snapshot>();
+  const long before = g_allocs.load();
+  EXPECT_TRUE(loop.apply(b.items[0]));
+  for (int i = 0; i < 10000; ++i) {
+    cycle(raw0 - w_ext, 120);
+    loop.fill(*snap);
+  }
+  EXPECT_EQ(g_allocs.load() - before, 0);
+  const auto& hand = dynamic_cast<const control::FrameTask&>(*loop.controller().owned[0]);
+  EXPECT_EQ(hand.p_r, model::Vector3(0.30, -0.20, 0.90));
+  EXPECT_EQ(snap->contact_count, 1);
+  EXPECT_NEAR(snap->contacts[0].wrench[2], (Xs.R * f)[2], 0.02);
+  EXPECT_EQ(snap->skin_count, 1);
+  EXPECT_EQ(snap->skin[0].taxels[5], 120);
+  EXPECT_EQ(snap->skin[0].taxels[12], 0);
+  EXPECT_EQ(snap->joints, m.nv);
+  EXPECT_GT(snap->tasks[0].error, 0.1);  // the hand is far from its new target (the robot is not simulated here)
+  // Disabled: its error is no longer reported and the solver drops it.
+  rt::ReferenceMessage off;
+  off.task = "r_hand";
+  off.action = 2;
+  ASSERT_FALSE(rt::references_from_message(cfg, off, b));
+  EXPECT_TRUE(loop.apply(b.items[0]));
+  cycle(raw0 - w_ext, 120);
+  loop.fill(*snap);
+  EXPECT_FALSE(snap->tasks[0].enabled);
+}

@@ -36,6 +36,7 @@ inline constexpr std::uint16_t kMaxJoints = 64;
 inline constexpr std::uint16_t kMaxContacts = 32;
 inline constexpr std::uint16_t kMaxContactTaxels = 384;
 inline constexpr std::uint16_t kMaxTaskDim = 12;
+inline constexpr std::uint16_t kMaxTasks = 16;
 
 inline constexpr Member kTime[] = {{"sec", Type::int32}, {"nanosec", Type::uint32}};
 inline constexpr Member kHeader[] = {{"stamp", Type::structure, "Time"},
@@ -83,6 +84,10 @@ inline constexpr Member kContact[] = {
     {"taxel_ids", Type::uint16, nullptr, 0, kMaxContactTaxels}};
 inline constexpr Member kContactList[] = {{"header", Type::structure, "Header"},
                                           {"contacts", Type::structure, "Contact", 0, kMaxContacts}};
+inline constexpr Member kTaskStatus[] = {
+    {"name", Type::string, nullptr, 0, 0, kNameBound},
+    {"enabled", Type::octet},
+    {"error", Type::float64, nullptr, 0, 0, 0, false, "|x_r - x|, m or rad"}};
 inline constexpr Member kControllerStatus[] = {
     {"header", Type::structure, "Header"},
     {"mode", Type::octet, nullptr, 0, 0, 0, false, "0 idle, 1 running, 2 safe"},
@@ -92,7 +97,12 @@ inline constexpr Member kControllerStatus[] = {
     {"wake_latency_us", Type::float64, nullptr, 4, 0, 0, false, "min, median, p99, max"},
     {"compute_us", Type::float64, nullptr, 4, 0, 0, false, "min, median, p99, max"},
     {"rejected_references", Type::uint32},
-    {"message", Type::string, nullptr, 0, 0, 128}};
+    {"message", Type::string, nullptr, 0, 0, 128},
+    {"read_us", Type::float64, nullptr, 4, 0, 0, false, "lock step: SYNC to the last answer; min, median, p99, max"},
+    {"stale_mask", Type::uint32, nullptr, 0, 0, 0, false, "bit per source: F/T sensors, then motor boards"},
+    {"limited", Type::uint64, nullptr, 0, 0, 0, false, "torques clamped or rate limited so far"},
+    {"accepted_references", Type::uint32},
+    {"tasks", Type::structure, "TaskStatus", 0, kMaxTasks}};
 inline constexpr Member kTaskReference[] = {
     {"header", Type::structure, "Header"},
     {"task", Type::string, nullptr, 0, 0, kNameBound, true},
@@ -124,6 +134,7 @@ inline constexpr Struct kStructs[] = {
                 "none (names and effort follow sensor_msgs/JointState)", "Joint torques sent to the motor boards."),
     SKINWBC_IDL("Contact", kContact, nullptr, "none", "One estimated contact."),
     SKINWBC_IDL("ContactList", kContactList, "skinwbc/contacts", "none", "Contacts from the skin with their wrenches."),
+    SKINWBC_IDL("TaskStatus", kTaskStatus, nullptr, "none", "One task of the controller."),
     SKINWBC_IDL("ControllerStatus", kControllerStatus, "skinwbc/controller_status", "none",
                 "Mode and loop statistics of the controller."),
     SKINWBC_IDL("TaskReference", kTaskReference, "skinwbc/task_reference", "none",

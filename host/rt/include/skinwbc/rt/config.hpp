@@ -6,8 +6,10 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace skinwbc::rt {
@@ -62,6 +64,11 @@ struct RtConfig {
   bool lock_memory = true;
   LoopMode mode = LoopMode::periodic;
 };
+struct DdsConfig {
+  bool enabled = true;
+  int domain = 0;
+  double rate_hz = 100;  // publishing rate of the streams (the loop's latest sample each time)
+};
 struct ControllerConfig {
   std::string path;  // the file it came from
   std::string urdf;  // resolved
@@ -74,6 +81,7 @@ struct ControllerConfig {
   std::vector<TaskConfig> tasks;
   double posture_kp = 10, posture_kd = 5;
   SafetyConfig safety;
+  DdsConfig dds;
   const TaskConfig* task(const std::string& name) const;
 };
 
@@ -94,5 +102,20 @@ struct TaskReference {
 // nullopt when acceptable, else why not: unknown task, wrong count for the task, not finite, or
 // out of range (|x| <= 10 m, |v| <= 10 m/s, |a| <= 100 m/s², gains 0..1e4, |f| <= 500 N).
 std::optional<std::string> validate_reference(const ControllerConfig& c, const TaskReference& r);
+
+// A task reference message (the DDS TaskReference topic) without its transport. action: 0 set,
+// 1 enable, 2 disable. A set carries any of position (a force task: its force), velocity,
+// acceleration, and one kp with one kd.
+struct ReferenceMessage {
+  std::string_view task;
+  std::uint8_t action = 0;
+  std::span<const double> position, velocity, acceleration, kp, kd;
+};
+struct ReferenceBatch {
+  int count = 0;
+  std::array<TaskReference, 4> items{};
+};
+// The references a message makes, each validated: all of them, or none and why.
+std::optional<std::string> references_from_message(const ControllerConfig& c, const ReferenceMessage& m, ReferenceBatch& out);
 
 }  // namespace skinwbc::rt

@@ -55,7 +55,12 @@ class Latest {
  public:
   void write(const T& v) {
     buf_[back_] = v;
-    // Publish: swap the back buffer with the middle one, marking it fresh.
+    publish();
+  }
+  // In place: fill back(), then publish() it (no copy of a large T).
+  T& back() { return buf_[back_]; }
+  void publish() {
+    // Swap the back buffer with the middle one, marking it fresh.
     back_ = middle_.exchange(back_ | kFresh, std::memory_order_acq_rel) & kIndex;
   }
   // true when a value newer than the last read was taken.

@@ -1,0 +1,5 @@
+add_executable(skinwbc-monitor main.cpp)
+target_link_libraries(skinwbc-monitor PRIVATE skinwbc_io CLI11::CLI11)
+add_executable(skinwbc-reference reference.cpp)
+target_link_libraries(skinwbc-reference PRIVATE skinwbc_io CLI11::CLI11)
+install(TARGETS skinwbc-monitor skinwbc-reference)
