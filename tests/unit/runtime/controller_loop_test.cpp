@@ -5,29 +5,11 @@
 
 #include "../count_allocations.hpp"
 #include "controller_loop.hpp"
+#include "feed.hpp"
 
 using namespace skinwbc;
+using namespace skinwbc::test;
 
-namespace {
-// Joint-state frames of every motor board for cycle k, at q (v = 0).
-void feed(app::ControlLoop& loop, const model::VectorX& q, std::uint32_t k, std::int64_t t, int skip_board = -1) {
-  auto& hub = loop.hub();
-  for (int b = 0; b < static_cast<int>(hub.motors().size()); ++b) {
-    if (b == skip_board) continue;
-    proto::JointPosition p;
-    proto::JointVelocity v;
-    p.cycle = v.cycle = static_cast<std::uint8_t>(k);
-    for (int j = 0; j < 3; ++j) {
-      const int i = 3 * b + j;
-      if (i >= q.size()) continue;
-      p.value[static_cast<std::size_t>(j)] = static_cast<std::int16_t>(std::lround(q[i] / 1e-4));
-      p.valid_mask = v.valid_mask = static_cast<std::uint8_t>(p.valid_mask | (1u << j));
-    }
-    hub.on_frame(0, *proto::encode(p, hub.motor_address(b)), t);
-    hub.on_frame(0, *proto::encode(v, hub.motor_address(b)), t);
-  }
-}
-}  // namespace
 
 TEST(ControlLoop, NormalSafeAndBackWithoutAllocating) {
   const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-bench.yaml");
@@ -76,31 +58,6 @@ TEST(ControlLoop, NormalSafeAndBackWithoutAllocating) {
   EXPECT_EQ(loop.state(), rt::LoopState::normal);
 }
 
-namespace {
-// One skin triangle of board `addr`, every taxel at `value`.
-void feed_triangle(app::ControlLoop& loop, std::uint8_t addr, int triangle, std::uint8_t value, std::uint8_t seq, std::int64_t t) {
-  proto::SkinTaxelsLo lo;
-  proto::SkinTaxelsHi hi;
-  lo.triangle = hi.triangle = static_cast<std::uint8_t>(triangle);
-  lo.seq = hi.seq = seq;
-  lo.taxel.fill(value);
-  hi.taxel.fill(value);
-  loop.hub().on_frame(0, *proto::encode(lo, addr), t);
-  loop.hub().on_frame(0, *proto::encode(hi, addr), t);
-}
-// An F/T sample of board 5 in Q15 of the 100 N / 100 N m full scale.
-void feed_ft(app::ControlLoop& loop, const model::Vector6& w, std::uint8_t seq, std::int64_t t) {
-  proto::FtForce f;
-  proto::FtTorque m;
-  for (int i = 0; i < 3; ++i) {
-    f.value[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(std::lround(w[i] / 100.0 * 32768.0));
-    m.value[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(std::lround(w[3 + i] / 100.0 * 32768.0));
-  }
-  f.seq = m.seq = seq;
-  loop.hub().on_frame(0, *proto::encode(f, 5), t);
-  loop.hub().on_frame(0, *proto::encode(m, 5), t);
-}
-}  // namespace
 
 // The estimate stage on the whole bench robot: a press on module 0 of the forearm skin becomes one
 // contact at the module's taxels' centroid, and the F/T change (after the tare) becomes its wrench:
