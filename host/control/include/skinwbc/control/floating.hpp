@@ -1,0 +1,54 @@
+// Unconstrained floating-base control (thesis §6.2): partial feedback linearization. The base
+// (6 passive DoFs, velocity first in v) is driven only through its coupling to the n joints:
+//   M = [M_b M_bj; M_bjᵀ M_j],  S = [0 I],  S̄ = [-M_b⁻¹ M_bj; I]  (6.4)-(6.5).
+// Every law ends in the hybrid-dynamics form (6.7), τ = N_j⁻¹ q̈_j* + S̄ᵀ h, computed as
+// q̈_b = -M_b⁻¹ (M_bj q̈_j* + h_b), then τ = (M q̈ + h)_j by one RNEA: only M_b and M_bj are needed.
+#pragma once
+#include <Eigen/Cholesky>
+
+#include "skinwbc/control/pinv.hpp"
+#include "skinwbc/control/types.hpp"
+#include "skinwbc/model/algorithms.hpp"
+
+namespace skinwbc::control {
+
+// The floating-base quantities of one state: M_b, M_bj, h (from crba and rnea), M_b's Cholesky.
+class FloatingBase {
+ public:
+  explicit FloatingBase(const model::Model& m);
+  // At (q, v): fills M_b, M_bj, h. d.M holds the whole M afterwards (crba).
+  void update(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v);
+
+  const Eigen::Matrix<double, 6, 6>& Mb() const { return Mb_; }
+  const TaskJacobian& Mbj() const { return Mbj_; }
+  const model::VectorX& h() const { return h_; }
+  int n() const { return n_; }  // actuated joints
+
+  // (6.7): the torques giving the joints q̈_j*, and the base acceleration that results.
+  const model::VectorX& collocated(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                   model::ConstRefVector qdd_j, model::Vector6* xdd_b = nullptr);
+  // (6.10): the torques giving the base ẍ_b* (strong inertial coupling: rank M_bj = 6), the
+  // joints' null-space motion from tau0 (N_j τ̃0; zero by default).
+  const model::VectorX& noncollocated(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                      const model::Vector6& xdd_b, const model::VectorX* tau0 = nullptr);
+  // (6.11): task-space PFL for one task (J over all n + 6 velocities, drift = J̇ q̇, ẍ*), the
+  // null space filled by q̈_j0 (zero when null). Ĵ = J S̄ = J_j - J_b M_b⁻¹ M_bj.
+  const model::VectorX& task_space(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& drift,
+                                   const Eigen::Ref<const Eigen::VectorXd>& xdd, const model::VectorX* qdd_j0 = nullptr);
+  const TaskJacobian& generalized_jacobian() const { return Jhat_; }  // Ĵ of the last task_space call
+  double damping = 0;  // of the pseudoinverses (0: exact)
+
+ private:
+  int n_;
+  Eigen::Matrix<double, 6, 6> Mb_;
+  TaskJacobian Mbj_, Jhat_;
+  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt_;
+  model::VectorX h_, qdd_, tau_;
+  DofVector qj_, tmp_;
+  DofMatrix P_;
+  TaskVector r_;
+  Pinv pinv_;
+};
+
+}  // namespace skinwbc::control

@@ -1,0 +1,71 @@
+#include "skinwbc/control/floating.hpp"
+
+#include <stdexcept>
+
+namespace skinwbc::control {
+
+FloatingBase::FloatingBase(const model::Model& m) : n_(m.nv - 6) {
+  if (!m.floating()) throw std::invalid_argument(m.name + ": FloatingBase needs a floating-base model");
+  Mbj_.resize(6, n_);
+  h_.resize(m.nv), qdd_.resize(m.nv), tau_.resize(n_);
+}
+
+void FloatingBase::update(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v) {
+  const model::MatrixX& M = model::crba(m, d, q);
+  Mb_ = M.topLeftCorner<6, 6>();
+  Mbj_ = M.topRightCorner(6, n_);
+  llt_.compute(Mb_);
+  h_ = model::nonlinear_effects(m, d, q, v);
+}
+
+// (6.7) in hybrid-dynamics form: q̈_b = -M_b⁻¹ (M_bj q̈_j* + h_b), τ = (M q̈ + h)_j.
+const model::VectorX& FloatingBase::collocated(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                               model::ConstRefVector qdd_j, model::Vector6* xdd_b) {
+  model::Vector6 b = h_.head<6>();
+  b.noalias() += Mbj_ * qdd_j;
+  qdd_.head<6>() = -llt_.solve(b);
+  qdd_.tail(n_) = qdd_j;
+  if (xdd_b) *xdd_b = qdd_.head<6>();
+  tau_ = model::rnea(m, d, q, v, qdd_).tail(n_);
+  return tau_;
+}
+
+// (6.10): q̈_j* = -M_bj⁺ (M_b ẍ_b* + h_b) + (I - M_bj⁺ M_bj) N_j τ̃0, then (6.7).
+const model::VectorX& FloatingBase::noncollocated(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                                  const model::Vector6& xdd_b, const model::VectorX* tau0) {
+  r_ = -(Mb_ * xdd_b + h_.head<6>());
+  pinv_.compute(Mbj_);
+  pinv_.solve_damped(Mbj_, r_, damping, qj_);
+  if (tau0) {
+    // N_j τ̃0 = (M_j - M_bjᵀ M_b⁻¹ M_bj)⁻¹ τ̃0, projected on M_bj's null space.
+    const Eigen::MatrixXd Mj = d.M.bottomRightCorner(n_, n_);
+    const Eigen::MatrixXd Nj_inv = Mj - Mbj_.transpose() * llt_.solve(Eigen::MatrixXd(Mbj_));
+    tmp_ = Nj_inv.ldlt().solve(*tau0);
+    P_.setIdentity(n_, n_);
+    pinv_.remove_row_space(Mbj_, P_);
+    qj_.noalias() += P_ * tmp_;
+  }
+  return collocated(m, d, q, v, qj_);
+}
+
+// (6.11): q̈_j* = Ĵ⁺ (ẍ* - J̇q̇ + J_b M_b⁻¹ h_b) + (I - Ĵ⁺ Ĵ) q̈_j0, Ĵ = J_j - J_b M_b⁻¹ M_bj.
+const model::VectorX& FloatingBase::task_space(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                               const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& drift,
+                                               const Eigen::Ref<const Eigen::VectorXd>& xdd, const model::VectorX* qdd_j0) {
+  if (J.rows() > kMaxTaskDim || J.cols() != n_ + 6) throw std::invalid_argument("task_space: J must be m x (n + 6), m <= 6");
+  const auto Jb = J.leftCols<6>();
+  Jhat_ = J.rightCols(n_);
+  Jhat_.noalias() -= Jb * llt_.solve(Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDofs>(Mbj_));
+  r_ = xdd - drift;
+  r_.noalias() += Jb * llt_.solve(h_.head<6>());
+  pinv_.compute(Jhat_);
+  pinv_.solve_damped(Jhat_, r_, damping, qj_);
+  if (qdd_j0) {
+    P_.setIdentity(n_, n_);
+    pinv_.remove_row_space(Jhat_, P_);
+    qj_.noalias() += P_ * *qdd_j0;
+  }
+  return collocated(m, d, q, v, qj_);
+}
+
+}  // namespace skinwbc::control

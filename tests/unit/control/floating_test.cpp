@@ -1,0 +1,145 @@
+// Unconstrained floating-base PFL (§6.2) on the 23-DoF humanoid with a free flyer, for random
+// states: each law's τ* against a brute-force solve of the thesis's minimisation problem, written
+// with the whole M⁻¹ (a generic equality-constrained least squares by its KKT system), and the
+// motion it produces by forward dynamics q̈ = M⁻¹ (Sᵀ τ - h).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "skinwbc/control/floating.hpp"
+#include "skinwbc/model/urdf.hpp"
+
+using namespace skinwbc;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+model::Model humanoid() {
+  model::UrdfOptions o;
+  o.floating_base = true;
+  return model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/humanoid23.urdf", o);
+}
+
+// argmin ||A x - b||² s.t. C x = e (KKT, full-pivot LU).
+VectorXd constrained_lsq(const MatrixXd& A, const VectorXd& b, const MatrixXd& C, const VectorXd& e) {
+  const int n = static_cast<int>(A.cols()), k = static_cast<int>(C.rows());
+  MatrixXd K = MatrixXd::Zero(n + k, n + k);
+  K.topLeftCorner(n, n) = A.transpose() * A;
+  K.topRightCorner(n, k) = C.transpose();
+  K.bottomLeftCorner(k, n) = C;
+  VectorXd rhs(n + k);
+  rhs << A.transpose() * b, e;
+  return K.fullPivLu().solve(rhs).head(n);
+}
+
+struct Case {
+  VectorXd q, v;
+};
+Case random_state(const model::Model& m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-1, 1);
+  Case c{m.neutral(), VectorXd::Zero(m.nv)};
+  Eigen::Quaterniond r(U(rng), U(rng), U(rng), U(rng));
+  r.normalize();
+  c.q.segment<3>(0) << U(rng), U(rng), 0.8 + 0.1 * U(rng);
+  c.q.segment<4>(3) << r.x(), r.y(), r.z(), r.w();
+  for (int i = 7; i < m.nq; ++i) c.q[i] = 0.6 * U(rng);
+  for (int i = 0; i < m.nv; ++i) c.v[i] = U(rng);
+  return c;
+}
+}  // namespace
+
+class Pfl : public ::testing::Test {
+ protected:
+  model::Model m = humanoid();
+  model::Data d{m};
+  control::FloatingBase fb{m};
+  std::mt19937 rng{7};
+  int n = m.nv - 6;
+  // The whole-M quantities of the oracle.
+  MatrixXd Minv, S;
+  VectorXd h;
+  void prepare(const Case& c) {
+    fb.update(m, d, c.q, c.v);
+    const MatrixXd M = d.M;
+    Minv = M.inverse();
+    h = fb.h();
+    S = MatrixXd::Zero(n, m.nv);
+    S.rightCols(n).setIdentity();
+  }
+  VectorXd forward(const VectorXd& tau) const { return Minv * (S.transpose() * tau - h); }
+};
+
+TEST_F(Pfl, CollocatedIsTheUniqueArgmin) {
+  for (int trial = 0; trial < 5; ++trial) {
+    const Case c = random_state(m, rng);
+    prepare(c);
+    const VectorXd qdd_j = VectorXd::Random(n);
+    model::Vector6 xb;
+    const VectorXd tau = fb.collocated(m, d, c.q, c.v, qdd_j, &xb);
+    // min ||S q̈ - q̈_j*|| s.t. the dynamics: A = S M⁻¹ Sᵀ, b = q̈_j* + S M⁻¹ h.
+    const VectorXd oracle = (S * Minv * S.transpose()).fullPivLu().solve(qdd_j + S * Minv * h);
+    EXPECT_LT((tau - oracle).norm(), 1e-8 * (1 + oracle.norm()));
+    const VectorXd qdd = forward(tau);
+    EXPECT_LT((qdd.tail(n) - qdd_j).norm(), 1e-8);
+    EXPECT_LT((qdd.head<6>() - xb).norm(), 1e-8);  // ẍ_b = -M_b⁻¹ (M_bj q̈_j* + h_b)
+  }
+}
+
+TEST_F(Pfl, NonCollocatedDrivesTheBaseAndUsesTheNullSpaceAsTheThesisSays) {
+  for (int trial = 0; trial < 5; ++trial) {
+    const Case c = random_state(m, rng);
+    prepare(c);
+    // Strong inertial coupling on the humanoid: rank M_bj = 6.
+    Eigen::FullPivLU<MatrixXd> lu(MatrixXd(fb.Mbj()));
+    ASSERT_EQ(lu.rank(), 6);
+    const model::Vector6 xdd_b = model::Vector6::Random();
+    const VectorXd tau0 = VectorXd::Random(n) * 5;
+    const VectorXd tau = fb.noncollocated(m, d, c.q, c.v, xdd_b, &tau0);
+    EXPECT_LT((forward(tau).head<6>() - xdd_b).norm(), 1e-8);
+    // (6.10) minimises ||N_j (τ - S̄ᵀ h - τ̃0)|| among the τ that reach ẍ_b*.
+    const MatrixXd Nj = S * Minv * S.transpose();
+    MatrixXd Sbar = MatrixXd::Zero(m.nv, n);
+    Sbar.topRows<6>() = -MatrixXd(fb.Mb()).ldlt().solve(MatrixXd(fb.Mbj()));
+    Sbar.bottomRows(n).setIdentity();
+    const MatrixXd U = MatrixXd::Identity(m.nv, m.nv).topRows<6>();
+    const VectorXd oracle = constrained_lsq(Nj, Nj * (Sbar.transpose() * h + tau0), U * Minv * S.transpose(), xdd_b + U * Minv * h);
+    EXPECT_LT((tau - oracle).norm(), 1e-6 * (1 + oracle.norm()));
+  }
+}
+
+TEST_F(Pfl, TaskSpaceReachesTheTaskAndIsClosestToQddj0) {
+  const int hand = m.frame_id("r_hand");
+  for (int trial = 0; trial < 5; ++trial) {
+    const Case c = random_state(m, rng);
+    prepare(c);
+    model::forward_kinematics(m, d, c.q);
+    const MatrixXd J = model::frame_jacobian(m, d, hand, model::ReferenceFrame::local_world_aligned).topRows<3>();
+    const VectorXd drift = VectorXd::Random(3), xdd = VectorXd::Random(3) * 2, qdd_j0 = VectorXd::Random(n);
+    const VectorXd tau = fb.task_space(m, d, c.q, c.v, J, drift, xdd, &qdd_j0);
+    const VectorXd qdd = forward(tau);
+    EXPECT_LT((J * qdd + drift - xdd).norm(), 1e-8);
+    // Among the τ that reach ẍ*, q̈_j = N_j τ - S M⁻¹ h closest to q̈_j0 (W = I).
+    const MatrixXd Nj = S * Minv * S.transpose();
+    const VectorXd oracle = constrained_lsq(Nj, qdd_j0 + S * Minv * h, J * Minv * S.transpose(), xdd - drift + J * Minv * h);
+    EXPECT_LT((tau - oracle).norm(), 1e-6 * (1 + oracle.norm()));
+    // The generalized Jacobian is J S̄.
+    MatrixXd Sbar = MatrixXd::Zero(m.nv, n);
+    Sbar.topRows<6>() = -MatrixXd(fb.Mb()).ldlt().solve(MatrixXd(fb.Mbj()));
+    Sbar.bottomRows(n).setIdentity();
+    EXPECT_LT((MatrixXd(fb.generalized_jacobian()) - J * Sbar).norm(), 1e-9);
+  }
+}
+
+// J = S, ẍ* = q̈_j*: task-space PFL is the collocated one (appendix B.5).
+TEST_F(Pfl, CollocatedIsTaskSpaceWithJEqualS) {
+  const Case c = random_state(m, rng);
+  prepare(c);
+  MatrixXd J = MatrixXd::Zero(6, m.nv);
+  J.block(0, 6, 6, 6).setIdentity();  // the first six joints: a task of at most 6 rows
+  const VectorXd qdd_j = VectorXd::Random(n);
+  const VectorXd zero = VectorXd::Zero(6);
+  const VectorXd tau_c = fb.collocated(m, d, c.q, c.v, qdd_j);
+  VectorXd qdd_rest = qdd_j;
+  const VectorXd tau_t = fb.task_space(m, d, c.q, c.v, J, zero, qdd_j.head(6), &qdd_rest);
+  EXPECT_LT((tau_t - tau_c).norm(), 1e-8 * (1 + tau_c.norm()));
+}
