@@ -198,7 +198,7 @@ class ControlLoop {
     const rt::LoopState s = sup_.update(now_ns);
     q_ = hub_.q().head(m_.nv);
     v_ = hub_.v().head(m_.nv);
-    est_->step(hub_, q_, v_);
+    est_->step(hub_, q_, v_, s == rt::LoopState::normal);  // normal: every source is fresh
     changed_ = s != state_;
     if (changed_ && s == rt::LoopState::normal) ctl_.latch(q_);
     state_ = s;

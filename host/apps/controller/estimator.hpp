@@ -1,7 +1,7 @@
 // The loop's "estimate" stage: taxels -> contacts on each skin patch (SkinContactDetector), and the
 // contacts' wrenches from the F/T sensor whose sub-chain holds them (ch. 3): w_ext from the
 // sensor and RNEA (FtCompensator, (3.1)-(3.2)), then A x = w_ext (ContactWrenchEstimator). The
-// F/T offset is tared over the first kTareCycles cycles with no skin contact. Nothing allocates
+// F/T offset is tared over the first kTareCycles cycles with valid joint states and no skin contact. Nothing allocates
 // after construction.
 #pragma once
 #include <array>
@@ -49,8 +49,9 @@ class Estimator {
     zero_ = model::VectorX::Zero(m.nv);
   }
 
-  // One cycle on the hub's latest data at joint state (q, v).
-  void step(const rt::SensorHub& hub, const model::VectorX& q, const model::VectorX& v) {
+  // One cycle on the hub's latest data at joint state (q, v); joints_valid: every motor board has
+  // reported (else the skin still gives contacts, but no F/T wrench is tared or estimated).
+  void step(const rt::SensorHub& hub, const model::VectorX& q, const model::VectorX& v, bool joints_valid = true) {
     skin_.count = 0;
     for (std::size_t i = 0; i < detectors_.size(); ++i)
       detectors_[i].detect(std::span<const std::uint8_t>(hub.skin()[i].taxels.data(), ntaxels_[i]), skin_);
@@ -59,7 +60,7 @@ class Estimator {
       contacts_[static_cast<std::size_t>(k)] = EstimatedContact{};
       contacts_[static_cast<std::size_t>(k)].skin = skin_.items[static_cast<std::size_t>(k)];
     }
-    if (comp_.empty()) return;
+    if (comp_.empty() || !joints_valid) return;
     model::forward_kinematics(m_, d_, q);
     for (std::size_t s = 0; s < comp_.size(); ++s) {
       const auto& ft = hub.ft()[s];

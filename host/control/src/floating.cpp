@@ -1,5 +1,7 @@
 #include "skinwbc/control/floating.hpp"
 
+#include <Eigen/QR>
+#include <Eigen/SVD>
 #include <stdexcept>
 
 namespace skinwbc::control {
@@ -66,6 +68,76 @@ const model::VectorX& FloatingBase::task_space(const model::Model& m, model::Dat
     qj_.noalias() += P_ * *qdd_j0;
   }
   return collocated(m, d, q, v, qj_);
+}
+
+}  // namespace skinwbc::control
+
+namespace skinwbc::control {
+
+namespace {
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+MatrixXd pinv(const MatrixXd& A, double tol = 1e-10) {
+  Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(A);
+  cod.setThreshold(tol);
+  return cod.pseudoInverse();
+}
+// An orthonormal basis of J's null space (V_2 of its SVD).
+MatrixXd null_basis(const MatrixXd& J, int* rank = nullptr) {
+  Eigen::JacobiSVD<MatrixXd> svd(J, Eigen::ComputeFullV);
+  svd.setThreshold(1e-10);
+  const int r = static_cast<int>(svd.rank());
+  if (rank) *rank = r;
+  return svd.matrixV().rightCols(J.cols() - r);
+}
+}  // namespace
+
+SufficiencyReport sufficiently_constrained(const MatrixXd& Jc, int n, double threshold) {
+  SufficiencyReport s;
+  int k = 0;
+  const MatrixXd V2 = null_basis(Jc, &k);
+  s.needed = static_cast<int>(Jc.cols()) - k;  // n + 6 - k, k the rank of J_c
+  const MatrixXd V2tSt = V2.bottomRows(n).transpose();  // V_2ᵀ Sᵀ: the rows of V_2 for the joints
+  Eigen::JacobiSVD<MatrixXd> svd(V2tSt);
+  const VectorXd sv = svd.singularValues();
+  const double top = sv.size() ? sv[0] : 0;
+  for (int i = 0; i < sv.size(); ++i) s.rank += sv[i] > threshold * top;
+  s.smallest = s.needed > 0 && s.needed <= sv.size() ? sv[s.needed - 1] : 0;
+  s.sufficient = s.rank == s.needed;
+  return s;
+}
+
+VectorXd constrained_forward_dynamics(const MatrixXd& M, const VectorXd& h, const Constraints& c, const VectorXd& tau) {
+  const int nv = static_cast<int>(M.rows());
+  const MatrixXd Jp = pinv(c.Jc);
+  const MatrixXd Nc = MatrixXd::Identity(nv, nv) - Jp * c.Jc;
+  const MatrixXd Mc = Nc.transpose() * M + Jp * c.Jc;
+  VectorXd Stau = VectorXd::Zero(nv);
+  Stau.tail(tau.size()) = tau;
+  return Mc.fullPivLu().solve(Nc.transpose() * (Stau - h) - Jp * c.drift);
+}
+
+VectorXd constrained_joint_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                   const Constraints& c, const VectorXd& qdd_star) {
+  const int n = m.nv - 6;
+  const MatrixXd V2 = null_basis(c.Jc);
+  const VectorXd b = model::rnea(m, d, q, v, qdd_star);  // M q̈* + h
+  return pinv(V2.bottomRows(n).transpose()) * (V2.transpose() * b);
+}
+
+VectorXd constrained_task_accelerations(const Constraints& c, const std::vector<FloatingTask>& tasks, const VectorXd& qdd0) {
+  const int nv = static_cast<int>(c.Jc.cols());
+  const MatrixXd Jp = pinv(c.Jc);
+  VectorXd qdd = -Jp * c.drift;                                   // q̈_{N+1}
+  MatrixXd Np = MatrixXd::Identity(nv, nv) - Jp * c.Jc;           // N_p(N) = N_c
+  for (const auto& t : tasks) {                                   // top priority first: (6.26) from i = N down
+    const MatrixXd A = t.J * Np;
+    const MatrixXd Ap = pinv(A);
+    qdd += Ap * (t.xdd - t.drift - t.J * qdd);
+    Np -= Ap * A;
+  }
+  if (qdd0.size() == nv) qdd += Np * qdd0;
+  return qdd;
 }
 
 }  // namespace skinwbc::control

@@ -143,3 +143,104 @@ TEST_F(Pfl, CollocatedIsTaskSpaceWithJEqualS) {
   const VectorXd tau_t = fb.task_space(m, d, c.q, c.v, J, zero, qdd_j.head(6), &qdd_rest);
   EXPECT_LT((tau_t - tau_c).norm(), 1e-8 * (1 + tau_c.norm()));
 }
+
+// --- constrained (§6.3): both feet in rigid 6D contact ------------------------------------------
+namespace {
+control::Constraints feet(const model::Model& m, model::Data& d, const VectorXd& q, std::mt19937& rng, bool point_contact = false) {
+  model::forward_kinematics(m, d, q);
+  control::Constraints c;
+  if (point_contact) {
+    c.Jc = model::frame_jacobian(m, d, m.frame_id("l_foot"), model::ReferenceFrame::local).topRows<3>();
+  } else {
+    c.Jc.resize(12, m.nv);
+    c.Jc.topRows<6>() = model::frame_jacobian(m, d, m.frame_id("l_foot"), model::ReferenceFrame::local);
+    c.Jc.bottomRows<6>() = model::frame_jacobian(m, d, m.frame_id("r_foot"), model::ReferenceFrame::local);
+  }
+  std::uniform_real_distribution<double> U(-1, 1);
+  c.drift = VectorXd::NullaryExpr(c.Jc.rows(), [&] { return U(rng); });
+  return c;
+}
+// The oracle of the constrained dynamics (6.13) with (6.12): [M -J_cᵀ; J_c 0] [q̈; f] = [Sᵀτ - h; -J̇_c q̇].
+VectorXd kkt_forward(const MatrixXd& M, const VectorXd& h, const control::Constraints& c, const VectorXd& tau, VectorXd* f = nullptr) {
+  const int nv = static_cast<int>(M.rows()), k = static_cast<int>(c.Jc.rows());
+  MatrixXd K = MatrixXd::Zero(nv + k, nv + k);
+  K.topLeftCorner(nv, nv) = M;
+  K.topRightCorner(nv, k) = -c.Jc.transpose();
+  K.bottomLeftCorner(k, nv) = c.Jc;
+  VectorXd rhs = VectorXd::Zero(nv + k);
+  rhs.head(nv) = -h;
+  rhs.segment(6, tau.size()) += tau;
+  rhs.tail(k) = -c.drift;
+  const VectorXd x = K.fullPivLu().solve(rhs);
+  if (f) *f = x.tail(k);
+  return x.head(nv);
+}
+}  // namespace
+
+TEST_F(Pfl, ConstrainedDirectDynamicsMatchesTheKktSystem) {
+  for (int trial = 0; trial < 3; ++trial) {
+    const Case c = random_state(m, rng);
+    prepare(c);
+    const auto cons = feet(m, d, c.q, rng);
+    const VectorXd tau = VectorXd::Random(n) * 10;
+    const VectorXd a = control::constrained_forward_dynamics(d.M, h, cons, tau);
+    const VectorXd oracle = kkt_forward(d.M, h, cons, tau);
+    EXPECT_LT((a - oracle).norm(), 1e-7 * (1 + oracle.norm()));
+    EXPECT_LT((cons.Jc * a + cons.drift).norm(), 1e-8);  // the constraints hold
+  }
+}
+
+TEST_F(Pfl, SufficientlyConstrainedWithTwoFeetNotWithOnePoint) {
+  const Case c = random_state(m, rng);
+  prepare(c);
+  const auto two = control::sufficiently_constrained(feet(m, d, c.q, rng).Jc, n);
+  EXPECT_TRUE(two.sufficient);
+  EXPECT_EQ(two.needed, n + 6 - 12);
+  EXPECT_EQ(two.rank, two.needed);
+  const auto point = control::sufficiently_constrained(feet(m, d, c.q, rng, true).Jc, n);
+  EXPECT_FALSE(point.sufficient);  // k = 3 < 6: V_2ᵀ Sᵀ is (n + 3) x n
+  EXPECT_EQ(point.needed, n + 3);
+  EXPECT_LE(point.rank, n);
+}
+
+// (6.23): for a sufficiently constrained robot the torques give exactly the constraint-consistent q̈*.
+TEST_F(Pfl, ConstrainedJointControlGivesTheDesiredAccelerations) {
+  for (int trial = 0; trial < 3; ++trial) {
+    const Case c = random_state(m, rng);
+    prepare(c);
+    const auto cons = feet(m, d, c.q, rng);
+    // A constraint-consistent q̈*: (6.25) with no task, a random q̈_0.
+    const VectorXd qdd_star = control::constrained_task_accelerations(cons, {}, VectorXd::Random(m.nv));
+    ASSERT_LT((cons.Jc * qdd_star + cons.drift).norm(), 1e-9);
+    const VectorXd tau = control::constrained_joint_control(m, d, c.q, c.v, cons, qdd_star);
+    const VectorXd qdd = kkt_forward(d.M, h, cons, tau);
+    EXPECT_LT((qdd - qdd_star).norm(), 1e-7 * (1 + qdd_star.norm()));
+  }
+}
+
+// (6.26): COM first, then the right hand, then the posture; both tasks are reached exactly (17
+// free DoF), the posture takes what is left, and the torques make it so.
+TEST_F(Pfl, HierarchyOnTwoFeetReachesEachTask) {
+  const Case c = random_state(m, rng);
+  prepare(c);
+  const auto cons = feet(m, d, c.q, rng);
+  model::forward_kinematics(m, d, c.q);
+  control::FloatingTask com{model::com_jacobian(m, d), VectorXd::Random(3), VectorXd::Random(3)};
+  control::FloatingTask hand{model::frame_jacobian(m, d, m.frame_id("r_hand"), model::ReferenceFrame::local_world_aligned).topRows<3>(),
+                             VectorXd::Random(3), VectorXd::Random(3)};
+  const VectorXd qdd0 = VectorXd::Random(m.nv);
+  const VectorXd qdd_star = control::constrained_task_accelerations(cons, {com, hand}, qdd0);
+  EXPECT_LT((cons.Jc * qdd_star + cons.drift).norm(), 1e-8);
+  EXPECT_LT((com.J * qdd_star + com.drift - com.xdd).norm(), 1e-8);
+  EXPECT_LT((hand.J * qdd_star + hand.drift - hand.xdd).norm(), 1e-8);
+  const VectorXd tau = control::constrained_joint_control(m, d, c.q, c.v, cons, qdd_star);
+  EXPECT_LT((kkt_forward(d.M, h, cons, tau) - qdd_star).norm(), 1e-7 * (1 + qdd_star.norm()));
+  // Brute force for the lowest level: among the q̈ that keep the contacts and reach both tasks,
+  // q̈* is the closest to q̈_0.
+  MatrixXd C(12 + 6, m.nv);
+  C << cons.Jc, com.J, hand.J;
+  VectorXd e(18);
+  e << -cons.drift, com.xdd - com.drift, hand.xdd - hand.drift;
+  const VectorXd oracle = constrained_lsq(MatrixXd::Identity(m.nv, m.nv), qdd0, C, e);
+  EXPECT_LT((qdd_star - oracle).norm(), 1e-7 * (1 + oracle.norm()));
+}

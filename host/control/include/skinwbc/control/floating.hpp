@@ -5,6 +5,7 @@
 // q̈_b = -M_b⁻¹ (M_bj q̈_j* + h_b), then τ = (M q̈ + h)_j by one RNEA: only M_b and M_bj are needed.
 #pragma once
 #include <Eigen/Cholesky>
+#include <vector>
 
 #include "skinwbc/control/pinv.hpp"
 #include "skinwbc/control/types.hpp"
@@ -50,5 +51,45 @@ class FloatingBase {
   TaskVector r_;
   Pinv pinv_;
 };
+
+}  // namespace skinwbc::control
+
+namespace skinwbc::control {
+
+// Constrained floating base (§6.3): k rigid contact constraints J_c q̈ = -J̇_c q̇ with forces f,
+// M q̈ + h - J_cᵀ f = Sᵀ τ (6.13). Dense, dynamic sizes (k may exceed 6): these allocate, and are
+// not yet in the real-time loop.
+struct Constraints {
+  Eigen::MatrixXd Jc;        // k x (n + 6)
+  Eigen::VectorXd drift;     // J̇_c q̇
+};
+
+// (6.22): rank(V_2ᵀ Sᵀ) = n + 6 - k, V_2 a basis of J_c's null space, S = [0 I]; singular values
+// of V_2ᵀ Sᵀ below `threshold` (relative to the largest) count as zero (§6.3.4).
+struct SufficiencyReport {
+  bool sufficient = false;
+  int rank = 0, needed = 0;
+  double smallest = 0;  // the smallest relevant singular value of V_2ᵀ Sᵀ
+};
+SufficiencyReport sufficiently_constrained(const Eigen::MatrixXd& Jc, int n, double threshold = 1e-6);
+
+// (6.18): constrained direct dynamics, q̈ = M_c⁻¹ (N_cᵀ (Sᵀ τ - h) - J_c⁺ J̇_c q̇), M_c = N_cᵀ M + J_c⁺ J_c.
+Eigen::VectorXd constrained_forward_dynamics(const Eigen::MatrixXd& M, const Eigen::VectorXd& h, const Constraints& c,
+                                             const Eigen::VectorXd& tau);
+
+// (6.23) in its V_2 form: τ* = (V_2ᵀ Sᵀ)⁺ V_2ᵀ (M q̈* + h), with M q̈* + h by one RNEA.
+Eigen::VectorXd constrained_joint_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                          const Constraints& c, const Eigen::VectorXd& qdd_star);
+
+// One equality task of the hierarchy: J q̈ + drift = ẍ*.
+struct FloatingTask {
+  Eigen::MatrixXd J;
+  Eigen::VectorXd drift, xdd;
+};
+// (6.26): tasks[0] has the top priority; q̈_0* fills what the tasks leave (zero when empty). Returns
+// q̈*, constraint consistent; the torques are constrained_joint_control(q̈*). With one task this is
+// task-space control (6.25).
+Eigen::VectorXd constrained_task_accelerations(const Constraints& c, const std::vector<FloatingTask>& tasks,
+                                               const Eigen::VectorXd& qdd0 = {});
 
 }  // namespace skinwbc::control
