@@ -57,6 +57,11 @@ skinwbc_gtest(test_controller_loop runtime unit/runtime/controller_loop_test.cpp
 target_link_libraries(test_controller_loop PRIVATE skinwbc_control skinwbc_estimation skinwbc_rt)
 target_include_directories(test_controller_loop PRIVATE ${PROJECT_SOURCE_DIR}/host/apps/controller)
 target_compile_definitions(test_controller_loop PRIVATE SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil")
+# Every shipped controller configuration passes --check (the model, the boards, the taxel files).
+foreach(c controller-bench controller-ft-bench controller-full controller-demo)
+  add_test(NAME config_check_${c} COMMAND skinwbc-controller ${CMAKE_CURRENT_SOURCE_DIR}/hil/${c}.yaml --check)
+  set_tests_properties(config_check_${c} PROPERTIES LABELS runtime PASS_REGULAR_EXPRESSION ": ok \\(")
+endforeach()
 skinwbc_gtest(test_config runtime unit/runtime/config_test.cpp unit/runtime/safety_test.cpp unit/runtime/sensor_hub_test.cpp)
 target_link_libraries(test_config PRIVATE skinwbc_rt)
 

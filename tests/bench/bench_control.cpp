@@ -5,6 +5,7 @@
 #include <random>
 
 #include "skinwbc/control/experiments.hpp"
+#include "skinwbc/control/floating.hpp"
 #include "skinwbc/control/qp.hpp"
 #include "skinwbc/model/urdf.hpp"
 
@@ -59,5 +60,33 @@ void BM_Qp41Vars6Eq80Ineq(benchmark::State& st) {
 }
 BENCHMARK(BM_Qp41Vars6Eq80Ineq)->Unit(benchmark::kMicrosecond);
 }  // namespace
+
+// Test 3's control step on the floating humanoid (§6.4.4): both feet supporting, the right hand
+// force-controlled on a wall, the COM task, the posture: Jacobians, the hierarchy (6.26) on J_cf,
+// and (6.29). The first, dense version (dynamic sizes, SVD pseudoinverses), no inequalities.
+static void BM_WallPushStepPartialForceControl(benchmark::State& state) {
+  model::UrdfOptions o;
+  o.floating_base = true;
+  static const model::Model m = model::model_from_urdf_file(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf", o);
+  model::Data d(m);
+  const model::VectorX q = m.neutral();
+  const model::VectorX v = model::VectorX::Zero(m.nv);
+  const int lf = m.frame_id("l_foot"), rf = m.frame_id("r_foot"), hand = m.frame_id("r_hand");
+  const Eigen::VectorXd f_star = (Eigen::VectorXd(3) << 20, 0, 0).finished();
+  for (auto _ : state) {
+    model::forward_kinematics(m, d, q);
+    control::Constraints feet, wall;
+    feet.Jc.resize(12, m.nv);
+    feet.Jc.topRows<6>() = model::frame_jacobian(m, d, lf, model::ReferenceFrame::local);
+    feet.Jc.bottomRows<6>() = model::frame_jacobian(m, d, rf, model::ReferenceFrame::local);
+    feet.drift = Eigen::VectorXd::Zero(12);
+    wall.Jc = model::frame_jacobian(m, d, hand, model::ReferenceFrame::local_world_aligned).topRows<3>();
+    wall.drift = Eigen::VectorXd::Zero(3);
+    control::FloatingTask com{model::com_jacobian(m, d), Eigen::VectorXd::Zero(3), Eigen::VectorXd::Constant(3, 0.1)};
+    const Eigen::VectorXd qdd = control::constrained_task_accelerations(control::stack(feet, wall), {com}, Eigen::VectorXd::Zero(m.nv));
+    benchmark::DoNotOptimize(control::partial_force_control(m, d, q, v, feet, wall.Jc, f_star, qdd));
+  }
+}
+BENCHMARK(BM_WallPushStepPartialForceControl)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

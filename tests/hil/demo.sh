@@ -9,13 +9,14 @@ root=$(cd "$here/../.." && pwd)
 B=${SKINWBC_BIN:-$root/build/host}
 S=$root/boards/posix/stimuli
 seconds=${DEMO_SECONDS:-10}
-for x in boards/posix/skinwbc-skin-board boards/posix/skinwbc-ft-board host/apps/motor_sim/skinwbc-motor-sim host/apps/controller/skinwbc-controller; do
+for x in boards/posix/skinwbc-skin-board boards/posix/skinwbc-ft-board host/apps/motor_sim/skinwbc-motor-sim host/apps/controller/skinwbc-controller \
+         host/apps/monitor/skinwbc-monitor; do
   [ -x "$B/$x" ] || { echo "demo: $B/$x not built (make build)" >&2; exit 2; }
 done
 echo "== skinwbc bench demo: booting User-Mode Linux with vcan0 and vcan1 (about 2 s)"
 echo "   boards: skin 2 (forearm, presses walking across 4 triangles), skin 3 (a long press), F/T 5 (strain ramp)"
 echo "   robot: 23-DoF humanoid, base fixed, arms forward; motor boards 6-13 (simulated) on vcan1;"
-echo "          skinwbc-controller (TSID, SYNC master at 100 Hz)"
+echo "          skinwbc-controller (TSID, SYNC master at 100 Hz; skin contacts and F/T wrenches; all on DDS)"
 "$here/skinwbc-bench" --vcans 2 --timeout 120 \
   --start "skin-a=$B/boards/posix/skinwbc-skin-board --address 2 --serial 1002 --triangles 0x000F --stimulus $S/demo-skin-a.txt" \
   --start "skin-b=$B/boards/posix/skinwbc-skin-board --address 3 --serial 1003 --triangles 0x0022 --stimulus $S/demo-skin-b.txt" \
@@ -25,6 +26,7 @@ echo "          skinwbc-controller (TSID, SYNC master at 100 Hz)"
   -- bash -c "echo '== boards on the bus:'; $B/host/apps/boards/skinwbc-boards discover --expect 2,3,5 || exit 1;
               echo '== live stream for $seconds s (each message at most every 0.5 s; bus load every 2 s):';
               $B/host/apps/candump/skinwbc-candump --can vcan0 --seconds $seconds --throttle-ms 500 --stats-every 2 --stats;
+              echo '== the DDS side, as skinwbc-monitor shows it:'; $B/host/apps/monitor/skinwbc-monitor --seconds 4 --interval 3.9 --plain 2>/dev/null | head -n 30;
               echo '== controller:'; grep -E 'controller: (state|t=)' \$SKINWBC_BENCH_LOGS/controller.log | tail -n 2;
               echo '== robot:'; grep 'max |q' \$SKINWBC_BENCH_LOGS/motor.log | tail -n 1;
               grep -q 'state normal' \$SKINWBC_BENCH_LOGS/controller.log || { echo 'the controller never reached normal control'; exit 1; }"

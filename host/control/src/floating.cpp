@@ -140,4 +140,22 @@ VectorXd constrained_task_accelerations(const Constraints& c, const std::vector<
   return qdd;
 }
 
+VectorXd partial_force_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                               const Constraints& support, const MatrixXd& Jf, const VectorXd& f_star, const VectorXd& qdd_star) {
+  const int n = m.nv - 6;
+  const MatrixXd V2 = null_basis(support.Jc);
+  VectorXd b = model::rnea(m, d, q, v, qdd_star);  // M q̈* + h
+  b.noalias() -= Jf.transpose() * f_star;
+  return pinv(V2.bottomRows(n).transpose()) * (V2.transpose() * b);
+}
+
+Constraints stack(const Constraints& a, const Constraints& b) {
+  Constraints c;
+  c.Jc.resize(a.Jc.rows() + b.Jc.rows(), a.Jc.cols());
+  c.Jc << a.Jc, b.Jc;
+  c.drift.resize(a.drift.size() + b.drift.size());
+  c.drift << a.drift, b.drift;
+  return c;
+}
+
 }  // namespace skinwbc::control

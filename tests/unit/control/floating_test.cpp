@@ -244,3 +244,29 @@ TEST_F(Pfl, HierarchyOnTwoFeetReachesEachTask) {
   const VectorXd oracle = constrained_lsq(MatrixXd::Identity(m.nv, m.nv), qdd0, C, e);
   EXPECT_LT((qdd_star - oracle).norm(), 1e-7 * (1 + oracle.norm()));
 }
+
+// (6.29): feet supporting, the right hand on a wall (a 3D point contact) pushing with f*; COM task
+// below. The robot with all 15 constraints, by the KKT oracle, must give the hand force f* and
+// q̈*.
+TEST_F(Pfl, PartialForceControlGivesTheHandForce) {
+  for (int trial = 0; trial < 3; ++trial) {
+    const Case c = random_state(m, rng);
+    prepare(c);
+    const auto support = feet(m, d, c.q, rng);
+    model::forward_kinematics(m, d, c.q);
+    control::Constraints wall;
+    wall.Jc = model::frame_jacobian(m, d, m.frame_id("r_hand"), model::ReferenceFrame::local_world_aligned).topRows<3>();
+    wall.drift = VectorXd::Random(3);
+    const auto cf = control::stack(support, wall);
+    ASSERT_TRUE(control::sufficiently_constrained(support.Jc, n).sufficient);
+    control::FloatingTask com{model::com_jacobian(m, d), VectorXd::Random(3), VectorXd::Random(3)};
+    const VectorXd qdd_star = control::constrained_task_accelerations(cf, {com}, VectorXd::Random(m.nv));
+    const VectorXd f_star = (VectorXd(3) << 20, -3, 5).finished();  // N: f in (6.13), the wall on the hand
+    const VectorXd tau = control::partial_force_control(m, d, c.q, c.v, support, wall.Jc, f_star, qdd_star);
+    VectorXd f;
+    const VectorXd qdd = kkt_forward(d.M, h, cf, tau, &f);
+    EXPECT_LT((f.tail(3) - f_star).norm(), 1e-6 * (1 + f_star.norm()));
+    EXPECT_LT((qdd - qdd_star).norm(), 1e-7 * (1 + qdd_star.norm()));
+    EXPECT_LT((com.J * qdd + com.drift - com.xdd).norm(), 1e-7);
+  }
+}

@@ -92,4 +92,14 @@ struct FloatingTask {
 Eigen::VectorXd constrained_task_accelerations(const Constraints& c, const std::vector<FloatingTask>& tasks,
                                                const Eigen::VectorXd& qdd0 = {});
 
+// (6.29) partial force control: `support` keeps the robot sufficiently constrained (feet); the
+// constraints J_f (a hand on a wall) get the forces f*. q̈* must satisfy both sets (build it with
+// constrained_task_accelerations on the stacked J_cf). τ* = (V_2ᵀ Sᵀ)⁺ V_2ᵀ (M q̈* + h - J_fᵀ f*),
+// V_2 a basis of null(J_c).
+Eigen::VectorXd partial_force_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                      const Constraints& support, const Eigen::MatrixXd& Jf, const Eigen::VectorXd& f_star,
+                                      const Eigen::VectorXd& qdd_star);
+// J_cf and J̇_cf q̇: the supporting and the controlled constraints stacked.
+Constraints stack(const Constraints& a, const Constraints& b);
+
 }  // namespace skinwbc::control
