@@ -16,7 +16,7 @@ done
 echo "== skinwbc bench demo: booting User-Mode Linux with vcan0 and vcan1 (about 2 s)"
 echo "   boards: skin 2 (forearm, presses walking across 4 triangles), skin 3 (a long press), F/T 5 (strain ramp)"
 echo "   robot: 23-DoF humanoid, base fixed, arms forward; motor boards 6-13 (simulated) on vcan1;"
-echo "          skinwbc-controller (TSID, SYNC master at 100 Hz; skin contacts and F/T wrenches; all on DDS)"
+echo "          skinwbc-controller (TSID, SYNC master at 100 Hz, everything on DDS)"
 "$here/skinwbc-bench" --vcans 2 --timeout 120 \
   --start "skin-a=$B/boards/posix/skinwbc-skin-board --address 2 --serial 1002 --triangles 0x000F --stimulus $S/demo-skin-a.txt" \
   --start "skin-b=$B/boards/posix/skinwbc-skin-board --address 3 --serial 1003 --triangles 0x0022 --stimulus $S/demo-skin-b.txt" \

@@ -51,11 +51,8 @@ int main(int argc, char** argv) {
     const model::VectorX q_start = q;
     model::VectorX q_first = q;  // where the first torque command found the robot (free-running, it sags before)
     double held = 0;             // max |q - q_first| since then, rad
+    // No acceptance filter: with one (host frames only) the demo's UML guest stalled; not understood yet.
     io::CanBus bus(can);
-    {  // only the host's frames (SYNC, torque commands): the other boards' streams are not ours to wake on
-      const std::uint32_t id = 0, mask = 0x0F0;
-      if (!bus.set_filters(&id, &mask, 1)) std::fprintf(stderr, "motor-sim: warning: acceptance filter refused\n");
-    }
     const std::size_t nb = addresses.size();
     model::VectorX tau_cmd = model::VectorX::Zero(m.nv), tau = tau_cmd;
     std::vector<std::int64_t> last_cmd(nb, rt::kNever);
