@@ -26,7 +26,7 @@ struct EstimatedContact {
 
 class Estimator {
  public:
-  static constexpr int kTareCycles = 200;
+  static constexpr int kTareCycles = 100;
 
   Estimator(const rt::ControllerConfig& c, const model::Model& m, const rt::SensorHub& hub) : m_(m), d_(m) {
     for (std::size_t i = 0; i < c.skin.size(); ++i) {
