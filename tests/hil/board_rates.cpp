@@ -125,8 +125,16 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // boards up
     const std::uint32_t warm_cycles = static_cast<std::uint32_t>(warm * 1000), n = static_cast<std::uint32_t>(seconds * 1000);
     long timeouts = 0;
+    auto drain = [&](bool measure) {  // no SYNC meanwhile: only the last cycle's late frames arrive
+      const auto t0 = Clock::now();
+      while (Clock::now() - t0 < std::chrono::milliseconds(200))
+        if (bus.wait_readable(10000))
+          while (bus.receive(f)) handle(f, measure);
+    };
     for (std::uint32_t k = 1; k <= warm_cycles + n; ++k) {
       const bool measure = k > warm_cycles;
+      // The warm-up's last skin frames may come after its F/T sample: they are not the window's.
+      if (k == warm_cycles + 1) drain(false);
       bus.send(*proto::encode(proto::Sync{k}, proto::kHostAddress));
       const long want = c.ft_samples + 1;
       const auto deadline = Clock::now() + std::chrono::milliseconds(200);
@@ -137,11 +145,7 @@ int main(int argc, char** argv) {
       if (fa.samples() == before) ++timeouts;
       (void)want;
     }
-    // The last skin frames of the final cycle may still be on the way.
-    const auto t0 = Clock::now();
-    while (Clock::now() - t0 < std::chrono::milliseconds(200))
-      if (bus.wait_readable(10000))
-        while (bus.receive(f)) handle(f, true);
+    drain(true);  // the last skin frames of the final cycle may still be on the way
     std::printf("  lock-step cycles without an F/T sample in 200 ms: %ld\n", timeouts);
     if (timeouts) ++fails;
   }
