@@ -67,6 +67,13 @@ class Pfl : public ::testing::Test {
     S.rightCols(n).setIdentity();
   }
   VectorXd forward(const VectorXd& tau) const { return Minv * (S.transpose() * tau - h); }
+  // S̄ = [-M_b⁻¹ M_bj; I] (6.5), from the blocks.
+  MatrixXd S_bar() const {
+    MatrixXd Sb = MatrixXd::Zero(m.nv, n);
+    Sb.topRows<6>() = -MatrixXd(fb.Mb()).ldlt().solve(MatrixXd(fb.Mbj()));
+    Sb.bottomRows(n).setIdentity();
+    return Sb;
+  }
 };
 
 TEST_F(Pfl, CollocatedIsTheUniqueArgmin) {
@@ -98,9 +105,7 @@ TEST_F(Pfl, NonCollocatedDrivesTheBaseAndUsesTheNullSpaceAsTheThesisSays) {
     EXPECT_LT((forward(tau).head<6>() - xdd_b).norm(), 1e-8);
     // (6.10) minimises ||N_j (τ - S̄ᵀ h - τ̃0)|| among the τ that reach ẍ_b*.
     const MatrixXd Nj = S * Minv * S.transpose();
-    MatrixXd Sbar = MatrixXd::Zero(m.nv, n);
-    Sbar.topRows<6>() = -MatrixXd(fb.Mb()).ldlt().solve(MatrixXd(fb.Mbj()));
-    Sbar.bottomRows(n).setIdentity();
+    const MatrixXd Sbar = S_bar();
     const MatrixXd U = MatrixXd::Identity(m.nv, m.nv).topRows<6>();
     const VectorXd oracle = constrained_lsq(Nj, Nj * (Sbar.transpose() * h + tau0), U * Minv * S.transpose(), xdd_b + U * Minv * h);
     EXPECT_LT((tau - oracle).norm(), 1e-6 * (1 + oracle.norm()));
@@ -123,9 +128,7 @@ TEST_F(Pfl, TaskSpaceReachesTheTaskAndIsClosestToQddj0) {
     const VectorXd oracle = constrained_lsq(Nj, qdd_j0 + S * Minv * h, J * Minv * S.transpose(), xdd - drift + J * Minv * h);
     EXPECT_LT((tau - oracle).norm(), 1e-6 * (1 + oracle.norm()));
     // The generalized Jacobian is J S̄.
-    MatrixXd Sbar = MatrixXd::Zero(m.nv, n);
-    Sbar.topRows<6>() = -MatrixXd(fb.Mb()).ldlt().solve(MatrixXd(fb.Mbj()));
-    Sbar.bottomRows(n).setIdentity();
+    const MatrixXd Sbar = S_bar();
     EXPECT_LT((MatrixXd(fb.generalized_jacobian()) - J * Sbar).norm(), 1e-9);
   }
 }

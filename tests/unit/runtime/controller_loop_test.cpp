@@ -10,7 +10,6 @@
 using namespace skinwbc;
 using namespace skinwbc::test;
 
-
 TEST(ControlLoop, NormalSafeAndBackWithoutAllocating) {
   const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-bench.yaml");
   const model::Model m = model::model_from_urdf_file(cfg.urdf);
