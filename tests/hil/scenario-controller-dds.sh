@@ -30,7 +30,10 @@ fi
 # controller. So here: the state changes are shown, the posture is asserted in lock step only (the
 # plant waits for the controller), and control must be normal at the end.
 grep -E 'controller: state' "$L/controller.log"
+# The simulator prints its status once a second of wall time; wait for one (UML may starve it).
+for _ in $(seq 20); do grep -q 'since the first command' "$L/motor.log" && break; sleep 0.5; done
 dev=$(grep -o 'since the first command [0-9.]*' "$L/motor.log" | tail -n 1 | awk '{print $NF}')
+[ -n "$dev" ] || { echo "motor-sim's log has no status line; its tail:"; tail -n 5 "$L/motor.log"; }
 if grep -q 'lock step' "$L/controller.log"; then
   check "the robot holds its posture (max joint deviation since control began ${dev:-?} deg < 3)" "awk -v d='${dev:-99}' 'BEGIN { exit !(d < 3) }'"
 else
