@@ -1,5 +1,5 @@
 add_library(skinwbc_control STATIC src/tasks.cpp src/solvers.cpp src/simulator.cpp src/experiments.cpp src/force_control.cpp
-            src/floating.cpp)
+            src/floating.cpp src/floating_tsid.cpp src/floating_experiments.cpp)
 set_target_properties(skinwbc_control PROPERTIES EXPORT_NAME control POSITION_INDEPENDENT_CODE ON)
 target_include_directories(skinwbc_control PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -12,3 +12,8 @@ add_executable(skinwbc-table-5-3 apps/table53.cpp)
 target_link_libraries(skinwbc-table-5-3 PRIVATE skinwbc_control CLI11::CLI11)
 target_compile_definitions(skinwbc-table-5-3 PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 install(TARGETS skinwbc-table-5-3)
+
+add_executable(skinwbc-floating-tests apps/floating.cpp)
+target_link_libraries(skinwbc-floating-tests PRIVATE skinwbc_control CLI11::CLI11)
+target_compile_definitions(skinwbc-floating-tests PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+install(TARGETS skinwbc-floating-tests)

@@ -1,7 +1,10 @@
-// A small deterministic simulator for tests and benchmarks (fixed base): our dynamics,
-// M q̈ + h = τ + Σ J_k^T f_k, integrated by semi-implicit Euler at a fixed step, with spring-damper
-// contacts (k = 2e5 N/m, d = 1e3 N s/m, §5.6.1): a point of a frame held to an anchor in the world,
-// f_robot_on_env = k (x - anchor) + d ẋ on the selected axes. MuJoCo stays the oracle.
+// A small deterministic simulator for tests and benchmarks, fixed or floating base: our dynamics,
+// M q̈ + h = Sᵀτ + Σ J_k^T f_k, integrated by semi-implicit Euler at a fixed step (the free flyer's
+// quaternion by the exponential map), with spring-damper contacts (k = 2e5 N/m, d = 1e3 N s/m,
+// §5.6.1, §6.4.1): a point of a frame held to an anchor in the world,
+// f_robot_on_env = k (x - anchor) + d ẋ on the selected axes. A unilateral contact (the ground, a
+// wall) pushes only along its normal, and its tangential spring slips past the Coulomb limit
+// mu |f_n| (the anchor moves; `slip` adds up how far). MuJoCo stays the oracle.
 #pragma once
 #include <Eigen/Cholesky>
 #include <array>
@@ -13,6 +16,7 @@ namespace skinwbc::control {
 
 struct SpringContact {
   int frame = -1;
+  model::Vector3 offset = model::Vector3::Zero();  // the point, in the frame
   model::Vector3 anchor = model::Vector3::Zero();  // world
   std::array<bool, 3> axes = {true, true, true};    // world axes it acts on
   double k = 2e5, d = 1e3;
@@ -22,6 +26,14 @@ struct SpringContact {
   double k_rot = 2e4, d_rot = 1e2;
   model::Matrix3 R_anchor = model::Matrix3::Identity();
   bool active = true;
+  // Unilateral: `normal` (world, out of the environment) is the only direction pushed; the anchor's
+  // normal component is the surface. Tangentially a spring-damper limited to mu |f_n| (mu < 0:
+  // never slips, mu = 0: frictionless).
+  bool unilateral = false;
+  model::Vector3 normal = model::Vector3::UnitZ();
+  double mu = -1;
+  double slip = 0;                                 // m, the anchor's tangential travel
+  bool touching = false;                           // last step
   model::Vector3 force = model::Vector3::Zero();   // robot on environment, world, last step
   model::Vector3 moment = model::Vector3::Zero();  // likewise, about the frame's origin
 };
@@ -32,8 +44,11 @@ class Simulator {
   void reset(const model::VectorX& q, const model::VectorX& v);
   // Advances `duration` seconds under the constant torques tau (zero-order hold).
   void advance(const model::VectorX& tau, double duration);
-  // A contact anchored where the frame is now.
-  SpringContact& add_contact_here(int frame, std::array<bool, 3> axes = {true, true, true});
+  // A contact anchored where the frame's point `offset` is now.
+  SpringContact& add_contact_here(int frame, std::array<bool, 3> axes = {true, true, true},
+                                  const model::Vector3& offset = model::Vector3::Zero());
+  // A unilateral contact with friction at the frame's point `offset`, touching its surface now.
+  SpringContact& add_surface_contact(int frame, const model::Vector3& offset, const model::Vector3& normal, double mu);
   const model::VectorX& q() const { return q_; }
   const model::VectorX& v() const { return v_; }
   const model::VectorX& qdd() const { return qdd_; }
@@ -42,10 +57,12 @@ class Simulator {
 
  private:
   void step(const model::VectorX& tau);
+  void integrate();
   const model::Model& m_;
   model::Data d_;
   double dt_, t_ = 0;
   model::VectorX q_, v_, qdd_, rhs_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Jp_;
   Eigen::LDLT<model::MatrixX> ldlt_;
 };
 

@@ -1,0 +1,120 @@
+// TSID for a constrained floating-base robot (thesis §6.3), with contacts, tasks and formulation as
+// separate objects (as stack-of-tasks/tsid):
+//   - Contact: a frame's 6D wrench (a flat foot) or 3D force (a hand on a wall), on any selection
+//     of its axes. A contact is supporting (a rigid constraint whose force the dynamics decide),
+//     force-controlled (a rigid constraint with the force f*, partial force control (6.29)) or off.
+//   - Tasks: the Task objects of tasks.hpp at priority levels, plus the posture of all n + 6 DoFs.
+//   - FloatingTsid::compute: q̈* by the hierarchy (6.26) in the null space of the stacked
+//     constraints J_cf, then τ* = (V_2ᵀ Sᵀ)⁺ V_2ᵀ (M q̈* + h - J_fᵀ f*) (6.29).
+// Contact switching (§6.4.5) is part of the API: release() force-controls a support from its
+// current force to zero; engage() ramps a force-controlled contact to the force it will carry as a
+// support, then makes it one. Both keep the torques continuous.
+// Beyond the thesis (§6.5.1): with `inequalities.enabled`, the supporting forces come from a QP
+// (Goldfarb-Idnani, qp.hpp) over the forces at each support's corners: linearised friction cones,
+// unilateral normals and torque limits. q̈* (the strict hierarchy) is kept exactly.
+// Dense, dynamic sizes: this allocates. Not yet in the real-time loop.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "skinwbc/control/floating.hpp"
+#include "skinwbc/control/tasks.hpp"
+
+namespace skinwbc::control {
+
+struct Contact {
+  enum class Mode { support, force, off };
+  std::string name;
+  int frame = -1;
+  std::array<bool, 6> axes{};  // world axes [x y z rx ry rz] at the frame's origin
+  Mode mode = Mode::support;
+  Eigen::VectorXd f_desired;   // force mode: f* on the selected axes (robot on environment)
+  // For the inequalities (support contacts): the contact's corners in the frame (a 6D contact's
+  // wrench is the sum of their forces; a point contact has none), friction coefficient, least normal force.
+  std::vector<model::Vector3> corners;
+  double mu = 0.5, min_normal = 0.0;
+
+  int dim() const;
+  // After compute(): the rows of the selected axes, and the contact's force on them (support: from
+  // the dynamics; force mode: f*).
+  Eigen::MatrixXd J;
+  Eigen::VectorXd drift, force;
+};
+
+class FloatingTsid {
+ public:
+  explicit FloatingTsid(const model::Model& m);
+
+  Contact& add_contact(const std::string& name, int frame, std::array<bool, 6> axes, Contact::Mode mode);
+  Contact& contact(const std::string& name);  // throws std::invalid_argument when unknown
+  // Larger priority = higher; the tasks of one priority are stacked.
+  void add_task(Task& t, int priority);
+
+  // The lowest-priority posture of all n + 6 DoFs (the base's pose too, §6.4.2): q̈₀* =
+  // kp (q_r ⊖ q) - kd v. Its reference is the configuration it is given.
+  void set_posture(const model::VectorX& q_r, double kp = 10, double kd = 5);
+
+  // Contact switching (§6.4.5). release: support -> force mode, f* from the contact's current force
+  // to zero in `duration` s (a quintic), then f* = 0 (the contact may be turned off). engage: force
+  // (or off) -> force mode, f* from its value to the force the contact would carry as a support,
+  // then support. Throws on a contact in the wrong mode.
+  void release(const std::string& name, double duration);
+  void engage(const std::string& name, double duration);
+  void turn_off(const std::string& name);
+  bool switching() const;
+
+  struct Inequalities {
+    bool enabled = false;
+    bool torque_limits = true;         // |τ_i| <= the model's effort limits
+    double regularization = 1e-4;      // weight of ||λ||² beside ||τ||²
+  } inequalities;
+  enum class QpStatus { unused, optimal, infeasible };
+
+  // One control step at (q, v); dt advances the switching ramps. Returns τ* (n).
+  const model::VectorX& compute(const model::VectorX& q, const model::VectorX& v, double dt);
+  const model::VectorX& tau() const { return tau_; }
+  const Eigen::VectorXd& qdd() const { return qdd_; }
+  const SufficiencyReport& sufficiency() const { return sufficiency_; }  // of the last support set
+  QpStatus qp_status() const { return qp_status_; }
+  int qp_iterations() const { return qp_iterations_; }
+  // The forces at the corners of the support contacts from the last QP (3 per corner, robot on
+  // environment, world axes), in contact order.
+  const Eigen::VectorXd& corner_forces() const { return lambda_; }
+  std::vector<Contact>& contacts() { return contacts_; }
+  double damping = kDamping;  // of the task pseudoinverses; the projectors are undamped (§6.4.1)
+
+ private:
+  struct Level {
+    int priority;
+    std::vector<Task*> tasks;
+  };
+  struct Ramp {
+    enum class Kind { none, release, engage } kind = Kind::none;
+    double t = 0, duration = 0;
+    Eigen::VectorXd f0;
+  };
+  void update_contacts(const model::Model& m);
+  // τ from b = M q̈* + h - J_fᵀ f* for the support rows `support` (indices of contacts); fills
+  // each support's force. With `qp`, by the inequality QP.
+  void distribute(const std::vector<int>& support, const Eigen::VectorXd& b, bool qp, Eigen::VectorXd& tau);
+  bool solve_qp(const std::vector<int>& support, const Eigen::VectorXd& b, Eigen::VectorXd& tau);
+
+  const model::Model& m_;
+  model::Data d_;
+  int n_;
+  std::vector<Contact> contacts_;
+  std::vector<Ramp> ramps_;
+  std::vector<Level> levels_;
+  model::VectorX q_r_;
+  double kp_ = 10, kd_ = 5;
+  bool have_posture_ = false;
+  model::VectorX tau_;
+  Eigen::VectorXd qdd_, lambda_;
+  SufficiencyReport sufficiency_;
+  std::vector<int> last_support_;
+  QpStatus qp_status_ = QpStatus::unused;
+  int qp_iterations_ = 0;
+};
+
+}  // namespace skinwbc::control

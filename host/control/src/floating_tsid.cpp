@@ -1,0 +1,388 @@
+#include "skinwbc/control/floating_tsid.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "skinwbc/control/qp.hpp"
+
+namespace skinwbc::control {
+
+namespace {
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+MatrixXd pinv(const MatrixXd& A) {
+  Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(A);
+  cod.setThreshold(1e-10);
+  return cod.pseudoInverse();
+}
+// Aᵀ (A Aᵀ + λ² I)⁻¹: the damped pseudoinverse (Chiaverini 1997).
+MatrixXd damped_pinv(const MatrixXd& A, double lambda) {
+  if (lambda <= 0) return pinv(A);
+  MatrixXd AAt = A * A.transpose();
+  AAt.diagonal().array() += lambda * lambda;
+  return A.transpose() * AAt.ldlt().solve(MatrixXd::Identity(A.rows(), A.rows()));
+}
+double quintic(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10 - 15 * s + 6 * s * s);
+}
+model::Vector3 log3(const model::Matrix3& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+using Qp = QpSolver<32, 128>;
+}  // namespace
+
+int Contact::dim() const { return static_cast<int>(std::count(axes.begin(), axes.end(), true)); }
+
+FloatingTsid::FloatingTsid(const model::Model& m) : m_(m), d_(m), n_(m.nv - 6) {
+  if (!m.floating()) throw std::invalid_argument(m.name + ": FloatingTsid needs a floating-base model");
+  tau_ = model::VectorX::Zero(n_);
+  q_r_ = m.neutral();
+}
+
+Contact& FloatingTsid::add_contact(const std::string& name, int frame, std::array<bool, 6> axes, Contact::Mode mode) {
+  for (const auto& c : contacts_)
+    if (c.name == name) throw std::invalid_argument("FloatingTsid: contact '" + name + "' exists already");
+  if (frame < 0 || frame >= static_cast<int>(m_.frames.size())) throw std::invalid_argument("FloatingTsid: contact '" + name + "': no such frame");
+  Contact c;
+  c.name = name, c.frame = frame, c.axes = axes, c.mode = mode;
+  if (c.dim() == 0) throw std::invalid_argument("FloatingTsid: contact '" + name + "' selects no axis");
+  c.f_desired = VectorXd::Zero(c.dim());
+  c.force = VectorXd::Zero(c.dim());
+  contacts_.push_back(std::move(c));
+  ramps_.emplace_back();
+  return contacts_.back();
+}
+
+Contact& FloatingTsid::contact(const std::string& name) {
+  for (auto& c : contacts_)
+    if (c.name == name) return c;
+  throw std::invalid_argument("FloatingTsid: no contact '" + name + "'");
+}
+
+void FloatingTsid::add_task(Task& t, int priority) {
+  for (auto& L : levels_)
+    if (L.priority == priority) return L.tasks.push_back(&t);
+  levels_.push_back({priority, {&t}});
+  std::sort(levels_.begin(), levels_.end(), [](const Level& a, const Level& b) { return a.priority > b.priority; });
+}
+
+void FloatingTsid::set_posture(const model::VectorX& q_r, double kp, double kd) {
+  if (q_r.size() != m_.nq) throw std::invalid_argument("FloatingTsid: the posture needs nq values");
+  q_r_ = q_r, kp_ = kp, kd_ = kd, have_posture_ = true;
+}
+
+void FloatingTsid::release(const std::string& name, double duration) {
+  Contact& c = contact(name);
+  if (c.mode != Contact::Mode::support) throw std::invalid_argument("release: '" + name + "' is not a support");
+  Ramp& r = ramps_[static_cast<std::size_t>(&c - contacts_.data())];
+  c.mode = Contact::Mode::force;
+  r = {Ramp::Kind::release, 0, std::max(duration, 0.0), c.force};  // from the force it carries now
+  c.f_desired = c.force;
+}
+
+void FloatingTsid::engage(const std::string& name, double duration) {
+  Contact& c = contact(name);
+  if (c.mode == Contact::Mode::support) throw std::invalid_argument("engage: '" + name + "' is a support already");
+  Ramp& r = ramps_[static_cast<std::size_t>(&c - contacts_.data())];
+  if (c.mode == Contact::Mode::off) c.f_desired.setZero();
+  c.mode = Contact::Mode::force;
+  r = {Ramp::Kind::engage, 0, std::max(duration, 0.0), c.f_desired};
+}
+
+void FloatingTsid::turn_off(const std::string& name) {
+  Contact& c = contact(name);
+  c.mode = Contact::Mode::off;
+  ramps_[static_cast<std::size_t>(&c - contacts_.data())] = {};
+}
+
+bool FloatingTsid::switching() const {
+  return std::any_of(ramps_.begin(), ramps_.end(), [](const Ramp& r) { return r.kind != Ramp::Kind::none; });
+}
+
+void FloatingTsid::update_contacts(const model::Model& m) {
+  for (auto& c : contacts_) {
+    const auto& J6 = model::frame_jacobian(m, d_, c.frame, model::ReferenceFrame::local_world_aligned);
+    const Vector6 a6 = model::frame_classical_acceleration(m, d_, c.frame, model::ReferenceFrame::local_world_aligned);
+    c.J.resize(c.dim(), m.nv);
+    c.drift.resize(c.dim());
+    for (int a = 0, r = 0; a < 6; ++a)
+      if (c.axes[static_cast<std::size_t>(a)]) c.J.row(r) = J6.row(a), c.drift[r++] = a6[a];
+  }
+}
+
+const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model::VectorX& v, double dt) {
+  if (q.size() != m_.nq || v.size() != m_.nv) throw std::invalid_argument("FloatingTsid::compute: q or v has the wrong size");
+  const int nv = m_.nv;
+  model::forward_kinematics(m_, d_, q, v, d_.zero);
+  const RobotState s{q, v};
+  for (auto& L : levels_)
+    for (auto* t : L.tasks)
+      if (t->enabled) t->update(m_, d_, s);
+  update_contacts(m_);
+
+  // The release ramps: f* from f0 to zero.
+  for (std::size_t i = 0; i < contacts_.size(); ++i)
+    if (ramps_[i].kind == Ramp::Kind::release) {
+      Ramp& r = ramps_[i];
+      contacts_[i].f_desired = (1 - quintic(r.duration > 0 ? r.t / r.duration : 1)) * r.f0;
+    }
+
+  // q̈* (6.26): the hierarchy in the null space of J_cf, the posture q̈₀* last.
+  std::vector<int> support, forced;
+  int k = 0;
+  for (int i = 0; i < static_cast<int>(contacts_.size()); ++i) {
+    const auto mode = contacts_[static_cast<std::size_t>(i)].mode;
+    if (mode == Contact::Mode::support) support.push_back(i);
+    if (mode == Contact::Mode::force) forced.push_back(i);
+    if (mode != Contact::Mode::off) k += contacts_[static_cast<std::size_t>(i)].dim();
+  }
+  MatrixXd Jcf(k, nv);
+  VectorXd drift(k);
+  int r = 0;
+  for (const auto& c : contacts_) {
+    if (c.mode == Contact::Mode::off) continue;
+    Jcf.middleRows(r, c.dim()) = c.J;
+    drift.segment(r, c.dim()) = c.drift;
+    r += c.dim();
+  }
+  MatrixXd Np = MatrixXd::Identity(nv, nv);
+  qdd_ = VectorXd::Zero(nv);
+  if (k > 0) {
+    const MatrixXd Jp = pinv(Jcf);
+    qdd_ = -Jp * drift;
+    Np -= Jp * Jcf;
+  }
+  for (const auto& L : levels_) {
+    int rows = 0;
+    for (const auto* t : L.tasks) rows += t->enabled ? t->dim() : 0;
+    if (rows == 0) continue;
+    MatrixXd J(rows, nv);
+    VectorXd e(rows);
+    r = 0;
+    for (const auto* t : L.tasks) {
+      if (!t->enabled) continue;
+      J.middleRows(r, t->dim()) = t->J;
+      e.segment(r, t->dim()) = t->xdd - t->drift;
+      r += t->dim();
+    }
+    const MatrixXd A = J * Np;
+    qdd_ += damped_pinv(A, damping) * (e - J * qdd_);
+    Np -= pinv(A) * A;
+  }
+  if (have_posture_) {
+    VectorXd qdd0(nv);
+    const Eigen::Quaterniond o(q[6], q[3], q[4], q[5]), o_r(q_r_[6], q_r_[3], q_r_[4], q_r_[5]);
+    const model::Matrix3 R = o.normalized().toRotationMatrix(), R_r = o_r.normalized().toRotationMatrix();
+    VectorXd e(nv);  // q_r ⊖ q, the base's in its frame (v's)
+    e.head<3>() = R.transpose() * (q_r_.head<3>() - q.head<3>());
+    e.segment<3>(3) = log3(R.transpose() * R_r);
+    e.tail(n_) = q_r_.tail(n_) - q.tail(n_);
+    qdd0 = kp_ * e - kd_ * v;
+    qdd_ += Np * qdd0;
+  }
+
+  // M q̈* + h, by one RNEA.
+  const VectorXd b = model::rnea(m_, d_, q, v, qdd_);
+  auto minus_forced = [&](VectorXd bb, int except) {
+    for (int i : forced)
+      if (i != except) bb.noalias() += contacts_[static_cast<std::size_t>(i)].J.transpose() * contacts_[static_cast<std::size_t>(i)].f_desired;
+    return bb;
+  };
+  // The engage ramps: f* from f0 towards the force the contact takes as a support now.
+  VectorXd tau_s(n_);
+  for (int i : forced) {
+    Ramp& rp = ramps_[static_cast<std::size_t>(i)];
+    if (rp.kind != Ramp::Kind::engage) continue;
+    std::vector<int> with = support;
+    with.push_back(i);
+    const VectorXd f_prev = contacts_[static_cast<std::size_t>(i)].force;
+    distribute(with, minus_forced(b, i), inequalities.enabled, tau_s);
+    const VectorXd f_support = contacts_[static_cast<std::size_t>(i)].force;
+    const double sg = quintic(rp.duration > 0 ? rp.t / rp.duration : 1);
+    contacts_[static_cast<std::size_t>(i)].f_desired = (1 - sg) * rp.f0 + sg * f_support;
+    contacts_[static_cast<std::size_t>(i)].force = f_prev;
+  }
+  distribute(support, minus_forced(b, -1), inequalities.enabled, tau_);
+  for (int i : forced) contacts_[static_cast<std::size_t>(i)].force = contacts_[static_cast<std::size_t>(i)].f_desired;
+  for (const auto& c : contacts_)
+    if (c.mode == Contact::Mode::off) const_cast<Contact&>(c).force.setZero();
+
+  // Advance the ramps; an engage that has arrived makes its contact a support.
+  for (std::size_t i = 0; i < contacts_.size(); ++i) {
+    Ramp& rp = ramps_[i];
+    if (rp.kind == Ramp::Kind::none) continue;
+    if (rp.t >= rp.duration) {
+      if (rp.kind == Ramp::Kind::engage) contacts_[i].mode = Contact::Mode::support;
+      rp.kind = Ramp::Kind::none;
+      continue;
+    }
+    rp.t += dt;
+  }
+  return tau_;
+}
+
+// (6.29): τ* = (V_2ᵀ Sᵀ)⁺ V_2ᵀ b, V_2 a basis of null(J_c); then the supports' forces on the
+// robot f_c = (J_cᵀ)⁺ (b - Sᵀ τ*) (exact: b - Sᵀ τ* lies in range(J_cᵀ) when sufficiently
+// constrained). Forces are reported as the robot's on the environment, -f_c. The thesis's f* is
+// the environment's on the robot: b = M q̈* + h - J_fᵀ f*_thesis = M q̈* + h + J_fᵀ f*.
+void FloatingTsid::distribute(const std::vector<int>& support, const VectorXd& b, bool qp, VectorXd& tau) {
+  const int nv = m_.nv;
+  int k = 0;
+  for (int i : support) k += contacts_[static_cast<std::size_t>(i)].dim();
+  if (k == 0) {
+    tau = b.tail(n_);
+    return;
+  }
+  MatrixXd Jc(k, nv);
+  int r = 0;
+  for (int i : support) {
+    const auto& c = contacts_[static_cast<std::size_t>(i)];
+    Jc.middleRows(r, c.dim()) = c.J;
+    r += c.dim();
+  }
+  if (support != last_support_) {
+    sufficiency_ = sufficiently_constrained(Jc, n_);
+    last_support_ = support;
+  }
+  qp_status_ = QpStatus::unused;
+  if (qp) {
+    if (solve_qp(support, b, tau)) {
+      qp_status_ = QpStatus::optimal;
+      return;
+    }
+    qp_status_ = QpStatus::infeasible;  // the equality solution instead
+  }
+  Eigen::JacobiSVD<MatrixXd> svd(Jc, Eigen::ComputeFullV);
+  svd.setThreshold(1e-10);
+  const int rank = static_cast<int>(svd.rank());
+  const MatrixXd V2 = svd.matrixV().rightCols(nv - rank);
+  tau = pinv(V2.bottomRows(n_).transpose()) * (V2.transpose() * b);
+  VectorXd rest = b;
+  rest.tail(n_) -= tau;
+  const VectorXd f = -(pinv(Jc.transpose()) * rest);  // robot on environment
+  r = 0;
+  for (int i : support) {
+    auto& c = contacts_[static_cast<std::size_t>(i)];
+    c.force = f.segment(r, c.dim());
+    r += c.dim();
+  }
+}
+
+// min ||τ||² + ε ||λ||² over the corner forces λ, s.t. the base rows of the dynamics
+// J_c,bᵀ G λ = b_b, each corner in its inner friction pyramid (|λ·t| <= mu/√2 (-λ·n),
+// -λ·n >= min_normal), and |τ| <= the effort limits, with τ = b_j - J_c,jᵀ G λ.
+bool FloatingTsid::solve_qp(const std::vector<int>& support, const VectorXd& b, VectorXd& tau) {
+  // The generator G: the contact's selected wrench rows from its corner forces.
+  int nl = 0, k = 0, ncone = 0;
+  for (int i : support) {
+    const auto& c = contacts_[static_cast<std::size_t>(i)];
+    const int corners = c.corners.empty() ? 0 : static_cast<int>(c.corners.size());
+    nl += corners ? 3 * corners : c.dim();
+    ncone += 5 * corners;
+    k += c.dim();
+  }
+  int nlim = 0;
+  if (inequalities.torque_limits)
+    for (int j = 1; j <= m_.nbodies(); ++j)
+      if (m_.joints[static_cast<std::size_t>(j)].type != model::JointType::free_flyer && m_.joints[static_cast<std::size_t>(j)].effort_limit < 1e20) nlim += 2;
+  if (nl > 32 || 6 + ncone + nlim > 128) return false;
+  MatrixXd JG = MatrixXd::Zero(m_.nv, nl);  // J_cᵀ G: nv x nl
+  MatrixXd cone = MatrixXd::Zero(ncone, nl);
+  VectorXd cone_b = VectorXd::Zero(ncone);
+  int col = 0, row = 0;
+  for (int i : support) {
+    const auto& c = contacts_[static_cast<std::size_t>(i)];
+    if (c.corners.empty()) {
+      JG.middleCols(col, c.dim()) = c.J.transpose();
+      col += c.dim();
+      continue;
+    }
+    const model::Matrix3 R = model::frame_placement(m_, d_, c.frame).R;
+    const model::Vector3 nrm = R.col(2), t1 = R.col(0), t2 = R.col(1);
+    const double mu = c.mu / std::sqrt(2.0);
+    for (const auto& corner : c.corners) {
+      Eigen::Matrix<double, 6, 3> W;  // [I; [R r]×]: the corner's force as a wrench at the frame
+      W.topRows<3>().setIdentity();
+      W.bottomRows<3>() = model::skew(R * corner);
+      Eigen::MatrixXd Gs(c.dim(), 3);
+      for (int a = 0, rr = 0; a < 6; ++a)
+        if (c.axes[static_cast<std::size_t>(a)]) Gs.row(rr++) = W.row(a);
+      JG.middleCols<3>(col) = c.J.transpose() * Gs;
+      cone.block<1, 3>(row, col) = -nrm.transpose();
+      cone_b[row++] = c.min_normal;
+      for (const model::Vector3& t : {t1, t2}) {
+        cone.block<1, 3>(row++, col) = (-mu * nrm - t).transpose();
+        cone.block<1, 3>(row++, col) = (-mu * nrm + t).transpose();
+      }
+      col += 3;
+    }
+  }
+  JG = -JG;  // Sᵀτ = b - J_cᵀ f_env = b + J_cᵀ G λ (λ: robot on environment)
+  const MatrixXd A = JG.bottomRows(n_);
+  Qp::Mat H = A.transpose() * A;
+  H.diagonal().array() += inequalities.regularization;
+  Qp::Vec g = -A.transpose() * b.tail(n_);
+  Qp::ConMat Aeq = JG.topRows<6>();
+  Qp::ConVec beq = b.head<6>();
+  Qp::ConMat Ain(ncone + nlim, nl);
+  Qp::ConVec bin(ncone + nlim);
+  Ain.topRows(ncone) = cone;
+  bin.head(ncone) = cone_b;
+  row = ncone;
+  for (int j = 1; j <= m_.nbodies() && inequalities.torque_limits; ++j) {
+    const auto& jt = m_.joints[static_cast<std::size_t>(j)];
+    if (jt.type == model::JointType::free_flyer || jt.effort_limit >= 1e20) continue;
+    const int iv = jt.idx_v - 6;
+    Ain.row(row) = -A.row(iv), bin[row++] = -jt.effort_limit - b[6 + iv];  // τ >= -L
+    Ain.row(row) = A.row(iv), bin[row++] = b[6 + iv] - jt.effort_limit;    // τ <= L
+  }
+  static thread_local Qp solver;
+  Qp::Vec x(nl);
+  const auto st = solver.solve(H, g, Aeq, beq, Ain, bin, x);
+  qp_iterations_ = solver.iterations();
+  if (st != Qp::Status::optimal) return false;
+  lambda_ = x;
+  tau = b.tail(n_) - A * x;
+  // Each support's wrench G λ.
+  const VectorXd f_all = [&] {
+    VectorXd f(k);
+    int cc = 0, rr = 0;
+    for (int i : support) {
+      const auto& c = contacts_[static_cast<std::size_t>(i)];
+      if (c.corners.empty()) {
+        f.segment(rr, c.dim()) = x.segment(cc, c.dim());
+        cc += c.dim();
+      } else {
+        const model::Matrix3 R = model::frame_placement(m_, d_, c.frame).R;
+        Vector6 w = Vector6::Zero();
+        for (const auto& corner : c.corners) {
+          const model::Vector3 fi = x.segment<3>(cc);
+          w.head<3>() += fi;
+          w.tail<3>() += (R * corner).cross(fi);
+          cc += 3;
+        }
+        for (int a = 0, s = 0; a < 6; ++a)
+          if (c.axes[static_cast<std::size_t>(a)]) f[rr + s++] = w[a];
+      }
+      rr += c.dim();
+    }
+    return f;
+  }();
+  int rr = 0;
+  for (int i : support) {
+    auto& c = contacts_[static_cast<std::size_t>(i)];
+    c.force = f_all.segment(rr, c.dim());
+    rr += c.dim();
+  }
+  return true;
+}
+
+}  // namespace skinwbc::control
