@@ -43,7 +43,7 @@ target_include_directories(test_estimation_no_alloc PRIVATE ${CMAKE_CURRENT_SOUR
 target_compile_definitions(test_estimation_no_alloc PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 
 # --- control ----------------------------------------------------------------------------------------
-foreach(t control_test ch4_test no_alloc_test qp_test floating_test)
+foreach(t control_test ch4_test no_alloc_test qp_test floating_test floating_tsid_test)
   skinwbc_gtest(test_${t} control unit/control/${t}.cpp)
   target_link_libraries(test_${t} PRIVATE skinwbc_control)
   target_include_directories(test_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/dynamics)

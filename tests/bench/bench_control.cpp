@@ -6,6 +6,8 @@
 
 #include "skinwbc/control/experiments.hpp"
 #include "skinwbc/control/floating.hpp"
+#include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/control/floating_tsid.hpp"
 #include "skinwbc/control/qp.hpp"
 #include "skinwbc/model/urdf.hpp"
 
@@ -88,5 +90,33 @@ static void BM_WallPushStepPartialForceControl(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WallPushStepPartialForceControl)->Unit(benchmark::kMicrosecond);
+
+// The same tasks through FloatingTsid, as Test 3 runs them (skinwbc-floating-tests wall-push):
+// soles supporting (6D, 4 corners each), the hand force-controlled on y (20 N), the COM xy, the
+// posture of all 29 DoFs; arg 1 adds the QP (friction pyramids at the 8 corners, unilateral
+// normals, the 23 torque limits).
+static void BM_FloatingTsidWallPush(benchmark::State& state) {
+  model::UrdfOptions o;
+  o.floating_base = true;
+  static const model::Model m = model::model_from_urdf_file(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf", o);
+  const model::VectorX q = control::standing_posture(m);
+  model::VectorX v = model::VectorX::Zero(m.nv);
+  v.tail(m.nv - 6).setConstant(0.05);
+  control::FloatingTsid t(m);
+  for (const char* s : {"l_sole", "r_sole"}) {
+    auto& c = t.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, control::Contact::Mode::support);
+    c.corners = {{0.1, 0.05, 0}, {0.1, -0.05, 0}, {-0.1, 0.05, 0}, {-0.1, -0.05, 0}};
+    c.mu = 0.8;
+  }
+  auto& hand = t.add_contact("r_hand", m.frame_id("r_hand"), {false, true, false, false, false, false}, control::Contact::Mode::force);
+  hand.f_desired[0] = -20;
+  control::ComTask com("com", m, {true, true, false});
+  t.add_task(com, 1);
+  t.set_posture(q);
+  t.inequalities.enabled = state.range(0) != 0;
+  for (auto _ : state) benchmark::DoNotOptimize(t.compute(q, v, 1e-3).data());
+  if (t.inequalities.enabled && t.qp_status() != control::FloatingTsid::QpStatus::optimal) state.SkipWithError("the QP failed");
+}
+BENCHMARK(BM_FloatingTsidWallPush)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

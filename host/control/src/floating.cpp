@@ -149,6 +149,24 @@ VectorXd partial_force_control(const model::Model& m, model::Data& d, model::Con
   return pinv(V2.bottomRows(n).transpose()) * (V2.transpose() * b);
 }
 
+VectorXd complete_force_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                const FloatingBase& fb, const Constraints& c, const VectorXd& f_star, const VectorXd& qdd_j0) {
+  const int n = m.nv - 6;
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> Mb(fb.Mb());
+  const MatrixXd Jcb = c.Jc.leftCols<6>();
+  const MatrixXd JS = c.Jc.rightCols(n) - Jcb * Mb.solve(MatrixXd(fb.Mbj()));  // J_c S̄
+  const VectorXd hb = fb.h().head<6>();
+  const MatrixXd JSp = pinv(JS);
+  VectorXd qdd_j = JSp * (Jcb * Mb.solve(hb - Jcb.transpose() * f_star) - c.drift);
+  if (qdd_j0.size() == n) qdd_j += qdd_j0 - JSp * (JS * qdd_j0);
+  VectorXd qdd(m.nv);
+  qdd.head<6>() = Mb.solve(Jcb.transpose() * f_star - hb - fb.Mbj() * qdd_j);
+  qdd.tail(n) = qdd_j;
+  VectorXd b = model::rnea(m, d, q, v, qdd);
+  b.noalias() -= c.Jc.transpose() * f_star;
+  return b.tail(n);
+}
+
 Constraints stack(const Constraints& a, const Constraints& b) {
   Constraints c;
   c.Jc.resize(a.Jc.rows() + b.Jc.rows(), a.Jc.cols());

@@ -20,13 +20,6 @@ MatrixXd pinv(const MatrixXd& A) {
   cod.setThreshold(1e-10);
   return cod.pseudoInverse();
 }
-// Aᵀ (A Aᵀ + λ² I)⁻¹: the damped pseudoinverse (Chiaverini 1997).
-MatrixXd damped_pinv(const MatrixXd& A, double lambda) {
-  if (lambda <= 0) return pinv(A);
-  MatrixXd AAt = A * A.transpose();
-  AAt.diagonal().array() += lambda * lambda;
-  return A.transpose() * AAt.ldlt().solve(MatrixXd::Identity(A.rows(), A.rows()));
-}
 double quintic(double s) {
   s = std::clamp(s, 0.0, 1.0);
   return s * s * s * (10 - 15 * s + 6 * s * s);
@@ -153,12 +146,25 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
     drift.segment(r, c.dim()) = c.drift;
     r += c.dim();
   }
-  MatrixXd Np = MatrixXd::Identity(nv, nv);
+  // N_p = I - U Uᵀ with U an orthonormal basis of the rows removed so far (J_cf's, then each
+  // level's): products with N_p cost O(nv r), and N_p is never formed.
+  MatrixXd U(nv, 0);
   qdd_ = VectorXd::Zero(nv);
   if (k > 0) {
-    const MatrixXd Jp = pinv(Jcf);
-    qdd_ = -Jp * drift;
-    Np -= Jp * Jcf;
+    // J_cf J_cfᵀ = L Lᵀ: U = J_cfᵀ L⁻ᵀ, J_cf⁺ = U L⁻¹ (full row rank, the usual case), else by SVD.
+    const Eigen::LLT<MatrixXd> llt(Jcf * Jcf.transpose());
+    const auto& L = llt.matrixLLT();
+    const double dmax = L.diagonal().cwiseAbs().maxCoeff(), dmin = L.diagonal().cwiseAbs().minCoeff();
+    if (llt.info() == Eigen::Success && dmin > 1e-6 * dmax) {
+      U = llt.matrixL().solve(Jcf).transpose();
+      qdd_.noalias() = -U * llt.matrixL().solve(drift);
+    } else {
+      Eigen::JacobiSVD<MatrixXd> svd(Jcf, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      svd.setThreshold(1e-10);
+      const int rk = static_cast<int>(svd.rank());
+      U = svd.matrixV().leftCols(rk);
+      qdd_ = -(U * (svd.singularValues().head(rk).cwiseInverse().asDiagonal() * (svd.matrixU().leftCols(rk).transpose() * drift)));
+    }
   }
   for (const auto& L : levels_) {
     int rows = 0;
@@ -173,9 +179,25 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
       e.segment(r, t->dim()) = t->xdd - t->drift;
       r += t->dim();
     }
-    const MatrixXd A = J * Np;
-    qdd_ += damped_pinv(A, damping) * (e - J * qdd_);
-    Np -= pinv(A) * A;
+    // A = J N_p; A⁺ by the eigen-decomposition of A Aᵀ (rows x rows): damped for the step,
+    // undamped for the projector (§6.4.1); A's row space (Aᵀ v / σ) joins U.
+    MatrixXd A = J;
+    if (U.cols() > 0) A.noalias() -= (J * U) * U.transpose();
+    const Eigen::SelfAdjointEigenSolver<MatrixXd> es(A * A.transpose());
+    const VectorXd lam = es.eigenvalues().cwiseMax(0.0);
+    const double top = lam.maxCoeff();
+    VectorXd y = es.eigenvectors().transpose() * (e - J * qdd_);
+    int keep = 0;
+    for (int i = 0; i < rows; ++i) {
+      const bool kept = lam[i] > 1e-12 * top && lam[i] > 1e-300;
+      keep += kept;
+      y[i] = damping > 0 ? y[i] / (lam[i] + damping * damping) : kept ? y[i] / lam[i] : 0.0;
+    }
+    qdd_.noalias() += A.transpose() * (es.eigenvectors() * y);
+    const int c0 = static_cast<int>(U.cols());
+    U.conservativeResize(nv, c0 + keep);
+    for (int i = 0, j = c0; i < rows; ++i)
+      if (lam[i] > 1e-12 * top && lam[i] > 1e-300) U.col(j++) = A.transpose() * es.eigenvectors().col(i) / std::sqrt(lam[i]);
   }
   if (have_posture_) {
     VectorXd qdd0(nv);
@@ -186,7 +208,8 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
     e.segment<3>(3) = log3(R.transpose() * R_r);
     e.tail(n_) = q_r_.tail(n_) - q.tail(n_);
     qdd0 = kp_ * e - kd_ * v;
-    qdd_ += Np * qdd0;
+    qdd_ += qdd0;
+    if (U.cols() > 0) qdd_.noalias() -= U * (U.transpose() * qdd0);
   }
 
   // M q̈* + h, by one RNEA.
@@ -259,6 +282,31 @@ void FloatingTsid::distribute(const std::vector<int>& support, const VectorXd& b
       return;
     }
     qp_status_ = QpStatus::infeasible;  // the equality solution instead
+  }
+  if (sufficiency_.sufficient) {
+    // Sufficiently constrained, {τ : V_2ᵀ (b - Sᵀ τ) = 0} = {b_j - J_c,jᵀ f : J_c,bᵀ f = b_b} and
+    // (6.29)'s τ* is its least-norm element: min ||b_j - J_c,jᵀ f||² s.t. J_c,bᵀ f = b_b, a KKT
+    // system of k + 6 unknowns in place of the SVD of J_c (f: the environment's force on the robot).
+    const MatrixXd A = Jc.rightCols(n_).transpose(), E = Jc.leftCols<6>().transpose();
+    MatrixXd K = MatrixXd::Zero(k + 6, k + 6);
+    K.topLeftCorner(k, k).noalias() = A.transpose() * A;
+    K.topRightCorner(k, 6) = E.transpose();
+    K.bottomLeftCorner(6, k) = E;
+    VectorXd rhs(k + 6);
+    rhs.head(k).noalias() = A.transpose() * b.tail(n_);
+    rhs.tail<6>() = b.head<6>();
+    const Eigen::PartialPivLU<MatrixXd> lu(K);
+    const VectorXd x = lu.solve(rhs);
+    if (x.allFinite()) {
+      tau = b.tail(n_) - A * x.head(k);
+      r = 0;
+      for (int i : support) {
+        auto& c = contacts_[static_cast<std::size_t>(i)];
+        c.force = -x.segment(r, c.dim());  // robot on environment
+        r += c.dim();
+      }
+      return;
+    }
   }
   Eigen::JacobiSVD<MatrixXd> svd(Jc, Eigen::ComputeFullV);
   svd.setThreshold(1e-10);

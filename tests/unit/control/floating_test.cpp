@@ -273,3 +273,22 @@ TEST_F(Pfl, PartialForceControlGivesTheHandForce) {
     EXPECT_LT((com.J * qdd + com.drift - com.xdd).norm(), 1e-7);
   }
 }
+
+// (6.27): all the constraint forces controlled. J_c S̄ has full row rank for one foot (6 x n) and
+// for two (12 x n), so the KKT oracle with τ* must give f = f*: the argmin of ||f - f*||² is
+// reached with zero residual; the q̈_j0 part must not disturb f.
+TEST_F(Pfl, CompleteForceControlGivesEveryConstraintForce) {
+  for (const bool both : {false, true}) {
+    const Case c = random_state(m, rng);
+    prepare(c);
+    control::Constraints cons = feet(m, d, c.q, rng);
+    if (!both) cons.Jc = MatrixXd(cons.Jc.topRows<6>()), cons.drift = VectorXd(cons.drift.head<6>());
+    const int k = static_cast<int>(cons.Jc.rows());
+    const VectorXd f_star = VectorXd::Random(k) * 50;
+    const VectorXd tau = control::complete_force_control(m, d, c.q, c.v, fb, cons, f_star, VectorXd::Random(n));
+    VectorXd f;
+    const VectorXd qdd = kkt_forward(d.M, h, cons, tau, &f);
+    EXPECT_LT((f - f_star).norm(), 1e-6 * (1 + f_star.norm())) << (both ? "two feet" : "one foot");
+    EXPECT_LT((cons.Jc * qdd + cons.drift).norm(), 1e-7);
+  }
+}

@@ -99,6 +99,15 @@ Eigen::VectorXd constrained_task_accelerations(const Constraints& c, const std::
 Eigen::VectorXd partial_force_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
                                       const Constraints& support, const Eigen::MatrixXd& Jf, const Eigen::VectorXd& f_star,
                                       const Eigen::VectorXd& qdd_star);
+// (6.27) complete force control, N = 0: all the constraint forces f* (the environment's on the
+// robot, as (6.13)) through the generalized Jacobian J_c S̄:
+//   q̈_j* = (J_c S̄)⁺ (J_cb M_b⁻¹ (h_b - J_cbᵀ f*) - J̇_c q̇) + (I - (J_c S̄)⁺ J_c S̄) q̈_j0,
+//   τ* = -(J_c S̄)ᵀ f* + N_j⁻¹ q̈_j* + S̄ᵀ h,
+// computed in the hybrid form: q̈_b = M_b⁻¹ (J_cbᵀ f* - h_b - M_bj q̈_j*), τ* = (M q̈ + h - J_cᵀ f*)_j
+// by one RNEA. `fb` must be updated at (q, v). When J_c S̄ has full row rank, f = f*.
+Eigen::VectorXd complete_force_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                       const FloatingBase& fb, const Constraints& c, const Eigen::VectorXd& f_star,
+                                       const Eigen::VectorXd& qdd_j0 = {});
 // J_cf and J̇_cf q̇: the supporting and the controlled constraints stacked.
 Constraints stack(const Constraints& a, const Constraints& b);
 

@@ -1,0 +1,254 @@
+// FloatingTsid (thesis §6.3-6.4) on the floating 23-DoF humanoid: its torques against the KKT
+// dynamics oracle, the friction-cone QP against the equality law and its constraints, contact
+// switching's continuity, and the chapter 6 tests in simulation with the thesis's figures.
+#include <gtest/gtest.h>
+
+#include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/control/floating_tsid.hpp"
+#include "skinwbc/model/urdf.hpp"
+
+using namespace skinwbc;
+using namespace skinwbc::control;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+const model::Model& humanoid() {
+  static const model::Model m = [] {
+    model::UrdfOptions o;
+    o.floating_base = true;
+    return model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/humanoid23.urdf", o);
+  }();
+  return m;
+}
+const std::vector<model::Vector3> kCorners = {{0.1, 0.05, 0}, {0.1, -0.05, 0}, {-0.1, 0.05, 0}, {-0.1, -0.05, 0}};
+
+// The robot standing (legs splayed by `splay`), moving: a state away from rest.
+struct Stand {
+  const model::Model& m = humanoid();
+  model::Data d{m};
+  VectorXd q, v;
+  explicit Stand(double splay = 0) : q(standing_posture(m, splay)), v(VectorXd::Zero(m.nv)) {
+    v.tail(m.nv - 6) = 0.2 * VectorXd::Random(m.nv - 6);
+  }
+  void feet(FloatingTsid& t, double mu = 0.5) {
+    for (const char* s : {"l_sole", "r_sole"}) {
+      Contact& c = t.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, Contact::Mode::support);
+      c.corners = kCorners;
+      c.mu = mu;
+    }
+  }
+  // [M -J_cᵀ; J_c 0] [q̈; f] = [Sᵀτ - h; -J̇_c q̇] for the non-off contacts of t (f: on the robot).
+  VectorXd kkt(FloatingTsid& t, const VectorXd& tau, VectorXd* f = nullptr) {
+    model::crba(m, d, q);
+    const MatrixXd M = d.M;
+    const VectorXd h = model::nonlinear_effects(m, d, q, v);
+    int k = 0;
+    for (const auto& c : t.contacts()) k += c.mode == Contact::Mode::off ? 0 : c.dim();
+    MatrixXd K = MatrixXd::Zero(m.nv + k, m.nv + k);
+    VectorXd rhs = VectorXd::Zero(m.nv + k);
+    K.topLeftCorner(m.nv, m.nv) = M;
+    rhs.head(m.nv) = -h;
+    rhs.segment(6, m.nv - 6) += tau;
+    int r = m.nv;
+    for (const auto& c : t.contacts()) {
+      if (c.mode == Contact::Mode::off) continue;
+      K.block(0, r, m.nv, c.dim()) = -c.J.transpose();
+      K.block(r, 0, c.dim(), m.nv) = c.J;
+      rhs.segment(r, c.dim()) = -c.drift;
+      r += c.dim();
+    }
+    const VectorXd x = K.fullPivLu().solve(rhs);
+    if (f) *f = x.tail(k);
+    return x.head(m.nv);
+  }
+};
+}  // namespace
+
+// (6.26) + (6.29): feet supporting, the right hand pushing 15 N on a wall (y), the COM task. The
+// KKT dynamics under τ* must give q̈*, the COM's acceleration and the hand's force.
+TEST(FloatingTsid, TorquesGiveTheHierarchyAndTheHandForceByTheKktOracle) {
+  Stand s;
+  FloatingTsid t(s.m);
+  s.feet(t);
+  Contact& hand = t.add_contact("r_hand", s.m.frame_id("r_hand"), {false, true, false, false, false, false}, Contact::Mode::force);
+  hand.f_desired[0] = -15;  // the robot pushes the wall towards -y
+  ComTask com("com", s.m, {true, true, false});
+  model::forward_kinematics(s.m, s.d, s.q);
+  com.p_r = model::center_of_mass(s.m, s.d) + Vector3(0.01, -0.02, 0);
+  t.add_task(com, 1);
+  t.set_posture(s.q);
+  t.damping = 0;  // exact pseudoinverses: the task must be reached exactly
+  const VectorXd tau = t.compute(s.q, s.v, 1e-3);
+  ASSERT_TRUE(t.sufficiency().sufficient);
+  VectorXd f;
+  const VectorXd qdd = s.kkt(t, tau, &f);
+  EXPECT_LT((qdd - t.qdd()).norm(), 1e-6 * (1 + qdd.norm()));
+  EXPECT_NEAR(f[12], 15, 1e-6);  // the wall's force on the hand: +y
+  EXPECT_LT((com.J * qdd + com.drift - com.xdd).norm(), 1e-6);
+  // The supports' forces as reported are the oracle's, as the robot's on the ground.
+  EXPECT_LT((t.contact("l_sole").force + f.head<6>()).norm(), 1e-6 * (1 + f.norm()));
+  EXPECT_LT((t.contact("r_sole").force + f.segment<6>(6)).norm(), 1e-6 * (1 + f.norm()));
+}
+
+// With every inequality inactive, the QP (min ||τ||² + ε||λ||², ε tiny) is the equality law's
+// minimum-norm τ; and the KKT dynamics under the QP's τ still give q̈* exactly.
+TEST(FloatingTsid, QpWithNoActiveInequalityIsTheEqualityLaw) {
+  Stand s;
+  FloatingTsid eq(s.m), qp(s.m);
+  ComTask c1("com", s.m), c2("com", s.m);
+  for (auto [t, com] : {std::pair{&eq, &c1}, std::pair{&qp, &c2}}) {
+    s.feet(*t, 2.0);
+    t->add_task(*com, 1);
+    t->set_posture(s.q);
+  }
+  qp.inequalities.enabled = true;
+  qp.inequalities.regularization = 1e-9;
+  const VectorXd te = eq.compute(s.q, s.v, 1e-3), tq = qp.compute(s.q, s.v, 1e-3);
+  ASSERT_EQ(qp.qp_status(), FloatingTsid::QpStatus::optimal);
+  EXPECT_LT((te - tq).norm(), 1e-3 * (1 + te.norm()));
+  EXPECT_LT((s.kkt(qp, tq) - qp.qdd()).norm(), 1e-6 * (1 + qp.qdd().norm()));
+}
+
+// A wide stance on low friction: the equality law's split asks the feet for more than the cone;
+// the QP's corner forces are inside each inner pyramid, the torques inside the effort limits,
+// and q̈* (the hierarchy) is kept.
+TEST(FloatingTsid, QpKeepsEveryCornerInsideItsFrictionCone) {
+  Stand s(0.2);
+  s.v.setZero();
+  const double mu = 0.12;
+  FloatingTsid eq(s.m), qp(s.m);
+  for (auto* t : {&eq, &qp}) s.feet(*t, mu), t->set_posture(s.q);
+  qp.inequalities.enabled = true;
+  eq.compute(s.q, s.v, 1e-3);
+  const VectorXd tau = qp.compute(s.q, s.v, 1e-3);
+  ASSERT_EQ(qp.qp_status(), FloatingTsid::QpStatus::optimal);
+  const auto ratio = [](const Contact& c) { return c.force.head<2>().norm() / -c.force[2]; };
+  EXPECT_GT(ratio(eq.contact("l_sole")), mu) << "the equality law must violate friction here, or the test shows nothing";
+  const VectorXd& lam = qp.corner_forces();
+  ASSERT_EQ(lam.size(), 24);
+  model::forward_kinematics(s.m, s.d, s.q);
+  for (int i = 0; i < 8; ++i) {
+    const Vector3 f = lam.segment<3>(3 * i);  // sole frames are world-aligned when flat
+    EXPECT_GE(-f.z(), -1e-9);
+    EXPECT_LE(std::abs(f.x()), mu / std::sqrt(2.0) * -f.z() + 1e-9);
+    EXPECT_LE(std::abs(f.y()), mu / std::sqrt(2.0) * -f.z() + 1e-9);
+  }
+  for (int j = 1; j <= s.m.nbodies(); ++j) {
+    const auto& jt = s.m.joints[static_cast<std::size_t>(j)];
+    if (jt.type != model::JointType::free_flyer) EXPECT_LE(std::abs(tau[jt.idx_v - 6]), jt.effort_limit + 1e-9);
+  }
+  EXPECT_LT((s.kkt(qp, tau) - qp.qdd()).norm(), 1e-6 * (1 + qp.qdd().norm()));
+}
+
+// Switching (§6.4.5) at one state: releasing a support at its current force, and engaging it
+// with no ramp, leave τ* unchanged.
+TEST(FloatingTsid, ReleaseAndEngageLeaveTheTorquesUnchanged) {
+  for (const bool ineq : {false, true}) {
+    Stand s;
+    FloatingTsid t(s.m);
+    s.feet(t);
+    t.inequalities.enabled = ineq;
+    ComTask com("com", s.m, {true, true, false});
+    t.add_task(com, 1);
+    t.set_posture(s.q);
+    model::forward_kinematics(s.m, s.d, s.q);
+    com.p_r = model::center_of_mass(s.m, s.d);
+    const VectorXd before = t.compute(s.q, s.v, 1e-3);
+    t.release("r_sole", 1.0);
+    const VectorXd released = t.compute(s.q, s.v, 1e-3);
+    EXPECT_LT((released - before).cwiseAbs().maxCoeff(), 1e-6) << (ineq ? "QP" : "equality");
+    t.engage("r_sole", 0.0);
+    const VectorXd engaged = t.compute(s.q, s.v, 1e-3);
+    EXPECT_EQ(t.contact("r_sole").mode, Contact::Mode::support);
+    EXPECT_LT((engaged - before).cwiseAbs().maxCoeff(), 1e-5) << (ineq ? "QP" : "equality");
+  }
+}
+
+TEST(FloatingTsid, BadInputIsAClearError) {
+  Stand s;
+  FloatingTsid t(s.m);
+  s.feet(t);
+  EXPECT_THROW(t.contact("nose"), std::invalid_argument);
+  EXPECT_THROW(t.engage("l_sole", 1), std::invalid_argument);  // a support already
+  EXPECT_THROW(t.add_contact("l_sole", 0, {true}, Contact::Mode::support), std::invalid_argument);
+  EXPECT_THROW(t.compute(s.q.head(10), s.v, 1e-3), std::invalid_argument);
+  EXPECT_THROW(t.set_posture(s.v), std::invalid_argument);
+  // One point is not enough: the sufficiency report says so.
+  FloatingTsid p(s.m);
+  p.add_contact("point", s.m.frame_id("l_sole"), {true, true, true, false, false, false}, Contact::Mode::support);
+  p.set_posture(s.q);
+  p.compute(s.q, s.v, 1e-3);
+  EXPECT_FALSE(p.sufficiency().sufficient);
+}
+
+// --- the chapter 6 tests in simulation (spring-damper ground, 1 kHz control) ---------------------
+// Thresholds: the thesis's figure ×2, or ours with a margin where ours is better.
+
+TEST(ChapterSix, Test1StaticBalance) {  // thesis: COM RMSE ≈ 0.03 mm
+  for (const char axis : {'y', 'x'}) {
+    FloatingOptions o;
+    o.swing_axis = axis;
+    const FloatingResult r = run_balance(humanoid(), o);
+    ASSERT_FALSE(r.fell);
+    EXPECT_LT(r.metrics.at("com_rmse_mm"), 0.06) << axis;
+    EXPECT_LT(r.max_foot_travel_m, 1e-4);
+  }
+}
+
+TEST(ChapterSix, Test2Squat) {  // thesis: COM xy 0.03 mm, z 0.34 mm
+  const FloatingResult r = run_squat(humanoid());
+  ASSERT_FALSE(r.fell);
+  EXPECT_LT(r.metrics.at("com_xy_rmse_mm"), 0.06);
+  EXPECT_LT(r.metrics.at("com_z_rmse_mm"), 0.68);
+  // The squat happened: the COM went down by about 12 cm.
+  double zmin = 1e9, zmax = -1e9;
+  for (const auto& row : r.trace) zmin = std::min(zmin, row[3]), zmax = std::max(zmax, row[3]);
+  EXPECT_NEAR(zmax - zmin, 0.12, 0.01);
+}
+
+TEST(ChapterSix, Test3PartialForceControl) {  // thesis: force RMSE 0.01 N, COM 0.6 mm
+  for (const bool ineq : {false, true}) {
+    FloatingOptions o;
+    o.inequalities = ineq;
+    const FloatingResult r = run_wall_push(humanoid(), o);
+    ASSERT_FALSE(r.fell);
+    EXPECT_LT(r.metrics.at("force_rmse_N"), 0.02) << ineq;
+    EXPECT_LT(r.metrics.at("com_rmse_mm"), 1.2) << ineq;
+    // The push reached 20 N on the wall.
+    EXPECT_NEAR(r.trace.back()[7], -20, 0.05);
+  }
+}
+
+TEST(ChapterSix, Test4SwitchingSupportingLegIsContinuous) {  // thesis: force 0.01 N, COM 3 mm
+  FloatingOptions o;
+  o.inequalities = true;
+  const FloatingResult r = run_switch_support(humanoid(), o);
+  ASSERT_FALSE(r.fell);
+  EXPECT_LT(r.metrics.at("force_rmse_N"), 0.025);
+  EXPECT_LT(r.metrics.at("com_rmse_mm"), 6.0);
+  EXPECT_NEAR(r.metrics.at("released_from_N"), -100, 15);  // the foot carried about 100 N (Fig. 6.7)
+  EXPECT_NEAR(r.metrics.at("engaged_to_N"), r.metrics.at("released_from_N"), 5);
+  // No discontinuity: no step's torque change exceeds 0.5 Nm (the robot's effort limits are 30-100 Nm).
+  EXPECT_LT(r.metrics.at("max_torque_jump_Nm"), 0.5);
+  // The foot went to zero force in between.
+  double fmin = 1e9;
+  for (const auto& row : r.trace) fmin = std::min(fmin, std::abs(row[7]));
+  EXPECT_LT(fmin, 0.05);
+}
+
+// Beyond the thesis: legs splayed on ground of mu = 0.15. The equality split pushes the feet
+// outwards beyond the cone and they slide (the robot falls); with the QP they stay put.
+TEST(ChapterSix, TheQpKeepsTheFeetFromSlipping) {
+  FloatingOptions o;
+  o.leg_splay = 0.2;
+  o.mu = 0.15;
+  const FloatingResult eq = run_balance(humanoid(), o);
+  EXPECT_TRUE(eq.fell || eq.max_foot_travel_m > 0.01) << "the equality law must slip here, or the test shows nothing";
+  o.inequalities = true;
+  const FloatingResult qp = run_balance(humanoid(), o);
+  ASSERT_FALSE(qp.fell);
+  EXPECT_LT(qp.max_foot_travel_m, 1e-4);
+  EXPECT_LE(qp.max_foot_ratio, o.mu + 1e-6);
+  EXPECT_LT(qp.metrics.at("com_rmse_mm"), 0.06);
+}
