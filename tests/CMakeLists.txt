@@ -50,6 +50,11 @@ foreach(t control_test ch4_test no_alloc_test qp_test floating_test floating_tsi
   target_compile_definitions(test_${t} PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 endforeach()
 
+# --- scenarios (MuJoCo plant) -------------------------------------------------------------------------
+skinwbc_gtest(test_forearm_force scenarios unit/scenarios/forearm_force_test.cpp)
+target_link_libraries(test_forearm_force PRIVATE skinwbc_sim skinwbc_model)
+target_compile_definitions(test_forearm_force PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+
 # --- runtime ----------------------------------------------------------------------------------------
 skinwbc_gtest(test_rt runtime unit/runtime/rt_test.cpp)
 target_link_libraries(test_rt PRIVATE skinwbc_rt)

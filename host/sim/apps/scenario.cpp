@@ -1,0 +1,66 @@
+// skinwbc-scenario: the thesis's experiments end to end on the MuJoCo plant (direct mode: the
+// host library and MuJoCo in one process). Prints each metric beside the thesis's and writes
+// OUT/NAME.json and OUT/NAME.csv.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fstream>
+
+#include "skinwbc/model/urdf.hpp"
+#include "skinwbc/sim/forearm_force.hpp"
+
+using namespace skinwbc;
+using namespace skinwbc::sim;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Run a scenario in direct mode (our controller and estimators, MuJoCo as the robot)."};
+  std::string name = "forearm-force", out, robots = SKINWBC_ROBOTS_DIR;
+  app.add_option("scenario", name, "the scenario")->capture_default_str()->check(CLI::IsMember({"forearm-force"}));
+  app.add_option("--out", out, "directory for NAME.json and NAME.csv")->check(CLI::ExistingDirectory);
+  app.add_option("--robots", robots, "the robots' URDF and MJCF directory")->capture_default_str()->check(CLI::ExistingDirectory);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const model::Model m = model::model_from_urdf_file(robots + "/humanoid23.urdf");
+    struct Run {
+      const char* key;
+      ForearmForceOptions::Mode mode;
+      bool skin;
+      ForearmForceResult r;
+    };
+    std::vector<Run> runs = {{"feedforward_skin", ForearmForceOptions::Mode::feedforward, true, {}},
+                             {"feedforward_no_skin", ForearmForceOptions::Mode::feedforward, false, {}},
+                             {"skin", ForearmForceOptions::Mode::parallel, true, {}},
+                             {"no_skin", ForearmForceOptions::Mode::parallel, false, {}}};
+    for (auto& run : runs) {
+      std::fprintf(stderr, "running forearm-force %s ...\n", run.key);
+      ForearmForceOptions o;
+      o.mode = run.mode;
+      o.use_skin = run.skin;
+      o.twin = robots + "/humanoid23.xml";
+      run.r = run_forearm_force(m, o);
+      if (!run.r.finite) throw std::runtime_error(std::string(run.key) + ": the simulation diverged");
+    }
+    std::printf("%-20s %14s %14s %16s %12s\n", "forearm-force", "force err (N)", "pos err (cm)", "localisation (mm)", "mean |f| (N)");
+    for (const auto& run : runs)
+      std::printf("%-20s %14.3f %14.3f %16.1f %12.2f\n", run.key, run.r.force_error_N, run.r.position_error_cm, run.r.localisation_error_mm,
+                  run.r.mean_force_N);
+    std::printf("thesis: feedforward 1.7 N with skin, 4 N without; parallel 1.1 N / 1.5 cm with skin, 1.4 N / 2.3 cm without\n");
+    if (!out.empty()) {
+      std::ofstream js(out + "/forearm-force.json");
+      js << "{";
+      for (std::size_t i = 0; i < runs.size(); ++i)
+        js << (i ? ", " : "") << "\"" << runs[i].key << "\": {\"force_error_N\": " << runs[i].r.force_error_N
+           << ", \"position_error_cm\": " << runs[i].r.position_error_cm << ", \"localisation_error_mm\": " << runs[i].r.localisation_error_mm << "}";
+      js << "}\n";
+      std::ofstream cs(out + "/forearm-force.csv");
+      cs << "run,t,force_N,force_ref_N,position_error_m,localisation_error_m\n";
+      for (const auto& run : runs)
+        for (const auto& row : run.r.trace) cs << run.key << ',' << row[0] << ',' << row[1] << ',' << row[2] << ',' << row[3] << ',' << row[4] << '\n';
+      if (!js || !cs) throw std::runtime_error(out + ": write failed");
+      std::fprintf(stderr, "wrote %s/forearm-force.json (.csv)\n", out.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skinwbc-scenario: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,39 @@
+// Scenario forearm-force (§4.3.2), direct mode: the humanoid (base fixed) in MuJoCo, its right
+// forearm's skin patch touching an object about 9 cm from the end-effector. Taxel activations
+// come from MuJoCo's contact forces on the forearm (a pressure kernel per taxel, 8-bit counts
+// with noise); the skin contact detector locates the contact, or the controller assumes the
+// end-effector. Controlled: the right shoulder pitch and roll and the elbow (as the thesis);
+// the other joints hold their posture.
+//   feedforward (§4.3.2.1, (4.4)): 5 N pushed on a fixed rope above the forearm;
+//   parallel    (§4.3.2.2, (4.10)): 3 N on a rigid bump while the end-effector moves 5 cm back
+//               and forth along x (k_p = 150, k_d = 0.02, k_f = 0.5, k_i = 0.02).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "skinwbc/model/model.hpp"
+
+namespace skinwbc::sim {
+
+struct ForearmForceOptions {
+  enum class Mode { feedforward, parallel } mode = Mode::feedforward;
+  bool use_skin = true;
+  double duration = 0;  // s; 0: 6 s feedforward, 2 cycles of 8 s parallel
+  std::string twin;     // the fixed-base MJCF twin (humanoid23.xml)
+  unsigned seed = 1;    // taxel noise
+  double motor_cutoff_hz = 40, hold_kp = 100, hold_kd = 20;  // the held joints: 1/s², 1/s
+};
+
+struct ForearmForceResult {
+  double force_error_N = 0;       // mean |f - f_d| over the measuring window
+  double position_error_cm = 0;   // parallel: mean |x_d - x| of the end-effector
+  double localisation_error_mm = 0;  // mean distance from the controller's contact point to the true one
+  double mean_force_N = 0;        // mean |f|
+  int skin_samples = 0;           // cycles the skin saw the contact
+  bool finite = true;
+  std::vector<std::array<double, 5>> trace;  // every 10 ms: t, |f|, |f_d|, |x_d - x| (m), localisation (m)
+};
+
+ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOptions& o);
+
+}  // namespace skinwbc::sim

@@ -1,0 +1,161 @@
+#include "skinwbc/sim/forearm_force.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "skinwbc/control/force_control.hpp"
+#include "skinwbc/estimation/skin_contacts.hpp"
+#include "skinwbc/model/algorithms.hpp"
+#include "skinwbc/sim/mujoco_plant.hpp"
+
+namespace skinwbc::sim {
+
+namespace {
+int joint_v(const model::Model& m, const std::string& name) {
+  for (const auto& j : m.joints)
+    if (j.name == name) return j.idx_v;
+  throw std::invalid_argument("no joint " + name);
+}
+constexpr double kForearmRadius = 0.032;  // the skin's cylinder (make_forearm_patch)
+constexpr double kSigma = 0.005;          // m: the pressure kernel of one contact on the taxels
+constexpr double kGain = 40;              // counts per N at the contact's centre
+}  // namespace
+
+ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOptions& o) {
+  using Mode = ForearmForceOptions::Mode;
+  const bool parallel = o.mode == Mode::parallel;
+  model::Data d(m);
+  // The pose: upper arm forward and down, forearm horizontal pointing forward (its +x side up).
+  model::VectorX q0 = m.neutral();
+  q0[joint_v(m, "r_shoulder_pitch")] = -0.6;
+  q0[joint_v(m, "r_shoulder_roll")] = -0.2;
+  q0[joint_v(m, "r_elbow")] = -1.0;
+  const int forearm = m.frame_id("r_forearm"), hand = m.frame_id("r_hand");
+  model::forward_kinematics(m, d, q0);
+  const model::SE3 Xf = model::frame_placement(m, d, forearm);
+  const Vector3 up = Xf.R.col(0);  // the patch's side
+  // The object touches the skin's surface at 10 cm from the elbow, 9 cm from the end-effector.
+  const Vector3 touch = Xf.p + Xf.R * Vector3(kForearmRadius, 0, -0.10);
+  char world[600];
+  if (parallel) {
+    const Vector3 c = touch + 0.01 * up;  // a rigid bar across the forearm, the forearm slides under it
+    std::snprintf(world, sizeof world,
+                  "<geom name=\"object\" type=\"capsule\" size=\"0.01\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\" friction=\"0.3 0.005 0.0001\"/>",
+                  c.x(), c.y() - 0.06, c.z(), c.x(), c.y() + 0.06, c.z());
+  } else {
+    const Vector3 c = touch + 0.004 * up;  // a rope across the forearm
+    std::snprintf(world, sizeof world,
+                  "<geom name=\"object\" type=\"capsule\" size=\"0.004\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\"/>", c.x(), c.y() - 0.06,
+                  c.z(), c.x(), c.y() + 0.06, c.z());
+  }
+  const std::string forearm_geom =
+      "<geom name=\"forearm_skin\" type=\"capsule\" size=\"0.032\" fromto=\"0 0 -0.03 0 0 -0.17\" mass=\"0\" contype=\"1\" conaffinity=\"1\"/>";
+  std::string scene = edit_mjcf(read_text(o.twin), {{"r_forearm", forearm_geom}}, world, "");
+  const auto opt = scene.find("<size");
+  scene.insert(opt, "<option timestep=\"0.0005\"/>\n");
+  PlantOptions po;
+  po.motor_cutoff_hz = o.motor_cutoff_hz;
+  MujocoPlant plant(scene, m, po);
+  plant.reset(q0, model::VectorX::Zero(m.nv));
+
+  const estimation::SkinPatch patch = estimation::make_forearm_patch();
+  estimation::SkinContactDetector detector(patch, forearm, 10);
+  estimation::ContactList contacts;
+  std::vector<std::uint8_t> act(patch.taxels.size());
+  std::mt19937 rng(o.seed);
+  std::uniform_int_distribution<int> noise(-2, 2);
+
+  const std::array<int, 3> controlled = {joint_v(m, "r_shoulder_pitch"), joint_v(m, "r_shoulder_roll"), joint_v(m, "r_elbow")};
+  auto is_controlled = [&](int i) { return i == controlled[0] || i == controlled[1] || i == controlled[2]; };
+  control::ParallelForcePositionControl pc;  // §4.3.2.2's gains
+  pc.f_N = 3;
+  pc.approach = -up;
+  const double f_ff = 5;  // N, §4.3.2.1
+  const double T = o.duration > 0 ? o.duration : parallel ? 16.0 : 6.0, t_measure = 1.0, dt = 1e-3;
+  const int substeps = static_cast<int>(std::lround(dt / plant.timestep()));
+  model::forward_kinematics(m, d, q0);
+  const Vector3 x0 = model::frame_placement(m, d, hand).p;
+  Vector3 cop_world = model::frame_placement(m, d, hand).p;  // before the skin sees anything
+  ForearmForceResult r;
+  double ef = 0, ep = 0, el = 0, fsum = 0;
+  int n = 0;
+  for (double t = 0; t < T - 1e-9; t += dt) {
+    const model::VectorX q = plant.q(), v = plant.v();
+    // The truth: MuJoCo's contacts on the forearm.
+    const auto truth = plant.contacts("forearm_skin");
+    Vector3 f = Vector3::Zero(), p_true = Vector3::Zero();
+    double fn = 0;
+    for (const auto& c : truth) f += c.force, p_true += c.normal_force * c.position, fn += c.normal_force;
+    if (fn > 0) p_true /= fn;
+    // The skin: pressure at each taxel, 8-bit, noisy; then the detector.
+    model::forward_kinematics(m, d, q);
+    const model::SE3 X = model::frame_placement(m, d, forearm);
+    for (std::size_t i = 0; i < act.size(); ++i) {
+      double a = noise(rng);
+      for (const auto& c : truth) {
+        const Vector3 cl = X.R.transpose() * (c.position - X.p);
+        a += kGain * c.normal_force * std::exp(-(patch.taxels[i].p - cl).squaredNorm() / (2 * kSigma * kSigma));
+      }
+      act[i] = static_cast<std::uint8_t>(std::clamp(std::lround(a), 0L, 255L));
+    }
+    contacts.count = 0;
+    detector.detect(act, contacts);
+    if (contacts.count > 0) {
+      ++r.skin_samples;
+      if (o.use_skin) cop_world = X.p + X.R * contacts.items[0].cop;
+    }
+    if (!o.use_skin) cop_world = model::frame_placement(m, d, hand).p;
+    const Vector3 offset = cop_world - X.p;
+    const auto Jc = control::point_jacobian(m, d, forearm, offset);
+    const model::SE3 Xh = model::frame_placement(m, d, hand);
+    model::VectorX tau;
+    Vector3 f_d, x_d = x0;
+    if (parallel) {
+      x_d.x() = x0.x() - 0.025 * (1 - std::cos(2 * M_PI * t / 8.0));  // 5 cm back and forth, 8 s a cycle
+      const auto Je = model::frame_jacobian(m, d, hand, model::ReferenceFrame::local_world_aligned);
+      const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, control::kMaxDofs> Je3 = Je.topRows<3>(), Jc3 = Jc.topRows<3>();
+      const Vector3 xd = Je3 * v;
+      tau = pc.update(m, d, q, v, Je3, Jc3, Xh.p, xd, x_d, Vector3::Zero(), f, dt);
+      f_d = pc.f_d;
+    } else {
+      f_d = -f_ff * up;  // the rope's force on the robot: the robot pushes along `up`
+      Vector6 w_d = Vector6::Zero();
+      w_d.head<3>() = f_d;
+      control::WrenchControlGains g;
+      g.k_d = 0.5;
+      tau = control::wrench_control(m, d, q, v, Jc, 3, w_d, Vector6::Zero(), g);
+    }
+    // The other joints hold the posture by computed torque (their light links need it):
+    // τ_h = M_hh (K_p (q0 - q) - K_d q̇)_h + h_h.
+    const model::VectorX h = model::nonlinear_effects(m, d, q, v);
+    const model::MatrixX& M = model::crba(m, d, q);
+    model::VectorX a = o.hold_kp * (q0 - q) - o.hold_kd * v;
+    for (int i : controlled) a[i] = 0;
+    const model::VectorX th = M * a;
+    for (int i = 0; i < m.nv; ++i)
+      if (!is_controlled(i)) tau[i] = h[i] + th[i];
+    if (!tau.allFinite()) {
+      r.finite = false;
+      break;
+    }
+    for (int s = 0; s < substeps; ++s) plant.step(tau);
+    if (t >= t_measure) {
+      ef += (f - f_d).norm();
+      ep += (x_d - Xh.p).norm();
+      el += fn > 0 ? (cop_world - p_true).norm() : 0;
+      fsum += f.norm();
+      ++n;
+    }
+    if (std::fmod(t + 1e-9, 0.01) < dt) r.trace.push_back({t, f.norm(), f_d.norm(), (x_d - Xh.p).norm(), fn > 0 ? (cop_world - p_true).norm() : 0});
+  }
+  if (n > 0) {
+    r.force_error_N = ef / n;
+    r.position_error_cm = parallel ? 100 * ep / n : 0;
+    r.localisation_error_mm = 1e3 * el / n;
+    r.mean_force_N = fsum / n;
+  }
+  return r;
+}
+
+}  // namespace skinwbc::sim

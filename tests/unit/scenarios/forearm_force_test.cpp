@@ -1,0 +1,102 @@
+// The MuJoCo plant and the forearm-force scenario (§4.3.2) in direct mode. The plant against our
+// dynamics (gravity-compensating torques hold the robot still) and the motor model's closed
+// form; the scenario against the thesis's figures, and the skin's value: locating the contact
+// with the skin beats assuming the end-effector.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "skinwbc/model/algorithms.hpp"
+#include "skinwbc/model/urdf.hpp"
+#include "skinwbc/sim/forearm_force.hpp"
+#include "skinwbc/sim/mujoco_plant.hpp"
+
+using namespace skinwbc;
+using namespace skinwbc::sim;
+
+namespace {
+const model::Model& humanoid() {
+  static const model::Model m = model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/humanoid23.urdf");
+  return m;
+}
+std::string twin() { return read_text(SKINWBC_ROBOTS_DIR "/humanoid23.xml"); }
+}  // namespace
+
+// Our g(q) holds MuJoCo's robot still: the joints map by name and the two dynamics agree.
+TEST(MujocoPlant, OurGravityTorquesHoldItsRobotStill) {
+  const model::Model& m = humanoid();
+  model::Data d(m);
+  PlantOptions o;
+  o.motor_cutoff_hz = 0;
+  MujocoPlant plant(twin(), m, o);
+  model::VectorX q = m.neutral();
+  for (int j = 1; j <= m.nbodies(); ++j) {  // inside the joint limits (MuJoCo enforces them)
+    const auto& jt = m.joints[static_cast<std::size_t>(j)];
+    const double lo = std::max(jt.lower, -1.0), hi = std::min(jt.upper, 1.0);
+    q[jt.idx_q] = lo + (hi - lo) * (0.5 + 0.3 * std::sin(1.7 * j));
+  }
+  plant.reset(q, model::VectorX::Zero(m.nv));
+  const model::VectorX g = model::gravity_torques(m, d, q);
+  for (int k = 0; k < 200; ++k) plant.step(g);
+  EXPECT_LT((plant.q() - q).cwiseAbs().maxCoeff(), 1e-6);
+  // Without them it falls.
+  plant.reset(q, model::VectorX::Zero(m.nv));
+  for (int k = 0; k < 200; ++k) plant.step(model::VectorX::Zero(m.nv));
+  EXPECT_GT((plant.q() - q).cwiseAbs().maxCoeff(), 1e-2);
+}
+
+// §4.3.1's motors: a first-order low-pass at 40 Hz, exact for a held command.
+TEST(MujocoPlant, MotorsAreAFortyHertzLowPass) {
+  const model::Model& m = humanoid();
+  MujocoPlant plant(twin(), m);
+  plant.reset(m.neutral(), model::VectorX::Zero(m.nv));
+  plant.step(model::VectorX::Zero(m.nv));  // primes the filter at zero
+  const model::VectorX cmd = model::VectorX::Constant(m.nv, 1.0);
+  const int k = 10;
+  for (int i = 0; i < k; ++i) plant.step(cmd);
+  const double expected = 1 - std::exp(-2 * M_PI * 40 * plant.timestep() * k);
+  EXPECT_NEAR(plant.tau_applied()[0], expected, 1e-12);
+}
+
+TEST(MujocoPlant, BadScenesAreClearErrors) {
+  EXPECT_THROW(edit_mjcf(twin(), {{"no_such_body", "<geom/>"}}, "", ""), std::invalid_argument);
+  EXPECT_THROW(MujocoPlant("<mujoco><worldbody></worldbody></mujoco>", humanoid()), std::invalid_argument);  // no joints
+  EXPECT_THROW(MujocoPlant("not xml", humanoid()), std::runtime_error);
+  EXPECT_THROW(read_text("/no/such/file.xml"), std::runtime_error);
+}
+
+namespace {
+ForearmForceResult run(ForearmForceOptions::Mode mode, bool skin) {
+  ForearmForceOptions o;
+  o.mode = mode;
+  o.use_skin = skin;
+  o.twin = SKINWBC_ROBOTS_DIR "/humanoid23.xml";
+  return run_forearm_force(humanoid(), o);
+}
+}  // namespace
+
+// §4.3.2.1: 5 N on a rope 9 cm from the end-effector, feedforward (4.4). Thesis: 1.7 N with the
+// skin, 4 N without.
+TEST(ForearmForce, FeedforwardTheSkinLowersTheForceError) {
+  const ForearmForceResult skin = run(ForearmForceOptions::Mode::feedforward, true);
+  const ForearmForceResult ee = run(ForearmForceOptions::Mode::feedforward, false);
+  ASSERT_TRUE(skin.finite && ee.finite);
+  EXPECT_NEAR(skin.mean_force_N, 5, 0.3);  // the contact carries the commanded force
+  EXPECT_LT(skin.force_error_N, 2 * 1.7);
+  EXPECT_LT(skin.localisation_error_mm, 10);  // the skin finds the rope
+  EXPECT_NEAR(ee.localisation_error_mm, 90, 15);  // the end-effector is about 9 cm away
+  EXPECT_GT(ee.force_error_N, 2 * skin.force_error_N + 1);
+}
+
+// §4.3.2.2: parallel control (4.10), 3 N on a bar while the end-effector moves 5 cm back and
+// forth. Thesis: 1.1 N and 1.5 cm with the skin, 1.4 N and 2.3 cm without.
+TEST(ForearmForce, ParallelTheSkinLowersBothErrors) {
+  const ForearmForceResult skin = run(ForearmForceOptions::Mode::parallel, true);
+  const ForearmForceResult ee = run(ForearmForceOptions::Mode::parallel, false);
+  ASSERT_TRUE(skin.finite && ee.finite);
+  EXPECT_LT(skin.force_error_N, 2 * 1.1);
+  EXPECT_LT(skin.position_error_cm, 2 * 1.5);
+  EXPECT_LT(skin.force_error_N, ee.force_error_N);
+  EXPECT_LT(skin.position_error_cm, ee.position_error_cm);
+  EXPECT_GT(skin.mean_force_N, 2);  // it kept the contact
+}
