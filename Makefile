@@ -62,7 +62,7 @@ results: build
 	@tests/results/skin-calibration.sh $(HOST) build/results
 	@tests/results/table-5-3.sh $(HOST) build/results
 	@tests/results/floating.sh $(HOST) build/results
-	@tests/results/forearm-force.sh $(HOST) build/results
+	@tests/results/scenarios.sh $(HOST) build/results
 
 docs: build
 	@$(HOST)/host/tools/protogen/skinwbc-protogen --markdown docs/protocol.md && echo "docs/protocol.md regenerated"

@@ -4,8 +4,10 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
+#include <map>
 
 #include "skinwbc/model/urdf.hpp"
+#include "skinwbc/sim/floating_scenarios.hpp"
 #include "skinwbc/sim/forearm_force.hpp"
 
 using namespace skinwbc;
@@ -14,11 +16,37 @@ using namespace skinwbc::sim;
 int main(int argc, char** argv) {
   CLI::App app{"Run a scenario in direct mode (our controller and estimators, MuJoCo as the robot)."};
   std::string name = "forearm-force", out, robots = SKINWBC_ROBOTS_DIR;
-  app.add_option("scenario", name, "the scenario")->capture_default_str()->check(CLI::IsMember({"forearm-force"}));
+  app.add_option("scenario", name, "the scenario")->capture_default_str()->check(CLI::IsMember({"forearm-force", "wall-push"}));
   app.add_option("--out", out, "directory for NAME.json and NAME.csv")->check(CLI::ExistingDirectory);
   app.add_option("--robots", robots, "the robots' URDF and MJCF directory")->capture_default_str()->check(CLI::ExistingDirectory);
   CLI11_PARSE(app, argc, argv);
   try {
+    if (name == "wall-push") {
+      model::UrdfOptions uo;
+      uo.floating_base = true;
+      const model::Model m = model::model_from_urdf_file(robots + "/humanoid23.urdf", uo);
+      std::map<std::string, double> mt;
+      for (const bool qp : {false, true}) {
+        std::fprintf(stderr, "running wall-push on MuJoCo%s ...\n", qp ? " with the QP" : "");
+        control::FloatingOptions o;
+        o.inequalities = qp;
+        const auto r = run_wall_push_mujoco(m, robots + "/humanoid23_floating.xml", o);
+        if (!r.finite || r.fell) throw std::runtime_error("wall-push: the robot fell or the simulation diverged");
+        for (const auto& [k, v] : r.metrics) mt[(qp ? "qp_" : "") + k] = v;
+      }
+      std::printf("wall-push on MuJoCo: force RMSE %.4f N (QP %.4f), COM RMSE %.4f mm (QP %.4f); thesis 0.01 N, 0.6 mm\n", mt["force_rmse_N"],
+                  mt["qp_force_rmse_N"], mt["com_rmse_mm"], mt["qp_com_rmse_mm"]);
+      if (!out.empty()) {
+        std::ofstream js(out + "/wall-push-mujoco.json");
+        js << "{";
+        bool first = true;
+        for (const auto& [k, v] : mt) js << (first ? "" : ", ") << "\"" << k << "\": " << v, first = false;
+        js << "}\n";
+        if (!js) throw std::runtime_error(out + ": write failed");
+        std::fprintf(stderr, "wrote %s/wall-push-mujoco.json\n", out.c_str());
+      }
+      return 0;
+    }
     const model::Model m = model::model_from_urdf_file(robots + "/humanoid23.urdf");
     struct Run {
       const char* key;

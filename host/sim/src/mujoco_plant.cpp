@@ -3,6 +3,9 @@
 #include <mujoco/mujoco.h>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -58,13 +61,19 @@ MujocoPlant::MujocoPlant(const std::string& mjcf, const model::Model& m, PlantOp
   d_ = mj_makeData(m_);
   for (int i = 1; i <= m.nbodies(); ++i) {
     const auto& j = m.joints[static_cast<std::size_t>(i)];
-    if (j.type == model::JointType::free_flyer) throw std::invalid_argument("MujocoPlant: fixed-base models only (for now)");
+    if (j.type == model::JointType::free_flyer) {  // the scene's free joint
+      for (int k = 0; k < m_->njnt; ++k)
+        if (m_->jnt_type[k] == mjJNT_FREE) free_qadr_ = m_->jnt_qposadr[k], free_vadr_ = m_->jnt_dofadr[k];
+      if (free_qadr_ < 0) throw std::invalid_argument("MujocoPlant: the model floats but the scene has no free joint");
+      continue;
+    }
     const int id = mj_name2id(m_, mjOBJ_JOINT, j.name.c_str());
     if (id < 0) throw std::invalid_argument("MujocoPlant: the scene has no joint '" + j.name + "'");
     qadr_.push_back(m_->jnt_qposadr[id]);
     vadr_.push_back(m_->jnt_dofadr[id]);
   }
-  q_ = VectorX::Zero(m.nq), v_ = VectorX::Zero(m.nv), tau_ = VectorX::Zero(m.nv);
+  base_ = m.floating() ? 1 : 0;
+  q_ = VectorX::Zero(m.nq), v_ = VectorX::Zero(m.nv), tau_ = VectorX::Zero(static_cast<long>(vadr_.size()));
   mj_forward(m_, d_);
   read_state();
 }
@@ -80,7 +89,15 @@ double MujocoPlant::time() const { return d_->time; }
 void MujocoPlant::reset(const VectorX& q, const VectorX& v) {
   if (q.size() != q_.size() || v.size() != v_.size()) throw std::invalid_argument("MujocoPlant::reset: wrong sizes");
   mj_resetData(m_, d_);
-  for (std::size_t i = 0; i < qadr_.size(); ++i) d_->qpos[qadr_[i]] = q[static_cast<long>(i)], d_->qvel[vadr_[i]] = v[static_cast<long>(i)];
+  const long oq = base_ ? 7 : 0, ov = base_ ? 6 : 0;
+  if (base_) {
+    // Ours: [p; x y z w], v = [v; ω] in the base frame. MuJoCo's: [p; w x y z], [v in the world; ω in the body].
+    const Eigen::Quaterniond o(q[6], q[3], q[4], q[5]);
+    const Vector3 vw = o.normalized().toRotationMatrix() * v.head<3>();
+    for (int k = 0; k < 3; ++k) d_->qpos[free_qadr_ + k] = q[k], d_->qvel[free_vadr_ + k] = vw[k], d_->qvel[free_vadr_ + 3 + k] = v[3 + k];
+    d_->qpos[free_qadr_ + 3] = q[6], d_->qpos[free_qadr_ + 4] = q[3], d_->qpos[free_qadr_ + 5] = q[4], d_->qpos[free_qadr_ + 6] = q[5];
+  }
+  for (std::size_t i = 0; i < qadr_.size(); ++i) d_->qpos[qadr_[i]] = q[oq + static_cast<long>(i)], d_->qvel[vadr_[i]] = v[ov + static_cast<long>(i)];
   mj_forward(m_, d_);
   tau_.setZero();
   tau_primed_ = false;
@@ -89,11 +106,22 @@ void MujocoPlant::reset(const VectorX& q, const VectorX& v) {
 }
 
 void MujocoPlant::read_state() {
-  for (std::size_t i = 0; i < qadr_.size(); ++i) q_[static_cast<long>(i)] = d_->qpos[qadr_[i]], v_[static_cast<long>(i)] = d_->qvel[vadr_[i]];
+  const long oq = base_ ? 7 : 0, ov = base_ ? 6 : 0;
+  if (base_) {
+    const mjtNum* p = d_->qpos + free_qadr_;
+    const mjtNum* w = d_->qvel + free_vadr_;
+    const Eigen::Quaterniond o(p[3], p[4], p[5], p[6]);
+    const Vector3 vb = o.normalized().toRotationMatrix().transpose() * Vector3(w[0], w[1], w[2]);
+    q_.head<3>() = Vector3(p[0], p[1], p[2]);
+    q_.segment<4>(3) << p[4], p[5], p[6], p[3];
+    v_.head<3>() = vb;
+    v_.segment<3>(3) = Vector3(w[3], w[4], w[5]);
+  }
+  for (std::size_t i = 0; i < qadr_.size(); ++i) q_[oq + static_cast<long>(i)] = d_->qpos[qadr_[i]], v_[ov + static_cast<long>(i)] = d_->qvel[vadr_[i]];
 }
 
 void MujocoPlant::step(const VectorX& tau_cmd) {
-  if (tau_cmd.size() != tau_.size()) throw std::invalid_argument("MujocoPlant::step: wrong torque size");
+  if (tau_cmd.size() != tau_.size()) throw std::invalid_argument("MujocoPlant::step: wrong torque size (the actuated joints')");
   // The motors: τ̇ = ω (τ_cmd - τ), exact for a step held over dt.
   const double a = o_.motor_cutoff_hz > 0 ? 1 - std::exp(-2 * M_PI * o_.motor_cutoff_hz * timestep()) : 1.0;
   if (!tau_primed_) tau_ = tau_cmd, tau_primed_ = true;

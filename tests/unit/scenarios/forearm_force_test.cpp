@@ -8,6 +8,7 @@
 
 #include "skinwbc/model/algorithms.hpp"
 #include "skinwbc/model/urdf.hpp"
+#include "skinwbc/sim/floating_scenarios.hpp"
 #include "skinwbc/sim/forearm_force.hpp"
 #include "skinwbc/sim/mujoco_plant.hpp"
 
@@ -99,4 +100,21 @@ TEST(ForearmForce, ParallelTheSkinLowersBothErrors) {
   EXPECT_LT(skin.force_error_N, ee.force_error_N);
   EXPECT_LT(skin.position_error_cm, ee.position_error_cm);
   EXPECT_GT(skin.mean_force_N, 2);  // it kept the contact
+}
+
+// Test 3 (§6.4.4) with MuJoCo as the plant: an independent dynamics engine with soft contacts
+// (the ground a plane, a box under each sole, the wall frictionless). Thesis: 0.01 N, 0.6 mm.
+TEST(WallPushOnMujoco, ForceAndComTrackWithAndWithoutTheQp) {
+  model::UrdfOptions uo;
+  uo.floating_base = true;
+  const model::Model m = model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/humanoid23.urdf", uo);
+  for (const bool qp : {false, true}) {
+    control::FloatingOptions o;
+    o.inequalities = qp;
+    const control::FloatingResult r = run_wall_push_mujoco(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", o);
+    ASSERT_TRUE(r.finite && !r.fell) << qp;
+    EXPECT_LT(r.metrics.at("force_rmse_N"), 0.02) << qp;
+    EXPECT_LT(r.metrics.at("com_rmse_mm"), 1.2) << qp;
+    EXPECT_NEAR(r.trace.back()[7], -20, 0.1);  // MuJoCo's contact carries the 20 N
+  }
 }

@@ -40,7 +40,8 @@ class MujocoPlant {
   MujocoPlant& operator=(const MujocoPlant&) = delete;
 
   void reset(const VectorX& q, const VectorX& v);
-  // One MuJoCo step (its timestep) under the commanded torques (model joint order).
+  // One MuJoCo step (its timestep) under the commanded torques of the actuated joints (model
+  // order; n = nv - 6 for a floating base, whose q and v follow our conventions).
   void step(const VectorX& tau_cmd);
   double timestep() const;
   double time() const;
@@ -66,7 +67,8 @@ class MujocoPlant {
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;
   PlantOptions o_;
-  std::vector<int> qadr_, vadr_;  // per model joint
+  std::vector<int> qadr_, vadr_;  // per actuated model joint
+  int free_qadr_ = -1, free_vadr_ = -1, base_ = 0;
   VectorX q_, v_, tau_;
   bool tau_primed_ = false;
   std::vector<Ft> fts_;
