@@ -54,6 +54,8 @@ endforeach()
 skinwbc_gtest(test_forearm_force scenarios unit/scenarios/forearm_force_test.cpp)
 target_link_libraries(test_forearm_force PRIVATE skinwbc_sim skinwbc_model)
 target_compile_definitions(test_forearm_force PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+skinwbc_gtest(test_sensor_path scenarios unit/scenarios/sensor_path_test.cpp)
+target_link_libraries(test_sensor_path PRIVATE skinwbc_sim board_posix skinwbc_firmware)
 
 # --- runtime ----------------------------------------------------------------------------------------
 skinwbc_gtest(test_rt runtime unit/runtime/rt_test.cpp)

@@ -1,6 +1,6 @@
 # posix: the board apps as Linux processes on SocketCAN (the vcan bench, or a PC on a real bus).
 find_package(CLI11 REQUIRED)
-add_library(board_posix STATIC socketcan.cpp stimulus.cpp board.cpp)
+add_library(board_posix STATIC socketcan.cpp stimulus.cpp board.cpp sensor_shm.cpp)
 target_include_directories(board_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(board_posix PUBLIC skinwbc_firmware CLI11::CLI11)
 skinwbc_strict(board_posix)

@@ -1,9 +1,11 @@
 // skinwbc-ft-board: the F/T board firmware as a Linux process on SocketCAN.
 #include <cstdio>
+#include <memory>
 
 #include "board.hpp"
 #include "ft/ft_app.hpp"
 #include "options.hpp"
+#include "sensor_shm.hpp"
 #include "stimulus.hpp"
 
 using namespace skinwbc;
@@ -21,6 +23,8 @@ int main(int argc, char** argv) {
     posix::FileNv nv(o.nv);
     posix::NoWatchdog wd;
     const posix::Stimulus stim = o.stimulus.empty() ? posix::Stimulus{} : posix::Stimulus::from_file(o.stimulus);
+    const std::unique_ptr<posix::ShmSensors> shm = o.sensors.empty() ? nullptr : std::make_unique<posix::ShmSensors>(o.sensors);
+    simshm::Reading sr;
     fw::FtConfig cfg;
     const bool from_nv = !o.nv.empty() && fw::load_config(nv, cfg);
     if (!from_nv) {
@@ -39,8 +43,10 @@ int main(int argc, char** argv) {
         app, can, clock, wd, lo,
         [&](fw::FtApp& a, fw::FtApp::Out& out, std::uint32_t now) {
           const auto raw = stim.strain_raw(now / 1000);
+          const bool sim = shm && shm->read(a.address(), sr);
           std::uint16_t r[6];
-          for (int j = 0; j < 6; ++j) r[j] = raw[static_cast<std::size_t>(j)];
+          for (int j = 0; j < 6; ++j)
+            r[j] = shm ? (sim ? sr.strain[static_cast<std::size_t>(j)] : posix::Stimulus::kStrainRest) : raw[static_cast<std::size_t>(j)];
           a.process(r, out);
         },
         [&](const fw::FtConfig& c) { return !o.nv.empty() && fw::save_config(nv, c); },

@@ -16,6 +16,7 @@ struct BoardOptions {
   int hw_rev = 1;
   std::string nv;        // empty: no NV file (defaults every start)
   std::string stimulus;  // empty: resting values
+  std::string sensors;   // the simulator's sensor channel (shared memory); empty: none
   bool lock_step = false;
   double seconds = 0;    // 0: run until SIGTERM
 
@@ -26,6 +27,8 @@ struct BoardOptions {
     app.add_option("--hw-rev", hw_rev, "hardware revision")->check(CLI::Range(0, 255));
     app.add_option("--nv", nv, "file holding the board's non-volatile config");
     app.add_option("--stimulus", stimulus, "scripted stimulus file (see boards/posix/stimulus.hpp)")->check(CLI::ExistingFile);
+    app.add_option("--sensors", sensors, "read the front-end from the simulator's shared-memory channel (e.g. /skinwbc-sensors)")
+        ->excludes(app.get_option("--stimulus"));
     app.add_flag("--lock-step", lock_step, "sample and send on SYNC frames (the bench's lock-step mode)");
     app.add_option("--version", version, "firmware version reported (MAJOR.MINOR.PATCH)")->capture_default_str();
     app.add_option("--seconds", seconds, "stop after this many seconds of wall time (0: run until SIGTERM)")->check(CLI::NonNegativeNumber);

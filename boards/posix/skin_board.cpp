@@ -1,9 +1,11 @@
 // skinwbc-skin-board: the skin board firmware as a Linux process on SocketCAN.
 #include <cstdio>
+#include <memory>
 
 #include "board.hpp"
 #include "options.hpp"
 #include "skin/skin_app.hpp"
+#include "sensor_shm.hpp"
 #include "stimulus.hpp"
 
 using namespace skinwbc;
@@ -23,6 +25,7 @@ int main(int argc, char** argv) {
     posix::FileNv nv(o.nv);
     posix::NoWatchdog wd;
     const posix::Stimulus stim = o.stimulus.empty() ? posix::Stimulus{} : posix::Stimulus::from_file(o.stimulus);
+    const std::unique_ptr<posix::ShmSensors> shm = o.sensors.empty() ? nullptr : std::make_unique<posix::ShmSensors>(o.sensors);
     fw::SkinConfig cfg;
     const bool from_nv = !o.nv.empty() && fw::load_config(nv, cfg);
     if (!from_nv) {
@@ -38,10 +41,14 @@ int main(int argc, char** argv) {
     posix::install_stop_handlers();
     const std::uint32_t end_us = o.seconds > 0 ? static_cast<std::uint32_t>(o.seconds * 1e6) : 0;
     fw::SkinApp::Readings r{};
+    simshm::Reading sr;
     auto read = [&](std::uint32_t t_ms) {
+      const bool sim = shm && shm->read(app.address(), sr);  // until the simulator writes: resting values
       for (int t = 0; t < 16; ++t) {
         r[static_cast<std::size_t>(t)].connected = r[static_cast<std::size_t>(t)].acked = true;
-        for (int i = 0; i < 12; ++i) r[static_cast<std::size_t>(t)].raw[i] = stim.skin_raw(t_ms, t, i);
+        for (int i = 0; i < 12; ++i)
+          r[static_cast<std::size_t>(t)].raw[i] = shm ? (sim ? sr.skin[static_cast<std::size_t>(12 * t + i)] : posix::Stimulus::kSkinRest)
+                                                      : stim.skin_raw(t_ms, t, i);
       }
     };
     for (int k = 0; k < fw::SkinApp::kBaselineSamples; ++k) {  // start-up baseline on resting values

@@ -1,0 +1,24 @@
+// The posix boards' side of the simulator's sensor channel (common/.../sim/sensor_shm.hpp): maps
+// the shared-memory object read-only and reads this board's slot.
+#pragma once
+#include <string>
+
+#include "skinwbc/sim/sensor_shm.hpp"
+
+namespace skinwbc::posix {
+
+class ShmSensors {
+ public:
+  // Throws std::runtime_error when the object is missing or not a sensor channel of our version.
+  explicit ShmSensors(const std::string& name);
+  ~ShmSensors();
+  ShmSensors(const ShmSensors&) = delete;
+  ShmSensors& operator=(const ShmSensors&) = delete;
+  // This address's latest reading; false until the simulator has written one.
+  bool read(int address, simshm::Reading& out) const;
+
+ private:
+  const simshm::Layout* map_ = nullptr;
+};
+
+}  // namespace skinwbc::posix

@@ -1,0 +1,169 @@
+// The simulator's sensor physics through the boards' own firmware, without the bus: the shared
+// memory channel (writer in host/sim, reader in boards/posix), the skin model through the skin
+// board's compensation and the host's contact detector, and the F/T model through the F/T board's
+// calibration. Oracles: the true contact point and wrench.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "ft/ft_app.hpp"
+#include "sensor_shm.hpp"
+#include "skin/skin_app.hpp"
+#include "skinwbc/estimation/skin_contacts.hpp"
+#include "skinwbc/proto/assemble.hpp"
+#include "skinwbc/proto/codec.hpp"
+#include "skinwbc/sim/sensors.hpp"
+
+using namespace skinwbc;
+using sim::Vector6;
+
+namespace {
+std::string channel_name() { return "/skinwbc-test-" + std::to_string(getpid()); }
+}  // namespace
+
+TEST(SensorChannel, TheBoardsReadWhatTheSimulatorWrote) {
+  sim::SensorWriter w(channel_name());
+  posix::ShmSensors r(channel_name());
+  simshm::Reading in, out;
+  EXPECT_FALSE(r.read(5, out));  // never written: the board keeps its resting values
+  in.cycle = 7;
+  for (std::size_t i = 0; i < in.skin.size(); ++i) in.skin[i] = static_cast<std::uint16_t>(20000 + i);
+  in.strain = {1, 2, 3, 4, 5, 6};
+  w.write(5, in);
+  ASSERT_TRUE(r.read(5, out));
+  EXPECT_EQ(out.cycle, 7u);
+  EXPECT_EQ(out.skin, in.skin);
+  EXPECT_EQ(out.strain, in.strain);
+  EXPECT_FALSE(r.read(6, out));
+  EXPECT_FALSE(r.read(99, out));
+  EXPECT_THROW(w.write(16, in), std::invalid_argument);
+}
+
+// The seqlock: a reader racing a writer never sees a torn reading (every value of one reading
+// equals its cycle).
+TEST(SensorChannel, AReaderNeverSeesATornReading) {
+  sim::SensorWriter w(channel_name());
+  posix::ShmSensors r(channel_name());
+  std::atomic<bool> stop{false};
+  std::thread writer([&] {
+    simshm::Reading in;
+    for (std::uint32_t c = 1; !stop; ++c) {
+      in.cycle = c;
+      in.skin.fill(static_cast<std::uint16_t>(c));
+      in.strain.fill(static_cast<std::uint16_t>(c));
+      w.write(2, in);
+      std::this_thread::sleep_for(std::chrono::microseconds(5));  // the simulator writes at 1 kHz; here far faster
+    }
+  });
+  int consistent = 0;
+  std::uint32_t cycles_seen = 0, last = 0;
+  for (int k = 0; k < 200000 && cycles_seen < 2000; ++k) {
+    simshm::Reading out;
+    if (!r.read(2, out)) continue;
+    const auto v = static_cast<std::uint16_t>(out.cycle);
+    bool same = true;
+    for (auto x : out.skin) same &= x == v;
+    for (auto x : out.strain) same &= x == v;
+    ASSERT_TRUE(same) << "torn at cycle " << out.cycle;
+    ++consistent;
+    if (out.cycle != last) ++cycles_seen, last = out.cycle;
+  }
+  stop = true;
+  writer.join();
+  EXPECT_GT(cycles_seen, 100u);  // it read while the writer wrote
+}
+
+TEST(SensorChannel, AMissingChannelIsAClearError) {
+  try {
+    posix::ShmSensors r("/skinwbc-no-such-channel");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("simulator running"), std::string::npos) << e.what();
+  }
+}
+
+// A 2 N press at a point of the forearm patch: raw counts (offsets, drift, noise) -> the skin
+// board's baseline and compensation -> its CAN frames -> the host's assembler -> the contact
+// detector. The contact must be found where it was pressed.
+TEST(SkinPhysics, TheBoardAndTheDetectorFindThePress) {
+  const estimation::SkinPatch patch = estimation::make_forearm_patch();
+  sim::SkinModel skin(patch);
+  fw::SkinConfig cfg;
+  cfg.address = 2;
+  cfg.enable_mask = static_cast<std::uint16_t>((1u << patch.modules()) - 1);
+  fw::SkinApp app({}, cfg);
+  std::vector<std::uint16_t> raw;
+  fw::SkinApp::Readings rd{};
+  auto fill = [&] {
+    for (std::size_t t = 0; t < rd.size(); ++t) {
+      rd[t].connected = rd[t].acked = true;
+      for (std::size_t i = 0; i < 12; ++i) {
+        const std::size_t k = 12 * t + i;
+        rd[t].raw[i] = k < raw.size() ? raw[k] : 20000;
+      }
+    }
+  };
+  for (int k = 0; k < fw::SkinApp::kBaselineSamples; ++k) {
+    skin.sample({}, 0.001 * k, raw);
+    fill();
+    app.add_baseline_sample(rd);
+  }
+  const Eigen::Vector3d press = patch.taxels[40].p;  // on the surface, by a taxel of module 3
+  skin.sample({{press + Eigen::Vector3d(0.002, 0.001, 0.001), 2.0}}, 0.1, raw);
+  fill();
+  fw::SkinApp::Out out;
+  app.process(rd, out);
+  proto::SkinAssembler as;
+  std::vector<std::uint8_t> act(patch.taxels.size(), 0);
+  proto::CanFrame f;
+  int triangles = 0;
+  while (out.pop(f)) {
+    proto::dispatch(f, [&](const auto& d) {
+      using M = std::remove_cvref_t<decltype(d.msg)>;
+      if constexpr (std::is_same_v<M, proto::SkinTaxelsLo> || std::is_same_v<M, proto::SkinTaxelsHi>) {
+        proto::SkinTriangleSample s;
+        if (as.push(d.msg, s)) {
+          ++triangles;
+          for (std::size_t i = 0; i < 12; ++i) act[12 * s.triangle + i] = s.taxel[i];
+        }
+      }
+    });
+  }
+  EXPECT_EQ(triangles, patch.modules());
+  estimation::SkinContactDetector det(patch, 0, 10);
+  estimation::ContactList contacts;
+  det.detect(act, contacts);
+  ASSERT_EQ(contacts.count, 1);
+  EXPECT_LT((contacts.items[0].cop - press).norm(), 0.004);
+}
+
+// A wrench through the F/T model and the F/T board's default calibration (identity Q15, full
+// scale 100): the host's decoding (q15 / 32768 · full scale) gives it back after the board's tare.
+TEST(FtPhysics, TheBoardsCalibrationGivesTheWrenchBack) {
+  sim::FtModel ft;
+  fw::FtConfig cfg = fw::FtConfig::identity_matrix();
+  cfg.address = 5;
+  // The board tares the unloaded offsets (its TareFt command does this on the robot).
+  const auto rest = ft.sample(Vector6::Zero());
+  for (int k = 0; k < 6; ++k) cfg.tare[static_cast<std::size_t>(k)] = static_cast<std::int16_t>(static_cast<int>(rest[static_cast<std::size_t>(k)]) - 32768);
+  fw::FtApp app({}, cfg);
+  const Vector6 w = (Vector6() << 12.5, -3.0, 40.0, 1.5, -0.8, 0.2).finished();
+  const auto raw = ft.sample(w);
+  std::uint16_t r[6];
+  for (int k = 0; k < 6; ++k) r[k] = raw[static_cast<std::size_t>(k)];
+  fw::FtApp::Out out;
+  app.process(r, out);
+  proto::CanFrame f;
+  Vector6 got = Vector6::Constant(1e9);
+  while (out.pop(f)) {
+    proto::dispatch(f, [&](const auto& d) {
+      using M = std::remove_cvref_t<decltype(d.msg)>;
+      if constexpr (std::is_same_v<M, proto::FtForce>) for (int k = 0; k < 3; ++k) got[k] = d.msg.value[static_cast<std::size_t>(k)] / 32768.0 * 100;
+      if constexpr (std::is_same_v<M, proto::FtTorque>) for (int k = 0; k < 3; ++k) got[3 + k] = d.msg.value[static_cast<std::size_t>(k)] / 32768.0 * 100;
+    });
+  }
+  EXPECT_LT((got - w).cwiseAbs().maxCoeff(), 0.02) << got.transpose();  // ±2 counts of noise at 100/32768 N a count
+}
