@@ -56,6 +56,7 @@ target_link_libraries(test_forearm_force PRIVATE skinwbc_sim skinwbc_model)
 target_compile_definitions(test_forearm_force PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 skinwbc_gtest(test_sensor_path scenarios unit/scenarios/sensor_path_test.cpp)
 target_link_libraries(test_sensor_path PRIVATE skinwbc_sim board_posix skinwbc_firmware)
+target_compile_definitions(test_sensor_path PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 
 # --- runtime ----------------------------------------------------------------------------------------
 skinwbc_gtest(test_rt runtime unit/runtime/rt_test.cpp)

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
     posix::FileNv nv(o.nv);
     posix::NoWatchdog wd;
     const posix::Stimulus stim = o.stimulus.empty() ? posix::Stimulus{} : posix::Stimulus::from_file(o.stimulus);
-    const std::unique_ptr<posix::ShmSensors> shm = o.sensors.empty() ? nullptr : std::make_unique<posix::ShmSensors>(o.sensors);
+    const std::unique_ptr<posix::ShmSensors> shm = o.sensors.empty() ? nullptr : std::make_unique<posix::ShmSensors>(o.sensors, 30.0);
     simshm::Reading sr;
     fw::FtConfig cfg;
     const bool from_nv = !o.nv.empty() && fw::load_config(nv, cfg);

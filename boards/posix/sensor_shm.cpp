@@ -6,13 +6,19 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
 namespace skinwbc::posix {
 
-ShmSensors::ShmSensors(const std::string& name) {
-  const int fd = shm_open(name.c_str(), O_RDONLY, 0);
+ShmSensors::ShmSensors(const std::string& name, double wait_s) {
+  int fd = shm_open(name.c_str(), O_RDONLY, 0);
+  for (int k = 0; fd < 0 && errno == ENOENT && k < static_cast<int>(wait_s * 10); ++k) {  // the simulator may still be starting
+    if (k == 0) std::fprintf(stderr, "waiting for the sensor channel %s ...\n", name.c_str());
+    usleep(100000);
+    fd = shm_open(name.c_str(), O_RDONLY, 0);
+  }
   if (fd < 0) throw std::runtime_error("sensor channel " + name + ": " + std::strerror(errno) + " (is the simulator running?)");
   struct stat st {};
   if (fstat(fd, &st) != 0 || st.st_size < static_cast<off_t>(sizeof(simshm::Layout))) {

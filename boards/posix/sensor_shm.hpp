@@ -9,8 +9,9 @@ namespace skinwbc::posix {
 
 class ShmSensors {
  public:
-  // Throws std::runtime_error when the object is missing or not a sensor channel of our version.
-  explicit ShmSensors(const std::string& name);
+  // Waits up to wait_s for the object to appear; throws std::runtime_error when it is still
+  // missing or not a sensor channel of our version.
+  explicit ShmSensors(const std::string& name, double wait_s = 0);
   ~ShmSensors();
   ShmSensors(const ShmSensors&) = delete;
   ShmSensors& operator=(const ShmSensors&) = delete;

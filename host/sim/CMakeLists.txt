@@ -1,6 +1,6 @@
 # The simulated robot for the scenarios: MuJoCo as the plant (simulation and tests only).
 find_package(mujoco REQUIRED)
-add_library(skinwbc_sim STATIC src/mujoco_plant.cpp src/forearm_force.cpp src/floating_scenarios.cpp src/sensors.cpp)
+add_library(skinwbc_sim STATIC src/mujoco_plant.cpp src/forearm_force.cpp src/floating_scenarios.cpp src/sensors.cpp src/sim_robot.cpp)
 target_include_directories(skinwbc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(skinwbc_sim PUBLIC skinwbc_model skinwbc_control skinwbc_estimation skinwbc_common PRIVATE mujoco::mujoco)
 target_compile_options(skinwbc_sim PRIVATE -Wall -Wextra -Werror -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)

@@ -1,10 +1,12 @@
-// skinwbc-motor-sim: a minimal stand-in for the robot's motor boards until the MuJoCo plant lands.
-// Each board drives 3 joints (in the model's joint order, boards by address); commanded torques
-// (TorqueCommand) are integrated with our dynamics (fixed base); joint states go out after every
-// SYNC (lock step) or at --free-run-hz. A board whose commands stop for --watchdog-ms zeroes its
-// torques and flags a fault until commands return.
+// skinwbc-motor-sim: the robot's motor boards on CAN. Each board drives 3 joints (in the model's
+// joint order, boards by address); commanded torques (TorqueCommand) drive the plant: our dynamics
+// (fixed base, --plant ours) or MuJoCo in a scene (--plant mujoco: §4.3.1's 40 Hz motors, and the
+// skin and F/T physics written to the posix boards' shared-memory channel, the truth to CSV).
+// Joint states go out after every SYNC (lock step) or at --free-run-hz. A board whose commands
+// stop for --watchdog-ms zeroes its torques and flags a fault until commands return.
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <memory>
 #include <cstdio>
 
 #include "skinwbc/control/experiments.hpp"
@@ -13,11 +15,29 @@
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/proto/codec.hpp"
 #include "skinwbc/rt/periodic.hpp"
+#include "skinwbc/sim/sim_robot.hpp"
 
 using namespace skinwbc;
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
+
+// Our simulator or the MuJoCo robot, behind one face.
+class Plant {
+ public:
+  Plant(const model::Model& m, const model::VectorX& q, const sim::SimRobotOptions* mujoco) : ours_(m, 1e-4) {
+    if (mujoco) robot_ = std::make_unique<sim::SimRobot>(m, q, *mujoco);
+    else ours_.reset(q, model::VectorX::Zero(m.nv));
+  }
+  void advance(const model::VectorX& tau, double) { robot_ ? robot_->step(tau) : ours_.advance(tau, 1e-3); }
+  const model::VectorX& q() const { return robot_ ? robot_->q() : ours_.q(); }
+  const model::VectorX& v() const { return robot_ ? robot_->v() : ours_.v(); }
+  double time() const { return robot_ ? robot_->time() : ours_.time(); }
+
+ private:
+  control::Simulator ours_;
+  std::unique_ptr<sim::SimRobot> robot_;
+};
 }
 
 int main(int argc, char** argv) {
@@ -34,6 +54,18 @@ int main(int argc, char** argv) {
   app.add_option("--q0", q0, "initial joint positions (rad), model order")->delimiter(',');
   bool arms_forward = false;
   app.add_flag("--arms-forward", arms_forward, "start in Table 5.3's posture (arms forward and bent: gravity loads them)");
+  std::string plant = "ours";
+  sim::SimRobotOptions so;
+  so.twin = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.xml";
+  app.add_option("--plant", plant, "ours (our dynamics) or mujoco (MuJoCo in --scene, with sensor physics)")
+      ->capture_default_str()->check(CLI::IsMember({"ours", "mujoco"}));
+  app.add_option("--scene", so.scene, "mujoco: empty or forearm-press")->capture_default_str();
+  app.add_option("--twin", so.twin, "mujoco: the robot's MJCF twin")->capture_default_str()->check(CLI::ExistingFile);
+  app.add_option("--press-depth", so.press_depth, "forearm-press: how deep the bar is pressed into the skin (m)")->capture_default_str();
+  app.add_option("--sensors", so.sensors, "mujoco: write the boards' sensor channel (e.g. /skinwbc-sensors)");
+  app.add_option("--skin-board", so.skin_board, "mujoco: the forearm skin board's address")->check(CLI::Range(1, 14));
+  app.add_option("--ft-board", so.ft_board, "mujoco: the upper-arm F/T board's address")->check(CLI::Range(1, 14));
+  app.add_option("--truth", so.truth, "mujoco: write the true forearm contact to this CSV every 10 ms");
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });
@@ -41,13 +73,13 @@ int main(int argc, char** argv) {
     const model::Model m = model::model_from_urdf_file(urdf);
     if (static_cast<int>(addresses.size()) * 3 < m.nv)
       throw std::runtime_error(std::to_string(addresses.size()) + " boards drive " + std::to_string(3 * addresses.size()) + " joints; the model has " + std::to_string(m.nv));
-    control::Simulator sim(m, 1e-4);
     model::VectorX q = arms_forward ? control::table53_posture(m) : m.neutral();
     if (!q0.empty()) {
       if (static_cast<int>(q0.size()) != m.nq) throw std::runtime_error("--q0 needs " + std::to_string(m.nq) + " values");
       for (int i = 0; i < m.nq; ++i) q[i] = q0[static_cast<std::size_t>(i)];
     }
-    sim.reset(q, model::VectorX::Zero(m.nv));
+    Plant sim(m, q, plant == "mujoco" ? &so : nullptr);
+    if (plant == "mujoco") std::fprintf(stderr, "motor-sim: MuJoCo plant, scene %s%s%s\n", so.scene.c_str(), so.sensors.empty() ? "" : ", sensors on ", so.sensors.c_str());
     const model::VectorX q_start = q;
     model::VectorX q_first = q;  // where the first torque command found the robot (free-running, it sags before)
     double held = 0;             // max |q - q_first| since then, rad

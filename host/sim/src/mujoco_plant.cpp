@@ -176,6 +176,13 @@ void MujocoPlant::update_ft(const std::string& name) {
   else ft->filtered += a * (w - ft->filtered);
 }
 
+void MujocoPlant::set_collides(const std::string& geom, bool on) {
+  const int g = mj_name2id(m_, mjOBJ_GEOM, geom.c_str());
+  if (g < 0) throw std::invalid_argument("MujocoPlant: no geom '" + geom + "'");
+  m_->geom_contype[g] = on ? 1 : 0;
+  m_->geom_conaffinity[g] = on ? 1 : 0;
+}
+
 Vector6 MujocoPlant::ft(const std::string& name) const {
   for (const auto& f : fts_)
     if (f.name == name) return f.filtered;

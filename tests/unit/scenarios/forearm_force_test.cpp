@@ -118,3 +118,28 @@ TEST(WallPushOnMujoco, ForceAndComTrackWithAndWithoutTheQp) {
     EXPECT_NEAR(r.trace.back()[7], -20, 0.1);  // MuJoCo's contact carries the 20 N
   }
 }
+
+// An F/T site in MuJoCo (force and torque sensors on the fixed link beyond the cut) reads what our
+// RNEA says the sensor transmits (ch. 3's w_0): same frame, same sign, in a held static pose.
+TEST(MujocoPlant, AnFtSiteReadsOurTransmittedWrench) {
+  const model::Model& m = humanoid();
+  model::Data d(m);
+  const std::string scene = edit_mjcf(twin(), {{"r_upper_arm_ft", "<site name=\"r_arm_ft\"/>"}}, "",
+                                      "<force name=\"r_arm_ft_force\" site=\"r_arm_ft\"/><torque name=\"r_arm_ft_torque\" site=\"r_arm_ft\"/>");
+  PlantOptions o;
+  o.motor_cutoff_hz = 0, o.ft_cutoff_hz = 0;
+  MujocoPlant plant(scene, m, o);
+  model::VectorX q = m.neutral();
+  for (const char* j : {"r_shoulder_pitch", "r_shoulder_roll", "r_elbow"})
+    for (int i = 1; i <= m.nbodies(); ++i)
+      if (m.joints[static_cast<std::size_t>(i)].name == j) q[m.joints[static_cast<std::size_t>(i)].idx_q] = std::string(j) == "r_elbow" ? -0.9 : -0.4;
+  plant.reset(q, model::VectorX::Zero(m.nv));
+  const model::VectorX g = model::gravity_torques(m, d, q);
+  plant.update_ft("r_arm_ft");
+  for (int k = 0; k < 5; ++k) plant.step(g);
+  model::rnea(m, d, q, model::VectorX::Zero(m.nv), model::VectorX::Zero(m.nv));
+  const Vector6 ours = model::frame_transmitted_wrench(m, d, m.frame_id("r_upper_arm_ft"));
+  const Vector6 mj = plant.ft("r_arm_ft");
+  EXPECT_GT(ours.head<3>().norm(), 5);  // the forearm's weight, not nothing
+  EXPECT_LT((mj - ours).cwiseAbs().maxCoeff(), 1e-3) << "MuJoCo " << mj.transpose() << "\nours   " << ours.transpose();
+}

@@ -15,7 +15,11 @@
 #include "skinwbc/estimation/skin_contacts.hpp"
 #include "skinwbc/proto/assemble.hpp"
 #include "skinwbc/proto/codec.hpp"
+#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/model/algorithms.hpp"
+#include "skinwbc/model/urdf.hpp"
 #include "skinwbc/sim/sensors.hpp"
+#include "skinwbc/sim/sim_robot.hpp"
 
 using namespace skinwbc;
 using sim::Vector6;
@@ -166,4 +170,47 @@ TEST(FtPhysics, TheBoardsCalibrationGivesTheWrenchBack) {
     });
   }
   EXPECT_LT((got - w).cwiseAbs().maxCoeff(), 0.02) << got.transpose();  // ±2 counts of noise at 100/32768 N a count
+}
+
+// The bench's simulated robot: the bar appears at press_at, MuJoCo's contact is on the skin 9-10 cm
+// from the hand, and the channel's skin slot shows the press there while the F/T slot changes.
+TEST(SimRobot, ThePressReachesTheSensorChannel) {
+  const model::Model m = model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/humanoid23.urdf");
+  model::Data d(m);
+  sim::SimRobotOptions o;
+  o.twin = SKINWBC_ROBOTS_DIR "/humanoid23.xml";
+  o.sensors = channel_name();
+  o.skin_board = 2, o.ft_board = 5;
+  o.press_at = 0.05;
+  const model::VectorX q0 = control::table53_posture(m);
+  sim::SimRobot robot(m, q0, o);
+  posix::ShmSensors ch(channel_name());
+  simshm::Reading before, rest, after;
+  ASSERT_TRUE(ch.read(5, before));  // written before the first step
+  ASSERT_TRUE(ch.read(2, rest));
+  const model::VectorX g = model::gravity_torques(m, d, q0);
+  std::vector<int> arm;  // held stiffly against the bar; the rest by gravity compensation
+  for (int i = 1; i <= m.nbodies(); ++i)
+    if (m.joints[static_cast<std::size_t>(i)].name.rfind("r_shoulder", 0) == 0 || m.joints[static_cast<std::size_t>(i)].name == "r_elbow")
+      arm.push_back(m.joints[static_cast<std::size_t>(i)].idx_v);
+  for (int k = 0; k < 100; ++k) {
+    model::VectorX tau = g;
+    for (int i : arm) tau[i] += 40 * (q0[i] - robot.q()[i]) - 0.5 * robot.v()[i];
+    robot.step(tau);
+  }
+  ASSERT_GT(robot.contact_force().norm(), 1.0);
+  model::forward_kinematics(m, d, robot.q());
+  const model::SE3 X = model::frame_placement(m, d, m.frame_id("r_forearm"));
+  const Eigen::Vector3d local = X.R.transpose() * (robot.contact_position() - X.p);
+  EXPECT_NEAR(local.z(), -0.10, 0.01) << local.transpose();
+  ASSERT_TRUE(ch.read(2, after));
+  const estimation::SkinPatch patch = estimation::make_forearm_patch();
+  std::size_t hottest = 0;  // the largest rise over the resting reading (each taxel has its offset)
+  auto rise = [&](std::size_t i) { return static_cast<int>(after.skin[i]) - static_cast<int>(rest.skin[i]); };
+  for (std::size_t i = 1; i < patch.taxels.size(); ++i)
+    if (rise(i) > rise(hottest)) hottest = i;
+  EXPECT_GT(rise(hottest), 100);  // well above noise and drift (±4, 2 counts/s)
+  EXPECT_LT((patch.taxels[hottest].p - local).norm(), 0.01);
+  ASSERT_TRUE(ch.read(5, after));
+  EXPECT_NE(after.strain, before.strain);
 }

@@ -55,6 +55,8 @@ class MujocoPlant {
   // the site frame, as the child's side receives them (low-passed as PlantOptions says).
   Vector6 ft(const std::string& name) const;
   void update_ft(const std::string& name);  // once a step, for the filter
+  // Turns a geom's collisions on or off (a scene object appearing).
+  void set_collides(const std::string& geom, bool on);
 
  private:
   struct Ft {

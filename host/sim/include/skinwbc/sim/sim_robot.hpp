@@ -1,0 +1,58 @@
+// The simulated robot the HIL bench drives ([scenarios] §1): the MuJoCo plant in a scene, the
+// sensor physics written to the posix boards' shared-memory channel, and the ground truth to CSV.
+// Scenes: "empty" (the robot alone), "forearm-press" (a rigid bar pressed `press_depth` into the
+// right forearm's skin, 9 cm from the hand; the F/T site on r_upper_arm_ft).
+#pragma once
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "skinwbc/sim/mujoco_plant.hpp"
+#include "skinwbc/sim/sensors.hpp"
+
+namespace skinwbc::sim {
+
+struct SimRobotOptions {
+  std::string twin;                   // the fixed-base MJCF twin
+  std::string scene = "forearm-press";
+  double press_depth = 0.003;         // m
+  double press_at = 0.5;              // s: the bar appears then (the skin baselines and the F/T tare come first)
+  std::string sensors;                // shared-memory channel name; empty: none
+  int skin_board = -1, ft_board = -1; // addresses whose readings are written (-1: none)
+  std::string truth;                  // CSV of the ground truth every 10 ms; empty: none
+  PlantOptions plant;
+};
+
+class SimRobot {
+ public:
+  SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptions& o);
+  // 1 ms under the commanded torques (MuJoCo substeps), then the sensors and the truth.
+  void step(const VectorX& tau);
+  const VectorX& q() const { return plant_.q(); }
+  const VectorX& v() const { return plant_.v(); }
+  double time() const { return plant_.time(); }
+  // The true contact on the forearm (world; force on the robot), after the last step.
+  Vector3 contact_position() const { return p_; }
+  Vector3 contact_force() const { return f_; }
+
+ private:
+  const model::Model& m_;
+  model::Data d_;
+  SimRobotOptions o_;
+  MujocoPlant plant_;
+  SkinModel skin_;
+  FtModel ft_;
+  std::unique_ptr<SensorWriter> writer_;
+  std::ofstream truth_;
+  std::uint32_t cycle_ = 0;
+  Vector3 p_ = Vector3::Zero(), f_ = Vector3::Zero();
+  std::vector<std::uint16_t> raw_;
+  int forearm_;
+  bool has_object_ = false, pressed_ = false;
+};
+
+// The scene's MJCF for the robot at q0.
+std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobotOptions& o);
+
+}  // namespace skinwbc::sim

@@ -1,0 +1,98 @@
+#include "skinwbc/sim/sim_robot.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "skinwbc/model/algorithms.hpp"
+
+namespace skinwbc::sim {
+
+std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobotOptions& o) {
+  std::string world, opt = "<option timestep=\"0.0005\"/>\n";
+  std::vector<std::pair<std::string, std::string>> bodies = {{"r_upper_arm_ft", "<site name=\"r_arm_ft\"/>"}};
+  const std::string sensors = "<force name=\"r_arm_ft_force\" site=\"r_arm_ft\"/><torque name=\"r_arm_ft_torque\" site=\"r_arm_ft\"/>";
+  if (o.scene == "forearm-press") {
+    model::Data d(m);
+    model::forward_kinematics(m, d, q0);
+    const model::SE3 X = model::frame_placement(m, d, m.frame_id("r_forearm"));
+    const Vector3 up = X.R.col(0), along = X.R.col(2), across = up.cross(along).normalized();
+    const Vector3 c = X.p + X.R * Vector3(0.032, 0, -0.10) + (0.01 - o.press_depth) * up;  // a 1 cm bar, pressed in
+    char g[400];
+    std::snprintf(g, sizeof g, "<geom name=\"object\" type=\"capsule\" size=\"0.01\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\"/>", c.x() - 0.06 * across.x(),
+                  c.y() - 0.06 * across.y(), c.z() - 0.06 * across.z(), c.x() + 0.06 * across.x(), c.y() + 0.06 * across.y(), c.z() + 0.06 * across.z());
+    world = g;
+    bodies.push_back({"r_forearm", "<geom name=\"forearm_skin\" type=\"capsule\" size=\"0.032\" fromto=\"0 0 -0.03 0 0 -0.17\" mass=\"0\"/>"});
+  } else if (o.scene != "empty") {
+    throw std::invalid_argument("unknown scene '" + o.scene + "' (empty, forearm-press)");
+  }
+  std::string x = edit_mjcf(read_text(o.twin), bodies, world, sensors);
+  x.insert(x.find("<size"), opt);
+  return x;
+}
+
+SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptions& o)
+    : m_(m), d_(m), o_(o), plant_(build_scene(m, q0, o), m, o.plant), skin_(estimation::make_forearm_patch()), forearm_(m.frame_id("r_forearm")) {
+  has_object_ = o.scene == "forearm-press";
+  if (has_object_) plant_.set_collides("object", false);
+  plant_.reset(q0, VectorX::Zero(m.nv));
+  plant_.update_ft("r_arm_ft");
+  if (!o.sensors.empty()) {
+    writer_ = std::make_unique<SensorWriter>(o.sensors);
+    // The resting readings before the first step: the boards take their baselines from them.
+    simshm::Reading r;
+    r.skin.fill(20000);
+    if (o_.skin_board >= 0) {
+      skin_.sample({}, 0, raw_);
+      for (std::size_t i = 0; i < raw_.size() && i < r.skin.size(); ++i) r.skin[i] = raw_[i];
+      writer_->write(o_.skin_board, r);
+    }
+    if (o_.ft_board >= 0) r.strain = ft_.sample(plant_.ft("r_arm_ft")), writer_->write(o_.ft_board, r);
+  }
+  if (!o.truth.empty()) {
+    truth_.open(o.truth);
+    if (!truth_) throw std::runtime_error(o.truth + ": cannot write");
+    truth_ << "t,x,y,z,fx,fy,fz,x_forearm,y_forearm,z_forearm\n";
+  }
+}
+
+void SimRobot::step(const VectorX& tau) {
+  if (has_object_ && !pressed_ && plant_.time() >= o_.press_at) plant_.set_collides("object", true), pressed_ = true;
+  const int n = std::max(1, static_cast<int>(std::lround(1e-3 / plant_.timestep())));
+  for (int k = 0; k < n; ++k) plant_.step(tau);
+  ++cycle_;
+  // The truth on the forearm.
+  f_.setZero(), p_.setZero();
+  double fn = 0;
+  std::vector<std::pair<Vector3, double>> local;
+  model::forward_kinematics(m_, d_, plant_.q());
+  const model::SE3 X = model::frame_placement(m_, d_, forearm_);
+  if (has_object_)
+    for (const auto& c : plant_.contacts("forearm_skin")) {
+      f_ += c.force, p_ += c.normal_force * c.position, fn += c.normal_force;
+      local.push_back({X.R.transpose() * (c.position - X.p), c.normal_force});
+    }
+  if (fn > 0) p_ /= fn;
+  if (writer_) {
+    simshm::Reading r;
+    r.cycle = cycle_;
+    r.skin.fill(20000);
+    if (o_.skin_board >= 0) {
+      skin_.sample(local, plant_.time(), raw_);
+      for (std::size_t i = 0; i < raw_.size() && i < r.skin.size(); ++i) r.skin[i] = raw_[i];
+      writer_->write(o_.skin_board, r);
+    }
+    if (o_.ft_board >= 0) {
+      r.strain = ft_.sample(plant_.ft("r_arm_ft"));
+      writer_->write(o_.ft_board, r);
+    }
+  }
+  if (truth_.is_open() && cycle_ % 10 == 0) {
+    const Vector3 pl = X.R.transpose() * (p_ - X.p);
+    truth_ << plant_.time() << ',' << p_.x() << ',' << p_.y() << ',' << p_.z() << ',' << f_.x() << ',' << f_.y() << ',' << f_.z() << ','
+           << (fn > 0 ? pl.x() : 0) << ',' << (fn > 0 ? pl.y() : 0) << ',' << (fn > 0 ? pl.z() : 0) << '\n';
+    truth_.flush();
+  }
+}
+
+}  // namespace skinwbc::sim
