@@ -12,27 +12,50 @@
 
 namespace skinwbc::posix {
 
-ShmSensors::ShmSensors(const std::string& name, double wait_s) {
-  int fd = shm_open(name.c_str(), O_RDONLY, 0);
-  for (int k = 0; fd < 0 && errno == ENOENT && k < static_cast<int>(wait_s * 10); ++k) {  // the simulator may still be starting
-    if (k == 0) std::fprintf(stderr, "waiting for the sensor channel %s ...\n", name.c_str());
-    usleep(100000);
-    fd = shm_open(name.c_str(), O_RDONLY, 0);
+namespace {
+// One attempt: the mapping, or nullptr with the reason.
+const simshm::Layout* try_map(const std::string& name, std::string& why, bool& retry) {
+  retry = false;
+  const int fd = shm_open(name.c_str(), O_RDONLY, 0);
+  if (fd < 0) {
+    retry = errno == ENOENT;
+    why = std::string(std::strerror(errno)) + " (is the simulator running?)";
+    return nullptr;
   }
-  if (fd < 0) throw std::runtime_error("sensor channel " + name + ": " + std::strerror(errno) + " (is the simulator running?)");
   struct stat st {};
   if (fstat(fd, &st) != 0 || st.st_size < static_cast<off_t>(sizeof(simshm::Layout))) {
     close(fd);
-    throw std::runtime_error("sensor channel " + name + ": too small to be one");
+    retry = true;  // being created
+    why = "too small to be one";
+    return nullptr;
   }
   void* p = mmap(nullptr, sizeof(simshm::Layout), PROT_READ, MAP_SHARED, fd, 0);
   close(fd);
-  if (p == MAP_FAILED) throw std::runtime_error("sensor channel " + name + ": mmap: " + std::strerror(errno));
-  map_ = static_cast<const simshm::Layout*>(p);
-  if (map_->magic != simshm::kMagic || map_->version != simshm::kVersion || map_->size != sizeof(simshm::Layout)) {
-    munmap(const_cast<simshm::Layout*>(map_), sizeof(simshm::Layout));
-    throw std::runtime_error("sensor channel " + name + ": not a skinwbc sensor channel of version " + std::to_string(simshm::kVersion));
+  if (p == MAP_FAILED) {
+    why = std::string("mmap: ") + std::strerror(errno);
+    return nullptr;
   }
+  const auto* map = static_cast<const simshm::Layout*>(p);
+  if (map->magic != simshm::kMagic || map->version != simshm::kVersion || map->size != sizeof(simshm::Layout)) {
+    munmap(p, sizeof(simshm::Layout));
+    retry = map->magic == 0;  // not initialised yet
+    why = "not a skinwbc sensor channel of version " + std::to_string(simshm::kVersion);
+    return nullptr;
+  }
+  return map;
+}
+}  // namespace
+
+ShmSensors::ShmSensors(const std::string& name, double wait_s) {
+  std::string why;
+  bool retry = false;
+  map_ = try_map(name, why, retry);
+  for (int k = 0; !map_ && retry && k < static_cast<int>(wait_s * 10); ++k) {  // the simulator may still be starting
+    if (k == 0) std::fprintf(stderr, "waiting for the sensor channel %s ...\n", name.c_str());
+    usleep(100000);
+    map_ = try_map(name, why, retry);
+  }
+  if (!map_) throw std::runtime_error("sensor channel " + name + ": " + why);
 }
 
 ShmSensors::~ShmSensors() {

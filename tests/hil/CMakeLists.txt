@@ -64,6 +64,9 @@ if(LINUX_UML)
   add_test(NAME hil_controller_dds_free_running
            COMMAND ${bench} --start "${motor} --free-run-hz 1000" --start "${ft_dds}-free.txt" --start "${skin_dds}-free.txt"
                    --start "controller=${full} --mode periodic --rate-hz 100" -- ${s}/scenario-controller-dds.sh)
+  # MuJoCo as the robot through the boards' sensor channel: tests/hil/scenario-sim-forearm-press.sh is
+  # not in make test yet (docs/scenarios.md: in UML lock step the controller does not hold the robot
+  # on the MuJoCo plant). Run it by hand with the command in that file's header.
   set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode hil_controller_dds_lock_step
                        hil_controller_dds_free_running PROPERTIES LABELS "runtime;hil" TIMEOUT 200
                        RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")

@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   app.add_option("--skin-board", so.skin_board, "mujoco: the forearm skin board's address")->check(CLI::Range(1, 14));
   app.add_option("--ft-board", so.ft_board, "mujoco: the upper-arm F/T board's address")->check(CLI::Range(1, 14));
   app.add_option("--truth", so.truth, "mujoco: write the true forearm contact to this CSV every 10 ms");
+  app.add_option("--motor-cutoff-hz", so.plant.motor_cutoff_hz, "mujoco: the motors' first-order low-pass (§4.3.1; 0: ideal)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });

@@ -183,6 +183,14 @@ void MujocoPlant::set_collides(const std::string& geom, bool on) {
   m_->geom_conaffinity[g] = on ? 1 : 0;
 }
 
+void MujocoPlant::place_geom(const std::string& geom, const Vector3& pos, const Vector3& axis) {
+  const int g = mj_name2id(m_, mjOBJ_GEOM, geom.c_str());
+  if (g < 0) throw std::invalid_argument("MujocoPlant: no geom '" + geom + "'");
+  const Eigen::Quaterniond o = Eigen::Quaterniond::FromTwoVectors(Vector3::UnitZ(), axis.normalized());
+  for (int k = 0; k < 3; ++k) m_->geom_pos[3 * g + k] = pos[k];
+  m_->geom_quat[4 * g] = o.w(), m_->geom_quat[4 * g + 1] = o.x(), m_->geom_quat[4 * g + 2] = o.y(), m_->geom_quat[4 * g + 3] = o.z();
+}
+
 Vector6 MujocoPlant::ft(const std::string& name) const {
   for (const auto& f : fts_)
     if (f.name == name) return f.filtered;

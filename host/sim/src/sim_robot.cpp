@@ -57,7 +57,14 @@ SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptio
 }
 
 void SimRobot::step(const VectorX& tau) {
-  if (has_object_ && !pressed_ && plant_.time() >= o_.press_at) plant_.set_collides("object", true), pressed_ = true;
+  if (has_object_ && !pressed_ && plant_.time() >= o_.press_at) {  // the bar arrives where the forearm is now
+    model::forward_kinematics(m_, d_, plant_.q());
+    const model::SE3 X = model::frame_placement(m_, d_, forearm_);
+    const Vector3 up = X.R.col(0), across = up.cross(Vector3(X.R.col(2))).normalized();
+    plant_.place_geom("object", X.p + X.R * Vector3(0.032, 0, -0.10) + (0.01 - o_.press_depth) * up, across);
+    plant_.set_collides("object", true);
+    pressed_ = true;
+  }
   const int n = std::max(1, static_cast<int>(std::lround(1e-3 / plant_.timestep())));
   for (int k = 0; k < n; ++k) plant_.step(tau);
   ++cycle_;

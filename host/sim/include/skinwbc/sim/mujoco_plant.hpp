@@ -57,6 +57,8 @@ class MujocoPlant {
   void update_ft(const std::string& name);  // once a step, for the filter
   // Turns a geom's collisions on or off (a scene object appearing).
   void set_collides(const std::string& geom, bool on);
+  // Moves a world geom (its local z axis along `axis`).
+  void place_geom(const std::string& geom, const Vector3& pos, const Vector3& axis);
 
  private:
   struct Ft {

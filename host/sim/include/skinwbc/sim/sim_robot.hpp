@@ -17,7 +17,7 @@ struct SimRobotOptions {
   std::string twin;                   // the fixed-base MJCF twin
   std::string scene = "forearm-press";
   double press_depth = 0.003;         // m
-  double press_at = 0.5;              // s: the bar appears then (the skin baselines and the F/T tare come first)
+  double press_at = 0.5;              // s: the bar arrives then, at the forearm (after the skin baselines and the F/T tare)
   std::string sensors;                // shared-memory channel name; empty: none
   int skin_board = -1, ft_board = -1; // addresses whose readings are written (-1: none)
   std::string truth;                  // CSV of the ground truth every 10 ms; empty: none
