@@ -2,6 +2,8 @@
 // on the floating-base 23-DoF humanoid; prints each beside the thesis and writes
 // OUT/NAME.json and OUT/NAME.csv (the COM and force traces every 10 ms).
 #include <CLI/CLI.hpp>
+
+#include "percentile.hpp"
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -13,12 +15,6 @@ using namespace skinwbc;
 using namespace skinwbc::control;
 
 namespace {
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  const auto k = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-  return v[k];
-}
 void write(const std::string& dir, const std::string& name, const std::map<std::string, double>& metrics, const FloatingResult& r) {
   if (dir.empty()) return;
   std::ofstream js(dir + "/" + name + ".json");

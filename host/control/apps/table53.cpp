@@ -1,6 +1,8 @@
 // skinwbc-table-5-3: Table 5.3 (TSID, UF, WBCF on the same tasks, one run each) and the Fig. 5.4
 // soft-force sweep, on the 23-DoF humanoid with its base fixed; JSON and CSV out.
 #include <CLI/CLI.hpp>
+
+#include "percentile.hpp"
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -10,15 +12,6 @@
 
 using namespace skinwbc;
 using namespace skinwbc::control;
-
-namespace {
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  const auto k = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-  return v[k];
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Reproduce Table 5.3 (TSID vs UF vs WBCF) and Fig. 5.4 (soft force vs estimated stiffness)."};

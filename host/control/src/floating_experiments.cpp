@@ -10,11 +10,6 @@
 namespace skinwbc::control {
 
 namespace {
-int joint_q(const model::Model& m, const std::string& name) {
-  for (const auto& j : m.joints)
-    if (j.name == name) return j.idx_q;
-  throw std::invalid_argument("no joint " + name);
-}
 const std::array<model::Vector3, 4> kSoleCorners = {model::Vector3(0.1, 0.05, 0), model::Vector3(0.1, -0.05, 0),
                                                     model::Vector3(-0.1, 0.05, 0), model::Vector3(-0.1, -0.05, 0)};
 
@@ -105,14 +100,14 @@ double rms(double sum_sq, int n) { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; }
 model::VectorX standing_posture(const model::Model& m, double splay) {
   model::VectorX q = m.neutral();
   for (const std::string s : {"l", "r"}) {
-    q[joint_q(m, s + "_hip_pitch")] = -0.3;
-    q[joint_q(m, s + "_knee")] = 0.6;
-    q[joint_q(m, s + "_ankle_pitch")] = -0.3;  // hip + knee + ankle = 0: the sole stays flat
-    q[joint_q(m, s + "_hip_roll")] = s == "l" ? splay : -splay;
-    q[joint_q(m, s + "_ankle_roll")] = s == "l" ? -splay : splay;
-    q[joint_q(m, s + "_shoulder_pitch")] = -0.3;
-    q[joint_q(m, s + "_shoulder_roll")] = s == "l" ? 0.3 : -0.3;
-    q[joint_q(m, s + "_elbow")] = -0.6;
+    q[m.joint(s + "_hip_pitch").idx_q] = -0.3;
+    q[m.joint(s + "_knee").idx_q] = 0.6;
+    q[m.joint(s + "_ankle_pitch").idx_q] = -0.3;  // hip + knee + ankle = 0: the sole stays flat
+    q[m.joint(s + "_hip_roll").idx_q] = s == "l" ? splay : -splay;
+    q[m.joint(s + "_ankle_roll").idx_q] = s == "l" ? -splay : splay;
+    q[m.joint(s + "_shoulder_pitch").idx_q] = -0.3;
+    q[m.joint(s + "_shoulder_roll").idx_q] = s == "l" ? 0.3 : -0.3;
+    q[m.joint(s + "_elbow").idx_q] = -0.6;
   }
   model::Data d(m);
   model::forward_kinematics(m, d, q);
@@ -173,8 +168,8 @@ FloatingResult run_squat(const model::Model& m, const FloatingOptions& o) {
 // partial force control (6.29), top priority; the COM shifts 3 cm towards the wall and back.
 FloatingResult run_wall_push(const model::Model& m, const FloatingOptions& o) {
   model::VectorX q = standing_posture(m, o.leg_splay);
-  q[joint_q(m, "r_shoulder_roll")] = -0.7;
-  q[joint_q(m, "r_elbow")] = -0.4;
+  q[m.joint("r_shoulder_roll").idx_q] = -0.7;
+  q[m.joint("r_elbow").idx_q] = -0.4;
   Rig rig(m, o, q);
   const int hand = m.frame_id("r_hand");
   rig.sim.add_surface_contact(hand, Vector3::Zero(), Vector3::UnitY(), 0.0).active = false;  // placed after the settling

@@ -16,6 +16,12 @@ int Model::body_id(const std::string& n) const {
   throw ModelError("model '" + name + "' has no body '" + n + "'");
 }
 
+const Joint& Model::joint(const std::string& n) const {
+  for (std::size_t i = 1; i < joints.size(); ++i)
+    if (joints[i].name == n) return joints[i];
+  throw ModelError("model '" + name + "' has no joint '" + n + "'");
+}
+
 double Model::total_mass() const {
   double m = 0;
   for (const auto& in : inertias) m += in.mass;  // [0]: what is welded to the world

@@ -10,20 +10,12 @@
 
 namespace skinwbc::sim {
 
-namespace {
-int joint_q(const model::Model& m, const std::string& name) {
-  for (const auto& j : m.joints)
-    if (j.name == name) return j.idx_q;
-  throw std::invalid_argument("no joint " + name);
-}
-}  // namespace
-
 control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o) {
   using namespace control;
   model::Data d(m);
   model::VectorX q0 = standing_posture(m, o.leg_splay);
-  q0[joint_q(m, "r_shoulder_roll")] = -0.7;
-  q0[joint_q(m, "r_elbow")] = -0.4;
+  q0[m.joint("r_shoulder_roll").idx_q] = -0.7;
+  q0[m.joint("r_elbow").idx_q] = -0.4;
   const int hand = m.frame_id("r_hand");
   model::forward_kinematics(m, d, q0);
   const Vector3 ph = model::frame_placement(m, d, hand).p;

@@ -12,11 +12,6 @@
 namespace skinwbc::sim {
 
 namespace {
-int joint_v(const model::Model& m, const std::string& name) {
-  for (const auto& j : m.joints)
-    if (j.name == name) return j.idx_v;
-  throw std::invalid_argument("no joint " + name);
-}
 constexpr double kForearmRadius = 0.032;  // the skin's cylinder (make_forearm_patch)
 constexpr double kSigma = 0.005;          // m: the pressure kernel of one contact on the taxels
 constexpr double kGain = 40;              // counts per N at the contact's centre
@@ -28,9 +23,9 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   model::Data d(m);
   // The pose: upper arm forward and down, forearm horizontal pointing forward (its +x side up).
   model::VectorX q0 = m.neutral();
-  q0[joint_v(m, "r_shoulder_pitch")] = -0.6;
-  q0[joint_v(m, "r_shoulder_roll")] = -0.2;
-  q0[joint_v(m, "r_elbow")] = -1.0;
+  q0[m.joint("r_shoulder_pitch").idx_v] = -0.6;
+  q0[m.joint("r_shoulder_roll").idx_v] = -0.2;
+  q0[m.joint("r_elbow").idx_v] = -1.0;
   const int forearm = m.frame_id("r_forearm"), hand = m.frame_id("r_hand");
   model::forward_kinematics(m, d, q0);
   const model::SE3 Xf = model::frame_placement(m, d, forearm);
@@ -66,7 +61,7 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   std::mt19937 rng(o.seed);
   std::uniform_int_distribution<int> noise(-2, 2);
 
-  const std::array<int, 3> controlled = {joint_v(m, "r_shoulder_pitch"), joint_v(m, "r_shoulder_roll"), joint_v(m, "r_elbow")};
+  const std::array<int, 3> controlled = {m.joint("r_shoulder_pitch").idx_v, m.joint("r_shoulder_roll").idx_v, m.joint("r_elbow").idx_v};
   auto is_controlled = [&](int i) { return i == controlled[0] || i == controlled[1] || i == controlled[2]; };
   control::ParallelForcePositionControl pc;  // §4.3.2.2's gains
   pc.f_N = 3;

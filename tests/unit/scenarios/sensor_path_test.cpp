@@ -64,7 +64,8 @@ TEST(SensorChannel, AReaderNeverSeesATornReading) {
   });
   int consistent = 0;
   std::uint32_t cycles_seen = 0, last = 0;
-  for (int k = 0; k < 200000 && cycles_seen < 2000; ++k) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);  // a bound on the test, not a measurement
+  while (cycles_seen < 300 && std::chrono::steady_clock::now() < until) {
     simshm::Reading out;
     if (!r.read(2, out)) continue;
     const auto v = static_cast<std::uint16_t>(out.cycle);

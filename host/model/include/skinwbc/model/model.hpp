@@ -66,6 +66,7 @@ class Model {
   bool floating() const { return nbodies() > 0 && joints[1].type == JointType::free_flyer; }
   int frame_id(const std::string& n) const;  // throws ModelError when absent
   int body_id(const std::string& n) const;   // throws ModelError when absent
+  const Joint& joint(const std::string& n) const;  // throws ModelError when absent
   double total_mass() const;
   VectorX neutral() const;  // q with identity base orientation and zero joints
 
