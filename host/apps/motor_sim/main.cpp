@@ -109,8 +109,18 @@ int main(int argc, char** argv) {
         }
       }
     };
+    // Once a second of wall time: also from inside the drain loop, which a busy bus keeps full.
+    auto status = [&] {
+      const std::int64_t now = rt::now_ns();
+      if (now - last_status <= 1'000'000'000) return;
+      std::printf("motor-sim: t=%.3f s, max |q - q0| = %.2f deg, since the first command %.2f deg, %llu commands\n", sim.time(),
+                  (sim.q() - q_start).cwiseAbs().maxCoeff() * 180 / M_PI, held * 180 / M_PI, static_cast<unsigned long long>(commands));
+      std::fflush(stdout);
+      last_status = now;
+    };
     auto step_and_send = [&](std::uint32_t cyc) {
       check_watchdog();
+      status();
       sim.advance(tau, 1e-3);
       if (commands > 0) held = std::max(held, (sim.q() - q_first).cwiseAbs().maxCoeff());
       ++steps;
@@ -164,12 +174,7 @@ int main(int argc, char** argv) {
         next_free += period;
         if (now - next_free > 5 * period) next_free = now + period;  // after a stall: resynchronise, no burst of steps
       }
-      if (now - last_status > 1'000'000'000) {
-        std::printf("motor-sim: t=%.3f s, max |q - q0| = %.2f deg, since the first command %.2f deg, %llu commands\n", sim.time(),
-                    (sim.q() - q_start).cwiseAbs().maxCoeff() * 180 / M_PI, held * 180 / M_PI, static_cast<unsigned long long>(commands));
-        std::fflush(stdout);
-        last_status = now;
-      }
+      status();
     }
     std::printf("motor-sim: %llu steps, %llu commands\n", static_cast<unsigned long long>(steps), static_cast<unsigned long long>(commands));
   } catch (const std::exception& e) {
