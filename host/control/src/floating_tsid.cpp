@@ -29,10 +29,11 @@ model::Vector3 log3(const model::Matrix3& R) {
   return aa.angle() * aa.axis();
 }
 
-using Qp = QpSolver<32, 128>;
 }  // namespace
 
 int Contact::dim() const { return static_cast<int>(std::count(axes.begin(), axes.end(), true)); }
+
+FloatingTsid::~FloatingTsid() = default;
 
 FloatingTsid::FloatingTsid(const model::Model& m) : m_(m), d_(m), n_(m.nv - 6) {
   if (!m.floating()) throw std::invalid_argument(m.name + ": FloatingTsid needs a floating-base model");
@@ -235,8 +236,8 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
   }
   distribute(support, minus_forced(b, -1), inequalities.enabled, tau_);
   for (int i : forced) contacts_[static_cast<std::size_t>(i)].force = contacts_[static_cast<std::size_t>(i)].f_desired;
-  for (const auto& c : contacts_)
-    if (c.mode == Contact::Mode::off) const_cast<Contact&>(c).force.setZero();
+  for (auto& c : contacts_)
+    if (c.mode == Contact::Mode::off) c.force.setZero();
 
   // Advance the ramps; an engage that has arrived makes its contact a support.
   for (std::size_t i = 0; i < contacts_.size(); ++i) {
@@ -392,10 +393,10 @@ bool FloatingTsid::solve_qp(const std::vector<int>& support, const VectorXd& b, 
     Ain.row(row) = -A.row(iv), bin[row++] = -jt.effort_limit - b[6 + iv];  // τ >= -L
     Ain.row(row) = A.row(iv), bin[row++] = b[6 + iv] - jt.effort_limit;    // τ <= L
   }
-  static thread_local Qp solver;
+  if (!qp_) qp_ = std::make_unique<Qp>();
   Qp::Vec x(nl);
-  const auto st = solver.solve(H, g, Aeq, beq, Ain, bin, x);
-  qp_iterations_ = solver.iterations();
+  const auto st = qp_->solve(H, g, Aeq, beq, Ain, bin, x);
+  qp_iterations_ = qp_->iterations();
   if (st != Qp::Status::optimal) return false;
   lambda_ = x;
   tau = b.tail(n_) - A * x;

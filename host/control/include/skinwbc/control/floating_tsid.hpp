@@ -15,10 +15,12 @@
 // Dense, dynamic sizes: this allocates. Not yet in the real-time loop.
 #pragma once
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "skinwbc/control/floating.hpp"
+#include "skinwbc/control/qp.hpp"
 #include "skinwbc/control/tasks.hpp"
 
 namespace skinwbc::control {
@@ -45,6 +47,7 @@ struct Contact {
 class FloatingTsid {
  public:
   explicit FloatingTsid(const model::Model& m);
+  ~FloatingTsid();
 
   Contact& add_contact(const std::string& name, int frame, std::array<bool, 6> axes, Contact::Mode mode);
   Contact& contact(const std::string& name);  // throws std::invalid_argument when unknown
@@ -113,6 +116,8 @@ class FloatingTsid {
   Eigen::VectorXd qdd_, lambda_;
   SufficiencyReport sufficiency_;
   std::vector<int> last_support_;
+  using Qp = QpSolver<32, 128>;  // 8 corners x 3 forces; 6 + 40 + 46 constraints
+  std::unique_ptr<Qp> qp_;       // made on the first QP step
   QpStatus qp_status_ = QpStatus::unused;
   int qp_iterations_ = 0;
 };
