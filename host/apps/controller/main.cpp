@@ -32,7 +32,7 @@ struct Status {
   double t_s = 0, wakeup_median_us = 0, read_median_us = 0, compute_median_us = 0;
   rt::LoopState state = rt::LoopState::safe;
   std::uint32_t cycles = 0;
-  std::uint64_t limited = 0, non_finite = 0;
+  std::uint64_t limited = 0, non_finite = 0, sync_timeouts = 0;
 };
 }  // namespace
 
@@ -83,6 +83,8 @@ int main(int argc, char** argv) {
     rt::LoopStats stats;
     rt::PeriodicClock clock(ro.period_ns);
     std::uint32_t cycle = 0;
+    std::uint64_t sync_timeouts = 0;
+    const auto sync_timeout_ns = static_cast<std::int64_t>(cfg.rt.sync_timeout_ms * 1e6);
     const std::int64_t t0 = rt::now_ns();
     std::int64_t last_status = t0;
     std::printf("controller: %d DoF, %zu tasks, %s at %.0f Hz, %s\n", m.nv, cfg.tasks.size(), loop.controller().solver->name(), cfg.rt.rate_hz,
@@ -113,9 +115,9 @@ int main(int argc, char** argv) {
       while (!done.load(std::memory_order_relaxed)) {
         print_changes();
         if (status.read(st))
-          std::printf("controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us read median %.1f us compute median %.1f us limited=%llu non-finite=%llu\n",
+          std::printf("controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us read median %.1f us compute median %.1f us limited=%llu non-finite=%llu sync-timeouts=%llu\n",
                       st.t_s, st.state == rt::LoopState::safe ? "SAFE" : "normal", st.cycles, st.wakeup_median_us, st.read_median_us,
-                      st.compute_median_us, static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite));
+                      st.compute_median_us, static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite), static_cast<unsigned long long>(st.sync_timeouts));
         if (dds_side) {
           dds_side->take_references([&](const rt::TaskReference& r) { return references.push(r); });
           if (dds_side->message() != last_message) {
@@ -139,17 +141,20 @@ int main(int argc, char** argv) {
     rt::TaskReference ref;
     proto::CanFrame f;
     while (!g_stop && (seconds <= 0 || rt::now_ns() - t0 < static_cast<std::int64_t>(seconds * 1e9))) {
-      // Read: in lock step, SYNC then the motor boards' answers for this cycle (or 5 periods).
+      // Read: in lock step, SYNC then every motor board's complete answer for this very cycle (a
+      // late answer to an earlier SYNC does not count), or rt.sync_timeout_ms.
       std::int64_t woke;
       if (lock_step) {  // paced at the rate too: a SYNC per period, never faster
         woke = clock.wait(stats);
         ++cycle;
         for (auto& b : buses) b->send(*proto::encode(proto::Sync{cycle}, proto::kHostAddress));
-        const std::int64_t deadline = woke + 5 * ro.period_ns;
+        const std::int64_t deadline = woke + sync_timeout_ns;
         for (;;) {
-          bool all = true;
-          for (const auto& mo : hub.motors()) all = all && mo.t_ns >= woke;
-          if (all || rt::now_ns() > deadline) break;
+          if (hub.motors_complete(static_cast<std::uint8_t>(cycle))) break;
+          if (rt::now_ns() > deadline) {
+            ++sync_timeouts;
+            break;
+          }
           for (std::size_t b = 0; b < buses.size(); ++b) {
             if (!buses[b]->wait(200)) continue;
             while (buses[b]->receive(f)) hub.on_frame(static_cast<int>(b), f, rt::now_ns());
@@ -184,7 +189,7 @@ int main(int argc, char** argv) {
       }
       if (rt::now_ns() - last_status > 1'000'000'000) {  // once a second
         status.write({(rt::now_ns() - t0) / 1e9, stats.wakeup.quantile_us(0.5), stats.read.quantile_us(0.5), stats.compute.quantile_us(0.5), loop.state(),
-                      cycle ? cycle : static_cast<std::uint32_t>(stats.cycles), loop.limited(), loop.non_finite()});
+                      cycle ? cycle : static_cast<std::uint32_t>(stats.cycles), loop.limited(), loop.non_finite(), sync_timeouts});
         last_status = rt::now_ns();
       }
     }

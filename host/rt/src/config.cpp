@@ -127,11 +127,12 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
   if (robot["floating_base"]) c.floating_base = p.scalar<bool>(robot["floating_base"], "robot.floating_base");
 
   if (const YAML::Node rt = root["rt"]) {
-    p.keys(rt, "rt", {"rate_hz", "priority", "cpu", "lock_memory", "mode"});
+    p.keys(rt, "rt", {"rate_hz", "priority", "cpu", "lock_memory", "mode", "sync_timeout_ms"});
     if (rt["rate_hz"]) c.rt.rate_hz = p.number(rt["rate_hz"], "rt.rate_hz", 1, 10000);
     if (rt["priority"]) c.rt.priority = p.integer(rt["priority"], "rt.priority", 0, 99);
     if (rt["cpu"]) c.rt.cpu = p.integer(rt["cpu"], "rt.cpu", -1, 1023);
     if (rt["lock_memory"]) c.rt.lock_memory = p.scalar<bool>(rt["lock_memory"], "rt.lock_memory");
+    if (rt["sync_timeout_ms"]) c.rt.sync_timeout_ms = p.number(rt["sync_timeout_ms"], "rt.sync_timeout_ms", 0.1, 10000);
     if (rt["mode"]) c.rt.mode = p.choice<LoopMode>(rt["mode"], "rt.mode", {{"periodic", LoopMode::periodic}, {"sync", LoopMode::sync}});
   }
 

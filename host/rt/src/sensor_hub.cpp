@@ -36,6 +36,7 @@ SensorHub::SensorHub(const ControllerConfig& c) : routes_(c.buses.size() * 16) {
         motor_addr_.push_back(bd.address);
         motor_bus_.push_back(static_cast<int>(b));
         motor_last_cycle_.push_back(0);
+        motor_set_cycle_.push_back({0, 1, 2});
       }
   const auto n = static_cast<Eigen::Index>(motor_.size() * proto::kJointsPerFrame);
   q_ = v_ = tau_ = Eigen::VectorXd::Zero(n);
@@ -83,8 +84,11 @@ void SensorHub::on_frame(int bus, const proto::CanFrame& f, std::int64_t t_ns) {
       const double lsb = std::is_same_v<M, proto::JointPosition> ? 1e-4 : std::is_same_v<M, proto::JointVelocity> ? 1e-3 : 1e-2;
       for (std::size_t j = 0; j < proto::kJointsPerFrame; ++j)
         if (d.msg.valid_mask & (1u << j)) dst[static_cast<Eigen::Index>(i * proto::kJointsPerFrame + j)] = d.msg.value[j] * lsb;
+      auto& mo = motor_[i];
+      auto& set = motor_set_cycle_[i];
+      set[std::is_same_v<M, proto::JointPosition> ? 0 : std::is_same_v<M, proto::JointVelocity> ? 1 : 2] = d.msg.cycle;
+      if (set[0] == set[1] && set[1] == set[2]) mo.complete_cycle = set[0], mo.complete = true;
       if constexpr (std::is_same_v<M, proto::JointPosition>) {
-        auto& mo = motor_[i];
         if (mo.frames > 0) mo.lost += static_cast<std::uint8_t>(d.msg.cycle - motor_last_cycle_[i] - 1u);
         motor_last_cycle_[i] = d.msg.cycle;
         ++mo.frames;
@@ -94,6 +98,12 @@ void SensorHub::on_frame(int bus, const proto::CanFrame& f, std::int64_t t_ns) {
     }
   });
   if (e != proto::Error::none || !used) ++ignored_;
+}
+
+bool SensorHub::motors_complete(std::uint8_t cycle) const {
+  for (const auto& mo : motor_)
+    if (!mo.complete || mo.complete_cycle != cycle) return false;
+  return true;
 }
 
 }  // namespace skinwbc::rt

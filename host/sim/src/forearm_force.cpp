@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <random>
 
-#include "skinwbc/control/force_control.hpp"
+#include "skinwbc/control/contact_force_law.hpp"
 #include "skinwbc/estimation/skin_contacts.hpp"
 #include "skinwbc/model/algorithms.hpp"
 #include "skinwbc/sim/mujoco_plant.hpp"
@@ -61,16 +61,14 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   std::mt19937 rng(o.seed);
   std::uniform_int_distribution<int> noise(-2, 2);
 
-  const std::array<int, 3> controlled = {m.joint("r_shoulder_pitch").idx_v, m.joint("r_shoulder_roll").idx_v, m.joint("r_elbow").idx_v};
-  auto is_controlled = [&](int i) { return i == controlled[0] || i == controlled[1] || i == controlled[2]; };
-  control::ParallelForcePositionControl pc;  // §4.3.2.2's gains
-  pc.f_N = 3;
-  pc.approach = -up;
-  const double f_ff = 5;  // N, §4.3.2.1
+  control::ContactForceLawOptions lo;
+  lo.law = parallel ? control::ContactForceLawOptions::Law::parallel : control::ContactForceLawOptions::Law::feedforward;
+  lo.force_N = parallel ? 3 : 5;  // §4.3.2.2, §4.3.2.1
+  lo.hold_kp = o.hold_kp, lo.hold_kd = o.hold_kd;
+  control::ContactForceLaw law(m, lo);
+  law.start(d, q0);
   const double T = o.duration > 0 ? o.duration : parallel ? 16.0 : 6.0, t_measure = 1.0, dt = 1e-3;
   const int substeps = static_cast<int>(std::lround(dt / plant.timestep()));
-  model::forward_kinematics(m, d, q0);
-  const Vector3 x0 = model::frame_placement(m, d, hand).p;
   Vector3 cop_world = model::frame_placement(m, d, hand).p;  // before the skin sees anything
   ForearmForceResult r;
   double ef = 0, ep = 0, el = 0, fsum = 0;
@@ -101,35 +99,8 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
       if (o.use_skin) cop_world = X.p + X.R * contacts.items[0].cop;
     }
     if (!o.use_skin) cop_world = model::frame_placement(m, d, hand).p;
-    const Vector3 offset = cop_world - X.p;
-    const auto Jc = control::point_jacobian(m, d, forearm, offset);
-    const model::SE3 Xh = model::frame_placement(m, d, hand);
-    model::VectorX tau;
-    Vector3 f_d, x_d = x0;
-    if (parallel) {
-      x_d.x() = x0.x() - 0.025 * (1 - std::cos(2 * M_PI * t / 8.0));  // 5 cm back and forth, 8 s a cycle
-      const auto Je = model::frame_jacobian(m, d, hand, model::ReferenceFrame::local_world_aligned);
-      const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, control::kMaxDofs> Je3 = Je.topRows<3>(), Jc3 = Jc.topRows<3>();
-      const Vector3 xd = Je3 * v;
-      tau = pc.update(m, d, q, v, Je3, Jc3, Xh.p, xd, x_d, Vector3::Zero(), f, dt);
-      f_d = pc.f_d;
-    } else {
-      f_d = -f_ff * up;  // the rope's force on the robot: the robot pushes along `up`
-      Vector6 w_d = Vector6::Zero();
-      w_d.head<3>() = f_d;
-      control::WrenchControlGains g;
-      g.k_d = 0.5;
-      tau = control::wrench_control(m, d, q, v, Jc, 3, w_d, Vector6::Zero(), g);
-    }
-    // The other joints hold the posture by computed torque (their light links need it):
-    // τ_h = M_hh (K_p (q0 - q) - K_d q̇)_h + h_h.
-    const model::VectorX h = model::nonlinear_effects(m, d, q, v);
-    const model::MatrixX& M = model::crba(m, d, q);
-    model::VectorX a = o.hold_kp * (q0 - q) - o.hold_kd * v;
-    for (int i : controlled) a[i] = 0;
-    const model::VectorX th = M * a;
-    for (int i = 0; i < m.nv; ++i)
-      if (!is_controlled(i)) tau[i] = h[i] + th[i];
+    const model::VectorX& tau = law.update(d, q, v, cop_world, f, dt);
+    const Vector3 f_d = law.f_d(), x_d = law.x_d(), x_h = law.x_hand();
     if (!tau.allFinite()) {
       r.finite = false;
       break;
@@ -137,12 +108,12 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
     for (int s = 0; s < substeps; ++s) plant.step(tau);
     if (t >= t_measure) {
       ef += (f - f_d).norm();
-      ep += (x_d - Xh.p).norm();
+      ep += (x_d - x_h).norm();
       el += fn > 0 ? (cop_world - p_true).norm() : 0;
       fsum += f.norm();
       ++n;
     }
-    if (std::fmod(t + 1e-9, 0.01) < dt) r.trace.push_back({t, f.norm(), f_d.norm(), (x_d - Xh.p).norm(), fn > 0 ? (cop_world - p_true).norm() : 0});
+    if (std::fmod(t + 1e-9, 0.01) < dt) r.trace.push_back({t, f.norm(), f_d.norm(), (x_d - x_h).norm(), fn > 0 ? (cop_world - p_true).norm() : 0});
   }
   if (n > 0) {
     r.force_error_N = ef / n;

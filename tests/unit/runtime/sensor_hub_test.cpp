@@ -80,6 +80,32 @@ TEST(SensorHub, JointStatesComeFromTheMotorBoardsInAddressOrder) {
   EXPECT_EQ(hub.motor_address(0), 8);
 }
 
+// The lock step's read ends when every motor board's position, velocity and torque frames of
+// this SYNC cycle have come; a set mixing cycles, or one with a frame missing, is not complete.
+TEST(SensorHub, LockStepWaitsForEveryMotorsCompleteSetOfTheCycle) {
+  SensorHub hub(config());
+  ASSERT_EQ(hub.motors().size(), 2u);
+  auto send = [&](auto msg, std::uint8_t addr, std::uint8_t cycle) {
+    msg.cycle = cycle;
+    msg.valid_mask = 7;
+    hub.on_frame(0, frame(msg, addr), 10);
+  };
+  EXPECT_FALSE(hub.motors_complete(0));  // nothing has come
+  for (std::uint8_t a : {8, 9}) send(proto::JointPosition{}, a, 7), send(proto::JointVelocity{}, a, 7);
+  EXPECT_FALSE(hub.motors_complete(7));  // the torque frames are still to come
+  send(proto::JointTorque{}, 8, 7);
+  EXPECT_TRUE(hub.motors()[0].complete);
+  EXPECT_FALSE(hub.motors_complete(7));  // board 9's torque frame is missing
+  send(proto::JointTorque{}, 9, 6);      // a late frame of the cycle before
+  EXPECT_FALSE(hub.motors_complete(7));
+  send(proto::JointTorque{}, 9, 7);
+  EXPECT_TRUE(hub.motors_complete(7));
+  EXPECT_FALSE(hub.motors_complete(8));
+  send(proto::JointPosition{}, 8, 8);  // cycle 8 begins: board 8's set is mixed until v and t come
+  EXPECT_FALSE(hub.motors()[0].complete_cycle == 8);
+  EXPECT_FALSE(hub.motors_complete(8));
+}
+
 TEST(SensorHub, SkinTrianglesLandInTheirPatch) {
   SensorHub hub(config());
   proto::SkinTaxelsLo lo;

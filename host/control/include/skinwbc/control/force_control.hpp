@@ -26,6 +26,10 @@ struct WrenchControlGains {
 model::VectorX wrench_control(const model::Model& m, model::Data& d, const model::VectorX& q, const model::VectorX& v,
                               const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDofs>& J, int rows, const Vector6& w_d,
                               const Vector6& w, const WrenchControlGains& g);
+// The same into tau (sized nv): no allocation.
+void wrench_control(const model::Model& m, model::Data& d, const model::VectorX& q, const model::VectorX& v,
+                    const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDofs>& J, int rows, const Vector6& w_d, const Vector6& w,
+                    const WrenchControlGains& g, model::VectorX& tau);
 
 class ParallelForcePositionControl {
  public:
@@ -39,6 +43,10 @@ class ParallelForcePositionControl {
                         const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs>& J_e,
                         const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs>& J_c, const Vector3& x, const Vector3& xd,
                         const Vector3& x_d, const Vector3& xd_d, const Vector3& f, double dt);
+  // The same into tau (sized nv): no allocation.
+  void update(const model::Model& m, model::Data& d, const model::VectorX& q, const model::VectorX& v,
+              const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs>& J_e, const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs>& J_c,
+              const Vector3& x, const Vector3& xd, const Vector3& x_d, const Vector3& xd_d, const Vector3& f, double dt, model::VectorX& tau);
   Vector3 f_d = Vector3::Zero();
   Vector3 integral = Vector3::Zero();
 };

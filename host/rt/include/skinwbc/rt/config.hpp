@@ -63,6 +63,9 @@ struct RtConfig {
   int priority = 80, cpu = -1;
   bool lock_memory = true;
   LoopMode mode = LoopMode::periodic;
+  // Lock step: how long a cycle waits for every motor board's answer to its SYNC (a slow plant,
+  // e.g. MuJoCo in UML, takes tens of ms); past it the cycle runs on what it has.
+  double sync_timeout_ms = 100;
 };
 struct DdsConfig {
   bool enabled = true;

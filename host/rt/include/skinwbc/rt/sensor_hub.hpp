@@ -6,6 +6,7 @@
 // Nothing allocates after construction.
 #pragma once
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -35,7 +36,12 @@ class SensorHub {
     std::int64_t t_ns = kNever;  // last joint-position frame
     bool fault = false;
     std::uint32_t frames = 0, lost = 0;  // lost: SYNC cycles skipped between position frames
+    // The cycle of the last complete set (position, velocity and torque frames of one SYNC cycle).
+    std::uint8_t complete_cycle = 0;
+    bool complete = false;  // a complete set has arrived
   };
+  // Every motor board's set for SYNC cycle `cycle` has arrived (the lock step's read is done).
+  bool motors_complete(std::uint8_t cycle) const;
   struct Skin {
     std::vector<std::uint8_t> taxels;     // the patch's activations
     std::vector<std::int64_t> board_t_ns;  // per configured board: last complete triangle
@@ -66,6 +72,7 @@ class SensorHub {
   std::vector<proto::FtAssembler> ft_asm_;
   std::vector<Motor> motor_;
   std::vector<std::uint8_t> motor_addr_, motor_last_cycle_;
+  std::vector<std::array<std::uint8_t, 3>> motor_set_cycle_;  // per motor: the cycle of its last p, v, t frame
   std::vector<int> motor_bus_;
   std::vector<Skin> skin_;
   std::vector<proto::SkinAssembler> skin_asm_;  // per (patch, board slot), flattened
