@@ -8,6 +8,7 @@ rt:
   priority: 80          # SCHED_FIFO in the guest: DDS tools starting up must not starve the loop
   lock_memory: true
   mode: sync
+  sync_timeout_ms: 400  # UML: a busy guest (DDS tools starting) stalls a step for tens of ms
 buses:
   - interface: vcan0
     boards:

@@ -21,6 +21,19 @@ for t in joint_state torque_command ft skin contacts controller_status; do
 done
 contacts=$(grep -c ',r_forearm,' "$L/csv/contacts.csv" 2>/dev/null)
 check "the skin press is a contact on r_forearm (${contacts:-0} samples)" "[ '${contacts:-0}' -gt 0 ]"
+if grep -q 'lock step' "$L/controller.log"; then  # free-running, the press may come before the F/T tare is done
+  fmax=$(awk -F, 'NR > 1 { f = sqrt($10 * $10 + $11 * $11 + $12 * $12); if (f > m) m = f } END { printf "%.2f", m }' "$L/csv/contacts.csv")
+  check "its force is estimated from the F/T sensor (max |f| $fmax N)" "awk -v f='$fmax' 'BEGIN { exit !(f > 0.5) }'"
+fi
+# UML runs every process of the bench on one CPU and each DDS tool's start stalls it (up to ~0.8 s
+# seen): the stale checks may trip meanwhile, and free-running, the plant runs on without the
+# controller. So here: the state changes are shown, the posture is asserted in lock step only (the
+# plant waits for the controller), and control must be normal at the end.
+grep -E 'controller: state' "$L/controller.log"
+# The simulator prints its status once a second of wall time and of simulated time; wait for one.
+for _ in $(seq 40); do grep -q 'since the first command' "$L/motor.log" && break; sleep 0.5; done
+dev=$(grep -o 'since the first command [0-9.]*' "$L/motor.log" | tail -n 1 | awk '{print $NF}')
+[ -n "$dev" ] || { echo "motor-sim's log has no status line; its tail:"; tail -n 5 "$L/motor.log"; }
 if grep -q 'lock step' "$L/controller.log"; then
   # The controller's cycle waits for every motor board's complete answer to its own SYNC
   # (SensorHub::motors_complete); before it did, a 5-period timeout let cycles run on states one

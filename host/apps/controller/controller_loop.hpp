@@ -3,6 +3,7 @@
 // cycles; a Snapshot of it all for the DDS side. All buffers are sized at construction: a cycle
 // allocates nothing (tests/unit/runtime/controller_loop_test.cpp counts it).
 #pragma once
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -11,6 +12,7 @@
 
 #include "estimator.hpp"
 #include "snapshot.hpp"
+#include "skinwbc/control/contact_force_law.hpp"
 #include "skinwbc/control/experiments.hpp"
 #include "skinwbc/control/solvers.hpp"
 #include "skinwbc/model/urdf.hpp"
@@ -30,10 +32,15 @@ struct Controller {
   control::TaskSet tasks;
   control::PostureTask posture{m};
   std::unique_ptr<control::TaskSolver> solver;
+  // control.force_law: in place of the task solver once the law's F/T sensor is tared (the task
+  // solver holds the posture until then).
+  std::unique_ptr<control::ContactForceLaw> law;
+  int law_ft = -1, law_skin_frame = -1;
 
   Controller(const rt::ControllerConfig& c, const model::Model& model) : cfg(c), m(model) {
     for (const auto& t : c.tasks) {
       if (t.kind == rt::TaskKind::force_rigid || t.kind == rt::TaskKind::force_soft)
+        // control.force_law is how the controller controls a contact force for now.
         throw rt::ConfigError(c.path + ": task '" + t.name + "': force tasks are not in the controller yet");
       if (t.kind == rt::TaskKind::frame) {
         auto ft = std::make_unique<control::FrameTask>(t.name, m, m.frame_id(t.frame), t.axes);
@@ -48,6 +55,22 @@ struct Controller {
     }
     posture.kp = c.posture_kp, posture.kd = c.posture_kd;
     tasks.set_posture(posture);
+    if (c.force_law.enabled) {
+      const rt::ForceLawConfig& f = c.force_law;
+      control::ContactForceLawOptions o;
+      o.law = f.parallel ? control::ContactForceLawOptions::Law::parallel : control::ContactForceLawOptions::Law::feedforward;
+      o.use_skin = f.use_skin, o.joints = f.joints, o.contact_frame = f.contact_frame, o.end_effector = f.end_effector;
+      o.push_local = model::Vector3(f.push_axis[0], f.push_axis[1], f.push_axis[2]);
+      o.force_N = f.force_N, o.k_d = f.k_d, o.amplitude_m = f.amplitude_m, o.period_s = f.period_s, o.hold_kp = f.hold_kp, o.hold_kd = f.hold_kd;
+      try {
+        law = std::make_unique<control::ContactForceLaw>(m, o);
+      } catch (const std::exception& e) {
+        throw rt::ConfigError(c.path + ": control.force_law: " + e.what());
+      }
+      for (std::size_t i = 0; i < c.ft_sensors.size(); ++i)
+        if (c.ft_sensors[i].name == f.ft) law_ft = static_cast<int>(i);
+      if (f.use_skin) law_skin_frame = m.frame_id(std::find_if(c.skin.begin(), c.skin.end(), [&](const auto& s) { return s.name == f.skin; })->frame);
+    }
     if (c.solver == rt::SolverKind::tsid) solver = std::make_unique<control::Tsid>();
     else if (c.solver == rt::SolverKind::uf) solver = std::make_unique<control::UnifiedFramework>();
     else solver = std::make_unique<control::Wbcf>();
@@ -91,6 +114,8 @@ class ControlLoop {
   const Controller& controller() const { return ctl_; }
   rt::LoopState state() const { return state_; }
   bool changed() const { return changed_; }  // the state changed this cycle
+  bool law_started() const { return law_started_; }  // control.force_law took over this cycle
+  bool law_on() const { return law_on_; }
   std::uint32_t stale_mask() const { return sup_.stale_mask(); }
   std::uint64_t limited() const { return limited_; }
   std::uint64_t non_finite() const { return non_finite_; }
@@ -208,8 +233,21 @@ class ControlLoop {
     } else {
       safe_.setZero();
     }
-    if (state_ == rt::LoopState::normal) tau_ = ctl_.solver->solve(m_, ctl_.d, control::RobotState{q_, v_}, ctl_.tasks);
-    else tau_ = safe_;
+    if (changed_) law_on_ = false;
+    law_started_ = false;
+    if (state_ == rt::LoopState::normal && ctl_.law && (law_on_ || est_->tared(static_cast<std::size_t>(ctl_.law_ft)))) {
+      if (!law_on_) ctl_.law->start(ctl_.d, q_), law_on_ = law_started_ = true;
+      for (const auto& c : est_->contacts())
+        if (c.skin.frame == ctl_.law_skin_frame) {
+          ctl_.law->set_skin_contact(c.skin.cop);
+          break;
+        }
+      tau_ = ctl_.law->update(ctl_.d, q_, v_, est_->external_force_world(static_cast<std::size_t>(ctl_.law_ft)), dt_);
+    } else if (state_ == rt::LoopState::normal) {
+      tau_ = ctl_.solver->solve(m_, ctl_.d, control::RobotState{q_, v_}, ctl_.tasks);
+    } else {
+      tau_ = safe_;
+    }
     const rt::LimitReport lr = rt::limit_torques(tau_, prev_, safe_, dt_, limits_);
     limited_ += static_cast<std::uint64_t>(lr.clamped + lr.rate_limited);
     non_finite_ += lr.non_finite;
@@ -237,7 +275,7 @@ class ControlLoop {
   double dt_;
   model::VectorX q_, v_, tau_, prev_, safe_;
   rt::LoopState state_ = rt::LoopState::safe;
-  bool changed_ = false;
+  bool changed_ = false, law_on_ = false, law_started_ = false;
   std::uint8_t seq_ = 0;
   std::uint64_t limited_ = 0, non_finite_ = 0;
   std::vector<proto::CanFrame> frames_;

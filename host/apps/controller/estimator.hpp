@@ -78,6 +78,7 @@ class Estimator {
       // This sensor's contacts: those on its sub-chain, in its frame.
       const int sf = comp_[s].sensor_frame();
       const model::SE3 Xs = model::frame_placement(m_, d_, sf);
+      ext_force_world_[s] = Xs.R * w_ext.head<3>();
       int n = 0;
       for (int k = 0; k < count_ && n < estimation::ContactWrenchEstimator::kMaxContacts; ++k) {
         const auto& c = contacts_[static_cast<std::size_t>(k)].skin;
@@ -106,6 +107,8 @@ class Estimator {
   std::span<const EstimatedContact> contacts() const { return {contacts_.data(), static_cast<std::size_t>(count_)}; }
   bool tared(std::size_t sensor) const { return tare_[sensor] >= kTareCycles; }
   const model::Vector6& external_wrench(std::size_t sensor) const { return ext_[sensor]; }
+  // The external force on the sensor's sub-chain, world axes (whatever the contact point).
+  const model::Vector3& external_force_world(std::size_t sensor) const { return ext_force_world_[sensor]; }
 
  private:
   // Frame f's body lies beyond the cut of sensor frame s (or on the cut body itself).
@@ -126,6 +129,7 @@ class Estimator {
   std::vector<estimation::FtCompensator> comp_;
   std::vector<int> tare_;
   std::array<model::Vector6, 8> ext_{};
+  std::array<model::Vector3, 8> ext_force_world_{};
   estimation::ContactList skin_;
   std::array<EstimatedContact, estimation::kMaxContacts> contacts_{};
   int count_ = 0;

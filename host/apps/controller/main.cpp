@@ -4,8 +4,8 @@
 //
 // Frame, COM and posture tasks, with references latched where the robot is when control starts and
 // then set over DDS (validated first); skin contacts and their wrenches are estimated each cycle;
-// everything is published on DDS from a side thread (docs/runtime.md). Force tasks are still to
-// come. Stale inputs switch to the configured safe mode within the cycle; it resumes by itself when
+// everything is published on DDS from a side thread (docs/runtime.md). A contact force is controlled by
+// control.force_law (§4.3.2). Stale inputs switch to the configured safe mode within the cycle; it resumes by itself when
 // they return.
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -27,6 +27,7 @@ struct StateChange {
   rt::LoopState state;
   std::uint32_t stale_mask;
   double t_s;
+  std::uint32_t law_cycle = 0;  // not 0: control.force_law took over at this cycle (SYNC number in lock step)
 };
 struct Status {
   double t_s = 0, wakeup_median_us = 0, read_median_us = 0, compute_median_us = 0;
@@ -108,7 +109,8 @@ int main(int argc, char** argv) {
       std::string last_message;
       auto print_changes = [&] {
         while (changes.pop(c))
-          std::printf("controller: state %s (stale mask 0x%x) at %.3f s\n", c.state == rt::LoopState::safe ? "SAFE" : "normal", c.stale_mask, c.t_s);
+          if (c.law_cycle) std::printf("controller: force law started at cycle %u (%.3f s)\n", c.law_cycle, c.t_s);
+          else std::printf("controller: state %s (stale mask 0x%x) at %.3f s\n", c.state == rt::LoopState::safe ? "SAFE" : "normal", c.stale_mask, c.t_s);
       };
       const auto period = std::chrono::microseconds(static_cast<long>(1e6 / cfg.dds.rate_hz));
       auto next = std::chrono::steady_clock::now();
@@ -172,6 +174,7 @@ int main(int argc, char** argv) {
       stats.read.add(read_done - woke);
       loop.step(read_done);
       if (loop.changed()) changes.push({loop.state(), loop.stale_mask(), (rt::now_ns() - t0) / 1e9});
+      if (loop.law_started()) changes.push({loop.state(), loop.stale_mask(), (rt::now_ns() - t0) / 1e9, cycle ? cycle : static_cast<std::uint32_t>(stats.cycles)});
       // Write.
       for (std::size_t i = 0; i < loop.frames().size(); ++i) buses[static_cast<std::size_t>(loop.bus_of(i))]->send(loop.frames()[i]);
       clock.done(stats, woke, read_done);

@@ -15,6 +15,7 @@
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/proto/codec.hpp"
 #include "skinwbc/rt/periodic.hpp"
+#include "skinwbc/sim/forearm_force.hpp"
 #include "skinwbc/sim/sim_robot.hpp"
 
 using namespace skinwbc;
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
   so.twin = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.xml";
   app.add_option("--plant", plant, "ours (our dynamics) or mujoco (MuJoCo in --scene, with sensor physics)")
       ->capture_default_str()->check(CLI::IsMember({"ours", "mujoco"}));
-  app.add_option("--scene", so.scene, "mujoco: empty or forearm-press")->capture_default_str();
+  app.add_option("--scene", so.scene, "mujoco: empty, forearm-press, forearm-rope or forearm-bar (forearm-force's objects; the robot starts in its pose)")->capture_default_str();
   app.add_option("--twin", so.twin, "mujoco: the robot's MJCF twin")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--press-depth", so.press_depth, "forearm-press: how deep the bar is pressed into the skin (m)")->capture_default_str();
   app.add_option("--sensors", so.sensors, "mujoco: write the boards' sensor channel (e.g. /skinwbc-sensors)");
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
     if (static_cast<int>(addresses.size()) * 3 < m.nv)
       throw std::runtime_error(std::to_string(addresses.size()) + " boards drive " + std::to_string(3 * addresses.size()) + " joints; the model has " + std::to_string(m.nv));
     model::VectorX q = arms_forward ? control::table53_posture(m) : m.neutral();
+    if (plant == "mujoco" && (so.scene == "forearm-rope" || so.scene == "forearm-bar")) q = sim::forearm_force_posture(m);
     if (!q0.empty()) {
       if (static_cast<int>(q0.size()) != m.nq) throw std::runtime_error("--q0 needs " + std::to_string(m.nq) + " values");
       for (int i = 0; i < m.nq; ++i) q[i] = q0[static_cast<std::size_t>(i)];
@@ -92,7 +94,7 @@ int main(int argc, char** argv) {
     std::vector<bool> tripped(nb, true);
     std::uint32_t cycle = 0;
     std::int64_t next_free = rt::now_ns(), last_status = rt::now_ns();
-    std::uint64_t steps = 0, commands = 0;
+    std::uint64_t steps = 0, commands = 0, status_step = 0;
     std::fprintf(stderr, "motor-sim: %zu boards, %d joints, watchdog %.0f ms, %s\n", nb, m.nv, watchdog_ms,
                  free_hz > 0 ? "free-running" : "lock step on SYNC");
     // The watchdog runs on wall time, SYNC or not (a dead host stops the SYNCs too).
@@ -109,10 +111,12 @@ int main(int argc, char** argv) {
         }
       }
     };
-    // Once a second of wall time: also from inside the drain loop, which a busy bus keeps full.
+    // Once a second of wall time, and once a second of simulated time (a starved lock step may
+    // run slower than real time): also from inside the drain loop, which a busy bus keeps full.
     auto status = [&] {
       const std::int64_t now = rt::now_ns();
-      if (now - last_status <= 1'000'000'000) return;
+      if (now - last_status <= 1'000'000'000 && steps < status_step + 1000) return;
+      status_step = steps;
       std::printf("motor-sim: t=%.3f s, max |q - q0| = %.2f deg, since the first command %.2f deg, %llu commands\n", sim.time(),
                   (sim.q() - q_start).cwiseAbs().maxCoeff() * 180 / M_PI, held * 180 / M_PI, static_cast<unsigned long long>(commands));
       std::fflush(stdout);
@@ -124,6 +128,7 @@ int main(int argc, char** argv) {
       sim.advance(tau, 1e-3);
       if (commands > 0) held = std::max(held, (sim.q() - q_first).cwiseAbs().maxCoeff());
       ++steps;
+      status();
       for (std::size_t b = 0; b < nb; ++b) {
         proto::JointPosition p;
         proto::JointVelocity v;

@@ -24,15 +24,16 @@ void ContactForceLaw::start(model::Data& d, const model::VectorX& q) {
   model::forward_kinematics(m_, d, q);
   x0_ = x_d_ = x_hand_ = model::frame_placement(m_, d, hand_).p;
   pc_.integral.setZero();
+  skin_seen_ = false;
   t_ = 0;
 }
 
-const model::VectorX& ContactForceLaw::update(model::Data& d, const model::VectorX& q, const model::VectorX& v, const Vector3& p_c,
-                                              const Vector3& f, double dt) {
+const model::VectorX& ContactForceLaw::update(model::Data& d, const model::VectorX& q, const model::VectorX& v, const Vector3& f, double dt) {
   model::forward_kinematics(m_, d, q);
   const model::SE3 Xc = model::frame_placement(m_, d, contact_);
   x_hand_ = model::frame_placement(m_, d, hand_).p;
-  const auto Jc = point_jacobian(m_, d, contact_, p_c - Xc.p);
+  p_c_ = o_.use_skin && skin_seen_ ? Vector3(Xc.p + Xc.R * cop_local_) : x_hand_;
+  const auto Jc = point_jacobian(m_, d, contact_, p_c_ - Xc.p);
   const Vector3 push = Xc.R * o_.push_local.normalized();
   if (o_.law == ContactForceLawOptions::Law::parallel) {
     x_d_ = x0_;

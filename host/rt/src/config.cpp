@@ -217,7 +217,47 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
     }
   }
   if (const YAML::Node ctl = root["control"]) {
-    p.keys(ctl, "control", {"solver", "tasks", "posture"});
+    p.keys(ctl, "control", {"solver", "tasks", "posture", "force_law"});
+    if (const YAML::Node fl = ctl["force_law"]) {
+      const std::string w = "control.force_law";
+      p.keys(fl, w, {"law", "contact", "skin", "ft", "joints", "contact_frame", "end_effector", "push_axis", "force_N", "k_d", "amplitude_m",
+                     "period_s", "hold"},
+             {"law", "contact", "ft"});
+      ForceLawConfig& f = c.force_law;
+      f.enabled = true;
+      f.parallel = p.choice<bool>(fl["law"], w + ".law", {{"feedforward", false}, {"parallel", true}});
+      f.use_skin = p.choice<bool>(fl["contact"], w + ".contact", {{"skin", true}, {"end_effector", false}});
+      if (fl["skin"]) f.skin = p.text(fl["skin"], w + ".skin");
+      if (f.use_skin && f.skin.empty()) p.fail(fl, w + ".skin", "contact: skin needs the skin patch's name");
+      f.ft = p.text(fl["ft"], w + ".ft");
+      bool known_ft = false, known_skin = f.skin.empty();
+      for (const auto& x : c.ft_sensors) known_ft = known_ft || x.name == f.ft;
+      for (const auto& x : c.skin) known_skin = known_skin || x.name == f.skin;
+      if (!known_ft) p.fail(fl["ft"], w + ".ft", "no F/T sensor named '" + f.ft + "' in ft_sensors");
+      if (!known_skin) p.fail(fl["skin"], w + ".skin", "no skin patch named '" + f.skin + "' in skin");
+      if (const YAML::Node j = fl["joints"]) {
+        if (!j.IsSequence() || j.size() == 0) p.fail(j, w + ".joints", "expected a list of joint names");
+        f.joints.clear();
+        for (std::size_t k = 0; k < j.size(); ++k) f.joints.push_back(p.text(j[k], at(w + ".joints", k)));
+      }
+      if (fl["contact_frame"]) f.contact_frame = p.text(fl["contact_frame"], w + ".contact_frame");
+      if (fl["end_effector"]) f.end_effector = p.text(fl["end_effector"], w + ".end_effector");
+      if (const YAML::Node a = fl["push_axis"]) {
+        if (!a.IsSequence() || a.size() != 3) p.fail(a, w + ".push_axis", "expected [x, y, z]");
+        for (std::size_t k = 0; k < 3; ++k) f.push_axis[k] = p.number(a[k], at(w + ".push_axis", k), -1, 1);
+        if (f.push_axis[0] == 0 && f.push_axis[1] == 0 && f.push_axis[2] == 0) p.fail(a, w + ".push_axis", "must not be zero");
+      }
+      f.force_N = f.parallel ? 3 : 5;
+      if (fl["force_N"]) f.force_N = p.number(fl["force_N"], w + ".force_N", 0.01, 1000);
+      if (fl["k_d"]) f.k_d = p.number(fl["k_d"], w + ".k_d", 0, 1e3);
+      if (fl["amplitude_m"]) f.amplitude_m = p.number(fl["amplitude_m"], w + ".amplitude_m", 0, 1);
+      if (fl["period_s"]) f.period_s = p.number(fl["period_s"], w + ".period_s", 0.1, 1e3);
+      if (const YAML::Node h = fl["hold"]) {
+        p.keys(h, w + ".hold", {"kp", "kd"});
+        if (h["kp"]) f.hold_kp = p.number(h["kp"], w + ".hold.kp", 0, 1e4);
+        if (h["kd"]) f.hold_kd = p.number(h["kd"], w + ".hold.kd", 0, 1e4);
+      }
+    }
     if (ctl["solver"])
       c.solver = p.choice<SolverKind>(ctl["solver"], "control.solver", {{"tsid", SolverKind::tsid}, {"uf", SolverKind::uf}, {"wbcf", SolverKind::wbcf}});
     if (const YAML::Node post = ctl["posture"]) {

@@ -1,7 +1,9 @@
 // skinwbc-scenario: the thesis's experiments end to end on the MuJoCo plant (direct mode: the
 // host library and MuJoCo in one process). Prints each metric beside the thesis's and writes
-// OUT/NAME.json and OUT/NAME.csv.
+// OUT/NAME.json and OUT/NAME.csv. `score-forearm-force` scores hil runs from the simulator's truth
+// CSV the same way (OUT/forearm-force-hil.json).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -16,11 +18,64 @@ using namespace skinwbc::sim;
 int main(int argc, char** argv) {
   CLI::App app{"Run a scenario in direct mode (our controller and estimators, MuJoCo as the robot)."};
   std::string name = "forearm-force", out, robots = SKINWBC_ROBOTS_DIR;
-  app.add_option("scenario", name, "the scenario")->capture_default_str()->check(CLI::IsMember({"forearm-force", "wall-push"}));
+  app.add_option("scenario", name, "the scenario, or score-forearm-force (a hil run's truth)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"forearm-force", "wall-push", "score-forearm-force"}));
+  double duration = 0;
+  std::vector<std::string> only, scores;
+  std::string law = "parallel";
+  app.add_option("--duration", duration, "forearm-force: seconds per run (0: 6 s feedforward, 16 s parallel)")->check(CLI::NonNegativeNumber);
+  app.add_option("--only", only, "forearm-force: only these runs (feedforward_skin, feedforward_no_skin, skin, no_skin)")->delimiter(',');
+  app.add_option("--score", scores, "score-forearm-force: KEY=TRUTH_CSV@CYCLE (the cycle the controller's force law started), repeated");
+  app.add_option("--law", law, "score-forearm-force: the law the runs used")->capture_default_str()->check(CLI::IsMember({"feedforward", "parallel"}));
   app.add_option("--out", out, "directory for NAME.json and NAME.csv")->check(CLI::ExistingDirectory);
   app.add_option("--robots", robots, "the robots' URDF and MJCF directory")->capture_default_str()->check(CLI::ExistingDirectory);
   CLI11_PARSE(app, argc, argv);
   try {
+    if (name == "score-forearm-force") {
+      if (scores.empty()) throw std::runtime_error("score-forearm-force needs --score KEY=TRUTH_CSV@CYCLE");
+      const bool parallel = law == "parallel";
+      std::string js = "{";
+      std::printf("%-10s %14s %14s %8s\n", "hil run", "force err (N)", "pos err (cm)", "rows");
+      for (const auto& sc : scores) {
+        const auto eq = sc.find('='), at = sc.rfind('@');
+        if (eq == std::string::npos || at == std::string::npos || at < eq) throw std::runtime_error("--score " + sc + ": expected KEY=TRUTH_CSV@CYCLE");
+        const std::string key = sc.substr(0, eq), file = sc.substr(eq + 1, at - eq - 1);
+        const double t0 = std::stod(sc.substr(at + 1)) * 1e-3;  // lock step: the plant has made CYCLE 1 ms steps by then
+        std::ifstream in(file);
+        if (!in) throw std::runtime_error(file + ": cannot read");
+        std::string line;
+        std::getline(in, line);
+        if (line.find("fx_forearm") == std::string::npos) throw std::runtime_error(file + ": not a forearm-force truth CSV (no fx_forearm column)");
+        std::vector<ForearmTruthRow> rows;
+        while (std::getline(in, line)) {
+          std::vector<double> c;
+          std::size_t p = 0;
+          while (p <= line.size()) {
+            const auto e = line.find(',', p);
+            c.push_back(std::stod(line.substr(p, e == std::string::npos ? std::string::npos : e - p)));
+            if (e == std::string::npos) break;
+            p = e + 1;
+          }
+          if (c.size() < 16) throw std::runtime_error(file + ": a row with " + std::to_string(c.size()) + " columns, expected 16");
+          if (c[0] < t0 - 1e-9) continue;
+          rows.push_back({c[0] - t0, {c[10], c[11], c[12]}, {c[13], c[14], c[15]}});
+        }
+        const ForearmScore r = score_forearm_force(rows, parallel);
+        if (r.rows == 0) throw std::runtime_error(file + ": no rows 1 s or more after the law started");
+        std::printf("%-10s %14.3f %14.3f %8d\n", key.c_str(), r.force_error_N, r.position_error_cm, r.rows);
+        js += (js.size() > 1 ? ", " : "") + std::string("\"") + key + "\": {\"force_error_N\": " + std::to_string(r.force_error_N) +
+              ", \"position_error_cm\": " + std::to_string(r.position_error_cm) + ", \"seconds\": " + std::to_string(rows.back().t) + "}";
+      }
+      js += "}\n";
+      if (!out.empty()) {
+        std::ofstream f(out + "/forearm-force-hil.json");
+        f << js;
+        if (!f) throw std::runtime_error(out + ": write failed");
+        std::fprintf(stderr, "wrote %s/forearm-force-hil.json\n", out.c_str());
+      }
+      return 0;
+    }
     if (name == "wall-push") {
       model::UrdfOptions uo;
       uo.floating_base = true;
@@ -58,9 +113,19 @@ int main(int argc, char** argv) {
                              {"feedforward_no_skin", ForearmForceOptions::Mode::feedforward, false, {}},
                              {"skin", ForearmForceOptions::Mode::parallel, true, {}},
                              {"no_skin", ForearmForceOptions::Mode::parallel, false, {}}};
+    if (!only.empty()) {
+      std::vector<Run> kept;
+      for (const auto& k : only) {
+        auto it = std::find_if(runs.begin(), runs.end(), [&](const Run& r) { return k == r.key; });
+        if (it == runs.end()) throw std::runtime_error("--only " + k + ": no such run (feedforward_skin, feedforward_no_skin, skin, no_skin)");
+        kept.push_back(*it);
+      }
+      runs = kept;
+    }
     for (auto& run : runs) {
       std::fprintf(stderr, "running forearm-force %s ...\n", run.key);
       ForearmForceOptions o;
+      o.duration = duration;
       o.mode = run.mode;
       o.use_skin = run.skin;
       o.twin = robots + "/humanoid23.xml";

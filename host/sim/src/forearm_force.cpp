@@ -17,38 +17,63 @@ constexpr double kSigma = 0.005;          // m: the pressure kernel of one conta
 constexpr double kGain = 40;              // counts per N at the contact's centre
 }  // namespace
 
-ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOptions& o) {
-  using Mode = ForearmForceOptions::Mode;
-  const bool parallel = o.mode == Mode::parallel;
-  model::Data d(m);
-  // The pose: upper arm forward and down, forearm horizontal pointing forward (its +x side up).
+model::VectorX forearm_force_posture(const model::Model& m) {
   model::VectorX q0 = m.neutral();
   q0[m.joint("r_shoulder_pitch").idx_v] = -0.6;
   q0[m.joint("r_shoulder_roll").idx_v] = -0.2;
   q0[m.joint("r_elbow").idx_v] = -1.0;
-  const int forearm = m.frame_id("r_forearm"), hand = m.frame_id("r_hand");
+  return q0;
+}
+
+std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, bool parallel) {
+  model::Data d(m);
   model::forward_kinematics(m, d, q0);
-  const model::SE3 Xf = model::frame_placement(m, d, forearm);
+  const model::SE3 Xf = model::frame_placement(m, d, m.frame_id("r_forearm"));
   const Vector3 up = Xf.R.col(0);  // the patch's side
   // The object touches the skin's surface at 10 cm from the elbow, 9 cm from the end-effector.
   const Vector3 touch = Xf.p + Xf.R * Vector3(kForearmRadius, 0, -0.10);
-  char world[600];
+  char g[600];
   if (parallel) {
     const Vector3 c = touch + 0.01 * up;  // a rigid bar across the forearm, the forearm slides under it
-    std::snprintf(world, sizeof world,
+    std::snprintf(g, sizeof g,
                   "<geom name=\"object\" type=\"capsule\" size=\"0.01\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\" friction=\"0.3 0.005 0.0001\"/>",
                   c.x(), c.y() - 0.06, c.z(), c.x(), c.y() + 0.06, c.z());
   } else {
     const Vector3 c = touch + 0.004 * up;  // a rope across the forearm
-    std::snprintf(world, sizeof world,
-                  "<geom name=\"object\" type=\"capsule\" size=\"0.004\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\"/>", c.x(), c.y() - 0.06,
-                  c.z(), c.x(), c.y() + 0.06, c.z());
+    std::snprintf(g, sizeof g, "<geom name=\"object\" type=\"capsule\" size=\"0.004\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\"/>", c.x(),
+                  c.y() - 0.06, c.z(), c.x(), c.y() + 0.06, c.z());
   }
-  const std::string forearm_geom =
-      "<geom name=\"forearm_skin\" type=\"capsule\" size=\"0.032\" fromto=\"0 0 -0.03 0 0 -0.17\" mass=\"0\" contype=\"1\" conaffinity=\"1\"/>";
-  std::string scene = edit_mjcf(read_text(o.twin), {{"r_forearm", forearm_geom}}, world, "");
-  const auto opt = scene.find("<size");
-  scene.insert(opt, "<option timestep=\"0.0005\"/>\n");
+  return g;
+}
+
+ForearmScore score_forearm_force(const std::vector<ForearmTruthRow>& rows, bool parallel, double amplitude_m, double period_s, double force_N) {
+  const double fN = force_N > 0 ? force_N : parallel ? 3 : 5;
+  ForearmScore s;
+  if (rows.empty()) return s;
+  const Vector3 x0 = rows.front().x_hand;
+  double ef = 0, ep = 0;
+  for (const auto& r : rows) {
+    if (r.t < 1.0 - 1e-9) continue;
+    const double n = r.f_forearm.norm();
+    const Vector3 f_d = parallel && n > fN / 2 ? Vector3(fN * r.f_forearm / n) : Vector3(-fN * Vector3::UnitX());
+    ef += (r.f_forearm - f_d).norm();
+    Vector3 x_d = x0;
+    x_d.x() -= 0.5 * amplitude_m * (1 - std::cos(2 * M_PI * r.t / period_s));
+    ep += (x_d - r.x_hand).norm();
+    ++s.rows;
+  }
+  if (s.rows > 0) s.force_error_N = ef / s.rows, s.position_error_cm = parallel ? 100 * ep / s.rows : 0;
+  return s;
+}
+
+ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOptions& o) {
+  using Mode = ForearmForceOptions::Mode;
+  const bool parallel = o.mode == Mode::parallel;
+  model::Data d(m);
+  const model::VectorX q0 = forearm_force_posture(m);
+  const int forearm = m.frame_id("r_forearm");
+  std::string scene = edit_mjcf(read_text(o.twin), {{"r_forearm", kForearmSkinGeom}}, forearm_force_object(m, q0, parallel), "");
+  scene.insert(scene.find("<size"), "<option timestep=\"0.0005\"/>\n");
   PlantOptions po;
   po.motor_cutoff_hz = o.motor_cutoff_hz;
   MujocoPlant plant(scene, m, po);
@@ -65,11 +90,11 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   lo.law = parallel ? control::ContactForceLawOptions::Law::parallel : control::ContactForceLawOptions::Law::feedforward;
   lo.force_N = parallel ? 3 : 5;  // §4.3.2.2, §4.3.2.1
   lo.hold_kp = o.hold_kp, lo.hold_kd = o.hold_kd;
+  lo.use_skin = o.use_skin;
   control::ContactForceLaw law(m, lo);
   law.start(d, q0);
   const double T = o.duration > 0 ? o.duration : parallel ? 16.0 : 6.0, t_measure = 1.0, dt = 1e-3;
   const int substeps = static_cast<int>(std::lround(dt / plant.timestep()));
-  Vector3 cop_world = model::frame_placement(m, d, hand).p;  // before the skin sees anything
   ForearmForceResult r;
   double ef = 0, ep = 0, el = 0, fsum = 0;
   int n = 0;
@@ -96,10 +121,10 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
     detector.detect(act, contacts);
     if (contacts.count > 0) {
       ++r.skin_samples;
-      if (o.use_skin) cop_world = X.p + X.R * contacts.items[0].cop;
+      law.set_skin_contact(contacts.items[0].cop);
     }
-    if (!o.use_skin) cop_world = model::frame_placement(m, d, hand).p;
-    const model::VectorX& tau = law.update(d, q, v, cop_world, f, dt);
+    const model::VectorX& tau = law.update(d, q, v, f, dt);
+    const Vector3 cop_world = law.contact_point();
     const Vector3 f_d = law.f_d(), x_d = law.x_d(), x_h = law.x_hand();
     if (!tau.allFinite()) {
       r.finite = false;
@@ -113,6 +138,7 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
       fsum += f.norm();
       ++n;
     }
+    if (std::fmod(t + 1e-9, 0.01) < dt) r.truth.push_back({t, X.R.transpose() * f, x_h});
     if (std::fmod(t + 1e-9, 0.01) < dt) r.trace.push_back({t, f.norm(), f_d.norm(), (x_d - x_h).norm(), fn > 0 ? (cop_world - p_true).norm() : 0});
   }
   if (n > 0) {

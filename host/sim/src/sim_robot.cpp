@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "skinwbc/model/algorithms.hpp"
+#include "skinwbc/sim/forearm_force.hpp"
 
 namespace skinwbc::sim {
 
@@ -23,8 +24,11 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
                   c.y() - 0.06 * across.y(), c.z() - 0.06 * across.z(), c.x() + 0.06 * across.x(), c.y() + 0.06 * across.y(), c.z() + 0.06 * across.z());
     world = g;
     bodies.push_back({"r_forearm", "<geom name=\"forearm_skin\" type=\"capsule\" size=\"0.032\" fromto=\"0 0 -0.03 0 0 -0.17\" mass=\"0\"/>"});
+  } else if (o.scene == "forearm-rope" || o.scene == "forearm-bar") {  // forearm-force's objects, there from the start
+    world = forearm_force_object(m, q0, o.scene == "forearm-bar");
+    bodies.push_back({"r_forearm", kForearmSkinGeom});
   } else if (o.scene != "empty") {
-    throw std::invalid_argument("unknown scene '" + o.scene + "' (empty, forearm-press)");
+    throw std::invalid_argument("unknown scene '" + o.scene + "' (empty, forearm-press, forearm-rope, forearm-bar)");
   }
   std::string x = edit_mjcf(read_text(o.twin), bodies, world, sensors);
   x.insert(x.find("<size"), opt);
@@ -32,9 +36,10 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
 }
 
 SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptions& o)
-    : m_(m), d_(m), o_(o), plant_(build_scene(m, q0, o), m, o.plant), skin_(estimation::make_forearm_patch()), forearm_(m.frame_id("r_forearm")) {
-  has_object_ = o.scene == "forearm-press";
-  if (has_object_) plant_.set_collides("object", false);
+    : m_(m), d_(m), o_(o), plant_(build_scene(m, q0, o), m, o.plant), skin_(estimation::make_forearm_patch()), forearm_(m.frame_id("r_forearm")), hand_(m.frame_id("r_hand")) {
+  has_object_ = o.scene != "empty";
+  pressed_ = o.scene != "forearm-press";  // the rope and the bar are there from the start
+  if (!pressed_) plant_.set_collides("object", false);
   plant_.reset(q0, VectorX::Zero(m.nv));
   plant_.update_ft("r_arm_ft");
   if (!o.sensors.empty()) {
@@ -52,7 +57,7 @@ SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptio
   if (!o.truth.empty()) {
     truth_.open(o.truth);
     if (!truth_) throw std::runtime_error(o.truth + ": cannot write");
-    truth_ << "t,x,y,z,fx,fy,fz,x_forearm,y_forearm,z_forearm\n";
+    truth_ << "t,x,y,z,fx,fy,fz,x_forearm,y_forearm,z_forearm,fx_forearm,fy_forearm,fz_forearm,x_hand,y_hand,z_hand\n";
   }
 }
 
@@ -97,7 +102,9 @@ void SimRobot::step(const VectorX& tau) {
   if (truth_.is_open() && cycle_ % 10 == 0) {
     const Vector3 pl = X.R.transpose() * (p_ - X.p);
     truth_ << plant_.time() << ',' << p_.x() << ',' << p_.y() << ',' << p_.z() << ',' << f_.x() << ',' << f_.y() << ',' << f_.z() << ','
-           << (fn > 0 ? pl.x() : 0) << ',' << (fn > 0 ? pl.y() : 0) << ',' << (fn > 0 ? pl.z() : 0) << '\n';
+           << (fn > 0 ? pl.x() : 0) << ',' << (fn > 0 ? pl.y() : 0) << ',' << (fn > 0 ? pl.z() : 0);
+    const Vector3 fl = X.R.transpose() * f_, xh = model::frame_placement(m_, d_, hand_).p;
+    truth_ << ',' << fl.x() << ',' << fl.y() << ',' << fl.z() << ',' << xh.x() << ',' << xh.y() << ',' << xh.z() << '\n';
     truth_.flush();
   }
 }

@@ -22,6 +22,7 @@ struct ContactForceLawOptions {
   double k_d = 0.5;                       // feedforward joint damping
   double amplitude_m = 0.05, period_s = 8;  // parallel: the end-effector goes amplitude_m back (-x, world) and forth
   double hold_kp = 100, hold_kd = 20;       // the held joints: 1/s², 1/s
+  bool use_skin = true;                     // false: the contact is assumed at the end-effector
 };
 
 class ContactForceLaw {
@@ -29,10 +30,12 @@ class ContactForceLaw {
   ContactForceLaw(const model::Model& m, const ContactForceLawOptions& o);
   // Latch the posture and the end-effector's start where the robot is; time restarts.
   void start(model::Data& d, const model::VectorX& q);
-  // τ for contact point p_c (world) and the measured contact force f (environment on robot,
-  // world). forward_kinematics is run here.
-  const model::VectorX& update(model::Data& d, const model::VectorX& q, const model::VectorX& v, const Vector3& p_c, const Vector3& f,
-                               double dt);
+  // Where the skin locates the contact (contact frame); kept until the next. Until the skin has
+  // seen it, and without the skin, the contact is taken at the end-effector.
+  void set_skin_contact(const Vector3& cop_local) { cop_local_ = cop_local, skin_seen_ = true; }
+  // τ for the measured contact force f (environment on robot, world). forward_kinematics is run here.
+  const model::VectorX& update(model::Data& d, const model::VectorX& q, const model::VectorX& v, const Vector3& f, double dt);
+  const Vector3& contact_point() const { return p_c_; }  // world, as the last update used it
   const ContactForceLawOptions& options() const { return o_; }
   const Vector3& f_d() const { return f_d_; }        // the desired contact force (environment on robot)
   const Vector3& x_d() const { return x_d_; }        // parallel: the end-effector's desired position
@@ -49,6 +52,8 @@ class ContactForceLaw {
   std::vector<bool> is_controlled_;
   ParallelForcePositionControl pc_;
   model::VectorX q_hold_, tau_, a_, th_;
+  Vector3 cop_local_ = Vector3::Zero(), p_c_ = Vector3::Zero();
+  bool skin_seen_ = false;
   Vector3 x0_ = Vector3::Zero(), x_d_ = Vector3::Zero(), x_hand_ = Vector3::Zero(), f_d_ = Vector3::Zero();
   double t_ = 0;
 };

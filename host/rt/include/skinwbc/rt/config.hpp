@@ -51,6 +51,19 @@ struct TaskConfig {
   std::array<bool, 6> axes = {true, true, true, false, false, false};
   double kp = 10, kd = 5, k_s = 1e3;
 };
+// control.force_law: §4.3.2's contact force control (control::ContactForceLaw) in place of the
+// task solver. The skin patch locates the contact (or the end-effector is assumed); the F/T
+// sensor whose sub-chain holds it measures its force.
+struct ForceLawConfig {
+  bool enabled = false;
+  bool parallel = false;  // law: feedforward (4.4) or parallel (4.10)
+  bool use_skin = true;   // contact: skin or end_effector
+  std::string skin, ft;   // the patch and the sensor, by name
+  std::vector<std::string> joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_elbow"};
+  std::string contact_frame = "r_forearm", end_effector = "r_hand";
+  std::array<double, 3> push_axis = {1, 0, 0};  // contact frame
+  double force_N = 5, k_d = 0.5, amplitude_m = 0.05, period_s = 8, hold_kp = 100, hold_kd = 20;
+};
 struct SafetyConfig {
   double stale_ft_ms = 3, stale_board_ms = 50;
   SafeMode safe_mode = SafeMode::gravity_damping;
@@ -83,6 +96,7 @@ struct ControllerConfig {
   SolverKind solver = SolverKind::tsid;
   std::vector<TaskConfig> tasks;
   double posture_kp = 10, posture_kd = 5;
+  ForceLawConfig force_law;
   SafetyConfig safety;
   DdsConfig dds;
   const TaskConfig* task(const std::string& name) const;

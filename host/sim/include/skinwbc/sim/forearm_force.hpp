@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "skinwbc/model/model.hpp"
+#include "skinwbc/model/spatial.hpp"
 
 namespace skinwbc::sim {
 
@@ -24,6 +25,11 @@ struct ForearmForceOptions {
   double motor_cutoff_hz = 40, hold_kp = 100, hold_kd = 20;  // the held joints: 1/s², 1/s
 };
 
+struct ForearmTruthRow {
+  double t = 0;                       // s since the law started
+  model::Vector3 f_forearm = model::Vector3::Zero();  // the true contact force on the robot, forearm frame
+  model::Vector3 x_hand = model::Vector3::Zero();     // world
+};
 struct ForearmForceResult {
   double force_error_N = 0;       // mean |f - f_d| over the measuring window
   double position_error_cm = 0;   // parallel: mean |x_d - x| of the end-effector
@@ -32,8 +38,29 @@ struct ForearmForceResult {
   int skin_samples = 0;           // cycles the skin saw the contact
   bool finite = true;
   std::vector<std::array<double, 5>> trace;  // every 10 ms: t, |f|, |f_d|, |x_d - x| (m), localisation (m)
+  std::vector<ForearmTruthRow> truth;        // every 10 ms, for score_forearm_force
 };
 
 ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOptions& o);
+
+// The scenario's pose: upper arm forward and down, forearm horizontal pointing forward, its skin
+// patch (+x) up.
+model::VectorX forearm_force_posture(const model::Model& m);
+// The object's MJCF geom (named "object") for the robot at q0: a rope (feedforward) or a rigid bar
+// with friction (parallel) across the forearm, touching its skin 10 cm from the elbow.
+std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, bool parallel);
+inline constexpr const char* kForearmSkinGeom =
+    "<geom name=\"forearm_skin\" type=\"capsule\" size=\"0.032\" fromto=\"0 0 -0.03 0 0 -0.17\" mass=\"0\" contype=\"1\" conaffinity=\"1\"/>";
+
+// Scoring against the truth, as every mode does it (direct, and hil from the simulator's truth
+// CSV): rows every 10 ms from the law's start. Force error: mean |f - f_d| over t >= 1 s, with
+// f_d as the law sets it from the true force (feedforward 5 N along -x of the forearm; parallel
+// 3 N along f once |f| > 1.5 N, else along -x); position error (parallel): mean |x_d - x_hand|.
+struct ForearmScore {
+  double force_error_N = 0, position_error_cm = 0;
+  int rows = 0;
+};
+ForearmScore score_forearm_force(const std::vector<ForearmTruthRow>& rows, bool parallel, double amplitude_m = 0.05, double period_s = 8,
+                                 double force_N = 0);
 
 }  // namespace skinwbc::sim

@@ -15,7 +15,7 @@ namespace skinwbc::sim {
 
 struct SimRobotOptions {
   std::string twin;                   // the fixed-base MJCF twin
-  std::string scene = "forearm-press";
+  std::string scene = "forearm-press";  // empty, forearm-press, forearm-rope, forearm-bar
   double press_depth = 0.003;         // m
   double press_at = 0.5;              // s: the bar arrives then, at the forearm (after the skin baselines and the F/T tare)
   std::string sensors;                // shared-memory channel name; empty: none
@@ -48,7 +48,7 @@ class SimRobot {
   std::uint32_t cycle_ = 0;
   Vector3 p_ = Vector3::Zero(), f_ = Vector3::Zero();
   std::vector<std::uint16_t> raw_;
-  int forearm_;
+  int forearm_, hand_;
   bool has_object_ = false, pressed_ = false;
 };
 
