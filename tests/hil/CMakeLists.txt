@@ -64,9 +64,29 @@ if(LINUX_UML)
   add_test(NAME hil_controller_dds_free_running
            COMMAND ${bench} --start "${motor} --free-run-hz 1000" --start "${ft_dds}-free.txt" --start "${skin_dds}-free.txt"
                    --start "controller=${full} --mode periodic --rate-hz 100" -- ${s}/scenario-controller-dds.sh)
-  # MuJoCo as the robot through the boards' sensor channel: tests/hil/scenario-sim-forearm-press.sh is
-  # not in make test yet (docs/scenarios.md: in UML lock step the controller does not hold the robot
-  # on the MuJoCo plant). Run it by hand with the command in that file's header.
+  # MuJoCo as the robot (skinwbc-motor-sim --plant mujoco), its skin and F/T physics through the
+  # posix boards' own firmware: a bar pressed into the forearm, and scenario forearm-force
+  # (feedforward, with the skin and with the end-effector assumed; the skin run first).
+  set(mujoco_motor "motor=${B}/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco --sensors /skinwbc-sensors --skin-board 2 --ft-board 5 --truth \$SKINWBC_BENCH_LOGS/truth.csv")
+  set(sensor_ft "ft=${B}/boards/posix/skinwbc-ft-board --address 5 --serial 200 --sensors /skinwbc-sensors --lock-step")
+  set(sensor_skin "skin=${B}/boards/posix/skinwbc-skin-board --address 2 --serial 100 --triangles 0x007F --sensors /skinwbc-sensors --lock-step")
+  add_test(NAME hil_sim_forearm_press
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 220 --start "${mujoco_motor} --arms-forward --motor-cutoff-hz 0 --scene forearm-press"
+                   --start ${sensor_ft} --start ${sensor_skin} --start "controller=${full}" -- ${s}/scenario-sim-forearm-press.sh)
+  foreach(run skin no_skin)
+    set(cfg ${s}/controller-forearm-force.yaml)
+    if(run STREQUAL no_skin)
+      set(cfg ${s}/controller-forearm-force-no-skin.yaml)
+    endif()
+    add_test(NAME hil_scenario_forearm_force_${run}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 300 --start "${mujoco_motor} --scene forearm-rope"
+                     --start ${sensor_ft} --start ${sensor_skin} --start "controller=${B}/host/apps/controller/skinwbc-controller ${cfg}"
+                     -- ${s}/scenario-forearm-force.sh ${run} 3 feedforward)
+  endforeach()
+  set_tests_properties(hil_sim_forearm_press hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin PROPERTIES
+                       LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE
+                       ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_RESULTS=${PROJECT_BINARY_DIR}/../results")
+  set_tests_properties(hil_scenario_forearm_force_no_skin PROPERTIES DEPENDS hil_scenario_forearm_force_skin)
   set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode hil_controller_dds_lock_step
                        hil_controller_dds_free_running PROPERTIES LABELS "runtime;hil" TIMEOUT 200
                        RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")

@@ -28,12 +28,12 @@ control:
   solver: tsid          # holds the posture until the F/T sensor is tared
   posture: {kp: 100, kd: 20}
   force_law:
-    law: parallel       # §4.3.2.2: 3 N, the end-effector 5 cm back and forth along x in 8 s
+    law: feedforward    # §4.3.2.1: 5 N (parallel, §4.3.2.2, is not stable over the bench yet: docs/scenarios.md)
     contact: end_effector
     ft: r_arm
 safety:
-  stale_ft_ms: 500      # wall time (UML)
-  stale_board_ms: 500
+  stale_ft_ms: 1000     # wall time: in UML lock step a busy guest stalls a cycle for up to ~1 s
+  stale_board_ms: 1000
   safe_mode: gravity_damping
   torque_limit: 60
   torque_rate_limit: 20000

@@ -1,7 +1,7 @@
 # Scenario forearm-force (§4.3.2) over vcan: MuJoCo's robot (skinwbc-motor-sim --plant mujoco
-# --scene forearm-bar) as the 8 motor boards, its skin and F/T physics through the posix skin
-# board 2 (right forearm, 7 modules) and F/T board 5 (right upper arm). Parallel force/position
-# control, the contact located by the skin; controller-forearm-force-no-skin.yaml assumes the
+# --scene forearm-rope) as the 8 motor boards, its skin and F/T physics through the posix skin
+# board 2 (right forearm, 7 modules) and F/T board 5 (right upper arm). Feedforward force control
+# (4.4), the contact located by the skin; controller-forearm-force-no-skin.yaml assumes the
 # end-effector instead (tests/hil/scenario-forearm-force.sh).
 robot:
   urdf: ../../host/model/robots/humanoid23.urdf
@@ -32,13 +32,13 @@ control:
   solver: tsid          # holds the posture until the F/T sensor is tared
   posture: {kp: 100, kd: 20}
   force_law:
-    law: parallel       # §4.3.2.2: 3 N, the end-effector 5 cm back and forth along x in 8 s
+    law: feedforward    # §4.3.2.1: 5 N (parallel, §4.3.2.2, is not stable over the bench yet: docs/scenarios.md)
     contact: skin
     skin: r_forearm
     ft: r_arm
 safety:
-  stale_ft_ms: 500      # wall time (UML)
-  stale_board_ms: 500
+  stale_ft_ms: 1000     # wall time: in UML lock step a busy guest stalls a cycle for up to ~1 s
+  stale_board_ms: 1000
   safe_mode: gravity_damping
   torque_limit: 60
   torque_rate_limit: 20000

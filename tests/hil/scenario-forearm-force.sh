@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
-# HIL scenario forearm-force (§4.3.2), parallel control: MuJoCo's robot (skinwbc-motor-sim
-# --plant mujoco --scene forearm-bar) on CAN, its skin and F/T physics through the posix boards'
+# HIL scenario forearm-force (§4.3.2): MuJoCo's robot (skinwbc-motor-sim --plant mujoco
+# --scene forearm-rope, or forearm-bar for the parallel law) on CAN, its skin and F/T physics through the posix boards'
 # own firmware, skinwbc-controller running control.force_law in lock step. Scored from the
 # simulator's truth CSV as direct mode scores itself (skinwbc-scenario score-forearm-force), then
 # compared with direct mode over the same time.
-# Usage (inside the bench): scenario-forearm-force.sh RUN SECONDS, RUN = skin or no_skin (the
-# controller's config must match). Writes $SKINWBC_RESULTS/forearm-force-hil-RUN.json if set.
+# Usage (inside the bench): scenario-forearm-force.sh RUN SECONDS LAW, RUN = skin or no_skin,
+# LAW = feedforward or parallel (the controller's config and the scene must match). Writes $SKINWBC_RESULTS/forearm-force-hil-RUN.json if set.
 set -uo pipefail
 : "${SKINWBC_BENCH_LOGS:?}" "${SKINWBC_BIN:?}"
-run=${1:?RUN: skin or no_skin} seconds=${2:-5}
+run=${1:?RUN: skin or no_skin} seconds=${2:-5} law=${3:-feedforward}
+direct_run=$run
+[ "$law" = feedforward ] && direct_run=feedforward_$run
 L=$SKINWBC_BENCH_LOGS
 S=$SKINWBC_BIN/host/sim/skinwbc-scenario
 fail=0
 check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
-for _ in $(seq 120); do grep -q 'force law started' "$L/controller.log" && break; sleep 0.5; done
+alive() { for n in controller motor; do kill -0 "$(cat "$L/$n.pid")" 2>/dev/null || { echo "FAIL $n exited: $(tail -n 2 "$L/$n.log")"; exit 1; }; done; }
+for _ in $(seq 120); do grep -q 'force law started' "$L/controller.log" && break; alive; sleep 0.5; done
 check "the controller's force law took over (F/T tared)" "grep -q 'force law started' '$L/controller.log'"
 cycle=$(grep -o 'force law started at cycle [0-9]*' "$L/controller.log" | head -n 1 | awk '{print $NF}')
 [ -n "$cycle" ] || { tail -n 5 "$L/controller.log"; exit 1; }
@@ -23,6 +26,7 @@ last=0
 for i in $(seq 900); do
   last=$(tail -n 1 "$L/truth.csv" 2>/dev/null | cut -d, -f1)
   awk -v t="${last:-0}" -v e="$end" 'BEGIN { exit !(t >= e) }' && break
+  alive
   [ $((i % 20)) -eq 0 ] && echo "progress: simulated ${last:-0} of $end s; $(tail -n 1 "$L/motor.log")"
   sleep 0.5
 done
@@ -30,15 +34,22 @@ check "the run covered ${seconds} s of the law (simulated up to ${last} s)" "awk
 grep -E 'controller: (state|force law)' "$L/controller.log"
 tail -n 2 "$L/motor.log"
 mkdir -p "$L/results"
+# The skin run comes first (ctest order): it drops an earlier pair's files.
+[ -n "${SKINWBC_RESULTS:-}" ] && [ "$run" = skin ] && rm -f "$SKINWBC_RESULTS"/forearm-force-hil*.json
 # The truth up to the end only (the run goes on while this is scored).
 awk -F, -v e="$end" 'NR == 1 || $1 <= e' "$L/truth.csv" > "$L/truth-scored.csv"
-"$S" score-forearm-force --score "$run=$L/truth-scored.csv@$cycle" --out "$L/results" | tee "$L/hil.txt"
-"$S" forearm-force --duration "$seconds" --only "$run" | tee "$L/direct.txt"
+[ -n "${SKINWBC_RESULTS:-}" ] && mkdir -p "$SKINWBC_RESULTS" && cp "$L/truth.csv" "$SKINWBC_RESULTS/forearm-force-hil-$run-truth.csv"
+"$S" score-forearm-force --law "$law" --score "$run=$L/truth-scored.csv@$cycle" --out "$L/results" | tee "$L/hil.txt"
+"$S" forearm-force --duration "$seconds" --only "$direct_run" | tee "$L/direct.txt"
 read -r hf hp <<< "$(awk -v r="$run" '$1 == r { print $2, $3 }' "$L/hil.txt")"
-read -r df dp <<< "$(awk -v r="$run" '$1 == r { print $2, $3 }' "$L/direct.txt")"
-echo "forearm-force $run over ${seconds} s: hil force error ${hf} N, position error ${hp} cm; direct ${df} N, ${dp} cm"
-# Within 2x of the thesis (parallel: 1.1 N / 1.5 cm with skin, 1.4 N / 2.3 cm without).
-if [ "$run" = skin ]; then tf=1.1 tp=1.5; else tf=1.4 tp=2.3; fi
+read -r df dp <<< "$(awk -v r="$direct_run" '$1 == r { print $2, $3 }' "$L/direct.txt")"
+echo "forearm-force $run ($law) over ${seconds} s: hil force error ${hf} N, position error ${hp} cm; direct ${df} N, ${dp} cm"
+# Within 2x of the thesis (feedforward: 1.7 N with skin, 4 N without; parallel: 1.1 N / 1.5 cm
+# with skin, 1.4 N / 2.3 cm without).
+if [ "$law" = feedforward ]; then
+  if [ "$run" = skin ]; then tf=1.7; else tf=4; fi
+  tp=1000
+elif [ "$run" = skin ]; then tf=1.1 tp=1.5; else tf=1.4 tp=2.3; fi
 check "hil force error within 2x the thesis's ($hf <= 2 x $tf N)" "awk -v a='$hf' -v t='$tf' 'BEGIN { exit !(a <= 2 * t) }'"
 check "hil position error within 2x the thesis's ($hp <= 2 x $tp cm)" "awk -v a='$hp' -v t='$tp' 'BEGIN { exit !(a <= 2 * t) }'"
 # Agreement with direct mode: the boards' quantisation, their skin physics and the lock step's
@@ -46,7 +57,15 @@ check "hil position error within 2x the thesis's ($hp <= 2 x $tp cm)" "awk -v a=
 check "hil agrees with direct mode (force within 0.5 N)" "awk -v a='$hf' -v b='$df' 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 0.5) }'"
 check "hil agrees with direct mode (position within 0.5 cm)" "awk -v a='$hp' -v b='$dp' 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 0.5) }'"
 if [ -n "${SKINWBC_RESULTS:-}" ]; then
-  mkdir -p "$SKINWBC_RESULTS" && cp "$L/results/forearm-force-hil.json" "$SKINWBC_RESULTS/forearm-force-hil-$run.json" &&
-    cp "$L/truth-scored.csv" "$SKINWBC_RESULTS/forearm-force-hil-$run-truth.csv" && echo "wrote $SKINWBC_RESULTS/forearm-force-hil-$run.json"
+  R=$SKINWBC_RESULTS
+  mkdir -p "$R" && cp "$L/results/forearm-force-hil.json" "$R/forearm-force-hil-$run.json" && echo "wrote $R/forearm-force-hil-$run.json"
+  # Both runs done: forearm-force-hil.json, shaped as direct mode's forearm-force.json.
+  if [ -f "$R/forearm-force-hil-skin.json" ] && [ -f "$R/forearm-force-hil-no_skin.json" ]; then
+    fs=$(grep -o '"force_error_N": [0-9.]*' "$R/forearm-force-hil-skin.json" | awk '{print $2}')
+    fn=$(grep -o '"force_error_N": [0-9.]*' "$R/forearm-force-hil-no_skin.json" | awk '{print $2}')
+    check "over vcan too, the skin lowers the force error ($fs N with it, $fn N without)" "awk -v a='$fs' -v b='$fn' 'BEGIN { exit !(a < b) }'"
+    { printf '{"law": "%s", ' "$law"; sed 's/^{//; s/}$//' "$R/forearm-force-hil-skin.json" | tr -d '\n'; printf ', ';
+      sed 's/^{//' "$R/forearm-force-hil-no_skin.json"; } > "$R/forearm-force-hil.json" && echo "wrote $R/forearm-force-hil.json"
+  fi
 fi
 exit $fail

@@ -3,7 +3,7 @@
 # into the right forearm at 0.5 s. Its skin and F/T physics reach the posix boards through the
 # sensor channel and go through their own firmware and CAN; the controller locates the contact
 # with the skin and estimates its force from the F/T sensor. Checked against MuJoCo's truth.
-# Not in make test yet (docs/scenarios.md). By hand, from build/host/tests/hil (B=build/host, S=tests/hil):
+# ctest hil_sim_forearm_press. By hand, from build/host/tests/hil (B=build/host, S=tests/hil):
 #   $S/skinwbc-bench --timeout 220 \
 #     --start "motor=$B/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --arms-forward
 #              --plant mujoco --motor-cutoff-hz 0 --scene forearm-press --sensors /skinwbc-sensors --skin-board 2 --ft-board 5

@@ -132,10 +132,11 @@ int main(int argc, char** argv) {
       run.r = run_forearm_force(m, o);
       if (!run.r.finite) throw std::runtime_error(std::string(run.key) + ": the simulation diverged");
     }
-    std::printf("%-20s %14s %14s %16s %12s\n", "forearm-force", "force err (N)", "pos err (cm)", "localisation (mm)", "mean |f| (N)");
+    std::printf("%-20s %14s %14s %16s %12s %14s\n", "forearm-force", "force err (N)", "pos err (cm)", "localisation (mm)", "mean |f| (N)",
+                "max |dq| (deg)");
     for (const auto& run : runs)
-      std::printf("%-20s %14.3f %14.3f %16.1f %12.2f\n", run.key, run.r.force_error_N, run.r.position_error_cm, run.r.localisation_error_mm,
-                  run.r.mean_force_N);
+      std::printf("%-20s %14.3f %14.3f %16.1f %12.2f %14.1f\n", run.key, run.r.force_error_N, run.r.position_error_cm, run.r.localisation_error_mm,
+                  run.r.mean_force_N, run.r.max_joint_travel_deg);
     std::printf("thesis: feedforward 1.7 N with skin, 4 N without; parallel 1.1 N / 1.5 cm with skin, 1.4 N / 2.3 cm without\n");
     if (!out.empty()) {
       std::ofstream js(out + "/forearm-force.json");

@@ -100,6 +100,7 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   int n = 0;
   for (double t = 0; t < T - 1e-9; t += dt) {
     const model::VectorX q = plant.q(), v = plant.v();
+    r.max_joint_travel_deg = std::max(r.max_joint_travel_deg, (q - q0).cwiseAbs().maxCoeff() * 180 / M_PI);
     // The truth: MuJoCo's contacts on the forearm.
     const auto truth = plant.contacts("forearm_skin");
     Vector3 f = Vector3::Zero(), p_true = Vector3::Zero();

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "robots.hpp"
+#include "skinwbc/control/contact_force_law.hpp"
 #include "skinwbc/control/force_control.hpp"
 #include "skinwbc/control/simulator.hpp"
 #include "skinwbc/model/urdf.hpp"
@@ -170,4 +171,50 @@ TEST(Chapter4, ParallelControlTracksTheForceNormAlongTheMeasuredDirection) {
   }
   EXPECT_NEAR(f.norm(), 3.0, 0.1);
   EXPECT_GT(f.normalized().dot(Vector3(-1, 0, 0)), 0.99);
+}
+
+// ContactForceLaw, feedforward: the controlled joints get (4.4) at the skin's contact point
+// (τ = h - J_cᵀ f_d - k_d q̇, f_d = 5 N against the patch side), the held joints
+// h + M K_p (q_h - q) - M K_d q̇ over the held joints only; without the skin the point is the
+// end-effector.
+TEST(ContactForceLaw, FeedforwardIsFourFourAtTheContactAndHoldsTheRest) {
+  const model::Model m = model::model_from_urdf_file(robot_path("humanoid23"));
+  model::Data d(m), d2(m);
+  ContactForceLawOptions o;
+  ContactForceLaw law(m, o);
+  model::VectorX q = m.neutral();
+  q[m.joint("r_shoulder_pitch").idx_v] = -0.6, q[m.joint("r_elbow").idx_v] = -1.0;
+  law.start(d, q);
+  q[m.joint("l_elbow").idx_v] += 0.05;  // a held joint away from its posture
+  const model::VectorX v = model::VectorX::Constant(m.nv, 0.2);
+  const Vector3 cop(0.032, 0.0, -0.10);
+  law.set_skin_contact(cop);
+  const model::VectorX tau = law.update(d, q, v, Vector3::Zero(), 1e-3);
+  model::forward_kinematics(m, d2, q);
+  const model::SE3 X = model::frame_placement(m, d2, m.frame_id("r_forearm"));
+  const Vector3 f_d = -5 * X.R.col(0);
+  EXPECT_NEAR((law.contact_point() - (X.p + X.R * cop)).norm(), 0, 1e-12);
+  EXPECT_NEAR((law.f_d() - f_d).norm(), 0, 1e-12);
+  const auto J = point_jacobian(m, d2, m.frame_id("r_forearm"), X.R * cop);
+  const model::VectorX h = model::nonlinear_effects(m, d2, q, v);
+  const model::VectorX ff = h - J.topRows<3>().transpose() * f_d - 0.5 * v;
+  model::VectorX a = 100 * (m.neutral() - q) - 20 * v;
+  a[m.joint("r_shoulder_pitch").idx_v] = -0.6 * 100 - 20 * 0.2;  // q_h there is the start's
+  a[m.joint("r_elbow").idx_v] = -1.0 * 100 - 20 * 0.2;
+  for (const char* j : {"r_shoulder_pitch", "r_shoulder_roll", "r_elbow"}) a[m.joint(j).idx_v] = 0;
+  const model::VectorX held = h + model::crba(m, d2, q) * a;
+  for (int i = 0; i < m.nv; ++i) {
+    const std::string name = m.joints[static_cast<std::size_t>(i + 1)].name;
+    const bool controlled = name == "r_shoulder_pitch" || name == "r_shoulder_roll" || name == "r_elbow";
+    EXPECT_NEAR(tau[i], controlled ? ff[i] : held[i], 1e-9) << name;
+  }
+  ContactForceLawOptions no_skin;
+  no_skin.use_skin = false;
+  ContactForceLaw ee(m, no_skin);
+  ee.start(d, q);
+  ee.set_skin_contact(cop);  // ignored
+  ee.update(d, q, v, Vector3::Zero(), 1e-3);
+  EXPECT_NEAR((ee.contact_point() - model::frame_placement(m, d2, m.frame_id("r_hand")).p).norm(), 0, 1e-12);
+  no_skin.joints = {"no_such_joint"};
+  EXPECT_ANY_THROW(ContactForceLaw(m, no_skin));
 }

@@ -9,6 +9,7 @@
 #include <new>
 
 #include "robots.hpp"
+#include "skinwbc/control/contact_force_law.hpp"
 #include "skinwbc/control/experiments.hpp"
 #include "skinwbc/model/urdf.hpp"
 
@@ -46,4 +47,26 @@ TEST(ControlNoAlloc, SolversAllocateNothingPerCycle) {
   }
   EXPECT_EQ(g_allocs.load() - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+// §4.3.2's contact force law, in skinwbc-controller's loop: nothing per cycle, either law.
+TEST(ControlNoAlloc, ContactForceLawAllocatesNothingPerCycle) {
+  const model::Model m = model::model_from_urdf_file(robot_path("humanoid23"));
+  model::Data d(m);
+  for (const auto law : {ContactForceLawOptions::Law::feedforward, ContactForceLawOptions::Law::parallel}) {
+    ContactForceLawOptions o;
+    o.law = law;
+    ContactForceLaw c(m, o);
+    model::VectorX q = table53_posture(m), v = model::VectorX::Constant(m.nv, 0.1);
+    c.start(d, q);
+    c.update(d, q, v, Vector3(-1, 0, 0), 1e-3);  // warm up
+    const long before = g_allocs.load();
+    double sink = 0;
+    for (int k = 0; k < 2000; ++k) {
+      c.set_skin_contact(Vector3(0.03, 0, -0.1 + 1e-5 * k));
+      sink += c.update(d, q, v, Vector3(-2 - 1e-3 * k, 0.1, 0), 1e-3)[0];
+    }
+    EXPECT_EQ(g_allocs.load() - before, 0);
+    EXPECT_TRUE(std::isfinite(sink));
+  }
 }

@@ -74,6 +74,22 @@ TEST(Config, TheExampleParses) {
   EXPECT_EQ(c.safety.torque_limit, 25);
 }
 
+// control.force_law: parsed with the thesis's defaults, its sensor and patch checked by name.
+TEST(Config, ForceLawParsesAndNamesItsErrors) {
+  const std::string with = replace(kGood, "control:\n", "control:\n  force_law: {law: parallel, contact: skin, skin: r_forearm, ft: r_arm}\n");
+  const ControllerConfig c = parse_config(with, "c.yaml", ".", false);
+  EXPECT_TRUE(c.force_law.enabled && c.force_law.parallel && c.force_law.use_skin);
+  EXPECT_EQ(c.force_law.force_N, 3);  // §4.3.2.2
+  EXPECT_EQ(c.force_law.joints.size(), 3u);
+  EXPECT_FALSE(parse_config(kGood, "c.yaml", ".", false).force_law.enabled);
+  EXPECT_NE(error_of(replace(with, "ft: r_arm}", "ft: l_arm}")).find("control.force_law.ft: no F/T sensor named 'l_arm'"), std::string::npos);
+  EXPECT_NE(error_of(replace(with, "skin: r_forearm,", "skin: chest,")).find("control.force_law.skin: no skin patch named 'chest'"), std::string::npos);
+  EXPECT_NE(error_of(replace(with, "skin: r_forearm,", "")).find("contact: skin needs the skin patch"), std::string::npos);
+  EXPECT_NE(error_of(replace(with, "law: parallel", "law: hybrid")).find("must be one of feedforward, parallel"), std::string::npos);
+  const ControllerConfig ee = parse_config(replace(with, "contact: skin, skin: r_forearm,", "contact: end_effector,"), "c.yaml", ".", false);
+  EXPECT_FALSE(ee.force_law.use_skin);
+}
+
 TEST(Config, ErrorsNameTheLineAndTheKey) {
   struct Case { std::string from, to, expect; };
   const Case cases[] = {

@@ -87,6 +87,13 @@ TEST(ForearmForce, FeedforwardTheSkinLowersTheForceError) {
   EXPECT_LT(skin.localisation_error_mm, 10);  // the skin finds the rope
   EXPECT_NEAR(ee.localisation_error_mm, 90, 15);  // the end-effector is about 9 cm away
   EXPECT_GT(ee.force_error_N, 2 * skin.force_error_N + 1);
+  // The hil runs are scored from the truth every 10 ms: on this run's truth, that score is the
+  // run's own (every 1 ms) within 5 %.
+  for (const auto* r : {&skin, &ee}) {
+    const ForearmScore s = score_forearm_force(r->truth, false);
+    EXPECT_GT(s.rows, 400);
+    EXPECT_NEAR(s.force_error_N, r->force_error_N, 0.05 * r->force_error_N + 0.01);
+  }
 }
 
 // §4.3.2.2: parallel control (4.10), 3 N on a bar while the end-effector moves 5 cm back and
@@ -100,6 +107,11 @@ TEST(ForearmForce, ParallelTheSkinLowersBothErrors) {
   EXPECT_LT(skin.force_error_N, ee.force_error_N);
   EXPECT_LT(skin.position_error_cm, ee.position_error_cm);
   EXPECT_GT(skin.mean_force_N, 2);  // it kept the contact
+  for (const auto* r : {&skin, &ee}) {
+    const ForearmScore s = score_forearm_force(r->truth, true);
+    EXPECT_NEAR(s.force_error_N, r->force_error_N, 0.05 * r->force_error_N + 0.01);
+    EXPECT_NEAR(s.position_error_cm, r->position_error_cm, 0.05 * r->position_error_cm + 0.01);
+  }
 }
 
 // Test 3 (§6.4.4) with MuJoCo as the plant: an independent dynamics engine with soft contacts

@@ -36,6 +36,7 @@ struct ForearmForceResult {
   double localisation_error_mm = 0;  // mean distance from the controller's contact point to the true one
   double mean_force_N = 0;        // mean |f|
   int skin_samples = 0;           // cycles the skin saw the contact
+  double max_joint_travel_deg = 0;  // max |q - q0| over every joint
   bool finite = true;
   std::vector<std::array<double, 5>> trace;  // every 10 ms: t, |f|, |f_d|, |x_d - x| (m), localisation (m)
   std::vector<ForearmTruthRow> truth;        // every 10 ms, for score_forearm_force
