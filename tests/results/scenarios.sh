@@ -1,9 +1,20 @@
 #!/usr/bin/env bash
 # make results: the scenarios in direct mode, MuJoCo as the robot:
-# build/results/forearm-force.{json,csv} (§4.3.2) and build/results/wall-push-mujoco.json (§6.4.4).
+# build/results/forearm-force.{json,csv,svg} (§4.3.2) and build/results/wall-push-mujoco.json (§6.4.4);
+# then forearm-force over vcan (the hil tests, about 5 min): build/results/forearm-force-hil.json.
 set -euo pipefail
 build=${1:?usage: scenarios.sh BUILD_DIR OUT_DIR}
 out=${2:?usage: scenarios.sh BUILD_DIR OUT_DIR}
 mkdir -p "$out"
 "$build/host/sim/skinwbc-scenario" forearm-force --out "$out"
 "$build/host/sim/skinwbc-scenario" wall-push --out "$out"
+if command -v linux.uml > /dev/null; then
+  echo "forearm-force over vcan (User-Mode Linux bench, 2 runs of about 2.5 min) ..."
+  ctest --test-dir "$build" -R '^hil_scenario_forearm_force' --output-on-failure | grep -E 'forearm-force (skin|no_skin)|Passed|Failed|wrote' || true
+  hil="$build/../results/forearm-force-hil.json"  # where the tests write (SKINWBC_RESULTS)
+  [ -f "$hil" ] || { echo "scenarios.sh: the hil runs wrote no forearm-force-hil.json" >&2; exit 1; }
+  [ "$(cd "$(dirname "$hil")" && pwd)" = "$(cd "$out" && pwd)" ] || cp "$hil" "$out/"
+  echo "wrote $out/forearm-force-hil.json: $(cat "$out/forearm-force-hil.json")"
+else
+  echo "scenarios.sh: linux.uml not found: forearm-force-hil.json not made (toolchain/install-deps installs it)" >&2
+fi

@@ -11,6 +11,7 @@
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/sim/floating_scenarios.hpp"
 #include "skinwbc/sim/forearm_force.hpp"
+#include "skinwbc/sim/svg_plot.hpp"
 
 using namespace skinwbc;
 using namespace skinwbc::sim;
@@ -150,7 +151,31 @@ int main(int argc, char** argv) {
       for (const auto& run : runs)
         for (const auto& row : run.r.trace) cs << run.key << ',' << row[0] << ',' << row[1] << ',' << row[2] << ',' << row[3] << ',' << row[4] << '\n';
       if (!js || !cs) throw std::runtime_error(out + ": write failed");
-      std::fprintf(stderr, "wrote %s/forearm-force.json (.csv)\n", out.c_str());
+      // Fig. 4.4-4.6: the contact force against time, with the skin and with the end-effector assumed.
+      auto series = [&](const char* key, int col, const char* label, const char* color) {
+        PlotSeries p{label, color, {}, {}};
+        for (const auto& run : runs)
+          if (std::string(run.key) == key)
+            for (const auto& row : run.r.trace) p.x.push_back(row[0]), p.y.push_back(col == 3 ? 100 * row[3] : row[static_cast<std::size_t>(col)]);
+        return p;
+      };
+      std::vector<std::string> plots;
+      auto plot = [&](const std::string& file, const std::string& title, const std::string& ylabel, std::vector<PlotSeries> s) {
+        std::erase_if(s, [](const PlotSeries& p) { return p.x.empty(); });
+        if (s.empty()) return;
+        write_svg_plot(out + "/" + file, title, "time (s)", ylabel, s);
+        plots.push_back(file);
+      };
+      plot("forearm-force-feedforward.svg", "forearm-force, feedforward (4.4): |f| (Fig. 4.4)", "contact force (N)",
+           {series("feedforward_skin", 1, "with skin", "#1f77b4"), series("feedforward_no_skin", 1, "end-effector", "#d62728"),
+            series("feedforward_skin", 2, "desired", "#555555")});
+      plot("forearm-force-parallel.svg", "forearm-force, parallel (4.10): |f| (Fig. 4.5)", "contact force (N)",
+           {series("skin", 1, "with skin", "#1f77b4"), series("no_skin", 1, "end-effector", "#d62728"), series("skin", 2, "desired", "#555555")});
+      plot("forearm-force-parallel-position.svg", "forearm-force, parallel: |x_d - x| (Fig. 4.6)", "position error (cm)",
+           {series("skin", 3, "with skin", "#1f77b4"), series("no_skin", 3, "end-effector", "#d62728")});
+      std::fprintf(stderr, "wrote %s/forearm-force.json (.csv)", out.c_str());
+      for (const auto& p : plots) std::fprintf(stderr, ", %s", p.c_str());
+      std::fprintf(stderr, "\n");
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-scenario: %s\n", e.what());

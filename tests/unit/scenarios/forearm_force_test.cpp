@@ -11,6 +11,10 @@
 #include "skinwbc/sim/floating_scenarios.hpp"
 #include "skinwbc/sim/forearm_force.hpp"
 #include "skinwbc/sim/mujoco_plant.hpp"
+#include "skinwbc/sim/svg_plot.hpp"
+
+#include <fstream>
+#include <sstream>
 
 using namespace skinwbc;
 using namespace skinwbc::sim;
@@ -154,4 +158,28 @@ TEST(MujocoPlant, AnFtSiteReadsOurTransmittedWrench) {
   const Vector6 mj = plant.ft("r_arm_ft");
   EXPECT_GT(ours.head<3>().norm(), 5);  // the forearm's weight, not nothing
   EXPECT_LT((mj - ours).cwiseAbs().maxCoeff(), 1e-3) << "MuJoCo " << mj.transpose() << "\nours   " << ours.transpose();
+}
+
+// The results' SVG plots: every point is drawn, the data's corners land on the plot box's
+// corners (x: 70 to 550 px; y: 350 to 40 px with 5 % padding), and no data is a clear error.
+TEST(SvgPlot, EveryPointLandsInsideTheAxes) {
+  const std::string path = ::testing::TempDir() + "/plot.svg";
+  write_svg_plot(path, "t", "x", "y", {{"a", "#000", {0, 1, 2}, {0, 10, 5}}});
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string svg = ss.str();
+  const auto p = svg.find("points=\"");
+  ASSERT_NE(p, std::string::npos);
+  std::istringstream pts(svg.substr(p + 8, svg.find('"', p + 8) - p - 8));
+  std::vector<std::pair<double, double>> xy;
+  std::string tok;
+  while (pts >> tok) xy.push_back({std::stod(tok.substr(0, tok.find(','))), std::stod(tok.substr(tok.find(',') + 1))});
+  ASSERT_EQ(xy.size(), 3u);
+  const double pad = 0.05 * 10, span = 10 + 2 * pad;
+  EXPECT_NEAR(xy[0].first, 70, 0.1);
+  EXPECT_NEAR(xy[2].first, 550, 0.1);
+  EXPECT_NEAR(xy[0].second, 350 - pad / span * 310, 0.1);
+  EXPECT_NEAR(xy[1].second, 350 - (10 + pad) / span * 310, 0.1);
+  EXPECT_THROW(write_svg_plot(path, "t", "x", "y", {{"a", "#000", {}, {}}}), std::invalid_argument);
 }
