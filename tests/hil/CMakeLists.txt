@@ -83,7 +83,13 @@ if(LINUX_UML)
                      --start ${sensor_ft} --start ${sensor_skin} --start "controller=${B}/host/apps/controller/skinwbc-controller ${cfg}"
                      -- ${s}/scenario-forearm-force.sh ${run} 3 feedforward)
   endforeach()
-  set_tests_properties(hil_sim_forearm_press hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin PROPERTIES
+  # Fault: the skin board reset mid-run (the F/T board's loss is hil_controller_ft_safe_mode).
+  add_test(NAME hil_scenario_forearm_force_skin_reset
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 300 --start "${mujoco_motor} --scene forearm-rope"
+                   --start ${sensor_ft} --start ${sensor_skin} --start "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-forearm-force.yaml"
+                   -- ${s}/scenario-forearm-force.sh skin 3 feedforward skin-reset)
+  set_tests_properties(hil_sim_forearm_press hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
+                       hil_scenario_forearm_force_skin_reset PROPERTIES
                        LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE
                        ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_RESULTS=${PROJECT_BINARY_DIR}/../results")
   set_tests_properties(hil_scenario_forearm_force_no_skin PROPERTIES DEPENDS hil_scenario_forearm_force_skin)

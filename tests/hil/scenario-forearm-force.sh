@@ -4,11 +4,14 @@
 # own firmware, skinwbc-controller running control.force_law in lock step. Scored from the
 # simulator's truth CSV as direct mode scores itself (skinwbc-scenario score-forearm-force), then
 # compared with direct mode over the same time.
-# Usage (inside the bench): scenario-forearm-force.sh RUN SECONDS LAW, RUN = skin or no_skin,
-# LAW = feedforward or parallel (the controller's config and the scene must match). Writes $SKINWBC_RESULTS/forearm-force-hil-RUN.json if set.
+# Usage (inside the bench): scenario-forearm-force.sh RUN SECONDS LAW [skin-reset], RUN = skin or
+# no_skin, LAW = feedforward or parallel (the controller's config and the scene must match).
+# skin-reset: the skin board is killed 1 s into the law and started again (it takes its taxel
+# baselines anew, under the press); control must stay normal and the force error within 2x of
+# the nominal run's (0.099 N, docs/results.md). Writes $SKINWBC_RESULTS/forearm-force-hil-RUN.json if set.
 set -uo pipefail
 : "${SKINWBC_BENCH_LOGS:?}" "${SKINWBC_BIN:?}"
-run=${1:?RUN: skin or no_skin} seconds=${2:-5} law=${3:-feedforward}
+run=${1:?RUN: skin or no_skin} seconds=${2:-5} law=${3:-feedforward} fault=${4:-}
 direct_run=$run
 [ "$law" = feedforward ] && direct_run=feedforward_$run
 L=$SKINWBC_BENCH_LOGS
@@ -22,9 +25,15 @@ cycle=$(grep -o 'force law started at cycle [0-9]*' "$L/controller.log" | head -
 [ -n "$cycle" ] || { tail -n 5 "$L/controller.log"; exit 1; }
 # Until the truth covers SECONDS of the law (lock step: the plant's time is the controller's).
 end=$(awk -v c="$cycle" -v s="$seconds" 'BEGIN { printf "%.3f", c * 1e-3 + s }')
-last=0
+last=0 reset_at=$(awk -v c="$cycle" 'BEGIN { printf "%.3f", c * 1e-3 + 1 }') reset_done=
 for i in $(seq 900); do
   last=$(tail -n 1 "$L/truth.csv" 2>/dev/null | cut -d, -f1)
+  if [ "$fault" = skin-reset ] && [ -z "$reset_done" ] && awk -v t="${last:-0}" -v e="$reset_at" 'BEGIN { exit !(t >= e) }'; then
+    kill -9 "$(cat "$L/skin.pid")"
+    "$SKINWBC_BIN/boards/posix/skinwbc-skin-board" --address 2 --serial 100 --triangles 0x007F --sensors /skinwbc-sensors --lock-step > "$L/skin2.log" 2>&1 &
+    reset_done=$last
+    echo "fault: the skin board killed and started again at simulated ${last} s"
+  fi
   awk -v t="${last:-0}" -v e="$end" 'BEGIN { exit !(t >= e) }' && break
   alive
   [ $((i % 20)) -eq 0 ] && echo "progress: simulated ${last:-0} of $end s; $(tail -n 1 "$L/motor.log")"
@@ -35,10 +44,12 @@ grep -E 'controller: (state|force law)' "$L/controller.log"
 tail -n 2 "$L/motor.log"
 mkdir -p "$L/results"
 # The skin run comes first (ctest order): it drops an earlier pair's files.
-[ -n "${SKINWBC_RESULTS:-}" ] && [ "$run" = skin ] && rm -f "$SKINWBC_RESULTS"/forearm-force-hil*.json
+results=${SKINWBC_RESULTS:-}
+[ -n "$fault" ] && results=  # a fault run's figures are not the scenario's
+[ -n "$results" ] && [ "$run" = skin ] && rm -f "$results"/forearm-force-hil*.json
 # The truth up to the end only (the run goes on while this is scored).
 awk -F, -v e="$end" 'NR == 1 || $1 <= e' "$L/truth.csv" > "$L/truth-scored.csv"
-[ -n "${SKINWBC_RESULTS:-}" ] && mkdir -p "$SKINWBC_RESULTS" && cp "$L/truth.csv" "$SKINWBC_RESULTS/forearm-force-hil-$run-truth.csv"
+[ -n "$results" ] && mkdir -p "$results" && cp "$L/truth.csv" "$results/forearm-force-hil-$run-truth.csv"
 "$S" score-forearm-force --law "$law" --score "$run=$L/truth-scored.csv@$cycle" --out "$L/results" | tee "$L/hil.txt"
 "$S" forearm-force --duration "$seconds" --only "$direct_run" | tee "$L/direct.txt"
 read -r hf hp <<< "$(awk -v r="$run" '$1 == r { print $2, $3 }' "$L/hil.txt")"
@@ -56,8 +67,16 @@ check "hil position error within 2x the thesis's ($hp <= 2 x $tp cm)" "awk -v a=
 # start differ from direct mode's, so within 0.5 N and 0.5 cm (docs/scenarios.md).
 check "hil agrees with direct mode (force within 0.5 N)" "awk -v a='$hf' -v b='$df' 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 0.5) }'"
 check "hil agrees with direct mode (position within 0.5 cm)" "awk -v a='$hp' -v b='$dp' 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 0.5) }'"
-if [ -n "${SKINWBC_RESULTS:-}" ]; then
-  R=$SKINWBC_RESULTS
+if [ "$fault" = skin-reset ]; then
+  check "the skin board was reset mid-run" "[ -n '$reset_done' ]"
+  sleep 1
+  check "the new skin board runs (its log: $(tail -n 1 "$L/skin2.log" | cut -c1-80))" "grep -q 'skin board' '$L/skin2.log'"
+  check "control stayed normal through the reset (the skin is not a stale-checked input)" "! grep -q 'state SAFE' '$L/controller.log'"
+  check "the force error stays within 2x of the nominal run's ($hf <= 2 x 0.099 N)" "awk -v a='$hf' 'BEGIN { exit !(a <= 0.198) }'"
+  exit $fail
+fi
+if [ -n "$results" ]; then
+  R=$results
   mkdir -p "$R" && cp "$L/results/forearm-force-hil.json" "$R/forearm-force-hil-$run.json" && echo "wrote $R/forearm-force-hil-$run.json"
   # Both runs done: forearm-force-hil.json, shaped as direct mode's forearm-force.json.
   if [ -f "$R/forearm-force-hil-skin.json" ] && [ -f "$R/forearm-force-hil-no_skin.json" ]; then

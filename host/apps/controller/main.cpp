@@ -87,6 +87,9 @@ int main(int argc, char** argv) {
     std::uint64_t sync_timeouts = 0;
     const auto sync_timeout_ns = static_cast<std::int64_t>(cfg.rt.sync_timeout_ms * 1e6);
     const std::int64_t t0 = rt::now_ns();
+    // In lock step, time is the SYNC count: frames are stamped, and inputs judged stale, in cycles
+    // of the period, so a guest that stalls (UML) never makes an input look stale.
+    auto sync_time = [&] { return t0 + static_cast<std::int64_t>(cycle) * ro.period_ns; };
     std::int64_t last_status = t0;
     std::printf("controller: %d DoF, %zu tasks, %s at %.0f Hz, %s\n", m.nv, cfg.tasks.size(), loop.controller().solver->name(), cfg.rt.rate_hz,
                 lock_step ? "lock step (SYNC master)" : "periodic");
@@ -159,7 +162,7 @@ int main(int argc, char** argv) {
           }
           for (std::size_t b = 0; b < buses.size(); ++b) {
             if (!buses[b]->wait(200)) continue;
-            while (buses[b]->receive(f)) hub.on_frame(static_cast<int>(b), f, rt::now_ns());
+            while (buses[b]->receive(f)) hub.on_frame(static_cast<int>(b), f, sync_time());
           }
         }
       } else {
@@ -172,7 +175,8 @@ int main(int argc, char** argv) {
       // Check, estimate and control.
       const std::int64_t read_done = rt::now_ns();
       stats.read.add(read_done - woke);
-      loop.step(read_done);
+      const std::int64_t stamp = lock_step ? sync_time() : read_done;
+      loop.step(stamp);
       if (loop.changed()) changes.push({loop.state(), loop.stale_mask(), (rt::now_ns() - t0) / 1e9});
       if (loop.law_started()) changes.push({loop.state(), loop.stale_mask(), (rt::now_ns() - t0) / 1e9, cycle ? cycle : static_cast<std::uint32_t>(stats.cycles)});
       // Write.
@@ -186,7 +190,7 @@ int main(int argc, char** argv) {
         }
         app::Snapshot& s = snapshots->back();
         loop.fill(s);
-        s.t_ns = read_done, s.cycles = stats.cycles, s.overruns = stats.overruns, s.missed = stats.missed;
+        s.t_ns = stamp, s.cycles = stats.cycles, s.overruns = stats.overruns, s.missed = stats.missed;
         s.wakeup_us = wake_q, s.read_us = read_q, s.compute_us = compute_q;
         snapshots->publish();
       }

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   double duration = 0;
   std::vector<std::string> only, scores;
   std::string law = "parallel";
+  double force_cutoff = 0;
+  app.add_option("--force-cutoff-hz", force_cutoff, "forearm-force: low-pass the measured force (an F/T path; 0: none)")->check(CLI::NonNegativeNumber);
   app.add_option("--duration", duration, "forearm-force: seconds per run (0: 6 s feedforward, 16 s parallel)")->check(CLI::NonNegativeNumber);
   app.add_option("--only", only, "forearm-force: only these runs (feedforward_skin, feedforward_no_skin, skin, no_skin)")->delimiter(',');
   app.add_option("--score", scores, "score-forearm-force: KEY=TRUTH_CSV@CYCLE (the cycle the controller's force law started), repeated");
@@ -127,6 +129,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "running forearm-force %s ...\n", run.key);
       ForearmForceOptions o;
       o.duration = duration;
+      o.force_cutoff_hz = force_cutoff;
       o.mode = run.mode;
       o.use_skin = run.skin;
       o.twin = robots + "/humanoid23.xml";

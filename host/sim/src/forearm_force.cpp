@@ -96,6 +96,7 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   const double T = o.duration > 0 ? o.duration : parallel ? 16.0 : 6.0, t_measure = 1.0, dt = 1e-3;
   const int substeps = static_cast<int>(std::lround(dt / plant.timestep()));
   ForearmForceResult r;
+  Vector3 f_meas = Vector3::Zero();
   double ef = 0, ep = 0, el = 0, fsum = 0;
   int n = 0;
   for (double t = 0; t < T - 1e-9; t += dt) {
@@ -124,7 +125,9 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
       ++r.skin_samples;
       law.set_skin_contact(contacts.items[0].cop);
     }
-    const model::VectorX& tau = law.update(d, q, v, f, dt);
+    if (o.force_cutoff_hz > 0) f_meas += (1 - std::exp(-2 * M_PI * o.force_cutoff_hz * dt)) * (f - f_meas);
+    else f_meas = f;
+    const model::VectorX& tau = law.update(d, q, v, f_meas, dt);
     const Vector3 cop_world = law.contact_point();
     const Vector3 f_d = law.f_d(), x_d = law.x_d(), x_h = law.x_hand();
     if (!tau.allFinite()) {

@@ -23,6 +23,7 @@ struct ForearmForceOptions {
   std::string twin;     // the fixed-base MJCF twin (humanoid23.xml)
   unsigned seed = 1;    // taxel noise
   double motor_cutoff_hz = 40, hold_kp = 100, hold_kd = 20;  // the held joints: 1/s², 1/s
+  double force_cutoff_hz = 0;  // the measured force through a first-order low-pass (an F/T path's; 0: none)
 };
 
 struct ForearmTruthRow {
