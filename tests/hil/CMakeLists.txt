@@ -45,7 +45,8 @@ if(LINUX_UML)
   add_test(NAME hil_flash_lossy_bus COMMAND ${bench} --start ${boot4_lossy} -- ${s}/scenario-flash-lossy.sh)
   add_test(NAME hil_flash_parallel COMMAND ${bench} --start ${boot4} --start ${boot5} --start ${boot6} -- ${s}/scenario-flash-parallel.sh)
   # The host controller over CAN with the simulated motor boards (lock step, the controller the SYNC master).
-  set(motor "motor=${B}/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 50 --arms-forward")
+  # 200 ms: a true lock step runs at the plant's pace (tens of ms a cycle in a loaded UML guest)
+  set(motor "motor=${B}/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 200 --arms-forward")
   set(controller "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-bench.yaml")
   add_test(NAME hil_controller_holds_and_watchdog COMMAND ${bench} --start ${motor} --start ${controller} -- ${s}/scenario-controller.sh)
   add_test(NAME hil_controller_ft_safe_mode

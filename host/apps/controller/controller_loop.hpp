@@ -62,6 +62,7 @@ struct Controller {
       o.use_skin = f.use_skin, o.joints = f.joints, o.contact_frame = f.contact_frame, o.end_effector = f.end_effector;
       o.push_local = model::Vector3(f.push_axis[0], f.push_axis[1], f.push_axis[2]);
       o.force_N = f.force_N, o.k_d = f.k_d, o.amplitude_m = f.amplitude_m, o.period_s = f.period_s, o.hold_kp = f.hold_kp, o.hold_kd = f.hold_kd;
+      o.k_f = f.k_f, o.k_i = f.k_i, o.fixed_direction = f.fixed_direction;
       try {
         law = std::make_unique<control::ContactForceLaw>(m, o);
       } catch (const std::exception& e) {

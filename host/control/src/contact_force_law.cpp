@@ -16,6 +16,7 @@ ContactForceLaw::ContactForceLaw(const model::Model& m, const ContactForceLawOpt
     is_controlled_[static_cast<std::size_t>(i)] = true;
   }
   pc_.f_N = o.force_N;
+  pc_.k_f = o.k_f, pc_.k_i = o.k_i, pc_.adaptive_direction = !o.fixed_direction;
   q_hold_ = tau_ = a_ = th_ = model::VectorX::Zero(m.nv);
 }
 

@@ -41,7 +41,7 @@ void ParallelForcePositionControl::update(const model::Model& m, model::Data& d,
                                           const Vector3& xd, const Vector3& x_d, const Vector3& xd_d, const Vector3& f, double dt,
                                           model::VectorX& tau) {
   // The adaptive force direction: the measured one, once in contact.
-  f_d = f.norm() > f_N / 2 ? Vector3(f_N * f.normalized()) : Vector3(f_N * approach.normalized());
+  f_d = adaptive_direction && f.norm() > f_N / 2 ? Vector3(f_N * f.normalized()) : Vector3(f_N * approach.normalized());
   integral += (f_d - f) * dt;
   const Vector3 F_p = k_p * (x_d - x) + k_v * (xd_d - xd);
   const Vector3 F_c = -k_f * (f_d - f) - k_i * integral;

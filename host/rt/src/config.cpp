@@ -221,7 +221,7 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
     if (const YAML::Node fl = ctl["force_law"]) {
       const std::string w = "control.force_law";
       p.keys(fl, w, {"law", "contact", "skin", "ft", "joints", "contact_frame", "end_effector", "push_axis", "force_N", "k_d", "amplitude_m",
-                     "period_s", "hold"},
+                     "period_s", "hold", "k_f", "k_i", "direction"},
              {"law", "contact", "ft"});
       ForceLawConfig& f = c.force_law;
       f.enabled = true;
@@ -251,6 +251,9 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
       if (fl["force_N"]) f.force_N = p.number(fl["force_N"], w + ".force_N", 0.01, 1000);
       if (fl["k_d"]) f.k_d = p.number(fl["k_d"], w + ".k_d", 0, 1e3);
       if (fl["amplitude_m"]) f.amplitude_m = p.number(fl["amplitude_m"], w + ".amplitude_m", 0, 1);
+      if (fl["k_f"]) f.k_f = p.number(fl["k_f"], w + ".k_f", 0, 100);
+      if (fl["k_i"]) f.k_i = p.number(fl["k_i"], w + ".k_i", 0, 100);
+      if (fl["direction"]) f.fixed_direction = p.choice<bool>(fl["direction"], w + ".direction", {{"measured", false}, {"normal", true}});
       if (fl["period_s"]) f.period_s = p.number(fl["period_s"], w + ".period_s", 0.1, 1e3);
       if (const YAML::Node h = fl["hold"]) {
         p.keys(h, w + ".hold", {"kp", "kd"});

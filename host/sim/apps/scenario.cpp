@@ -25,7 +25,11 @@ int main(int argc, char** argv) {
   double duration = 0;
   std::vector<std::string> only, scores;
   std::string law = "parallel";
-  double force_cutoff = 0;
+  double force_cutoff = 0, k_f = 0.5, k_i = 0.02;
+  bool fixed_direction = false;
+  app.add_option("--k-f", k_f, "forearm-force, parallel: the force gain k_f")->capture_default_str();
+  app.add_option("--k-i", k_i, "forearm-force, parallel: the force integral gain k_i")->capture_default_str();
+  app.add_flag("--fixed-direction", fixed_direction, "forearm-force and score-forearm-force, parallel: f_d along the contact normal, not along the measured force");
   app.add_option("--force-cutoff-hz", force_cutoff, "forearm-force: low-pass the measured force (an F/T path; 0: none)")->check(CLI::NonNegativeNumber);
   app.add_option("--duration", duration, "forearm-force: seconds per run (0: 6 s feedforward, 16 s parallel)")->check(CLI::NonNegativeNumber);
   app.add_option("--only", only, "forearm-force: only these runs (feedforward_skin, feedforward_no_skin, skin, no_skin)")->delimiter(',');
@@ -64,7 +68,7 @@ int main(int argc, char** argv) {
           if (c[0] < t0 - 1e-9) continue;
           rows.push_back({c[0] - t0, {c[10], c[11], c[12]}, {c[13], c[14], c[15]}});
         }
-        const ForearmScore r = score_forearm_force(rows, parallel);
+        const ForearmScore r = score_forearm_force(rows, parallel, 0.05, 8, 0, fixed_direction);
         if (r.rows == 0) throw std::runtime_error(file + ": no rows 1 s or more after the law started");
         std::printf("%-10s %14.3f %14.3f %8d\n", key.c_str(), r.force_error_N, r.position_error_cm, r.rows);
         js += (js.size() > 1 ? ", " : "") + std::string("\"") + key + "\": {\"force_error_N\": " + std::to_string(r.force_error_N) +
@@ -130,6 +134,7 @@ int main(int argc, char** argv) {
       ForearmForceOptions o;
       o.duration = duration;
       o.force_cutoff_hz = force_cutoff;
+      o.k_f = k_f, o.k_i = k_i, o.fixed_direction = fixed_direction;
       o.mode = run.mode;
       o.use_skin = run.skin;
       o.twin = robots + "/humanoid23.xml";

@@ -46,7 +46,8 @@ std::string forearm_force_object(const model::Model& m, const model::VectorX& q0
   return g;
 }
 
-ForearmScore score_forearm_force(const std::vector<ForearmTruthRow>& rows, bool parallel, double amplitude_m, double period_s, double force_N) {
+ForearmScore score_forearm_force(const std::vector<ForearmTruthRow>& rows, bool parallel, double amplitude_m, double period_s, double force_N,
+                                 bool fixed_direction) {
   const double fN = force_N > 0 ? force_N : parallel ? 3 : 5;
   ForearmScore s;
   if (rows.empty()) return s;
@@ -55,7 +56,7 @@ ForearmScore score_forearm_force(const std::vector<ForearmTruthRow>& rows, bool 
   for (const auto& r : rows) {
     if (r.t < 1.0 - 1e-9) continue;
     const double n = r.f_forearm.norm();
-    const Vector3 f_d = parallel && n > fN / 2 ? Vector3(fN * r.f_forearm / n) : Vector3(-fN * Vector3::UnitX());
+    const Vector3 f_d = parallel && !fixed_direction && n > fN / 2 ? Vector3(fN * r.f_forearm / n) : Vector3(-fN * Vector3::UnitX());
     ef += (r.f_forearm - f_d).norm();
     Vector3 x_d = x0;
     x_d.x() -= 0.5 * amplitude_m * (1 - std::cos(2 * M_PI * r.t / period_s));
@@ -91,6 +92,7 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   lo.force_N = parallel ? 3 : 5;  // §4.3.2.2, §4.3.2.1
   lo.hold_kp = o.hold_kp, lo.hold_kd = o.hold_kd;
   lo.use_skin = o.use_skin;
+  lo.k_f = o.k_f, lo.k_i = o.k_i, lo.fixed_direction = o.fixed_direction;
   control::ContactForceLaw law(m, lo);
   law.start(d, q0);
   const double T = o.duration > 0 ? o.duration : parallel ? 16.0 : 6.0, t_measure = 1.0, dt = 1e-3;

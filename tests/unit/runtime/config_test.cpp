@@ -81,6 +81,8 @@ TEST(Config, ForceLawParsesAndNamesItsErrors) {
   EXPECT_TRUE(c.force_law.enabled && c.force_law.parallel && c.force_law.use_skin);
   EXPECT_EQ(c.force_law.force_N, 3);  // §4.3.2.2
   EXPECT_EQ(c.force_law.joints.size(), 3u);
+  EXPECT_FALSE(c.force_law.fixed_direction);  // §4.3.2.2: along the measured force
+  EXPECT_TRUE(parse_config(replace(with, "ft: r_arm}", "ft: r_arm, direction: normal}"), "c.yaml", ".", false).force_law.fixed_direction);
   EXPECT_FALSE(parse_config(kGood, "c.yaml", ".", false).force_law.enabled);
   EXPECT_NE(error_of(replace(with, "ft: r_arm}", "ft: l_arm}")).find("control.force_law.ft: no F/T sensor named 'l_arm'"), std::string::npos);
   EXPECT_NE(error_of(replace(with, "skin: r_forearm,", "skin: chest,")).find("control.force_law.skin: no skin patch named 'chest'"), std::string::npos);

@@ -23,6 +23,8 @@ struct ContactForceLawOptions {
   double amplitude_m = 0.05, period_s = 8;  // parallel: the end-effector goes amplitude_m back (-x, world) and forth
   double hold_kp = 100, hold_kd = 20;       // the held joints: 1/s², 1/s
   bool use_skin = true;                     // false: the contact is assumed at the end-effector
+  double k_f = 0.5, k_i = 0.02;              // parallel: §4.3.2.2's force gains
+  bool fixed_direction = false;              // parallel: f_d along -push (the contact normal), not along the measured f
 };
 
 class ContactForceLaw {

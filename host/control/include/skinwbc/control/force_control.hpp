@@ -36,6 +36,7 @@ class ParallelForcePositionControl {
   double k_p = 150, k_v = 0, k_d = 0.02, k_f = 0.5, k_i = 0.02;  // §4.3.2.2
   double f_N = 3;                                                 // desired force norm (N)
   Vector3 approach = Vector3(0, 0, -1);                           // force direction before contact (env on robot)
+  bool adaptive_direction = true;                                 // false: f_d along `approach` always
   // τ for end-effector Jacobian J_e (3 x nv, linear), the contact point's J_c (3 x nv), the
   // end-effector x, ẋ, the desired x_d, ẋ_d, the measured contact force f (env on robot); dt for
   // the integral. Returns τ and keeps f_d.

@@ -63,6 +63,8 @@ struct ForceLawConfig {
   std::string contact_frame = "r_forearm", end_effector = "r_hand";
   std::array<double, 3> push_axis = {1, 0, 0};  // contact frame
   double force_N = 5, k_d = 0.5, amplitude_m = 0.05, period_s = 8, hold_kp = 100, hold_kd = 20;
+  double k_f = 0.5, k_i = 0.02;  // parallel: §4.3.2.2's force gains
+  bool fixed_direction = false;  // parallel direction: normal (along -push_axis) or measured (f/|f|, §4.3.2.2)
 };
 struct SafetyConfig {
   double stale_ft_ms = 3, stale_board_ms = 50;

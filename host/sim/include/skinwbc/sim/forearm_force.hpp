@@ -23,6 +23,8 @@ struct ForearmForceOptions {
   std::string twin;     // the fixed-base MJCF twin (humanoid23.xml)
   unsigned seed = 1;    // taxel noise
   double motor_cutoff_hz = 40, hold_kp = 100, hold_kd = 20;  // the held joints: 1/s², 1/s
+  double k_f = 0.5, k_i = 0.02;  // parallel: §4.3.2.2's force gains
+  bool fixed_direction = false;  // parallel: f_d along the contact normal, not the measured force
   double force_cutoff_hz = 0;  // the measured force through a first-order low-pass (an F/T path's; 0: none)
 };
 
@@ -57,12 +59,12 @@ inline constexpr const char* kForearmSkinGeom =
 // Scoring against the truth, as every mode does it (direct, and hil from the simulator's truth
 // CSV): rows every 10 ms from the law's start. Force error: mean |f - f_d| over t >= 1 s, with
 // f_d as the law sets it from the true force (feedforward 5 N along -x of the forearm; parallel
-// 3 N along f once |f| > 1.5 N, else along -x); position error (parallel): mean |x_d - x_hand|.
+// 3 N along f once |f| > 1.5 N, else along -x, or always along -x with fixed_direction); position error (parallel): mean |x_d - x_hand|.
 struct ForearmScore {
   double force_error_N = 0, position_error_cm = 0;
   int rows = 0;
 };
 ForearmScore score_forearm_force(const std::vector<ForearmTruthRow>& rows, bool parallel, double amplitude_m = 0.05, double period_s = 8,
-                                 double force_N = 0);
+                                 double force_N = 0, bool fixed_direction = false);
 
 }  // namespace skinwbc::sim
