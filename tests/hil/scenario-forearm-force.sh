@@ -5,15 +5,17 @@
 # simulator's truth CSV as direct mode scores itself (skinwbc-scenario score-forearm-force), then
 # compared with direct mode over the same time.
 # Usage (inside the bench): scenario-forearm-force.sh RUN SECONDS LAW [skin-reset], RUN = skin or
-# no_skin, LAW = feedforward or parallel (the controller's config and the scene must match).
+# no_skin, LAW = feedforward, parallel or parallel-normal (direction: normal); the controller's
+# config and the scene must match.
 # skin-reset: the skin board is killed 1 s into the law and started again (it takes its taxel
 # baselines anew, under the press); control must stay normal and the force error within 2x of
 # the nominal run's (0.099 N, docs/results.md). Writes $SKINWBC_RESULTS/forearm-force-hil-RUN.json if set.
 set -uo pipefail
 : "${SKINWBC_BENCH_LOGS:?}" "${SKINWBC_BIN:?}"
 run=${1:?RUN: skin or no_skin} seconds=${2:-5} law=${3:-feedforward} fault=${4:-}
-direct_run=$run
+direct_run=$run extra=()
 [ "$law" = feedforward ] && direct_run=feedforward_$run
+[ "$law" = parallel-normal ] && law=parallel extra=(--fixed-direction)  # control.force_law.direction: normal
 L=$SKINWBC_BENCH_LOGS
 S=$SKINWBC_BIN/host/sim/skinwbc-scenario
 fail=0
@@ -50,8 +52,8 @@ results=${SKINWBC_RESULTS:-}
 # The truth up to the end only (the run goes on while this is scored).
 awk -F, -v e="$end" 'NR == 1 || $1 <= e' "$L/truth.csv" > "$L/truth-scored.csv"
 [ -n "$results" ] && mkdir -p "$results" && cp "$L/truth.csv" "$results/forearm-force-hil-$run-truth.csv"
-"$S" score-forearm-force --law "$law" --score "$run=$L/truth-scored.csv@$cycle" --out "$L/results" | tee "$L/hil.txt"
-"$S" forearm-force --duration "$seconds" --only "$direct_run" | tee "$L/direct.txt"
+"$S" score-forearm-force "${extra[@]}" --law "$law" --score "$run=$L/truth-scored.csv@$cycle" --out "$L/results" | tee "$L/hil.txt"
+"$S" forearm-force "${extra[@]}" --duration "$seconds" --only "$direct_run" | tee "$L/direct.txt"
 read -r hf hp <<< "$(awk -v r="$run" '$1 == r { print $2, $3 }' "$L/hil.txt")"
 read -r df dp <<< "$(awk -v r="$direct_run" '$1 == r { print $2, $3 }' "$L/direct.txt")"
 echo "forearm-force $run ($law) over ${seconds} s: hil force error ${hf} N, position error ${hp} cm; direct ${df} N, ${dp} cm"
