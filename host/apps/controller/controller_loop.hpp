@@ -116,7 +116,6 @@ class ControlLoop {
   rt::LoopState state() const { return state_; }
   bool changed() const { return changed_; }  // the state changed this cycle
   bool law_started() const { return law_started_; }  // control.force_law took over this cycle
-  bool law_on() const { return law_on_; }
   std::uint32_t stale_mask() const { return sup_.stale_mask(); }
   std::uint64_t limited() const { return limited_; }
   std::uint64_t non_finite() const { return non_finite_; }

@@ -23,7 +23,7 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
     std::snprintf(g, sizeof g, "<geom name=\"object\" type=\"capsule\" size=\"0.01\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\"/>", c.x() - 0.06 * across.x(),
                   c.y() - 0.06 * across.y(), c.z() - 0.06 * across.z(), c.x() + 0.06 * across.x(), c.y() + 0.06 * across.y(), c.z() + 0.06 * across.z());
     world = g;
-    bodies.push_back({"r_forearm", "<geom name=\"forearm_skin\" type=\"capsule\" size=\"0.032\" fromto=\"0 0 -0.03 0 0 -0.17\" mass=\"0\"/>"});
+    bodies.push_back({"r_forearm", kForearmSkinGeom});
   } else if (o.scene == "forearm-rope" || o.scene == "forearm-bar") {  // forearm-force's objects, there from the start
     world = forearm_force_object(m, q0, o.scene == "forearm-bar");
     bodies.push_back({"r_forearm", kForearmSkinGeom});

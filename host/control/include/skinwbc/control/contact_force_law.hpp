@@ -38,13 +38,9 @@ class ContactForceLaw {
   // τ for the measured contact force f (environment on robot, world). forward_kinematics is run here.
   const model::VectorX& update(model::Data& d, const model::VectorX& q, const model::VectorX& v, const Vector3& f, double dt);
   const Vector3& contact_point() const { return p_c_; }  // world, as the last update used it
-  const ContactForceLawOptions& options() const { return o_; }
   const Vector3& f_d() const { return f_d_; }        // the desired contact force (environment on robot)
   const Vector3& x_d() const { return x_d_; }        // parallel: the end-effector's desired position
   const Vector3& x_hand() const { return x_hand_; }  // the end-effector's position
-  double time() const { return t_; }
-  int contact_frame() const { return contact_; }
-  int end_effector() const { return hand_; }
 
  private:
   const model::Model& m_;
