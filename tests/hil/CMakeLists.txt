@@ -1,6 +1,10 @@
 # The vcan HIL bench: real SocketCAN inside User-Mode Linux.
 add_executable(skinwbc-uml-poweroff poweroff.cpp)
 install(TARGETS skinwbc-uml-poweroff)
+# linux.uml on hosts with a larger XSAVE area than UML 6.1 knows (AMX): see uml_xstate.cpp.
+add_library(skinwbc_uml_xstate MODULE uml_xstate.cpp)
+target_link_libraries(skinwbc_uml_xstate PRIVATE dl)
+install(TARGETS skinwbc_uml_xstate DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/skinwbc)
 
 add_executable(hil_board_rates board_rates.cpp)
 add_executable(skinwbc-sync-master sync_master.cpp)
@@ -89,11 +93,22 @@ if(LINUX_UML)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 300 --start "${mujoco_motor} --scene forearm-rope"
                    --start ${sensor_ft} --start ${sensor_skin} --start "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-forearm-force.yaml"
                    -- ${s}/scenario-forearm-force.sh skin 3 feedforward skin-reset)
+  # Scenario wall-push (chapter 6, Test 3): the floating robot on MuJoCo's ground, FloatingTsid over
+  # CAN; and with 5 % of the frames the motor boards receive lost (SYNCs too: a short SYNC timeout).
+  set(wall_motor "motor=${B}/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco --scene wall-push --motor-cutoff-hz 0 --truth \$SKINWBC_BENCH_LOGS/truth.csv")
+  set(wall_controller "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-wall-push.yaml")
+  add_test(NAME hil_scenario_wall_push
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${wall_motor}" --start "${wall_controller}"
+                   -- ${s}/scenario-wall-push.sh 9)
+  add_test(NAME hil_scenario_wall_push_lossy
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${wall_motor} --drop 0.05" --start "${wall_controller} --sync-timeout-ms 20"
+                   -- ${s}/scenario-wall-push.sh 9 lossy)
   set_tests_properties(hil_sim_forearm_press hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
-                       hil_scenario_forearm_force_skin_reset PROPERTIES
+                       hil_scenario_forearm_force_skin_reset hil_scenario_wall_push hil_scenario_wall_push_lossy PROPERTIES
                        LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE
                        ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_RESULTS=${PROJECT_BINARY_DIR}/../results")
   set_tests_properties(hil_scenario_forearm_force_no_skin PROPERTIES DEPENDS hil_scenario_forearm_force_skin)
+  set_tests_properties(hil_scenario_wall_push hil_scenario_wall_push_lossy PROPERTIES TIMEOUT 450)
   set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode hil_controller_dds_lock_step
                        hil_controller_dds_free_running PROPERTIES LABELS "runtime;hil" TIMEOUT 200
                        RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")

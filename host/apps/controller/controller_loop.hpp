@@ -11,8 +11,11 @@
 #include <cstring>
 
 #include "estimator.hpp"
+#include "script.hpp"
 #include "snapshot.hpp"
 #include "skinwbc/control/contact_force_law.hpp"
+#include "skinwbc/control/floating_tsid.hpp"
+#include "skinwbc/estimation/anchored_base.hpp"
 #include "skinwbc/control/experiments.hpp"
 #include "skinwbc/control/solvers.hpp"
 #include "skinwbc/model/urdf.hpp"
@@ -36,6 +39,11 @@ struct Controller {
   // solver holds the posture until then).
   std::unique_ptr<control::ContactForceLaw> law;
   int law_ft = -1, law_skin_frame = -1;
+  // robot.floating_base: FloatingTsid (chapter 6) on control.floating's contacts, in place of the
+  // task solver, the base from the anchor (leg odometry).
+  std::unique_ptr<control::FloatingTsid> floating;
+  std::unique_ptr<estimation::AnchoredBase> base;
+  std::unique_ptr<Script> script;
 
   Controller(const rt::ControllerConfig& c, const model::Model& model) : cfg(c), m(model) {
     for (const auto& t : c.tasks) {
@@ -72,6 +80,34 @@ struct Controller {
         if (c.ft_sensors[i].name == f.ft) law_ft = static_cast<int>(i);
       if (f.use_skin) law_skin_frame = m.frame_id(std::find_if(c.skin.begin(), c.skin.end(), [&](const auto& s) { return s.name == f.skin; })->frame);
     }
+    if (c.floating_base) {
+      if (!m.floating()) throw rt::ConfigError(c.path + ": robot.floating_base: the model has a fixed base");
+      const rt::FloatingConfig& f = c.floating;
+      floating = std::make_unique<control::FloatingTsid>(m);
+      try {
+        for (const auto& cc : f.contacts) {
+          control::Contact& k = floating->add_contact(cc.name, m.frame_id(cc.frame), cc.axes, cc.support ? control::Contact::Mode::support : control::Contact::Mode::force);
+          for (const auto& p : cc.corners) k.corners.emplace_back(p[0], p[1], p[2]);
+          k.mu = cc.mu;
+        }
+        for (std::size_t i = 0; i < owned.size(); ++i) floating->add_task(*owned[i], c.tasks[i].priority);
+      } catch (const std::invalid_argument& e) {
+        throw rt::ConfigError(c.path + ": control.floating: " + e.what());
+      }
+      floating->inequalities.enabled = f.inequalities;
+      model::SE3 oMa;
+      oMa.p = model::Vector3(f.anchor_position[0], f.anchor_position[1], f.anchor_position[2]);
+      base = std::make_unique<estimation::AnchoredBase>(m, m.frame_id(f.anchor), oMa);
+    }
+    if (!c.script.empty())
+      script = std::make_unique<Script>(
+          c, 1.0 / c.rt.rate_hz,
+          [&](const std::string& n) {
+            for (auto& o : owned)
+              if (o->name() == n) return o.get();
+            return static_cast<control::Task*>(nullptr);
+          },
+          [&](const std::string& n) { return &floating->contact(n); });
     if (c.solver == rt::SolverKind::tsid) solver = std::make_unique<control::Tsid>();
     else if (c.solver == rt::SolverKind::uf) solver = std::make_unique<control::UnifiedFramework>();
     else solver = std::make_unique<control::Wbcf>();
@@ -89,25 +125,36 @@ struct Controller {
       }
     }
     posture.q_r = q;
+    if (floating) {
+      floating->set_posture(q, cfg.posture_kp, cfg.posture_kd);
+      for (auto& k : floating->contacts()) k.f_desired.setZero();
+    }
+    if (script) script->start();
   }
 };
 
 class ControlLoop {
  public:
   ControlLoop(const rt::ControllerConfig& c, const model::Model& m)
-      : cfg_(c), m_(m), ctl_(c, m), hub_(c), limits_{c.safety.torque_limit, c.safety.torque_rate_limit}, dt_(1.0 / c.rt.rate_hz) {
-    if (hub_.joints() < m.nv)
+      : cfg_(c), m_(m), ctl_(c, m), hub_(c), limits_{c.safety.torque_limit, c.safety.torque_rate_limit}, dt_(1.0 / c.rt.rate_hz),
+        nj_(m.floating() ? m.nv - 6 : m.nv) {
+    if (hub_.joints() < nj_)
       throw rt::ConfigError(c.path + ": " + std::to_string(hub_.motors().size()) + " motor boards drive " + std::to_string(hub_.joints()) +
-                            " joints; the model has " + std::to_string(m.nv));
+                            " joints; the model has " + std::to_string(nj_));
     for (std::size_t i = 0; i < c.ft_sensors.size(); ++i) sup_.add_source(static_cast<std::int64_t>(c.safety.stale_ft_ms * 1e6));
     for (std::size_t i = 0; i < hub_.motors().size(); ++i) sup_.add_source(static_cast<std::int64_t>(c.safety.stale_board_ms * 1e6));
-    q_ = v_ = tau_ = prev_ = safe_ = model::VectorX::Zero(m.nv);
-    if (m.nv > Snapshot::kJoints || static_cast<int>(c.ft_sensors.size()) > Snapshot::kFt || c.tasks.size() > Snapshot::kTasks)
+    q_ = v_ = tau_ = prev_ = safe_ = model::VectorX::Zero(nj_);
+    qf_ = m.neutral(), vf_ = model::VectorX::Zero(m.nv);
+    if (nj_ > Snapshot::kJoints || static_cast<int>(c.ft_sensors.size()) > Snapshot::kFt || c.tasks.size() > Snapshot::kTasks)
       throw rt::ConfigError(c.path + ": more joints, F/T sensors or tasks than the controller's snapshot holds");
     int boards = 0;
     for (const auto& p : c.skin) boards += static_cast<int>(p.addresses.size());
     if (boards > Snapshot::kSkinBoards) throw rt::ConfigError(c.path + ": skin: at most 16 boards");
     est_ = std::make_unique<Estimator>(c, m, hub_);
+    if (ctl_.floating) {  // one step now: the support set's sufficiency check and the QP's workspace allocate once
+      ctl_.latch(qf_);
+      ctl_.floating->compute(qf_, vf_, dt_);
+    }
     frames_.resize(hub_.motors().size());
     buses_.resize(hub_.motors().size());
   }
@@ -116,6 +163,10 @@ class ControlLoop {
   rt::LoopState state() const { return state_; }
   bool changed() const { return changed_; }  // the state changed this cycle
   bool law_started() const { return law_started_; }  // control.force_law took over this cycle
+  bool script_started() const { return changed_ && state_ == rt::LoopState::normal && ctl_.script; }
+  // The whole state (floating: the base from the anchor), after the last cycle.
+  const model::VectorX& q_model() const { return m_.floating() ? qf_ : q_; }
+  const model::VectorX& v_model() const { return m_.floating() ? vf_ : v_; }
   std::uint32_t stale_mask() const { return sup_.stale_mask(); }
   std::uint64_t limited() const { return limited_; }
   std::uint64_t non_finite() const { return non_finite_; }
@@ -172,8 +223,8 @@ class ControlLoop {
   // The last cycle's state, for the DDS side (no allocation).
   void fill(Snapshot& s) const {
     s.state = state_, s.stale_mask = sup_.stale_mask(), s.seq = seq_, s.limited = limited_, s.non_finite = non_finite_;
-    s.joints = m_.nv;
-    for (int i = 0; i < m_.nv; ++i) {
+    s.joints = nj_;
+    for (int i = 0; i < nj_; ++i) {
       const auto k = static_cast<std::size_t>(i);
       s.q[k] = q_[i], s.v[k] = v_[i], s.tau_command[k] = tau_[i];
       s.tau_measured[k] = i < hub_.tau().size() ? hub_.tau()[i] : 0.0;
@@ -221,14 +272,16 @@ class ControlLoop {
     for (std::size_t i = 0; i < hub_.ft().size(); ++i) sup_.seen(static_cast<int>(i), hub_.ft()[i].t_ns);
     for (std::size_t i = 0; i < hub_.motors().size(); ++i) sup_.seen(static_cast<int>(hub_.ft().size() + i), hub_.motors()[i].t_ns);
     const rt::LoopState s = sup_.update(now_ns);
-    q_ = hub_.q().head(m_.nv);
-    v_ = hub_.v().head(m_.nv);
-    est_->step(hub_, q_, v_, s == rt::LoopState::normal);  // normal: every source is fresh
+    q_ = hub_.q().head(nj_);
+    v_ = hub_.v().head(nj_);
+    if (ctl_.base) ctl_.base->estimate(q_, v_, qf_, vf_);
+    const model::VectorX &q = q_model(), &v = v_model();
+    est_->step(hub_, q, v, s == rt::LoopState::normal);  // normal: every source is fresh
     changed_ = s != state_;
-    if (changed_ && s == rt::LoopState::normal) ctl_.latch(q_);
+    if (changed_ && s == rt::LoopState::normal) ctl_.latch(q);
     state_ = s;
     if (cfg_.safety.safe_mode == rt::SafeMode::gravity_damping) {
-      safe_ = model::gravity_torques(m_, ctl_.d, q_);
+      safe_ = model::gravity_torques(m_, ctl_.d, q).tail(nj_);
       safe_.noalias() -= cfg_.safety.damping * v_;
     } else {
       safe_.setZero();
@@ -244,7 +297,9 @@ class ControlLoop {
         }
       tau_ = ctl_.law->update(ctl_.d, q_, v_, est_->external_force_world(static_cast<std::size_t>(ctl_.law_ft)), dt_);
     } else if (state_ == rt::LoopState::normal) {
-      tau_ = ctl_.solver->solve(m_, ctl_.d, control::RobotState{q_, v_}, ctl_.tasks);
+      if (ctl_.script) ctl_.script->update();
+      if (ctl_.floating) tau_ = ctl_.floating->compute(qf_, vf_, dt_);
+      else tau_ = ctl_.solver->solve(m_, ctl_.d, control::RobotState{q_, v_}, ctl_.tasks);
     } else {
       tau_ = safe_;
     }
@@ -258,7 +313,7 @@ class ControlLoop {
       c.seq = seq_;
       for (int j = 0; j < 3; ++j) {
         const int k = 3 * i + j;
-        if (k < m_.nv) c.torque[static_cast<std::size_t>(j)] = static_cast<std::int16_t>(std::clamp(std::lround(tau_[k] / 1e-2), -32767L, 32767L));
+        if (k < nj_) c.torque[static_cast<std::size_t>(j)] = static_cast<std::int16_t>(std::clamp(std::lround(tau_[k] / 1e-2), -32767L, 32767L));
       }
       frames_[static_cast<std::size_t>(i)] = *proto::encode(c, proto::kHostAddress, hub_.motor_address(i));
       buses_[static_cast<std::size_t>(i)] = hub_.motor_bus(i);
@@ -273,7 +328,8 @@ class ControlLoop {
   rt::StaleSupervisor sup_;
   rt::TorqueLimits limits_;
   double dt_;
-  model::VectorX q_, v_, tau_, prev_, safe_;
+  int nj_;  // joints (the model's nv less a floating base's 6)
+  model::VectorX q_, v_, tau_, prev_, safe_, qf_, vf_;
   rt::LoopState state_ = rt::LoopState::safe;
   bool changed_ = false, law_on_ = false, law_started_ = false;
   std::uint8_t seq_ = 0;

@@ -17,10 +17,11 @@ DdsSide::DdsSide(const rt::ControllerConfig& c, const model::Model& m)
       contacts_(p_, dds::Qos::best_effort()),
       status_(p_, dds::Qos::reliable(16)),
       refs_(p_, dds::Qos::reliable(16)) {
-  joint_names_.resize(static_cast<std::size_t>(m.nv));
+  const int base = m.floating() ? 6 : 0;  // the snapshot holds the joints only
+  joint_names_.resize(static_cast<std::size_t>(m.nv - base));
   for (int j = 1; j <= m.nbodies(); ++j) {
     const auto& jt = m.joints[static_cast<std::size_t>(j)];
-    if (jt.nv == 1) std::strncpy(joint_names_[static_cast<std::size_t>(jt.idx_v)].data(), jt.name.c_str(), 32);
+    if (jt.nv == 1) std::strncpy(joint_names_[static_cast<std::size_t>(jt.idx_v - base)].data(), jt.name.c_str(), 32);
   }
   for (const auto& f : m.frames) frame_names_.push_back(f.name);
   pos_.resize(joint_names_.size()), vel_.resize(joint_names_.size()), eff_.resize(joint_names_.size()), cmd_.resize(joint_names_.size());

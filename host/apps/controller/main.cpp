@@ -28,6 +28,7 @@ struct StateChange {
   std::uint32_t stale_mask;
   double t_s;
   std::uint32_t law_cycle = 0;  // not 0: control.force_law took over at this cycle (SYNC number in lock step)
+  bool script = false;          // with law_cycle: control.script started then
 };
 struct Status {
   double t_s = 0, wakeup_median_us = 0, read_median_us = 0, compute_median_us = 0;
@@ -49,6 +50,8 @@ int main(int argc, char** argv) {
   double rate_hz = 0;
   app.add_option("--mode", mode, "override rt.mode: periodic or sync (lock step, the SYNC master)")->check(CLI::IsMember({"periodic", "sync"}));
   app.add_option("--rate-hz", rate_hz, "override rt.rate_hz")->check(CLI::Range(1.0, 10000.0));
+  double sync_timeout_ms = 0;
+  app.add_option("--sync-timeout-ms", sync_timeout_ms, "override rt.sync_timeout_ms (lock step)")->check(CLI::Range(0.1, 10000.0));
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });
@@ -56,15 +59,17 @@ int main(int argc, char** argv) {
     rt::ControllerConfig cfg = rt::load_config(path);
     if (!mode.empty()) cfg.rt.mode = mode == "sync" ? rt::LoopMode::sync : rt::LoopMode::periodic;
     if (rate_hz > 0) cfg.rt.rate_hz = rate_hz;
-    if (cfg.floating_base) throw rt::ConfigError(path + ": robot.floating_base: the floating-base controller is not in yet");
-    const model::Model m = model::model_from_urdf_file(cfg.urdf);
+    if (sync_timeout_ms > 0) cfg.rt.sync_timeout_ms = sync_timeout_ms;
+    model::UrdfOptions uo;
+    uo.floating_base = cfg.floating_base;
+    const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
     for (const auto& f : cfg.ft_sensors) m.frame_id(f.frame);
     for (const auto& s : cfg.skin) m.frame_id(s.frame);
     app::ControlLoop loop(cfg, m);
     rt::SensorHub& hub = loop.hub();
     if (check) {
-      std::printf("%s: ok (%zu buses, %zu motor boards, %zu F/T sensors, %zu skin patches, %zu tasks, %d DoF)\n", path.c_str(), cfg.buses.size(),
-                  hub.motors().size(), cfg.ft_sensors.size(), cfg.skin.size(), cfg.tasks.size(), m.nv);
+      std::printf("%s: ok (%zu buses, %zu motor boards, %zu F/T sensors, %zu skin patches, %zu tasks, %d DoF%s)\n", path.c_str(), cfg.buses.size(),
+                  hub.motors().size(), cfg.ft_sensors.size(), cfg.skin.size(), cfg.tasks.size(), m.nv, m.floating() ? ", floating base" : "");
       return 0;
     }
     std::vector<std::unique_ptr<io::CanBus>> buses;
@@ -91,7 +96,7 @@ int main(int argc, char** argv) {
     // of the period, so a guest that stalls (UML) never makes an input look stale.
     auto sync_time = [&] { return t0 + static_cast<std::int64_t>(cycle) * ro.period_ns; };
     std::int64_t last_status = t0;
-    std::printf("controller: %d DoF, %zu tasks, %s at %.0f Hz, %s\n", m.nv, cfg.tasks.size(), loop.controller().solver->name(), cfg.rt.rate_hz,
+    std::printf("controller: %d DoF, %zu tasks, %s at %.0f Hz, %s\n", m.nv, cfg.tasks.size(), (loop.controller().floating ? "FloatingTsid" : loop.controller().solver->name()), cfg.rt.rate_hz,
                 lock_step ? "lock step (SYNC master)" : "periodic");
     std::fflush(stdout);
     // The side thread: prints state changes and the status, and runs the DDS side (publishes the
@@ -112,7 +117,7 @@ int main(int argc, char** argv) {
       std::string last_message;
       auto print_changes = [&] {
         while (changes.pop(c))
-          if (c.law_cycle) std::printf("controller: force law started at cycle %u (%.3f s)\n", c.law_cycle, c.t_s);
+          if (c.law_cycle) std::printf("controller: %s started at cycle %u (%.3f s)\n", c.script ? "script" : "force law", c.law_cycle, c.t_s);
           else std::printf("controller: state %s (stale mask 0x%x) at %.3f s\n", c.state == rt::LoopState::safe ? "SAFE" : "normal", c.stale_mask, c.t_s);
       };
       const auto period = std::chrono::microseconds(static_cast<long>(1e6 / cfg.dds.rate_hz));
@@ -179,6 +184,7 @@ int main(int argc, char** argv) {
       loop.step(stamp);
       if (loop.changed()) changes.push({loop.state(), loop.stale_mask(), (rt::now_ns() - t0) / 1e9});
       if (loop.law_started()) changes.push({loop.state(), loop.stale_mask(), (rt::now_ns() - t0) / 1e9, cycle ? cycle : static_cast<std::uint32_t>(stats.cycles)});
+      if (loop.script_started()) changes.push({loop.state(), loop.stale_mask(), (rt::now_ns() - t0) / 1e9, cycle ? cycle : static_cast<std::uint32_t>(stats.cycles), true});
       // Write.
       for (std::size_t i = 0; i < loop.frames().size(); ++i) buses[static_cast<std::size_t>(loop.bus_of(i))]->send(loop.frames()[i]);
       clock.done(stats, woke, read_done);

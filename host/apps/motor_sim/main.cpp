@@ -4,10 +4,14 @@
 // skin and F/T physics written to the posix boards' shared-memory channel, the truth to CSV).
 // Joint states go out after every SYNC (lock step) or at --free-run-hz. A board whose commands
 // stop for --watchdog-ms zeroes its torques and flags a fault until commands return.
+// --scene wall-push: the floating robot (its joints on the boards; the base is the plant's).
+// In lock step, time is the SYNC count: after a lost SYNC the plant steps twice. --drop loses
+// received frames at random (the fault scenarios).
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <memory>
 #include <cstdio>
+#include <random>
 
 #include "skinwbc/control/experiments.hpp"
 #include "skinwbc/control/simulator.hpp"
@@ -15,6 +19,7 @@
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/proto/codec.hpp"
 #include "skinwbc/rt/periodic.hpp"
+#include "skinwbc/sim/floating_scenarios.hpp"
 #include "skinwbc/sim/forearm_force.hpp"
 #include "skinwbc/sim/sim_robot.hpp"
 
@@ -68,15 +73,24 @@ int main(int argc, char** argv) {
   app.add_option("--ft-board", so.ft_board, "mujoco: the upper-arm F/T board's address")->check(CLI::Range(1, 14));
   app.add_option("--truth", so.truth, "mujoco: write the true forearm contact to this CSV every 10 ms");
   app.add_option("--motor-cutoff-hz", so.plant.motor_cutoff_hz, "mujoco: the motors' first-order low-pass (§4.3.1; 0: ideal)")->capture_default_str();
+  double drop = 0;
+  app.add_option("--drop", drop, "lose this fraction of received frames at random (torque commands and SYNCs)")->capture_default_str()->check(CLI::Range(0.0, 0.5));
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });
   try {
-    const model::Model m = model::model_from_urdf_file(urdf);
-    if (static_cast<int>(addresses.size()) * 3 < m.nv)
-      throw std::runtime_error(std::to_string(addresses.size()) + " boards drive " + std::to_string(3 * addresses.size()) + " joints; the model has " + std::to_string(m.nv));
+    const bool floating = so.scene == "wall-push";
+    if (floating && plant != "mujoco") throw std::runtime_error("--scene wall-push needs --plant mujoco");
+    if (floating && !app.count("--twin")) so.twin = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23_floating.xml";
+    model::UrdfOptions uo;
+    uo.floating_base = floating;
+    const model::Model m = model::model_from_urdf_file(urdf, uo);
+    const int nj = floating ? m.nv - 6 : m.nv, nq0 = floating ? 7 : 0, nv0 = floating ? 6 : 0;  // the boards' joints, where they start in q and v
+    if (static_cast<int>(addresses.size()) * 3 < nj)
+      throw std::runtime_error(std::to_string(addresses.size()) + " boards drive " + std::to_string(3 * addresses.size()) + " joints; the model has " + std::to_string(nj));
     model::VectorX q = arms_forward ? control::table53_posture(m) : m.neutral();
     if (plant == "mujoco" && (so.scene == "forearm-rope" || so.scene == "forearm-bar")) q = sim::forearm_force_posture(m);
+    if (floating) q = sim::wall_push_posture(m);
     if (!q0.empty()) {
       if (static_cast<int>(q0.size()) != m.nq) throw std::runtime_error("--q0 needs " + std::to_string(m.nq) + " values");
       for (int i = 0; i < m.nq; ++i) q[i] = q0[static_cast<std::size_t>(i)];
@@ -89,7 +103,11 @@ int main(int argc, char** argv) {
     // No acceptance filter: with one (host frames only) the demo's UML guest stalled; not understood yet.
     io::CanBus bus(can);
     const std::size_t nb = addresses.size();
-    model::VectorX tau_cmd = model::VectorX::Zero(m.nv), tau = tau_cmd;
+    model::VectorX tau_cmd = model::VectorX::Zero(nj), tau = tau_cmd;
+    std::mt19937 rng(12345);
+    std::bernoulli_distribution lose(drop);
+    std::uint64_t dropped = 0, catch_up = 0;
+    std::uint32_t last_sync = 0;
     std::vector<std::int64_t> last_cmd(nb, rt::kNever);
     std::vector<bool> tripped(nb, true);
     std::uint32_t cycle = 0;
@@ -107,7 +125,7 @@ int main(int argc, char** argv) {
         tripped[b] = dead;
         for (int j = 0; j < 3; ++j) {
           const int k = static_cast<int>(3 * b) + j;
-          if (k < m.nv) tau[k] = dead ? 0.0 : tau_cmd[k];
+          if (k < nj) tau[k] = dead ? 0.0 : tau_cmd[k];
         }
       }
     };
@@ -117,8 +135,9 @@ int main(int argc, char** argv) {
       const std::int64_t now = rt::now_ns();
       if (now - last_status <= 1'000'000'000 && steps < status_step + 1000) return;
       status_step = steps;
-      std::printf("motor-sim: t=%.3f s, max |q - q0| = %.2f deg, since the first command %.2f deg, %llu commands\n", sim.time(),
-                  (sim.q() - q_start).cwiseAbs().maxCoeff() * 180 / M_PI, held * 180 / M_PI, static_cast<unsigned long long>(commands));
+      std::printf("motor-sim: t=%.3f s, max |q - q0| = %.2f deg, since the first command %.2f deg, %llu commands%s\n", sim.time(),
+                  (sim.q() - q_start).tail(nj).cwiseAbs().maxCoeff() * 180 / M_PI, held * 180 / M_PI, static_cast<unsigned long long>(commands),
+                  drop > 0 ? (", " + std::to_string(dropped) + " frames dropped, " + std::to_string(catch_up) + " catch-up steps").c_str() : "");
       std::fflush(stdout);
       last_status = now;
     };
@@ -126,7 +145,7 @@ int main(int argc, char** argv) {
       check_watchdog();
       status();
       sim.advance(tau, 1e-3);
-      if (commands > 0) held = std::max(held, (sim.q() - q_first).cwiseAbs().maxCoeff());
+      if (commands > 0) held = std::max(held, (sim.q() - q_first).tail(nj).cwiseAbs().maxCoeff());
       ++steps;
       status();
       for (std::size_t b = 0; b < nb; ++b) {
@@ -136,10 +155,10 @@ int main(int argc, char** argv) {
         p.cycle = v.cycle = t.cycle = static_cast<std::uint8_t>(cyc);
         for (int j = 0; j < 3; ++j) {
           const int k = static_cast<int>(3 * b) + j;
-          if (k >= m.nv) continue;
+          if (k >= nj) continue;
           const auto sat = [](double x) { return static_cast<std::int16_t>(std::clamp(std::lround(x), -32767L, 32767L)); };
-          p.value[static_cast<std::size_t>(j)] = sat(sim.q()[k] / 1e-4);
-          v.value[static_cast<std::size_t>(j)] = sat(sim.v()[k] / 1e-3);
+          p.value[static_cast<std::size_t>(j)] = sat(sim.q()[nq0 + k] / 1e-4);
+          v.value[static_cast<std::size_t>(j)] = sat(sim.v()[nv0 + k] / 1e-3);
           t.value[static_cast<std::size_t>(j)] = sat(tau[k] / 1e-2);
           p.valid_mask = v.valid_mask = t.valid_mask = static_cast<std::uint8_t>(p.valid_mask | (1u << j));
         }
@@ -156,18 +175,28 @@ int main(int argc, char** argv) {
     while (!g_stop) {
       const bool readable = bus.wait(free_hz > 0 ? 500 : 1000);
       while (readable && bus.receive(f)) {
+        if (drop > 0 && lose(rng)) {
+          ++dropped;
+          continue;
+        }
         proto::dispatch(f, [&](const auto& d) {
           using M = std::remove_cvref_t<decltype(d.msg)>;
           if constexpr (std::is_same_v<M, proto::TorqueCommand>) {
             for (std::size_t b = 0; b < nb; ++b)
               if (d.dst == addresses[b]) {
                 for (int j = 0; j < 3; ++j)
-                  if (static_cast<int>(3 * b) + j < m.nv) tau_cmd[static_cast<int>(3 * b) + j] = d.msg.torque[static_cast<std::size_t>(j)] * 1e-2;
+                  if (static_cast<int>(3 * b) + j < nj) tau_cmd[static_cast<int>(3 * b) + j] = d.msg.torque[static_cast<std::size_t>(j)] * 1e-2;
                 last_cmd[b] = rt::now_ns();
                 if (commands++ == 0) q_first = sim.q();
               }
           } else if constexpr (std::is_same_v<M, proto::Sync>) {
-            if (free_hz <= 0) step_and_send(d.msg.cycle);
+            if (free_hz <= 0) {
+              // SYNCs lost since the last: the plant keeps time with the SYNC count (a few at most).
+              const std::uint32_t gap = last_sync && d.msg.cycle > last_sync ? d.msg.cycle - last_sync : 1;
+              for (std::uint32_t k = 1; k < gap && k < 10; ++k) sim.advance(tau, 1e-3), ++steps, ++catch_up;
+              last_sync = d.msg.cycle;
+              step_and_send(d.msg.cycle);
+            }
           }
         });
       }

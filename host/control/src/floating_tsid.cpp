@@ -14,6 +14,18 @@ namespace skinwbc::control {
 namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using Eigen::Dynamic;
+constexpr int kMaxLevelRows = 12;  // the rows of one priority level
+constexpr int kMaxKkt = kMaxContactRows + 6;
+using RowsMatrix = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxContactRows, kMaxDofs>;  // stacked contact rows
+using RowsVector = Eigen::Matrix<double, Dynamic, 1, 0, kMaxContactRows, 1>;
+using RowsSquare = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxContactRows, kMaxContactRows>;
+using LevelMatrix = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxLevelRows, kMaxDofs>;
+using LevelVector = Eigen::Matrix<double, Dynamic, 1, 0, kMaxLevelRows, 1>;
+using LevelSquare = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxLevelRows, kMaxLevelRows>;
+using JointRows = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxDofs, kMaxContactRows>;  // (n or 6) x k
+using KktMatrix = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxKkt, kMaxKkt>;
+using KktVector = Eigen::Matrix<double, Dynamic, 1, 0, kMaxKkt, 1>;
 
 MatrixXd pinv(const MatrixXd& A) {
   Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(A);
@@ -37,8 +49,9 @@ FloatingTsid::~FloatingTsid() = default;
 
 FloatingTsid::FloatingTsid(const model::Model& m) : m_(m), d_(m), n_(m.nv - 6) {
   if (!m.floating()) throw std::invalid_argument(m.name + ": FloatingTsid needs a floating-base model");
-  tau_ = model::VectorX::Zero(n_);
+  tau_ = tau_s_ = model::VectorX::Zero(n_);
   q_r_ = m.neutral();
+  if (m.nv > kMaxDofs) throw std::invalid_argument(m.name + ": FloatingTsid: more than 32 DoFs");
 }
 
 Contact& FloatingTsid::add_contact(const std::string& name, int frame, std::array<bool, 6> axes, Contact::Mode mode) {
@@ -48,6 +61,10 @@ Contact& FloatingTsid::add_contact(const std::string& name, int frame, std::arra
   Contact c;
   c.name = name, c.frame = frame, c.axes = axes, c.mode = mode;
   if (c.dim() == 0) throw std::invalid_argument("FloatingTsid: contact '" + name + "' selects no axis");
+  if (contacts_.size() >= static_cast<std::size_t>(kMaxContacts)) throw std::invalid_argument("FloatingTsid: at most 8 contacts");
+  int rows = c.dim();
+  for (const auto& o : contacts_) rows += o.dim();
+  if (rows > kMaxContactRows) throw std::invalid_argument("FloatingTsid: contact '" + name + "': more than 24 contact rows in all");
   c.f_desired = VectorXd::Zero(c.dim());
   c.force = VectorXd::Zero(c.dim());
   contacts_.push_back(std::move(c));
@@ -130,16 +147,16 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
     }
 
   // q̈* (6.26): the hierarchy in the null space of J_cf, the posture q̈₀* last.
-  std::vector<int> support, forced;
+  Indices support, forced;
   int k = 0;
   for (int i = 0; i < static_cast<int>(contacts_.size()); ++i) {
     const auto mode = contacts_[static_cast<std::size_t>(i)].mode;
-    if (mode == Contact::Mode::support) support.push_back(i);
-    if (mode == Contact::Mode::force) forced.push_back(i);
+    if (mode == Contact::Mode::support) support.push(i);
+    if (mode == Contact::Mode::force) forced.push(i);
     if (mode != Contact::Mode::off) k += contacts_[static_cast<std::size_t>(i)].dim();
   }
-  MatrixXd Jcf(k, nv);
-  VectorXd drift(k);
+  RowsMatrix Jcf(k, nv);
+  RowsVector drift(k);
   int r = 0;
   for (const auto& c : contacts_) {
     if (c.mode == Contact::Mode::off) continue;
@@ -149,18 +166,22 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
   }
   // N_p = I - U Uᵀ with U an orthonormal basis of the rows removed so far (J_cf's, then each
   // level's): products with N_p cost O(nv r), and N_p is never formed.
-  MatrixXd U(nv, 0);
-  qdd_ = VectorXd::Zero(nv);
+  DofMatrix U(nv, 0);
+  qdd_.setZero(nv);
   if (k > 0) {
     // J_cf J_cfᵀ = L Lᵀ: U = J_cfᵀ L⁻ᵀ, J_cf⁺ = U L⁻¹ (full row rank, the usual case), else by SVD.
-    const Eigen::LLT<MatrixXd> llt(Jcf * Jcf.transpose());
+    RowsSquare JJt(k, k);
+    JJt.noalias() = Jcf * Jcf.transpose();
+    const Eigen::LLT<RowsSquare> llt(JJt);
     const auto& L = llt.matrixLLT();
     const double dmax = L.diagonal().cwiseAbs().maxCoeff(), dmin = L.diagonal().cwiseAbs().minCoeff();
     if (llt.info() == Eigen::Success && dmin > 1e-6 * dmax) {
-      U = llt.matrixL().solve(Jcf).transpose();
-      qdd_.noalias() = -U * llt.matrixL().solve(drift);
+      RowsMatrix LiJ = llt.matrixL().solve(Jcf);
+      U = LiJ.transpose();
+      RowsVector Lid = llt.matrixL().solve(drift);
+      qdd_.noalias() = -U * Lid;
     } else {
-      Eigen::JacobiSVD<MatrixXd> svd(Jcf, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      Eigen::JacobiSVD<RowsMatrix> svd(Jcf, Eigen::ComputeThinU | Eigen::ComputeThinV);
       svd.setThreshold(1e-10);
       const int rk = static_cast<int>(svd.rank());
       U = svd.matrixV().leftCols(rk);
@@ -171,8 +192,9 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
     int rows = 0;
     for (const auto* t : L.tasks) rows += t->enabled ? t->dim() : 0;
     if (rows == 0) continue;
-    MatrixXd J(rows, nv);
-    VectorXd e(rows);
+    if (rows > kMaxLevelRows) throw std::invalid_argument("FloatingTsid: more than 12 task rows at one priority");
+    LevelMatrix J(rows, nv);
+    LevelVector e(rows);
     r = 0;
     for (const auto* t : L.tasks) {
       if (!t->enabled) continue;
@@ -182,59 +204,76 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
     }
     // A = J N_p; A⁺ by the eigen-decomposition of A Aᵀ (rows x rows): damped for the step,
     // undamped for the projector (§6.4.1); A's row space (Aᵀ v / σ) joins U.
-    MatrixXd A = J;
-    if (U.cols() > 0) A.noalias() -= (J * U) * U.transpose();
-    const Eigen::SelfAdjointEigenSolver<MatrixXd> es(A * A.transpose());
-    const VectorXd lam = es.eigenvalues().cwiseMax(0.0);
+    LevelMatrix A = J;
+    if (U.cols() > 0) {
+      LevelMatrix JU(rows, U.cols());
+      JU.noalias() = J * U;
+      A.noalias() -= JU * U.transpose();
+    }
+    LevelSquare AAt(rows, rows);
+    AAt.noalias() = A * A.transpose();
+    const Eigen::SelfAdjointEigenSolver<LevelSquare> es(AAt);
+    const LevelVector lam = es.eigenvalues().cwiseMax(0.0);
     const double top = lam.maxCoeff();
-    VectorXd y = es.eigenvectors().transpose() * (e - J * qdd_);
+    LevelVector y(rows);
+    y.noalias() = J * qdd_;
+    e -= y;
+    y.noalias() = es.eigenvectors().transpose() * e;
     int keep = 0;
     for (int i = 0; i < rows; ++i) {
       const bool kept = lam[i] > 1e-12 * top && lam[i] > 1e-300;
       keep += kept;
       y[i] = damping > 0 ? y[i] / (lam[i] + damping * damping) : kept ? y[i] / lam[i] : 0.0;
     }
-    qdd_.noalias() += A.transpose() * (es.eigenvectors() * y);
+    LevelVector z(rows);
+    z.noalias() = es.eigenvectors() * y;
+    qdd_.noalias() += A.transpose() * z;
     const int c0 = static_cast<int>(U.cols());
     U.conservativeResize(nv, c0 + keep);
     for (int i = 0, j = c0; i < rows; ++i)
-      if (lam[i] > 1e-12 * top && lam[i] > 1e-300) U.col(j++) = A.transpose() * es.eigenvectors().col(i) / std::sqrt(lam[i]);
+      if (lam[i] > 1e-12 * top && lam[i] > 1e-300) U.col(j++).noalias() = A.transpose() * es.eigenvectors().col(i) / std::sqrt(lam[i]);
   }
   if (have_posture_) {
-    VectorXd qdd0(nv);
     const Eigen::Quaterniond o(q[6], q[3], q[4], q[5]), o_r(q_r_[6], q_r_[3], q_r_[4], q_r_[5]);
     const model::Matrix3 R = o.normalized().toRotationMatrix(), R_r = o_r.normalized().toRotationMatrix();
-    VectorXd e(nv);  // q_r ⊖ q, the base's in its frame (v's)
+    DofVector e(nv);  // q_r ⊖ q, the base's in its frame (v's)
     e.head<3>() = R.transpose() * (q_r_.head<3>() - q.head<3>());
     e.segment<3>(3) = log3(R.transpose() * R_r);
     e.tail(n_) = q_r_.tail(n_) - q.tail(n_);
+    DofVector qdd0(nv);
     qdd0 = kp_ * e - kd_ * v;
     qdd_ += qdd0;
-    if (U.cols() > 0) qdd_.noalias() -= U * (U.transpose() * qdd0);
+    if (U.cols() > 0) {
+      DofVector Utq(U.cols());
+      Utq.noalias() = U.transpose() * qdd0;
+      qdd_.noalias() -= U * Utq;
+    }
   }
 
   // M q̈* + h, by one RNEA.
-  const VectorXd b = model::rnea(m_, d_, q, v, qdd_);
-  auto minus_forced = [&](VectorXd bb, int except) {
+  const DofVector b = model::rnea(m_, d_, q, v, qdd_);
+  auto minus_forced = [&](DofVector& bb, int except) {
+    bb = b;
     for (int i : forced)
       if (i != except) bb.noalias() += contacts_[static_cast<std::size_t>(i)].J.transpose() * contacts_[static_cast<std::size_t>(i)].f_desired;
-    return bb;
   };
   // The engage ramps: f* from f0 towards the force the contact takes as a support now.
-  VectorXd tau_s(n_);
+  DofVector bf(nv);
   for (int i : forced) {
     Ramp& rp = ramps_[static_cast<std::size_t>(i)];
     if (rp.kind != Ramp::Kind::engage) continue;
-    std::vector<int> with = support;
-    with.push_back(i);
-    const VectorXd f_prev = contacts_[static_cast<std::size_t>(i)].force;
-    distribute(with, minus_forced(b, i), inequalities.enabled, tau_s);
-    const VectorXd f_support = contacts_[static_cast<std::size_t>(i)].force;
+    Indices with = support;
+    with.push(i);
+    const ContactVector f_prev = contacts_[static_cast<std::size_t>(i)].force;
+    minus_forced(bf, i);
+    distribute(with, bf, inequalities.enabled, tau_s_);
+    const ContactVector f_support = contacts_[static_cast<std::size_t>(i)].force;
     const double sg = quintic(rp.duration > 0 ? rp.t / rp.duration : 1);
     contacts_[static_cast<std::size_t>(i)].f_desired = (1 - sg) * rp.f0 + sg * f_support;
     contacts_[static_cast<std::size_t>(i)].force = f_prev;
   }
-  distribute(support, minus_forced(b, -1), inequalities.enabled, tau_);
+  minus_forced(bf, -1);
+  distribute(support, bf, inequalities.enabled, tau_);
   for (int i : forced) contacts_[static_cast<std::size_t>(i)].force = contacts_[static_cast<std::size_t>(i)].f_desired;
   for (auto& c : contacts_)
     if (c.mode == Contact::Mode::off) c.force.setZero();
@@ -257,7 +296,7 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
 // robot f_c = (J_cᵀ)⁺ (b - Sᵀ τ*) (exact: b - Sᵀ τ* lies in range(J_cᵀ) when sufficiently
 // constrained). Forces are reported as the robot's on the environment, -f_c. The thesis's f* is
 // the environment's on the robot: b = M q̈* + h - J_fᵀ f*_thesis = M q̈* + h + J_fᵀ f*.
-void FloatingTsid::distribute(const std::vector<int>& support, const VectorXd& b, bool qp, VectorXd& tau) {
+void FloatingTsid::distribute(const Indices& support, const DofVector& b, bool qp, model::VectorX& tau) {
   const int nv = m_.nv;
   int k = 0;
   for (int i : support) k += contacts_[static_cast<std::size_t>(i)].dim();
@@ -265,16 +304,16 @@ void FloatingTsid::distribute(const std::vector<int>& support, const VectorXd& b
     tau = b.tail(n_);
     return;
   }
-  MatrixXd Jc(k, nv);
+  RowsMatrix Jc(k, nv);
   int r = 0;
   for (int i : support) {
     const auto& c = contacts_[static_cast<std::size_t>(i)];
     Jc.middleRows(r, c.dim()) = c.J;
     r += c.dim();
   }
-  if (support != last_support_) {
-    sufficiency_ = sufficiently_constrained(Jc, n_);
-    last_support_ = support;
+  if (!have_last_support_ || !(support == last_support_)) {  // allocates: once per support set
+    sufficiency_ = sufficiently_constrained(MatrixXd(Jc), n_);
+    last_support_ = support, have_last_support_ = true;
   }
   qp_status_ = QpStatus::unused;
   if (qp) {
@@ -288,18 +327,19 @@ void FloatingTsid::distribute(const std::vector<int>& support, const VectorXd& b
     // Sufficiently constrained, {τ : V_2ᵀ (b - Sᵀ τ) = 0} = {b_j - J_c,jᵀ f : J_c,bᵀ f = b_b} and
     // (6.29)'s τ* is its least-norm element: min ||b_j - J_c,jᵀ f||² s.t. J_c,bᵀ f = b_b, a KKT
     // system of k + 6 unknowns in place of the SVD of J_c (f: the environment's force on the robot).
-    const MatrixXd A = Jc.rightCols(n_).transpose(), E = Jc.leftCols<6>().transpose();
-    MatrixXd K = MatrixXd::Zero(k + 6, k + 6);
+    const JointRows A = Jc.rightCols(n_).transpose(), E = Jc.leftCols<6>().transpose();
+    KktMatrix K = KktMatrix::Zero(k + 6, k + 6);
     K.topLeftCorner(k, k).noalias() = A.transpose() * A;
     K.topRightCorner(k, 6) = E.transpose();
     K.bottomLeftCorner(6, k) = E;
-    VectorXd rhs(k + 6);
+    KktVector rhs(k + 6);
     rhs.head(k).noalias() = A.transpose() * b.tail(n_);
     rhs.tail<6>() = b.head<6>();
-    const Eigen::PartialPivLU<MatrixXd> lu(K);
-    const VectorXd x = lu.solve(rhs);
+    const Eigen::PartialPivLU<KktMatrix> lu(K);
+    const KktVector x = lu.solve(rhs);
     if (x.allFinite()) {
-      tau = b.tail(n_) - A * x.head(k);
+      tau = b.tail(n_);
+      tau.noalias() -= A * x.head(k);
       r = 0;
       for (int i : support) {
         auto& c = contacts_[static_cast<std::size_t>(i)];
@@ -309,14 +349,15 @@ void FloatingTsid::distribute(const std::vector<int>& support, const VectorXd& b
       return;
     }
   }
-  Eigen::JacobiSVD<MatrixXd> svd(Jc, Eigen::ComputeFullV);
+  // Rank-deficient supports (§6.3.4): by SVD, with the heap.
+  Eigen::JacobiSVD<MatrixXd> svd(MatrixXd(Jc), Eigen::ComputeFullV);
   svd.setThreshold(1e-10);
   const int rank = static_cast<int>(svd.rank());
   const MatrixXd V2 = svd.matrixV().rightCols(nv - rank);
   tau = pinv(V2.bottomRows(n_).transpose()) * (V2.transpose() * b);
   VectorXd rest = b;
   rest.tail(n_) -= tau;
-  const VectorXd f = -(pinv(Jc.transpose()) * rest);  // robot on environment
+  const VectorXd f = -(pinv(MatrixXd(Jc.transpose())) * rest);  // robot on environment
   r = 0;
   for (int i : support) {
     auto& c = contacts_[static_cast<std::size_t>(i)];
@@ -328,7 +369,7 @@ void FloatingTsid::distribute(const std::vector<int>& support, const VectorXd& b
 // min ||τ||² + ε ||λ||² over the corner forces λ, s.t. the base rows of the dynamics
 // J_c,bᵀ G λ = b_b, each corner in its inner friction pyramid (|λ·t| <= mu/√2 (-λ·n),
 // -λ·n >= min_normal), and |τ| <= the effort limits, with τ = b_j - J_c,jᵀ G λ.
-bool FloatingTsid::solve_qp(const std::vector<int>& support, const VectorXd& b, VectorXd& tau) {
+bool FloatingTsid::solve_qp(const Indices& support, const DofVector& b, model::VectorX& tau) {
   // The generator G: the contact's selected wrench rows from its corner forces.
   int nl = 0, k = 0, ncone = 0;
   for (int i : support) {
@@ -342,10 +383,11 @@ bool FloatingTsid::solve_qp(const std::vector<int>& support, const VectorXd& b, 
   if (inequalities.torque_limits)
     for (int j = 1; j <= m_.nbodies(); ++j)
       if (m_.joints[static_cast<std::size_t>(j)].type != model::JointType::free_flyer && m_.joints[static_cast<std::size_t>(j)].effort_limit < 1e20) nlim += 2;
-  if (nl > 32 || 6 + ncone + nlim > 128) return false;
-  MatrixXd JG = MatrixXd::Zero(m_.nv, nl);  // J_cᵀ G: nv x nl
-  MatrixXd cone = MatrixXd::Zero(ncone, nl);
-  VectorXd cone_b = VectorXd::Zero(ncone);
+  if (nl > 32 || ncone + nlim > 128) return false;
+  using CornerCols = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxDofs, 32>;
+  CornerCols JG = CornerCols::Zero(m_.nv, nl);  // J_cᵀ G: nv x nl
+  Qp::ConMat cone = Qp::ConMat::Zero(ncone, nl);
+  Qp::ConVec cone_b = Qp::ConVec::Zero(ncone);
   int col = 0, row = 0;
   for (int i : support) {
     const auto& c = contacts_[static_cast<std::size_t>(i)];
@@ -361,7 +403,7 @@ bool FloatingTsid::solve_qp(const std::vector<int>& support, const VectorXd& b, 
       Eigen::Matrix<double, 6, 3> W;  // [I; [R r]×]: the corner's force as a wrench at the frame
       W.topRows<3>().setIdentity();
       W.bottomRows<3>() = model::skew(R * corner);
-      Eigen::MatrixXd Gs(c.dim(), 3);
+      Eigen::Matrix<double, Dynamic, 3, 0, 6, 3> Gs(c.dim(), 3);
       for (int a = 0, rr = 0; a < 6; ++a)
         if (c.axes[static_cast<std::size_t>(a)]) Gs.row(rr++) = W.row(a);
       JG.middleCols<3>(col) = c.J.transpose() * Gs;
@@ -375,10 +417,12 @@ bool FloatingTsid::solve_qp(const std::vector<int>& support, const VectorXd& b, 
     }
   }
   JG = -JG;  // Sᵀτ = b - J_cᵀ f_env = b + J_cᵀ G λ (λ: robot on environment)
-  const MatrixXd A = JG.bottomRows(n_);
-  Qp::Mat H = A.transpose() * A;
+  const CornerCols A = JG.bottomRows(n_);
+  Qp::Mat H(nl, nl);
+  H.noalias() = A.transpose() * A;
   H.diagonal().array() += inequalities.regularization;
-  Qp::Vec g = -A.transpose() * b.tail(n_);
+  Qp::Vec g(nl);
+  g.noalias() = -A.transpose() * b.tail(n_);
   Qp::ConMat Aeq = JG.topRows<6>();
   Qp::ConVec beq = b.head<6>();
   Qp::ConMat Ain(ncone + nlim, nl);
@@ -399,10 +443,11 @@ bool FloatingTsid::solve_qp(const std::vector<int>& support, const VectorXd& b, 
   qp_iterations_ = qp_->iterations();
   if (st != Qp::Status::optimal) return false;
   lambda_ = x;
-  tau = b.tail(n_) - A * x;
+  tau = b.tail(n_);
+  tau.noalias() -= A * x;
   // Each support's wrench G λ.
-  const VectorXd f_all = [&] {
-    VectorXd f(k);
+  const RowsVector f_all = [&] {
+    RowsVector f(k);
     int cc = 0, rr = 0;
     for (int i : support) {
       const auto& c = contacts_[static_cast<std::size_t>(i)];

@@ -217,7 +217,7 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
     }
   }
   if (const YAML::Node ctl = root["control"]) {
-    p.keys(ctl, "control", {"solver", "tasks", "posture", "force_law"});
+    p.keys(ctl, "control", {"solver", "tasks", "posture", "force_law", "floating", "script"});
     if (const YAML::Node fl = ctl["force_law"]) {
       const std::string w = "control.force_law";
       p.keys(fl, w, {"law", "contact", "skin", "ft", "joints", "contact_frame", "end_effector", "push_axis", "force_N", "k_d", "amplitude_m",
@@ -310,6 +310,100 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
           for (const auto& o : c.tasks)
             if (&o != &c.tasks[i] && o.kind != TaskKind::force_rigid && o.priority >= c.tasks[i].priority)
               p.fail(tasks[i]["priority"], at("control.tasks", i) + ".priority", "a rigid force task needs the top priority alone");
+    }
+  }
+  auto axes_of = [&](const YAML::Node& ax, const std::string& key, std::array<bool, 6>& out) {
+    if (!ax.IsSequence() || ax.size() == 0) p.fail(ax, key, "expected a list such as [x, y, z]");
+    out = {};
+    for (std::size_t k = 0; k < ax.size(); ++k)
+      out[static_cast<std::size_t>(p.choice<int>(ax[k], at(key, k), {{"x", 0}, {"y", 1}, {"z", 2}, {"rx", 3}, {"ry", 4}, {"rz", 5}}))] = true;
+  };
+  const YAML::Node ctl = root["control"];
+  if (ctl && ctl["floating"]) {
+    const YAML::Node fl = ctl["floating"];
+    const std::string w = "control.floating";
+    if (!c.floating_base) p.fail(fl, w, "needs robot.floating_base: true");
+    if (c.force_law.enabled) p.fail(fl, w, "control.force_law is for a fixed base");
+    p.keys(fl, w, {"anchor", "anchor_position", "contacts", "inequalities"}, {"contacts"});
+    FloatingConfig& f = c.floating;
+    if (fl["anchor"]) f.anchor = p.text(fl["anchor"], w + ".anchor");
+    if (const YAML::Node a = fl["anchor_position"]) {
+      if (!a.IsSequence() || a.size() != 3) p.fail(a, w + ".anchor_position", "expected [x, y, z]");
+      for (std::size_t k = 0; k < 3; ++k) f.anchor_position[k] = p.number(a[k], at(w + ".anchor_position", k), -100, 100);
+    }
+    if (fl["inequalities"]) f.inequalities = p.scalar<bool>(fl["inequalities"], w + ".inequalities");
+    const YAML::Node cs = fl["contacts"];
+    if (!cs.IsSequence() || cs.size() == 0) p.fail(cs, w + ".contacts", "expected a list of contacts");
+    if (cs.size() > 8) p.fail(cs, w + ".contacts", "at most 8");
+    int rows = 0;
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      const std::string wi = at(w + ".contacts", i);
+      p.keys(cs[i], wi, {"name", "frame", "axes", "mode", "corners", "mu"}, {"name", "frame", "axes", "mode"});
+      ContactConfig cc;
+      cc.name = p.text(cs[i]["name"], wi + ".name");
+      for (const auto& o : f.contacts)
+        if (o.name == cc.name) p.fail(cs[i]["name"], wi + ".name", "a second contact named '" + cc.name + "'");
+      cc.frame = p.text(cs[i]["frame"], wi + ".frame");
+      axes_of(cs[i]["axes"], wi + ".axes", cc.axes);
+      for (bool a : cc.axes) rows += a;
+      cc.support = p.choice<bool>(cs[i]["mode"], wi + ".mode", {{"support", true}, {"force", false}});
+      if (const YAML::Node cr = cs[i]["corners"]) {
+        if (!cr.IsSequence()) p.fail(cr, wi + ".corners", "expected a list of [x, y, z]");
+        for (std::size_t k = 0; k < cr.size(); ++k) {
+          if (!cr[k].IsSequence() || cr[k].size() != 3) p.fail(cr[k], at(wi + ".corners", k), "expected [x, y, z]");
+          std::array<double, 3> v{};
+          for (std::size_t j = 0; j < 3; ++j) v[j] = p.number(cr[k][j], at(at(wi + ".corners", k), j), -10, 10);
+          cc.corners.push_back(v);
+        }
+        if (cc.corners.size() > 8) p.fail(cr, wi + ".corners", "at most 8");
+      }
+      if (cs[i]["mu"]) cc.mu = p.number(cs[i]["mu"], wi + ".mu", 0.01, 10);
+      f.contacts.push_back(cc);
+    }
+    if (rows > 24) p.fail(cs, w + ".contacts", "more than 24 constrained axes in all");
+  } else if (c.floating_base) {
+    p.fail(robot, "control.floating", "a floating base needs its contacts (control.floating)");
+  }
+  if (ctl && ctl["script"]) {
+    const YAML::Node sc = ctl["script"];
+    const std::string w = "control.script";
+    if (!sc.IsSequence()) p.fail(sc, w, "expected a list");
+    for (std::size_t i = 0; i < sc.size(); ++i) {
+      const std::string wi = at(w, i);
+      p.keys(sc[i], wi, {"at_s", "task", "contact", "offset", "force", "filter_s"}, {"at_s"});
+      ScriptStep st;
+      st.at_s = p.number(sc[i]["at_s"], wi + ".at_s", 0, 1e6);
+      if (sc[i]["filter_s"]) st.filter_s = p.number(sc[i]["filter_s"], wi + ".filter_s", 0.01, 100);
+      if (!sc[i]["task"] == !sc[i]["contact"]) p.fail(sc[i], wi, "names a task or a contact (one of them)");
+      int dim = 0;
+      const char* values_key = "offset";
+      if (sc[i]["task"]) {
+        st.task = p.text(sc[i]["task"], wi + ".task");
+        const TaskConfig* t = c.task(st.task);
+        if (!t) p.fail(sc[i]["task"], wi + ".task", "no task named '" + st.task + "' in control.tasks");
+        if (t->kind != TaskKind::frame && t->kind != TaskKind::com) p.fail(sc[i]["task"], wi + ".task", "a script moves frame and COM tasks");
+        for (int a = 0; a < 3; ++a) dim += t->axes[static_cast<std::size_t>(a)];
+        if (sc[i]["force"]) p.fail(sc[i]["force"], wi + ".force", "a task takes an offset");
+      } else {
+        st.contact = p.text(sc[i]["contact"], wi + ".contact");
+        const ContactConfig* cc = nullptr;
+        for (const auto& o : c.floating.contacts)
+          if (o.name == st.contact) cc = &o;
+        if (!cc) p.fail(sc[i]["contact"], wi + ".contact", "no contact named '" + st.contact + "' in control.floating.contacts");
+        if (cc->support) p.fail(sc[i]["contact"], wi + ".contact", "'" + st.contact + "' is a support: its force is the dynamics'");
+        for (bool a : cc->axes) dim += a;
+        values_key = "force";
+        if (sc[i]["offset"]) p.fail(sc[i]["offset"], wi + ".offset", "a contact takes a force");
+      }
+      const YAML::Node v = sc[i][values_key];
+      if (!v) p.fail(sc[i], wi + "." + values_key, "missing");
+      if (!v.IsSequence() || static_cast<int>(v.size()) != dim)
+        p.fail(v, wi + "." + values_key, "expected " + std::to_string(dim) + " values (the target's axes)");
+      for (std::size_t k = 0; k < v.size(); ++k) st.values.push_back(p.number(v[k], at(wi + "." + values_key, k), st.task.empty() ? -500 : -10, st.task.empty() ? 500 : 10));
+      for (const auto& o : c.script)
+        if (o.task == st.task && o.contact == st.contact && o.filter_s != st.filter_s)
+          p.fail(sc[i], wi + ".filter_s", "one filter_s per target (" + std::to_string(o.filter_s) + " before)");
+      c.script.push_back(st);
     }
   }
   if (const YAML::Node n = root["dds"]) {

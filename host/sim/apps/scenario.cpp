@@ -1,7 +1,7 @@
 // skinwbc-scenario: the thesis's experiments end to end on the MuJoCo plant (direct mode: the
 // host library and MuJoCo in one process). Prints each metric beside the thesis's and writes
 // OUT/NAME.json and OUT/NAME.csv. `score-forearm-force` scores hil runs from the simulator's truth
-// CSV the same way (OUT/forearm-force-hil.json).
+// CSV the same way (OUT/forearm-force-hil.json), `score-wall-push` a wall-push run's (OUT/wall-push-hil.json).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   std::string name = "forearm-force", out, robots = SKINWBC_ROBOTS_DIR;
   app.add_option("scenario", name, "the scenario, or score-forearm-force (a hil run's truth)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"forearm-force", "wall-push", "score-forearm-force"}));
+      ->check(CLI::IsMember({"forearm-force", "wall-push", "score-forearm-force", "score-wall-push"}));
   double duration = 0;
   std::vector<std::string> only, scores;
   std::string law = "parallel";
@@ -31,7 +31,11 @@ int main(int argc, char** argv) {
   app.add_option("--k-i", k_i, "forearm-force, parallel: the force integral gain k_i")->capture_default_str();
   app.add_flag("--fixed-direction", fixed_direction, "forearm-force and score-forearm-force, parallel: f_d along the contact normal, not along the measured force");
   app.add_option("--force-cutoff-hz", force_cutoff, "forearm-force: low-pass the measured force (an F/T path; 0: none)")->check(CLI::NonNegativeNumber);
-  app.add_option("--duration", duration, "forearm-force: seconds per run (0: 6 s feedforward, 16 s parallel)")->check(CLI::NonNegativeNumber);
+  app.add_option("--duration", duration, "forearm-force: seconds per run (0: 6 s feedforward, 16 s parallel); wall-push: seconds (0: 9 s)")->check(CLI::NonNegativeNumber);
+  std::string truth;
+  app.add_option("--truth", truth, "score-wall-push: TRUTH_CSV@CYCLE (the cycle the controller's script started)");
+  bool eq_only = false;
+  app.add_flag("--no-qp", eq_only, "wall-push: the equality law only (not also with the QP)");
   app.add_option("--only", only, "forearm-force: only these runs (feedforward_skin, feedforward_no_skin, skin, no_skin)")->delimiter(',');
   app.add_option("--score", scores, "score-forearm-force: KEY=TRUTH_CSV@CYCLE (the cycle the controller's force law started), repeated");
   app.add_option("--law", law, "score-forearm-force: the law the runs used")->capture_default_str()->check(CLI::IsMember({"feedforward", "parallel"}));
@@ -83,21 +87,57 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (name == "score-wall-push") {
+      const auto at = truth.rfind('@');
+      if (at == std::string::npos) throw std::runtime_error("score-wall-push needs --truth TRUTH_CSV@CYCLE");
+      const std::string file = truth.substr(0, at);
+      const double t0 = std::stod(truth.substr(at + 1)) * 1e-3;  // lock step: the plant has made CYCLE 1 ms steps by then
+      std::ifstream in(file);
+      if (!in) throw std::runtime_error(file + ": cannot read");
+      std::string line;
+      std::getline(in, line);
+      if (line.find("f_wall_y") == std::string::npos) throw std::runtime_error(file + ": not a wall-push truth CSV (no f_wall_y column)");
+      std::vector<WallPushTruthRow> rows;
+      while (std::getline(in, line)) {
+        double c[6];
+        if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &c[0], &c[1], &c[2], &c[3], &c[4], &c[5]) != 6)
+          throw std::runtime_error(file + ": a row that is not 6 numbers: " + line);
+        if (c[0] < t0 - 1e-9) continue;
+        rows.push_back({c[0] - t0, model::Vector3(c[1], c[2], c[3]), c[4]});
+      }
+      if (rows.empty()) throw std::runtime_error(file + ": no rows after the script started");
+      const WallPushScore r = score_wall_push(rows);
+      std::printf("wall-push hil: force RMSE %.4f N, COM RMSE %.4f mm, final force %.3f N, over %.2f s (%d rows); thesis 0.01 N, 0.6 mm\n", r.force_rmse_N,
+                  r.com_rmse_mm, r.final_force_N, rows.back().t, r.rows);
+      if (!out.empty()) {
+        std::ofstream js(out + "/wall-push-hil.json");
+        js << "{\"force_rmse_N\": " << r.force_rmse_N << ", \"com_rmse_mm\": " << r.com_rmse_mm << ", \"final_force_N\": " << r.final_force_N
+           << ", \"seconds\": " << rows.back().t << "}\n";
+        if (!js) throw std::runtime_error(out + ": write failed");
+        std::fprintf(stderr, "wrote %s/wall-push-hil.json\n", out.c_str());
+      }
+      return 0;
+    }
     if (name == "wall-push") {
       model::UrdfOptions uo;
       uo.floating_base = true;
       const model::Model m = model::model_from_urdf_file(robots + "/humanoid23.urdf", uo);
       std::map<std::string, double> mt;
       for (const bool qp : {false, true}) {
+        if (qp && eq_only) break;
         std::fprintf(stderr, "running wall-push on MuJoCo%s ...\n", qp ? " with the QP" : "");
         control::FloatingOptions o;
         o.inequalities = qp;
+        o.duration_s = duration;
         const auto r = run_wall_push_mujoco(m, robots + "/humanoid23_floating.xml", o);
         if (!r.finite || r.fell) throw std::runtime_error("wall-push: the robot fell or the simulation diverged");
         for (const auto& [k, v] : r.metrics) mt[(qp ? "qp_" : "") + k] = v;
       }
-      std::printf("wall-push on MuJoCo: force RMSE %.4f N (QP %.4f), COM RMSE %.4f mm (QP %.4f); thesis 0.01 N, 0.6 mm\n", mt["force_rmse_N"],
-                  mt["qp_force_rmse_N"], mt["com_rmse_mm"], mt["qp_com_rmse_mm"]);
+      if (eq_only)
+        std::printf("wall-push on MuJoCo: force RMSE %.4f N, COM RMSE %.4f mm; thesis 0.01 N, 0.6 mm\n", mt["force_rmse_N"], mt["com_rmse_mm"]);
+      else
+        std::printf("wall-push on MuJoCo: force RMSE %.4f N (QP %.4f), COM RMSE %.4f mm (QP %.4f); thesis 0.01 N, 0.6 mm\n", mt["force_rmse_N"],
+                    mt["qp_force_rmse_N"], mt["com_rmse_mm"], mt["qp_com_rmse_mm"]);
       if (!out.empty()) {
         std::ofstream js(out + "/wall-push-mujoco.json");
         js << "{";

@@ -10,29 +10,68 @@
 
 namespace skinwbc::sim {
 
-control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o) {
-  using namespace control;
-  model::Data d(m);
-  model::VectorX q0 = standing_posture(m, o.leg_splay);
+model::VectorX wall_push_posture(const model::Model& m, double leg_splay) {
+  model::VectorX q0 = control::standing_posture(m, leg_splay);
   q0[m.joint("r_shoulder_roll").idx_q] = -0.7;
   q0[m.joint("r_elbow").idx_q] = -0.4;
-  const int hand = m.frame_id("r_hand");
+  return q0;
+}
+
+std::string wall_push_scene(const model::Model& m, const std::string& twin_path, const model::VectorX& q0) {
+  model::Data d(m);
   model::forward_kinematics(m, d, q0);
-  const Vector3 ph = model::frame_placement(m, d, hand).p;
+  const Vector3 ph = model::frame_placement(m, d, m.frame_id("r_hand")).p;
   const double r_hand = 0.01;
   char wall[300];  // its face just touching the hand's sphere
   std::snprintf(wall, sizeof wall, "<geom name=\"wall\" type=\"box\" size=\"0.3 0.02 0.4\" pos=\"%.6f %.6f %.6f\" condim=\"1\"/>", ph.x(),
                 ph.y() - r_hand - 0.02, ph.z());
-  const std::string sole = "<geom type=\"box\" size=\"0.1 0.05 0.005\" pos=\"0 0 0.005\" friction=\"1 0.005 0.0001\"/>";
-  const std::string scene =
+  const std::string sole = "<geom type=\"box\" size=\"0.1 0.05 0.005\" pos=\"0 0 0.005\" friction=\"1 0.005 0.0001\" solref=\"0.002 1\"/>";
+  std::string sc =
       edit_mjcf(read_text(twin_path), {{"l_sole", sole}, {"r_sole", sole}, {"r_hand", "<geom name=\"hand\" type=\"sphere\" size=\"0.01\" condim=\"1\"/>"}},
                 std::string("<geom name=\"ground\" type=\"plane\" size=\"5 5 0.1\"/>") + wall, "");
-  std::string sc = scene;
-  sc.insert(sc.find("<size"), "<option timestep=\"0.0005\"/>\n");
+  sc.insert(sc.find("<size"), "<option timestep=\"0.0005\" noslip_iterations=\"20\"/>\n");
+  return sc;
+}
+
+WallPushReference::WallPushReference(double push_N, double dt) : push_N_(push_N), fref_(1.0, dt), cref_(1.5, dt) {
+  fref_.reset(Eigen::Matrix<double, 1, 1>(0.0));
+  cref_.reset(Eigen::Vector2d::Zero());
+}
+
+void WallPushReference::step(double t) {
+  fref_.step(Eigen::Matrix<double, 1, 1>(t < 0.5 ? 0.0 : -push_N_));  // robot on the wall: -y
+  cref_.step(Eigen::Vector2d(0.0, t >= 3 && t < 6 ? -0.03 : 0.0));
+}
+
+WallPushScore score_wall_push(const std::vector<WallPushTruthRow>& rows, double push_N, double dt) {
+  WallPushScore s;
+  if (rows.empty()) return s;
+  WallPushReference ref(push_N, dt);
+  const Vector3 com0 = rows.front().com;
+  double ef = 0, ec = 0;
+  int nf = 0, k = 0;
+  for (const auto& r : rows) {
+    const int step = static_cast<int>(std::lround(r.t / dt));
+    for (; k <= step; ++k) ref.step(k * dt);
+    ec += (r.com.head<2>() - com0.head<2>() - ref.com_offset()).squaredNorm(), ++s.rows;
+    if (r.t >= 1.5) ef += std::pow(r.force - ref.force(), 2), ++nf;
+    s.final_force_N = r.force;
+  }
+  s.force_rmse_N = nf ? std::sqrt(ef / nf) : 0;
+  s.com_rmse_mm = 1e3 * std::sqrt(ec / s.rows);
+  return s;
+}
+
+control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o) {
+  using namespace control;
+  model::Data d(m);
+  const model::VectorX q0 = wall_push_posture(m, o.leg_splay);
+  const int hand = m.frame_id("r_hand");
+  model::forward_kinematics(m, d, q0);
   PlantOptions po;
   po.motor_cutoff_hz = 0;  // ideal motors, as the chapter 6 runs on our simulator
   po.ft_cutoff_hz = 0;
-  MujocoPlant plant(sc, m, po);
+  MujocoPlant plant(wall_push_scene(m, twin_path, q0), m, po);
   plant.reset(q0, model::VectorX::Zero(m.nv));
 
   FloatingTsid tsid(m);
@@ -49,21 +88,16 @@ control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::s
   tsid.set_posture(q0, o.posture_kp, o.posture_kd);
   const Vector3 com0 = model::center_of_mass(m, d);
   com.p_r = com0;
-  MinJerkFilter<1> fref(1.0, o.control_dt);
-  MinJerkFilter<2> cref(1.5, o.control_dt);
-  fref.reset(Eigen::Matrix<double, 1, 1>(0.0));
-  cref.reset(com0.head<2>());
+  WallPushReference ref(o.push_N, o.control_dt);
   const int substeps = static_cast<int>(std::lround(o.control_dt / plant.timestep()));
   FloatingResult res;
   double ef = 0, ec = 0;
   int nf = 0, nc = 0;
-  for (double t = 0; t < 9 - 1e-9; t += o.control_dt) {
-    fref.step(Eigen::Matrix<double, 1, 1>(t < 0.5 ? 0.0 : -o.push_N));
-    Eigen::Vector2d xd = com0.head<2>();
-    xd.y() += t >= 3 && t < 6 ? -0.03 : 0.0;
-    cref.step(xd);
-    push.f_desired[0] = fref.x()[0];
-    com.p_r.head<2>() = cref.x(), com.v_r.head<2>() = cref.v(), com.a_r.head<2>() = cref.a();
+  const double T = o.duration_s > 0 ? o.duration_s : 9;
+  for (double t = 0; t < T - 1e-9; t += o.control_dt) {
+    ref.step(t);
+    push.f_desired[0] = ref.force();
+    com.p_r.head<2>() = com0.head<2>() + ref.com_offset(), com.v_r.head<2>() = ref.com_velocity(), com.a_r.head<2>() = ref.com_acceleration();
     const auto t0 = std::chrono::steady_clock::now();
     const model::VectorX tau = tsid.compute(plant.q(), plant.v(), o.control_dt);
     res.step_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
@@ -80,9 +114,9 @@ control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::s
     for (const auto& c : plant.contacts("hand")) f -= c.force.y();
     model::forward_kinematics(m, d, plant.q());
     const Vector3 cm = model::center_of_mass(m, d);
-    ec += (cm.head<2>() - cref.x()).squaredNorm(), ++nc;
-    if (t >= 1.5) ef += std::pow(f - fref.x()[0], 2), ++nf;  // after the first second of the ramp (MuJoCo's soft contact settles)
-    if (std::fmod(t + 1e-9, 0.01) < o.control_dt) res.trace.push_back({t, cm.x(), cm.y(), cm.z(), cref.x().x(), cref.x().y(), com0.z(), f, fref.x()[0]});
+    ec += (cm.head<2>() - com.p_r.head<2>()).squaredNorm(), ++nc;
+    if (t >= 1.5) ef += std::pow(f - ref.force(), 2), ++nf;  // after the first second of the ramp (MuJoCo's soft contact settles)
+    if (std::fmod(t + 1e-9, 0.01) < o.control_dt) res.trace.push_back({t, cm.x(), cm.y(), cm.z(), com.p_r.x(), com.p_r.y(), com0.z(), f, ref.force()});
   }
   res.metrics["force_rmse_N"] = nf ? std::sqrt(ef / nf) : 0;
   res.metrics["com_rmse_mm"] = nc ? 1e3 * std::sqrt(ec / nc) : 0;

@@ -11,6 +11,7 @@
 #include "robots.hpp"
 #include "skinwbc/control/contact_force_law.hpp"
 #include "skinwbc/control/experiments.hpp"
+#include "skinwbc/control/floating_experiments.hpp"
 #include "skinwbc/model/urdf.hpp"
 
 
@@ -67,6 +68,40 @@ TEST(ControlNoAlloc, ContactForceLawAllocatesNothingPerCycle) {
       sink += c.update(d, q, v, Vector3(-2 - 1e-3 * k, 0.1, 0), 1e-3)[0];
     }
     EXPECT_EQ(g_allocs.load() - before, 0);
+    EXPECT_TRUE(std::isfinite(sink));
+  }
+}
+
+// Chapter 6's FloatingTsid as the controller runs it (wall-push: both soles supporting, the hand
+// force-controlled, the COM task, the posture): nothing per cycle, with and without the QP, once
+// the first step has seen the support set.
+TEST(ControlNoAlloc, FloatingTsidAllocatesNothingPerCycle) {
+  model::UrdfOptions uo;
+  uo.floating_base = true;
+  const model::Model m = model::model_from_urdf_file(robot_path("humanoid23"), uo);
+  for (const bool qp : {false, true}) {
+    FloatingTsid t(m);
+    for (const char* s : {"l_sole", "r_sole"}) {
+      Contact& c = t.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, Contact::Mode::support);
+      c.corners = {{0.1, 0.05, 0}, {0.1, -0.05, 0}, {-0.1, 0.05, 0}, {-0.1, -0.05, 0}};
+    }
+    Contact& hand = t.add_contact("r_hand", m.frame_id("r_hand"), {false, true, false, false, false, false}, Contact::Mode::force);
+    t.inequalities.enabled = qp;
+    ComTask com("com", m, {true, true, false});
+    t.add_task(com, 2);
+    const model::VectorX q = standing_posture(m);
+    model::VectorX v = model::VectorX::Zero(m.nv);
+    v.tail(m.nv - 6).setConstant(0.05);
+    t.set_posture(q);
+    t.compute(q, v, 1e-3);  // warm up: the support set's sufficiency, the QP's workspace
+    const long before = g_allocs.load();
+    double sink = 0;
+    for (int k = 0; k < 2000; ++k) {
+      hand.f_desired[0] = -1e-2 * k;
+      com.p_r.y() = -1e-5 * k;
+      sink += t.compute(q, v, 1e-3)[3];
+    }
+    EXPECT_EQ(g_allocs.load() - before, 0) << (qp ? "with the QP" : "equality law");
     EXPECT_TRUE(std::isfinite(sink));
   }
 }

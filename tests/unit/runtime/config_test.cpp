@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include "skinwbc/rt/config.hpp"
 
@@ -204,4 +206,37 @@ TEST(References, FromAMessageAllOrNothing) {
   EXPECT_EQ(*references_from_message(c, e, b), "task name longer than 31 characters");
   e.task = "nobody";
   EXPECT_EQ(*references_from_message(c, e, b), "unknown task 'nobody'");
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// control.floating and control.script (tests/hil/controller-wall-push.yaml and its errors).
+TEST(Config, FloatingAndScriptParseAndNameTheirErrors) {
+  const ControllerConfig c = load_config(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  ASSERT_TRUE(c.floating_base);
+  EXPECT_EQ(c.floating.anchor, "l_sole");
+  ASSERT_EQ(c.floating.contacts.size(), 3u);
+  EXPECT_TRUE(c.floating.contacts[0].support);
+  EXPECT_EQ(c.floating.contacts[0].corners.size(), 4u);
+  EXPECT_FALSE(c.floating.contacts[2].support);
+  EXPECT_TRUE(c.floating.contacts[2].axes[1] && !c.floating.contacts[2].axes[0]);
+  ASSERT_EQ(c.script.size(), 3u);
+  EXPECT_EQ(c.script[0].contact, "r_hand");
+  EXPECT_EQ(c.script[0].values, std::vector<double>{-20});
+  EXPECT_EQ(c.script[1].values, (std::vector<double>{0, -0.03}));
+  const std::string text = read_file(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  auto err = [&](const std::string& from, const std::string& to) { return error_of(replace(text, from, to)); };
+  EXPECT_NE(err("  floating_base: true\n", "").find("control.floating: needs robot.floating_base: true"), std::string::npos);
+  EXPECT_NE(err("{at_s: 0.5, contact: r_hand,", "{at_s: 0.5, contact: l_sole,").find("'l_sole' is a support"), std::string::npos);
+  EXPECT_NE(err("task: com_xy, offset: [0, -0.03]", "task: com_z, offset: [0, -0.03]").find("no task named 'com_z'"), std::string::npos);
+  EXPECT_NE(err("offset: [0, -0.03]", "offset: [-0.03]").find("expected 2 values"), std::string::npos);
+  EXPECT_NE(err("offset: [0, 0], filter_s: 1.5", "offset: [0, 0], filter_s: 2").find("one filter_s per target"), std::string::npos);
+  EXPECT_NE(err("{name: r_hand, frame: r_hand, axes: [y], mode: force}", "{name: r_hand, frame: r_hand, axes: [y], mode: push}")
+                .find("must be one of support, force"), std::string::npos);
+  EXPECT_NE(err("{at_s: 0.5, contact: r_hand,", "{at_s: 0.5, task: com_xy, contact: r_hand,").find("names a task or a contact"), std::string::npos);
 }

@@ -6,6 +6,7 @@
 #include "../count_allocations.hpp"
 #include "controller_loop.hpp"
 #include "feed.hpp"
+#include "skinwbc/sim/floating_scenarios.hpp"
 
 using namespace skinwbc;
 using namespace skinwbc::test;
@@ -141,4 +142,54 @@ TEST(ControlLoop, ContactWrenchFromSkinAndFtAndReferencesWithoutAllocating) {
   cycle(raw0 - w_ext, 120);
   loop.fill(*snap);
   EXPECT_FALSE(snap->tasks[0].enabled);
+}
+
+// robot.floating_base (tests/hil/controller-wall-push.yaml): the base from the joints puts the
+// anchor sole where the configuration says; control.script drives the hand's force and the COM exactly as
+// direct mode's WallPushReference does, cycle by cycle; FloatingTsid runs; nothing allocates.
+TEST(ControlLoop, FloatingBaseWallPushScriptWithoutAllocating) {
+  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  model::UrdfOptions uo;
+  uo.floating_base = true;
+  const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
+  app::ControlLoop loop(cfg, m);
+  const model::VectorX qf = sim::wall_push_posture(m);
+  const model::VectorX qj = qf.tail(m.nv - 6);
+  constexpr std::int64_t ms = 1'000'000;
+  std::int64_t t = 0;
+  feed(loop, qj, 0, t);
+  loop.step(t);
+  ASSERT_EQ(loop.state(), rt::LoopState::normal);
+  ASSERT_TRUE(loop.script_started());
+  model::Data d(m);
+  model::forward_kinematics(m, d, loop.q_model());
+  const auto& a = cfg.floating.anchor_position;
+  EXPECT_LT((model::frame_placement(m, d, m.frame_id("l_sole")).p - model::Vector3(a[0], a[1], a[2])).norm(), 1e-9);
+  EXPECT_LT((loop.q_model().head<3>() - qf.head<3>()).norm(), 1e-3);  // where standing_posture put it (joints quantised)
+  EXPECT_LT((model::frame_placement(m, d, m.frame_id("l_sole")).R - model::Matrix3::Identity()).norm(), 1e-9);
+  const model::Vector3 com0 = model::center_of_mass(m, d);
+  sim::WallPushReference ref;
+  ref.step(0);
+  auto& hand = loop.controller().floating->contact("r_hand");
+  auto* com = dynamic_cast<const control::ComTask*>(loop.controller().owned[0].get());
+  ASSERT_TRUE(com);
+  EXPECT_NEAR(hand.f_desired[0], ref.force(), 1e-12);
+  const long before = g_allocs.load();
+  double worst_f = 0, worst_c = 0;
+  for (std::uint32_t k = 1; k <= 6000; ++k) {
+    t += ms;
+    feed(loop, qj, k, t);
+    loop.step(t);
+    ref.step(k * 1e-3);
+    worst_f = std::max(worst_f, std::abs(hand.f_desired[0] - ref.force()));
+    worst_c = std::max(worst_c, (com->p_r.head<2>() - com0.head<2>() - ref.com_offset()).norm());
+  }
+  EXPECT_EQ(g_allocs.load() - before, 0);
+  EXPECT_EQ(loop.state(), rt::LoopState::normal);
+  EXPECT_LT(worst_f, 1e-6);  // the script is the reference
+  EXPECT_LT(worst_c, 1e-9);
+  EXPECT_NEAR(hand.f_desired[0], -20, 1e-3);
+  EXPECT_NEAR(com->p_r.y() - com0.y(), -0.03, 1e-3);  // 6 s: 3 cm towards the wall
+  EXPECT_TRUE(loop.tau().allFinite());
+  EXPECT_GT(loop.tau().cwiseAbs().maxCoeff(), 1.0);  // the legs carry the robot
 }

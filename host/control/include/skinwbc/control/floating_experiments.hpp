@@ -22,6 +22,7 @@ struct FloatingOptions {
   double push_N = 20;           // wall-push: the hand's force on the wall
   char swing_axis = 'y';        // balance: 'y' side swing, 'x' back-forth (feet side by side in both)
   double leg_splay = 0;         // rad: the hips' roll outwards (the ankles keep the soles flat): a wide stance
+  double duration_s = 0;        // 0: the test's own length
 };
 
 struct FloatingResult {

@@ -12,8 +12,12 @@
 // Beyond the thesis (§6.5.1): with `inequalities.enabled`, the supporting forces come from a QP
 // (Goldfarb-Idnani, qp.hpp) over the forces at each support's corners: linearised friction cones,
 // unilateral normals and torque limits. q̈* (the strict hierarchy) is kept exactly.
-// Dense, dynamic sizes: this allocates. Not yet in the real-time loop.
+// Bounded sizes (kMaxContacts contacts, kMaxContactRows rows): once the first step has run with
+// a support set, a step allocates nothing (ControlNoAlloc.FloatingTsid...). Two rare paths still
+// do: the sufficiency check when the support set changes, and the SVD fallback of a rank-deficient
+// support (§6.3.4).
 #pragma once
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <string>
@@ -25,13 +29,19 @@
 
 namespace skinwbc::control {
 
+inline constexpr int kMaxContacts = 8;
+inline constexpr int kMaxContactRows = 24;  // all contacts' selected axes together
+using ContactJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMaxDofs>;
+using ContactVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+using CornerForces = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 32, 1>;
+
 struct Contact {
   enum class Mode { support, force, off };
   std::string name;
   int frame = -1;
   std::array<bool, 6> axes{};  // world axes [x y z rx ry rz] at the frame's origin
   Mode mode = Mode::support;
-  Eigen::VectorXd f_desired;   // force mode: f* on the selected axes (robot on environment)
+  ContactVector f_desired;     // force mode: f* on the selected axes (robot on environment)
   // For the inequalities (support contacts): the contact's corners in the frame (a 6D contact's
   // wrench is the sum of their forces; a point contact has none), friction coefficient, least normal force.
   std::vector<model::Vector3> corners;
@@ -40,8 +50,8 @@ struct Contact {
   int dim() const;
   // After compute(): the rows of the selected axes, and the contact's force on them (support: from
   // the dynamics; force mode: f*).
-  Eigen::MatrixXd J;
-  Eigen::VectorXd drift, force;
+  ContactJacobian J;
+  ContactVector drift, force;
 };
 
 class FloatingTsid {
@@ -77,13 +87,13 @@ class FloatingTsid {
   // One control step at (q, v); dt advances the switching ramps. Returns τ* (n).
   const model::VectorX& compute(const model::VectorX& q, const model::VectorX& v, double dt);
   const model::VectorX& tau() const { return tau_; }
-  const Eigen::VectorXd& qdd() const { return qdd_; }
+  const DofVector& qdd() const { return qdd_; }
   const SufficiencyReport& sufficiency() const { return sufficiency_; }  // of the last support set
   QpStatus qp_status() const { return qp_status_; }
   int qp_iterations() const { return qp_iterations_; }
   // The forces at the corners of the support contacts from the last QP (3 per corner, robot on
   // environment, world axes), in contact order.
-  const Eigen::VectorXd& corner_forces() const { return lambda_; }
+  const CornerForces& corner_forces() const { return lambda_; }
   std::vector<Contact>& contacts() { return contacts_; }
   double damping = kDamping;  // of the task pseudoinverses; the projectors are undamped (§6.4.1)
 
@@ -95,13 +105,22 @@ class FloatingTsid {
   struct Ramp {
     enum class Kind { none, release, engage } kind = Kind::none;
     double t = 0, duration = 0;
-    Eigen::VectorXd f0;
+    ContactVector f0;
+  };
+  // A set of contact indices, without the heap.
+  struct Indices {
+    std::array<int, kMaxContacts> i{};
+    int n = 0;
+    void push(int k) { i[static_cast<std::size_t>(n++)] = k; }
+    const int* begin() const { return i.data(); }
+    const int* end() const { return i.data() + n; }
+    bool operator==(const Indices& o) const { return n == o.n && std::equal(begin(), end(), o.begin()); }
   };
   void update_contacts(const model::Model& m);
   // τ from b = M q̈* + h - J_fᵀ f* for the support rows `support` (indices of contacts); fills
   // each support's force. With `qp`, by the inequality QP.
-  void distribute(const std::vector<int>& support, const Eigen::VectorXd& b, bool qp, Eigen::VectorXd& tau);
-  bool solve_qp(const std::vector<int>& support, const Eigen::VectorXd& b, Eigen::VectorXd& tau);
+  void distribute(const Indices& support, const DofVector& b, bool qp, model::VectorX& tau);
+  bool solve_qp(const Indices& support, const DofVector& b, model::VectorX& tau);
 
   const model::Model& m_;
   model::Data d_;
@@ -112,10 +131,12 @@ class FloatingTsid {
   model::VectorX q_r_;
   double kp_ = 10, kd_ = 5;
   bool have_posture_ = false;
-  model::VectorX tau_;
-  Eigen::VectorXd qdd_, lambda_;
+  model::VectorX tau_, tau_s_;
+  DofVector qdd_;
+  CornerForces lambda_;
   SufficiencyReport sufficiency_;
-  std::vector<int> last_support_;
+  Indices last_support_;
+  bool have_last_support_ = false;
   using Qp = QpSolver<32, 128>;  // 8 corners x 3 forces; 6 + 40 + 46 constraints
   std::unique_ptr<Qp> qp_;       // made on the first QP step
   QpStatus qp_status_ = QpStatus::unused;

@@ -66,6 +66,30 @@ struct ForceLawConfig {
   double k_f = 0.5, k_i = 0.02;  // parallel: §4.3.2.2's force gains
   bool fixed_direction = false;  // parallel direction: normal (along -push_axis) or measured (f/|f|, §4.3.2.2)
 };
+// control.floating (robot.floating_base: true): chapter 6's FloatingTsid. Its contacts (supports
+// or force-controlled, §6.3); the base from the joints, with the `anchor` frame (a sole) held at
+// anchor_position in the world, level (leg odometry: estimation::AnchoredBase).
+struct ContactConfig {
+  std::string name, frame;
+  std::array<bool, 6> axes{};  // world axes [x y z rx ry rz]
+  bool support = true;         // mode: support, or force (f* from control.script, else 0)
+  std::vector<std::array<double, 3>> corners;  // a support's corners in its frame (the QP's friction cones)
+  double mu = 0.5;
+};
+struct FloatingConfig {
+  std::string anchor = "l_sole";
+  std::array<double, 3> anchor_position = {0, 0, 0};
+  std::vector<ContactConfig> contacts;
+  bool inequalities = false;  // FloatingTsid's QP (§6.5.1)
+};
+// control.script: references against time from the start of normal control, each through a
+// minimum-jerk filter (§5.6.2) of filter_s: a task's position `offset` from where it was latched
+// (on its linear axes), or a contact's force (on its axes; robot on the environment).
+struct ScriptStep {
+  double at_s = 0, filter_s = 1;
+  std::string task, contact;  // one of the two
+  std::vector<double> values;
+};
 struct SafetyConfig {
   double stale_ft_ms = 3, stale_board_ms = 50;
   SafeMode safe_mode = SafeMode::gravity_damping;
@@ -99,6 +123,8 @@ struct ControllerConfig {
   std::vector<TaskConfig> tasks;
   double posture_kp = 10, posture_kd = 5;
   ForceLawConfig force_law;
+  FloatingConfig floating;
+  std::vector<ScriptStep> script;
   SafetyConfig safety;
   DdsConfig dds;
   const TaskConfig* task(const std::string& name) const;

@@ -4,10 +4,48 @@
 // check of the controller beside the runs on our simulator (floating_experiments.hpp).
 #pragma once
 #include <string>
+#include <vector>
 
 #include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/control/trajectory.hpp"
 
 namespace skinwbc::sim {
+
+// Test 3's start: standing, the right arm out to the side with the hand where the wall will be.
+model::VectorX wall_push_posture(const model::Model& m, double leg_splay = 0);
+// Its MuJoCo scene for the floating twin at q0: a ground plane, a box under each sole, a 1 cm
+// sphere on the right hand ("hand") and a frictionless wall just touching it, at its right.
+std::string wall_push_scene(const model::Model& m, const std::string& twin_path, const model::VectorX& q0);
+// Test 3's references at t from the start (the same in direct mode, in control.script and in the
+// scorer of a vcan run): the hand's force on the wall (y, robot on the wall) through a 1 s
+// minimum-jerk filter, and the COM's xy offset from where it started through a 1.5 s one.
+struct WallPushReference {
+  explicit WallPushReference(double push_N = 20, double dt = 1e-3);
+  void step(double t);  // the references at t (call once per dt, t = 0, dt, 2 dt, ...)
+  double force() const { return fref_.x()[0]; }
+  Eigen::Vector2d com_offset() const { return cref_.x(); }
+  Eigen::Vector2d com_velocity() const { return cref_.v(); }
+  Eigen::Vector2d com_acceleration() const { return cref_.a(); }
+
+ private:
+  double push_N_;
+  control::MinJerkFilter<1> fref_;
+  control::MinJerkFilter<2> cref_;
+};
+
+// A vcan run of Test 3 scored from the simulator's truth as run_wall_push_mujoco scores itself:
+// rows every 10 ms, t from the start of control; the COM's error against its start plus the
+// reference offset, the force's from 1.5 s on.
+struct WallPushTruthRow {
+  double t;
+  model::Vector3 com;
+  double force;  // the hand's on the wall, y
+};
+struct WallPushScore {
+  double force_rmse_N = 0, com_rmse_mm = 0, final_force_N = 0;
+  int rows = 0;
+};
+WallPushScore score_wall_push(const std::vector<WallPushTruthRow>& rows, double push_N = 20, double dt = 1e-3);
 
 // Test 3 (§6.4.4) on MuJoCo: the right hand pushes push_N on a frictionless wall at its right
 // while the COM shifts 3 cm towards it and back. Metrics as run_wall_push's.

@@ -1,7 +1,9 @@
 // The simulated robot the HIL bench drives ([scenarios] §1): the MuJoCo plant in a scene, the
 // sensor physics written to the posix boards' shared-memory channel, and the ground truth to CSV.
 // Scenes: "empty" (the robot alone), "forearm-press" (a rigid bar pressed `press_depth` into the
-// right forearm's skin, 9 cm from the hand; the F/T site on r_upper_arm_ft).
+// right forearm's skin, 9 cm from the hand; the F/T site on r_upper_arm_ft), "forearm-rope" and
+// "forearm-bar" (forearm-force's objects), "wall-push" (the floating robot standing, its right hand
+// on a wall: chapter 6's Test 3; no sensor physics, the truth is the COM and the wall's force).
 #pragma once
 #include <fstream>
 #include <memory>
@@ -14,8 +16,8 @@
 namespace skinwbc::sim {
 
 struct SimRobotOptions {
-  std::string twin;                   // the fixed-base MJCF twin
-  std::string scene = "forearm-press";  // empty, forearm-press, forearm-rope, forearm-bar
+  std::string twin;                   // the MJCF twin (the floating one for wall-push)
+  std::string scene = "forearm-press";  // empty, forearm-press, forearm-rope, forearm-bar, wall-push
   double press_depth = 0.003;         // m
   double press_at = 0.5;              // s: the bar arrives then, at the forearm (after the skin baselines and the F/T tare)
   std::string sensors;                // shared-memory channel name; empty: none
@@ -49,7 +51,7 @@ class SimRobot {
   Vector3 p_ = Vector3::Zero(), f_ = Vector3::Zero();
   std::vector<std::uint16_t> raw_;
   int forearm_, hand_;
-  bool has_object_ = false, pressed_ = false;
+  bool has_object_ = false, pressed_ = false, wall_ = false;
 };
 
 // The scene's MJCF for the robot at q0.

@@ -1,0 +1,113 @@
+// control.script in the loop: each target (a task's position, a contact's force) follows a
+// minimum-jerk filter (§5.6.2) whose input steps at the script's times, from the start of normal
+// control. Built from the configuration; a cycle allocates nothing.
+#pragma once
+#include <algorithm>
+#include <vector>
+
+#include "skinwbc/control/floating_tsid.hpp"
+#include "skinwbc/control/tasks.hpp"
+#include "skinwbc/control/trajectory.hpp"
+#include "skinwbc/rt/config.hpp"
+
+namespace skinwbc::app {
+
+class Script {
+ public:
+  using Vec = control::MinJerkFilter<6>::Vec;
+  struct Target {
+    control::ComTask* com = nullptr;
+    control::FrameTask* frame = nullptr;
+    control::Contact* contact = nullptr;
+    std::array<bool, 3> axes{};  // a task's linear axes
+    std::array<int, 6> axis{};   // task: the linear axis of each value; contact: its own rows
+    int dim = 0;
+    control::MinJerkFilter<6> filter;
+    Vec origin = Vec::Zero(), input = Vec::Zero();
+  };
+  struct Step {
+    double at_s;
+    std::size_t target;
+    Vec value;  // a task's offset, a contact's force
+    bool done = false;
+  };
+
+  // `find_task`/`find_contact` turn names into the controller's objects.
+  template <class FindTask, class FindContact>
+  Script(const rt::ControllerConfig& c, double dt, FindTask find_task, FindContact find_contact) : dt_(dt) {
+    for (const auto& s : c.script) {
+      std::size_t k = 0;
+      while (k < targets_.size() && !(names_[k] == s.task + "\n" + s.contact)) ++k;
+      if (k == targets_.size()) {
+        Target t{.filter = control::MinJerkFilter<6>(s.filter_s, dt)};
+        if (!s.task.empty()) {
+          control::Task* task = find_task(s.task);
+          t.com = dynamic_cast<control::ComTask*>(task), t.frame = dynamic_cast<control::FrameTask*>(task);
+          for (int a = 0; a < 3; ++a) t.axes[static_cast<std::size_t>(a)] = c.task(s.task)->axes[static_cast<std::size_t>(a)];
+        } else {
+          t.contact = find_contact(s.contact);
+        }
+        targets_.push_back(t);
+        names_.push_back(s.task + "\n" + s.contact);
+      }
+      Step st{s.at_s, k, Vec::Zero()};
+      for (std::size_t i = 0; i < s.values.size(); ++i) st.value[static_cast<int>(i)] = s.values[i];
+      steps_.push_back(st);
+    }
+    std::stable_sort(steps_.begin(), steps_.end(), [](const Step& a, const Step& b) { return a.at_s < b.at_s; });
+  }
+  bool empty() const { return steps_.empty(); }
+
+  // At the start of normal control, after the tasks latched their references.
+  void start() {
+    t_ = 0;
+    for (auto& s : steps_) s.done = false;
+    for (auto& t : targets_) {
+      t.origin.setZero(), t.dim = 0;
+      if (t.contact) {
+        t.dim = t.contact->dim();
+        for (int i = 0; i < t.dim; ++i) t.axis[static_cast<std::size_t>(i)] = i;
+      } else {
+        const auto& axes = t.axes;
+        const model::Vector3 p = t.com ? t.com->p_r : t.frame->p_r;
+        for (int a = 0; a < 3; ++a)
+          if (axes[static_cast<std::size_t>(a)]) t.axis[static_cast<std::size_t>(t.dim)] = a, t.origin[t.dim++] = p[a];
+      }
+      t.input = t.origin;
+      t.filter.reset(t.origin);
+    }
+  }
+  // One cycle: the steps that are due, then every filter, into the references.
+  void update() {
+    for (auto& s : steps_)
+      if (!s.done && s.at_s <= t_ + 1e-9) {
+        Target& t = targets_[s.target];
+        t.input = t.contact ? s.value : Vec(t.origin + s.value);
+        s.done = true;
+      }
+    for (auto& t : targets_) {
+      t.filter.step(t.input);
+      if (t.contact) {
+        t.contact->f_desired = t.filter.x().head(t.dim);
+        continue;
+      }
+      model::Vector3& p = t.com ? t.com->p_r : t.frame->p_r;
+      model::Vector3& v = t.com ? t.com->v_r : t.frame->v_r;
+      model::Vector3& a = t.com ? t.com->a_r : t.frame->a_r;
+      for (int i = 0; i < t.dim; ++i) {
+        const int ax = t.axis[static_cast<std::size_t>(i)];
+        p[ax] = t.filter.x()[i], v[ax] = t.filter.v()[i], a[ax] = t.filter.a()[i];
+      }
+    }
+    t_ += dt_;
+  }
+  double time() const { return t_; }
+
+ private:
+  double dt_, t_ = 0;
+  std::vector<Target> targets_;
+  std::vector<std::string> names_;
+  std::vector<Step> steps_;
+};
+
+}  // namespace skinwbc::app

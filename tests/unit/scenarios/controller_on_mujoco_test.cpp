@@ -1,0 +1,90 @@
+// skinwbc-controller's cycle (app::ControlLoop) closed on MuJoCo without a bus: the joint states
+// go in as the motor boards' frames (their quantisation), the torque frames come out decoded, as
+// skinwbc-motor-sim applies them. wall-push (tests/hil/controller-wall-push.yaml): the base comes
+// from the joints only, and the run must score as direct mode's (run_wall_push_mujoco) does.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controller_loop.hpp"
+#include "skinwbc/model/urdf.hpp"
+#include "skinwbc/sim/floating_scenarios.hpp"
+#include "skinwbc/sim/mujoco_plant.hpp"
+
+using namespace skinwbc;
+
+namespace {
+// The motor boards' frames of cycle k at the plant's state (joints only).
+void feed(app::ControlLoop& loop, const model::VectorX& q, const model::VectorX& v, int nq0, int nv0, int nj, std::uint32_t k, std::int64_t t) {
+  auto& hub = loop.hub();
+  for (int b = 0; b < static_cast<int>(hub.motors().size()); ++b) {
+    proto::JointPosition p;
+    proto::JointVelocity w;
+    proto::JointTorque tq;
+    p.cycle = w.cycle = tq.cycle = static_cast<std::uint8_t>(k);
+    for (int j = 0; j < 3; ++j) {
+      const int i = 3 * b + j;
+      if (i >= nj) continue;
+      p.value[static_cast<std::size_t>(j)] = static_cast<std::int16_t>(std::lround(q[nq0 + i] / 1e-4));
+      w.value[static_cast<std::size_t>(j)] = static_cast<std::int16_t>(std::lround(v[nv0 + i] / 1e-3));
+      p.valid_mask = w.valid_mask = tq.valid_mask = static_cast<std::uint8_t>(p.valid_mask | (1u << j));
+    }
+    hub.on_frame(0, *proto::encode(p, hub.motor_address(b)), t);
+    hub.on_frame(0, *proto::encode(w, hub.motor_address(b)), t);
+    hub.on_frame(0, *proto::encode(tq, hub.motor_address(b)), t);
+  }
+}
+}  // namespace
+
+TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
+  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  model::UrdfOptions uo;
+  uo.floating_base = true;
+  const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
+  const int nj = m.nv - 6;
+  const model::VectorX q0 = sim::wall_push_posture(m);
+  sim::PlantOptions po;
+  po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
+  sim::MujocoPlant plant(sim::wall_push_scene(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", q0), m, po);
+  plant.reset(q0, model::VectorX::Zero(m.nv));
+  app::ControlLoop loop(cfg, m);
+  std::vector<sim::WallPushTruthRow> rows, est_rows;
+  model::Data d(m);
+  model::VectorX tau = model::VectorX::Zero(nj);
+  double worst_base = 0;
+  for (std::uint32_t k = 0; k < 9000; ++k) {
+    const std::int64_t t = static_cast<std::int64_t>(k) * 1'000'000;
+    feed(loop, plant.q(), plant.v(), 7, 6, nj, k, t);
+    loop.step(t);
+    ASSERT_EQ(loop.state(), rt::LoopState::normal) << "cycle " << k;
+    for (std::size_t b = 0; b < loop.frames().size(); ++b) {
+      const auto c = proto::decode<proto::TorqueCommand>(loop.frames()[b]);
+      ASSERT_TRUE(c);
+      for (int j = 0; j < 3; ++j)
+        if (3 * static_cast<int>(b) + j < nj) tau[3 * static_cast<int>(b) + j] = c->msg.torque[static_cast<std::size_t>(j)] * 1e-2;
+    }
+    worst_base = std::max(worst_base, (loop.q_model().head<3>() - plant.q().head<3>()).norm());
+    plant.step(tau), plant.step(tau);  // 2 x 0.5 ms
+    ASSERT_TRUE(plant.q().allFinite());
+    if ((k + 1) % 10 == 0) {
+      double f = 0;
+      for (const auto& c : plant.contacts("hand")) f -= c.force.y();
+      model::forward_kinematics(m, d, plant.q());
+      rows.push_back({(k + 1) * 1e-3, model::center_of_mass(m, d), f});
+      model::forward_kinematics(m, d, loop.q_model());  // the controller's own view
+      est_rows.push_back({k * 1e-3, model::center_of_mass(m, d), f});
+    }
+  }
+  const sim::WallPushScore s = sim::score_wall_push(rows);
+  const double est_com = sim::score_wall_push(est_rows).com_rmse_mm;
+  control::FloatingOptions o;
+  const auto direct = sim::run_wall_push_mujoco(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", o);
+  const double df = direct.metrics.at("force_rmse_N"), dc = direct.metrics.at("com_rmse_mm");
+  std::printf("controller on MuJoCo: force RMSE %.4f N, COM RMSE %.3f mm (its estimate's %.3f mm), final %.2f N, base error up to %.2f mm; direct %.4f N, %.3f mm\n",
+              s.force_rmse_N, s.com_rmse_mm, est_com, s.final_force_N, 1e3 * worst_base, df, dc);
+  EXPECT_LT(worst_base, 0.005);  // the soles sink and tilt in MuJoCo's soft ground: leg odometry's error
+  EXPECT_NEAR(s.final_force_N, -20, 0.5);  // the robot on the wall, -y
+  // docs/results.md: the tolerances of the joints-only controller against direct mode (true base).
+  EXPECT_LT(std::abs(s.force_rmse_N - df), 0.05);
+  EXPECT_LT(std::abs(s.com_rmse_mm - dc), 3.0);
+}
