@@ -15,7 +15,7 @@ L=$SKINWBC_BENCH_LOGS
 S=$SKINWBC_BIN/host/sim/skinwbc-scenario
 # Tolerances against direct mode (the true base there, leg odometry and the boards' quantisation
 # here: docs/results.md), and the nominal run's figures for the lossy one.
-TOL_F=0.05 TOL_C=3.0 NOMINAL_F=${NOMINAL_F:-0.034} NOMINAL_C=${NOMINAL_C:-2.5}
+TOL_F=0.05 TOL_C=3.0 NOMINAL_F=${NOMINAL_F:-0.032} NOMINAL_C=${NOMINAL_C:-2.47}
 fail=0
 check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
 alive() { for n in controller motor; do kill -0 "$(cat "$L/$n.pid")" 2>/dev/null || { echo "FAIL $n exited: $(tail -n 2 "$L/$n.log")"; exit 1; }; done; }

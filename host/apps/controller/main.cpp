@@ -150,12 +150,13 @@ int main(int argc, char** argv) {
     };
     rt::TaskReference ref;
     proto::CanFrame f;
+    std::array<proto::CanFrame, 16> out;  // a bus's torque frames
     while (!g_stop && (seconds <= 0 || rt::now_ns() - t0 < static_cast<std::int64_t>(seconds * 1e9))) {
       // Read: in lock step, SYNC then every motor board's complete answer for this very cycle (a
       // late answer to an earlier SYNC does not count), or rt.sync_timeout_ms.
       std::int64_t woke;
       if (lock_step) {  // paced at the rate too: a SYNC per period, never faster
-        woke = clock.wait(stats);
+        woke = clock.pace(stats);
         ++cycle;
         for (auto& b : buses) b->send(*proto::encode(proto::Sync{cycle}, proto::kHostAddress));
         const std::int64_t deadline = woke + sync_timeout_ns;
@@ -165,8 +166,11 @@ int main(int argc, char** argv) {
             ++sync_timeouts;
             break;
           }
+          // One bus: block until a frame or the deadline (a frame wakes the poll; in UML a short
+          // timeout costs a timer tick). Several: poll each briefly in turn.
+          const auto left_us = static_cast<int>(std::clamp<std::int64_t>((deadline - rt::now_ns()) / 1000, 1, 1'000'000));
           for (std::size_t b = 0; b < buses.size(); ++b) {
-            if (!buses[b]->wait(200)) continue;
+            if (!buses[b]->wait(buses.size() == 1 ? left_us : 200)) continue;
             while (buses[b]->receive(f)) hub.on_frame(static_cast<int>(b), f, sync_time());
           }
         }
@@ -186,7 +190,12 @@ int main(int argc, char** argv) {
       if (loop.law_started()) changes.push({loop.state(), loop.stale_mask(), (rt::now_ns() - t0) / 1e9, cycle ? cycle : static_cast<std::uint32_t>(stats.cycles)});
       if (loop.script_started()) changes.push({loop.state(), loop.stale_mask(), (rt::now_ns() - t0) / 1e9, cycle ? cycle : static_cast<std::uint32_t>(stats.cycles), true});
       // Write.
-      for (std::size_t i = 0; i < loop.frames().size(); ++i) buses[static_cast<std::size_t>(loop.bus_of(i))]->send(loop.frames()[i]);
+      for (std::size_t b = 0; b < buses.size(); ++b) {  // one system call per bus
+        int n = 0;
+        for (std::size_t i = 0; i < loop.frames().size() && n < static_cast<int>(out.size()); ++i)
+          if (loop.bus_of(i) == static_cast<int>(b)) out[static_cast<std::size_t>(n++)] = loop.frames()[i];
+        if (n) buses[b]->send_batch(out.data(), n);
+      }
       clock.done(stats, woke, read_done);
       if (dds_side && read_done - last_snapshot >= snapshot_ns) {
         last_snapshot = read_done;

@@ -148,6 +148,8 @@ int main(int argc, char** argv) {
       if (commands > 0) held = std::max(held, (sim.q() - q_first).tail(nj).cwiseAbs().maxCoeff());
       ++steps;
       status();
+      std::array<proto::CanFrame, 3 * 14> out;
+      int no = 0;
       for (std::size_t b = 0; b < nb; ++b) {
         proto::JointPosition p;
         proto::JointVelocity v;
@@ -164,10 +166,11 @@ int main(int argc, char** argv) {
         }
         p.fault = v.fault = t.fault = tripped[b];
         const auto addr = static_cast<std::uint8_t>(addresses[b]);
-        bus.send(*proto::encode(p, addr));
-        bus.send(*proto::encode(v, addr));
-        bus.send(*proto::encode(t, addr));
+        out[static_cast<std::size_t>(no++)] = *proto::encode(p, addr);
+        out[static_cast<std::size_t>(no++)] = *proto::encode(v, addr);
+        out[static_cast<std::size_t>(no++)] = *proto::encode(t, addr);
       }
+      bus.send_batch(out.data(), no);  // one system call
     };
     proto::CanFrame f;
     // Each turn: drain the bus first (a torque command waiting in the socket is not a silent host),

@@ -9,6 +9,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -127,6 +128,36 @@ bool CanBus::send(const proto::CanFrame& f) {
   }
   ++stats_.tx;
   return true;
+}
+
+int CanBus::send_batch(const proto::CanFrame* f, int n) {
+  n = std::min(n, Batch::kN);
+  canfd_frame c[Batch::kN];
+  iovec iov[Batch::kN];
+  mmsghdr msg[Batch::kN];
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    const bool fd = (f[i].flags & proto::kFlagFd) != 0;
+    if (fd && !fd_) continue;
+    c[k] = canfd_frame{};
+    c[k].can_id = f[i].id & CAN_SFF_MASK;
+    c[k].len = fd ? f[i].len : std::min<std::uint8_t>(f[i].len, 8);
+    std::memcpy(c[k].data, f[i].data.data(), c[k].len);
+    iov[k] = {&c[k], fd ? CANFD_MTU : CAN_MTU};
+    msg[k] = mmsghdr{};
+    msg[k].msg_hdr.msg_iov = &iov[k];
+    msg[k].msg_hdr.msg_iovlen = 1;
+    ++k;
+  }
+  int sent = 0;
+  while (sent < k) {
+    const int r = sendmmsg(sock_, msg + sent, static_cast<unsigned>(k - sent), MSG_DONTWAIT);
+    if (r <= 0) break;
+    sent += r;
+  }
+  stats_.tx += static_cast<std::uint64_t>(sent);
+  stats_.tx_full += static_cast<std::uint64_t>(n - sent);
+  return sent;
 }
 
 bool CanBus::wait(int timeout_us) {

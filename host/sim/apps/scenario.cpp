@@ -115,6 +115,15 @@ int main(int argc, char** argv) {
            << ", \"seconds\": " << rows.back().t << "}\n";
         if (!js) throw std::runtime_error(out + ": write failed");
         std::fprintf(stderr, "wrote %s/wall-push-hil.json\n", out.c_str());
+        // Fig. 6.5-6.6 style: the hand's force and the COM against their references.
+        PlotSeries f{"force (hil)", "#1f77b4", {}, {}}, fr{"reference", "#ff7f0e", {}, {}}, c{"COM y (hil)", "#1f77b4", {}, {}}, cr{"reference", "#ff7f0e", {}, {}};
+        for (const auto& t : r.trace) {
+          f.x.push_back(t[0]), f.y.push_back(t[1]), fr.x.push_back(t[0]), fr.y.push_back(t[2]);
+          c.x.push_back(t[0]), c.y.push_back(1e3 * t[3]), cr.x.push_back(t[0]), cr.y.push_back(1e3 * t[4]);
+        }
+        write_svg_plot(out + "/wall-push-hil-force.svg", "wall-push over vcan: the hand's force on the wall", "t (s)", "f_y (N)", {f, fr});
+        write_svg_plot(out + "/wall-push-hil-com.svg", "wall-push over vcan: the COM towards the wall", "t (s)", "COM y (mm)", {c, cr});
+        std::fprintf(stderr, "wrote %s/wall-push-hil-force.svg and wall-push-hil-com.svg\n", out.c_str());
       }
       return 0;
     }

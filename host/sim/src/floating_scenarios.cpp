@@ -54,6 +54,7 @@ WallPushScore score_wall_push(const std::vector<WallPushTruthRow>& rows, double 
     const int step = static_cast<int>(std::lround(r.t / dt));
     for (; k <= step; ++k) ref.step(k * dt);
     ec += (r.com.head<2>() - com0.head<2>() - ref.com_offset()).squaredNorm(), ++s.rows;
+    s.trace.push_back({r.t, r.force, ref.force(), r.com.y() - com0.y(), ref.com_offset().y()});
     if (r.t >= 1.5) ef += std::pow(r.force - ref.force(), 2), ++nf;
     s.final_force_N = r.force;
   }

@@ -135,6 +135,22 @@ TEST(PeriodicClock, CountsMissedPeriodsAndOverruns) {
   EXPECT_EQ(s.wakeup.count(), 50u);
 }
 
+// Lock step's pacing: never two cycles within a period, and no sleep once a period has passed.
+TEST(PeriodicClock, PaceNeverRunsFasterThanThePeriodAndDoesNotSleepWhenLate) {
+  LoopStats s;
+  PeriodicClock clock(1'000'000);  // 1 ms
+  const std::int64_t first = clock.pace(s);
+  std::int64_t last = first;
+  for (int k = 0; k < 20; ++k) last = clock.pace(s);
+  EXPECT_GE(last - first, 19'000'000);  // never faster than the period (on its grid)
+  const std::int64_t until = now_ns() + 5'000'000;  // a 5 ms cycle
+  while (now_ns() < until) {
+  }
+  const std::int64_t called = now_ns(), woke = clock.pace(s);
+  EXPECT_LT(woke - called, 1'000'000);  // at once, not at the next period boundary
+  EXPECT_GE(clock.pace(s) - woke, 1'000'000);  // and the next a period after it
+}
+
 TEST(RtThread, UnpermittedSettingsGiveWarningsNotFailures) {
   RtOptions o;
   o.priority = 1;  // permitted or not, the call returns

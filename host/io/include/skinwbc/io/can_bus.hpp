@@ -25,6 +25,8 @@ class CanBus {
 
   bool receive(proto::CanFrame& f);   // non-blocking
   bool send(const proto::CanFrame& f);
+  // Up to 64 frames in one system call (sendmmsg; UML pays per call). Returns how many went.
+  int send_batch(const proto::CanFrame* f, int n);
   bool wait(int timeout_us);          // true when readable
   // Kernel acceptance filter: frames whose id matches (id & mask) == (f.id & mask) for any entry.
   bool set_filters(const std::uint32_t* ids, const std::uint32_t* masks, int n);

@@ -50,6 +50,14 @@ class PeriodicClock {
     }
     return woke;
   }
+  // Lock step: at most one cycle a period, but no sleep once a period has passed since the last
+  // (a short sleep costs a whole timer tick in UML); then the next period starts now.
+  std::int64_t pace(LoopStats& s) {
+    const std::int64_t now = now_ns();
+    if (now < next_) return wait(s);
+    next_ = now + period_;
+    return now;
+  }
   // Records the compute time of a cycle that woke at `woke` and began computing at `start` (after
   // its read); an overrun is a cycle longer than the period.
   void done(LoopStats& s, std::int64_t woke, std::int64_t start = -1) {

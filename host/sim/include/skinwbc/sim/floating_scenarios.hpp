@@ -3,6 +3,7 @@
 // contacts are not the thesis's spring-dampers, and its dynamics are not ours: an independent
 // check of the controller beside the runs on our simulator (floating_experiments.hpp).
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,7 @@ struct WallPushTruthRow {
 struct WallPushScore {
   double force_rmse_N = 0, com_rmse_mm = 0, final_force_N = 0;
   int rows = 0;
+  std::vector<std::array<double, 5>> trace;  // t, force, its reference, COM y from the start, its reference
 };
 WallPushScore score_wall_push(const std::vector<WallPushTruthRow>& rows, double push_N = 20, double dt = 1e-3);
 
