@@ -1,12 +1,15 @@
-# make demo's controller: as controller-bench.yaml at 100 Hz (UML is slow), with the motor boards on
-# their own bus (vcan1), as iCub has one bus per body part; the skin and F/T boards stay on vcan0.
+# make demo's controller: scenario wall-push (chapter 6, Test 3) as tests/hil/controller-wall-push.yaml,
+# with the motor boards on their own bus (vcan1), as iCub has one bus per body part; the skin
+# boards that make demo flashes stay on vcan0.
 robot:
   urdf: ../../host/model/robots/humanoid23.urdf
+  floating_base: true
 rt:
-  rate_hz: 100
-  priority: 0
-  lock_memory: false
+  rate_hz: 1000
+  priority: 80
+  lock_memory: true
   mode: sync
+  sync_timeout_ms: 400
 buses:
   - interface: vcan1
     boards:
@@ -19,13 +22,35 @@ buses:
       - {address: 12, type: motor}
       - {address: 13, type: motor}
 control:
-  solver: tsid
-  posture: {kp: 100, kd: 20}
+  posture: {kp: 10, kd: 5}
   tasks:
-    - {name: r_hand, type: frame, frame: r_hand, priority: 2, axes: [x, y, z], kp: 100, kd: 20}
-    - {name: l_hand, type: frame, frame: l_hand, priority: 1, axes: [x, y, z], kp: 100, kd: 20}
+    - {name: com_xy, type: com, axes: [x, y], priority: 2, kp: 10, kd: 5}
+  floating:
+    anchor: l_sole
+    anchor_position: [0, 0.07, 0]
+    contacts:
+      - name: l_sole
+        frame: l_sole
+        axes: [x, y, z, rx, ry, rz]
+        mode: support
+        corners: [[0.1, 0.05, 0], [0.1, -0.05, 0], [-0.1, 0.05, 0], [-0.1, -0.05, 0]]
+        mu: 0.8
+      - name: r_sole
+        frame: r_sole
+        axes: [x, y, z, rx, ry, rz]
+        mode: support
+        corners: [[0.1, 0.05, 0], [0.1, -0.05, 0], [-0.1, 0.05, 0], [-0.1, -0.05, 0]]
+        mu: 0.8
+      - {name: r_hand, frame: r_hand, axes: [y], mode: force}
+  script:
+    - {at_s: 0.5, contact: r_hand, force: [-20], filter_s: 1.0}
+    - {at_s: 3.0, task: com_xy, offset: [0, -0.03], filter_s: 1.5}
+    - {at_s: 6.0, task: com_xy, offset: [0, 0], filter_s: 1.5}
 safety:
-  stale_board_ms: 200   # wall time; UML runs the lock step at ~100 Hz, with pauses
+  stale_board_ms: 1000
   safe_mode: gravity_damping
-  torque_limit: 60
+  torque_limit: 100
   torque_rate_limit: 20000
+dds:
+  domain: 0
+  rate_hz: 20

@@ -60,6 +60,7 @@ else
 fi
 if [ -n "${SKINWBC_RESULTS:-}" ]; then
   mkdir -p "$SKINWBC_RESULTS" && cp "$L/results/wall-push-hil.json" "$SKINWBC_RESULTS/wall-push-hil${fault:+-$fault}.json" &&
-    cp "$L/truth-scored.csv" "$SKINWBC_RESULTS/wall-push-hil${fault:+-$fault}-truth.csv" && echo "wrote $SKINWBC_RESULTS/wall-push-hil${fault:+-$fault}.json"
+    cp "$L/truth-scored.csv" "$SKINWBC_RESULTS/wall-push-hil${fault:+-$fault}-truth.csv" &&
+    for k in force com; do cp "$L/results/wall-push-hil-$k.svg" "$SKINWBC_RESULTS/wall-push-hil${fault:+-$fault}-$k.svg"; done && echo "wrote $SKINWBC_RESULTS/wall-push-hil${fault:+-$fault}.json"
 fi
 exit $fail

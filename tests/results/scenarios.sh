@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # make results: the scenarios in direct mode, MuJoCo as the robot:
 # build/results/forearm-force.{json,csv,svg} (§4.3.2) and build/results/wall-push-mujoco.json (§6.4.4);
-# then forearm-force over vcan (the hil tests, about 5 min): build/results/forearm-force-hil.json.
+# then forearm-force and wall-push over vcan (the hil tests, about 8 min): build/results/forearm-force-hil.json,
+# build/results/wall-push-hil.json (+ -truth.csv, -force.svg, -com.svg).
 set -euo pipefail
 build=${1:?usage: scenarios.sh BUILD_DIR OUT_DIR}
 out=${2:?usage: scenarios.sh BUILD_DIR OUT_DIR}
@@ -15,6 +16,12 @@ if command -v linux.uml > /dev/null; then
   [ -f "$hil" ] || { echo "scenarios.sh: the hil runs wrote no forearm-force-hil.json" >&2; exit 1; }
   [ "$(cd "$(dirname "$hil")" && pwd)" = "$(cd "$out" && pwd)" ] || cp "$hil" "$out/"
   echo "wrote $out/forearm-force-hil.json: $(cat "$out/forearm-force-hil.json")"
+  echo "wall-push over vcan (about 2.5 min) ..."
+  ctest --test-dir "$build" -R '^hil_scenario_wall_push$' --output-on-failure | grep -E 'wall-push over|Passed|Failed|wrote' || true
+  wp="$build/../results/wall-push-hil.json"
+  [ -f "$wp" ] || { echo "scenarios.sh: the hil run wrote no wall-push-hil.json" >&2; exit 1; }
+  [ "$(cd "$(dirname "$wp")" && pwd)" = "$(cd "$out" && pwd)" ] || cp "$build/../results"/wall-push-hil* "$out/"
+  echo "wrote $out/wall-push-hil.json: $(cat "$out/wall-push-hil.json")"
 else
   echo "scenarios.sh: linux.uml not found: forearm-force-hil.json not made (toolchain/install-deps installs it)" >&2
 fi
