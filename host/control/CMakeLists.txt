@@ -16,4 +16,5 @@ install(TARGETS skinwbc-table-5-3)
 add_executable(skinwbc-floating-tests apps/floating.cpp)
 target_link_libraries(skinwbc-floating-tests PRIVATE skinwbc_control CLI11::CLI11)
 target_compile_definitions(skinwbc-floating-tests PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+target_include_directories(skinwbc-floating-tests PRIVATE ${PROJECT_SOURCE_DIR}/host/sim/include)  # svg_plot.hpp
 install(TARGETS skinwbc-floating-tests)

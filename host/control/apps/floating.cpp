@@ -1,6 +1,8 @@
 // skinwbc-floating-tests: the thesis's chapter 6 tests (balance, squat, wall-push, switch-support)
 // on the floating-base 23-DoF humanoid; prints each beside the thesis and writes
-// OUT/NAME.json and OUT/NAME.csv (the COM and force traces every 10 ms).
+// OUT/NAME.json and OUT/NAME.csv (the COM and force traces every 10 ms), and plots in the style of
+// Fig. 6.2-6.7: OUT/NAME-com.svg (the COM against its reference) and, where a force is controlled,
+// OUT/NAME-force.svg.
 #include <CLI/CLI.hpp>
 
 #include "percentile.hpp"
@@ -10,6 +12,7 @@
 
 #include "skinwbc/control/floating_experiments.hpp"
 #include "skinwbc/model/urdf.hpp"
+#include "skinwbc/sim/svg_plot.hpp"  // header only: our SVG writer
 
 using namespace skinwbc;
 using namespace skinwbc::control;
@@ -29,7 +32,19 @@ void write(const std::string& dir, const std::string& name, const std::map<std::
     cs << '\n';
   }
   if (!js || !cs) throw std::runtime_error(dir + "/" + name + ": write failed");
-  std::fprintf(stderr, "wrote %s/%s.json (.csv)\n", dir.c_str(), name.c_str());
+  // The COM along the test's axis (the squat's z, the others' y), and the force where there is one.
+  const std::size_t axis = name == "squat" ? 3 : 2;
+  const char* label = name == "squat" ? "COM z (mm)" : "COM y (mm)";
+  sim::PlotSeries c{"COM", "#1f77b4", {}, {}}, cr{"reference", "#ff7f0e", {}, {}}, f{"force", "#1f77b4", {}, {}}, fr{"reference", "#ff7f0e", {}, {}};
+  for (const auto& row : r.trace) {
+    c.x.push_back(row[0]), c.y.push_back(1e3 * row[axis]), cr.x.push_back(row[0]), cr.y.push_back(1e3 * row[axis + 3]);
+    f.x.push_back(row[0]), f.y.push_back(row[7]), fr.x.push_back(row[0]), fr.y.push_back(row[8]);
+  }
+  sim::write_svg_plot(dir + "/" + name + "-com.svg", name + ": the COM and its reference", "t (s)", label, {c, cr});
+  if (name == "wall-push" || name == "switch-support")
+    sim::write_svg_plot(dir + "/" + name + "-force.svg", name + (name == "wall-push" ? ": the hand's force on the wall" : ": the right sole's normal force"), "t (s)",
+                        "f (N)", {f, fr});
+  std::fprintf(stderr, "wrote %s/%s.json (.csv, -com.svg%s)\n", dir.c_str(), name.c_str(), name == "wall-push" || name == "switch-support" ? ", -force.svg" : "");
 }
 void print(const char* name, const std::map<std::string, double>& metrics, const char* thesis, const FloatingResult& r) {
   std::printf("%-15s", name);
