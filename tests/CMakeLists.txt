@@ -74,7 +74,7 @@ target_link_libraries(test_controller_loop PRIVATE skinwbc_control skinwbc_estim
 target_include_directories(test_controller_loop PRIVATE ${PROJECT_SOURCE_DIR}/host/apps/controller)
 target_compile_definitions(test_controller_loop PRIVATE SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil")
 # Every shipped controller configuration passes --check (the model, the boards, the taxel files).
-foreach(c controller-bench controller-ft-bench controller-full controller-demo controller-wall-push)
+foreach(c controller-bench controller-ft-bench controller-full controller-demo controller-wall-push controller-forearm-force-parallel)
   add_test(NAME config_check_${c} COMMAND skinwbc-controller ${CMAKE_CURRENT_SOURCE_DIR}/hil/${c}.yaml --check)
   set_tests_properties(config_check_${c} PROPERTIES LABELS runtime PASS_REGULAR_EXPRESSION ": ok \\(")
 endforeach()

@@ -93,6 +93,11 @@ if(LINUX_UML)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 300 --start "${mujoco_motor} --scene forearm-rope"
                    --start ${sensor_ft} --start ${sensor_skin} --start "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-forearm-force.yaml"
                    -- ${s}/scenario-forearm-force.sh skin 3 feedforward skin-reset)
+  # Parallel control (4.10) with the skin on the bar, f_d along the contact normal (10 s of the law).
+  add_test(NAME hil_scenario_forearm_force_parallel
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${mujoco_motor} --scene forearm-bar"
+                   --start ${sensor_ft} --start ${sensor_skin} --start "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-forearm-force-parallel.yaml"
+                   -- ${s}/scenario-forearm-force.sh skin 10 parallel-normal)
   # Scenario wall-push (chapter 6, Test 3): the floating robot on MuJoCo's ground, FloatingTsid over
   # CAN; and with 5 % of the frames the motor boards receive lost (SYNCs too: a short SYNC timeout).
   set(wall_motor "motor=${B}/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco --scene wall-push --motor-cutoff-hz 0 --truth \$SKINWBC_BENCH_LOGS/truth.csv")
@@ -104,11 +109,11 @@ if(LINUX_UML)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${wall_motor} --drop 0.05" --start "${wall_controller} --sync-timeout-ms 20"
                    -- ${s}/scenario-wall-push.sh 9 lossy)
   set_tests_properties(hil_sim_forearm_press hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
-                       hil_scenario_forearm_force_skin_reset hil_scenario_wall_push hil_scenario_wall_push_lossy PROPERTIES
+                       hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy PROPERTIES
                        LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE
                        ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_RESULTS=${PROJECT_BINARY_DIR}/../results")
   set_tests_properties(hil_scenario_forearm_force_no_skin PROPERTIES DEPENDS hil_scenario_forearm_force_skin)
-  set_tests_properties(hil_scenario_wall_push hil_scenario_wall_push_lossy PROPERTIES TIMEOUT 450)
+  set_tests_properties(hil_scenario_wall_push hil_scenario_wall_push_lossy hil_scenario_forearm_force_parallel PROPERTIES TIMEOUT 450)
   set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode hil_controller_dds_lock_step
                        hil_controller_dds_free_running PROPERTIES LABELS "runtime;hil" TIMEOUT 200
                        RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")

@@ -48,10 +48,14 @@ mkdir -p "$L/results"
 # The skin run comes first (ctest order): it drops an earlier pair's files.
 results=${SKINWBC_RESULTS:-}
 [ -n "$fault" ] && results=  # a fault run's figures are not the scenario's
-[ -n "$results" ] && [ "$run" = skin ] && rm -f "$results"/forearm-force-hil*.json
+# The parallel law's run writes forearm-force-hil-parallel-RUN.json beside the feedforward pair.
+[ "$law" = parallel ] && [ -n "$results" ] && { mkdir -p "$results"; }
+[ -n "$results" ] && [ "$run" = skin ] && [ "$law" = feedforward ] && rm -f "$results"/forearm-force-hil.json "$results"/forearm-force-hil-skin.json "$results"/forearm-force-hil-no_skin.json
 # The truth up to the end only (the run goes on while this is scored).
 awk -F, -v e="$end" 'NR == 1 || $1 <= e' "$L/truth.csv" > "$L/truth-scored.csv"
-[ -n "$results" ] && mkdir -p "$results" && cp "$L/truth.csv" "$results/forearm-force-hil-$run-truth.csv"
+tag=$run
+[ "$law" = parallel ] && tag=parallel-$run
+[ -n "$results" ] && mkdir -p "$results" && cp "$L/truth.csv" "$results/forearm-force-hil-$tag-truth.csv"
 "$S" score-forearm-force "${extra[@]}" --law "$law" --score "$run=$L/truth-scored.csv@$cycle" --out "$L/results" | tee "$L/hil.txt"
 "$S" forearm-force "${extra[@]}" --duration "$seconds" --only "$direct_run" | tee "$L/direct.txt"
 read -r hf hp <<< "$(awk -v r="$run" '$1 == r { print $2, $3 }' "$L/hil.txt")"
@@ -68,7 +72,11 @@ check "hil position error within 2x the thesis's ($hp <= 2 x $tp cm)" "awk -v a=
 # Agreement with direct mode: the boards' quantisation, their skin physics and the lock step's
 # start differ from direct mode's, so within 0.5 N and 0.5 cm (docs/scenarios.md).
 check "hil agrees with direct mode (force within 0.5 N)" "awk -v a='$hf' -v b='$df' 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 0.5) }'"
-check "hil agrees with direct mode (position within 0.5 cm)" "awk -v a='$hp' -v b='$dp' 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 0.5) }'"
+# Parallel: the position within 1 cm (docs/results.md: the F/T path's lag and the boards' skin
+# physics move the end-effector's error more than the force's).
+tol_p=0.5
+[ "$law" = parallel ] && tol_p=1.0
+check "hil agrees with direct mode (position within $tol_p cm)" "awk -v a='$hp' -v b='$dp' -v t='$tol_p' 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'"
 if [ "$fault" = skin-reset ]; then
   check "the skin board was reset mid-run" "[ -n '$reset_done' ]"
   sleep 1
@@ -77,7 +85,9 @@ if [ "$fault" = skin-reset ]; then
   check "the force error stays within 2x of the nominal run's ($hf <= 2 x 0.099 N)" "awk -v a='$hf' 'BEGIN { exit !(a <= 0.198) }'"
   exit $fail
 fi
-if [ -n "$results" ]; then
+if [ -n "$results" ] && [ "$law" = parallel ]; then
+  cp "$L/results/forearm-force-hil.json" "$results/forearm-force-hil-$tag.json" && echo "wrote $results/forearm-force-hil-$tag.json"
+elif [ -n "$results" ]; then
   R=$results
   mkdir -p "$R" && cp "$L/results/forearm-force-hil.json" "$R/forearm-force-hil-$run.json" && echo "wrote $R/forearm-force-hil-$run.json"
   # Both runs done: forearm-force-hil.json, shaped as direct mode's forearm-force.json.

@@ -1,0 +1,46 @@
+# Scenario forearm-force (§4.3.2) over vcan, parallel control (4.10) with the skin, on scene
+# forearm-bar: as controller-forearm-force.yaml, with f_d along the contact normal
+# (docs/results.md: the measured direction is unstable with the F/T path's 20 Hz lag).
+robot:
+  urdf: ../../host/model/robots/humanoid23.urdf
+rt:
+  rate_hz: 1000
+  priority: 80
+  lock_memory: true
+  mode: sync
+  sync_timeout_ms: 400  # MuJoCo in UML: tens of ms a step at worst
+buses:
+  - interface: vcan0
+    boards:
+      - {address: 2, type: skin}
+      - {address: 5, type: ft}
+      - {address: 6, type: motor}
+      - {address: 7, type: motor}
+      - {address: 8, type: motor}
+      - {address: 9, type: motor}
+      - {address: 10, type: motor}
+      - {address: 11, type: motor}
+      - {address: 12, type: motor}
+      - {address: 13, type: motor}
+ft_sensors:
+  - {name: r_arm, frame: r_upper_arm_ft, bus: vcan0, address: 5}
+skin:
+  - {name: r_forearm, frame: r_forearm, taxels: r_forearm.taxels, bus: vcan0, addresses: [2], threshold: 10}
+control:
+  solver: tsid          # holds the posture until the F/T sensor is tared
+  posture: {kp: 100, kd: 20}
+  force_law:
+    law: parallel       # §4.3.2.2: 3 N, the end-effector 5 cm back and forth
+    direction: normal   # f_d along the contact normal: the adaptive direction does not stand the F/T path's 20 Hz lag
+    contact: skin
+    skin: r_forearm
+    ft: r_arm
+safety:
+  stale_ft_ms: 1000     # wall time: in UML lock step a busy guest stalls a cycle for up to ~1 s
+  stale_board_ms: 1000
+  safe_mode: gravity_damping
+  torque_limit: 60
+  torque_rate_limit: 20000
+dds:
+  domain: 0
+  rate_hz: 50
