@@ -16,32 +16,19 @@ run=${1:?RUN: skin or no_skin} seconds=${2:-5} law=${3:-feedforward} fault=${4:-
 direct_run=$run extra=()
 [ "$law" = feedforward ] && direct_run=feedforward_$run
 [ "$law" = parallel-normal ] && law=parallel extra=(--fixed-direction)  # control.force_law.direction: normal
-L=$SKINWBC_BENCH_LOGS
+source "$(dirname "$0")/scenario-common.sh"
 S=$SKINWBC_BIN/host/sim/skinwbc-scenario
-fail=0
-check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
-alive() { for n in controller motor; do kill -0 "$(cat "$L/$n.pid")" 2>/dev/null || { echo "FAIL $n exited: $(tail -n 2 "$L/$n.log")"; exit 1; }; done; }
-for _ in $(seq 120); do grep -q 'force law started' "$L/controller.log" && break; alive; sleep 0.5; done
-check "the controller's force law took over (F/T tared)" "grep -q 'force law started' '$L/controller.log'"
-cycle=$(grep -o 'force law started at cycle [0-9]*' "$L/controller.log" | head -n 1 | awk '{print $NF}')
-[ -n "$cycle" ] || { tail -n 5 "$L/controller.log"; exit 1; }
-# Until the truth covers SECONDS of the law (lock step: the plant's time is the controller's).
-end=$(awk -v c="$cycle" -v s="$seconds" 'BEGIN { printf "%.3f", c * 1e-3 + s }')
-last=0 reset_at=$(awk -v c="$cycle" 'BEGIN { printf "%.3f", c * 1e-3 + 1 }') reset_done=
-for i in $(seq 900); do
-  last=$(tail -n 1 "$L/truth.csv" 2>/dev/null | cut -d, -f1)
+started "force law" "$seconds"
+reset_at=$(awk -v c="$cycle" 'BEGIN { printf "%.3f", c * 1e-3 + 1 }') reset_done=
+each_turn() {  # the fault: the skin board killed 1 s into the law and started again
   if [ "$fault" = skin-reset ] && [ -z "$reset_done" ] && awk -v t="${last:-0}" -v e="$reset_at" 'BEGIN { exit !(t >= e) }'; then
     kill -9 "$(cat "$L/skin.pid")"
     "$SKINWBC_BIN/boards/posix/skinwbc-skin-board" --address 2 --serial 100 --triangles 0x007F --sensors /skinwbc-sensors --lock-step > "$L/skin2.log" 2>&1 &
     reset_done=$last
     echo "fault: the skin board killed and started again at simulated ${last} s"
   fi
-  awk -v t="${last:-0}" -v e="$end" 'BEGIN { exit !(t >= e) }' && break
-  alive
-  [ $((i % 20)) -eq 0 ] && echo "progress: simulated ${last:-0} of $end s; $(tail -n 1 "$L/motor.log")"
-  sleep 0.5
-done
-check "the run covered ${seconds} s of the law (simulated up to ${last} s)" "awk -v t='${last:-0}' -v e='$end' 'BEGIN { exit !(t >= e) }'"
+}
+simulate_until "$end"
 grep -E 'controller: (state|force law)' "$L/controller.log"
 tail -n 2 "$L/motor.log"
 mkdir -p "$L/results"

@@ -11,29 +11,13 @@
 set -uo pipefail
 : "${SKINWBC_BENCH_LOGS:?}" "${SKINWBC_BIN:?}"
 seconds=${1:-9} fault=${2:-}
-L=$SKINWBC_BENCH_LOGS
+source "$(dirname "$0")/scenario-common.sh"
 S=$SKINWBC_BIN/host/sim/skinwbc-scenario
 # Tolerances against direct mode (the true base there, leg odometry and the boards' quantisation
 # here: docs/results.md), and the nominal run's figures for the lossy one.
 TOL_F=0.05 TOL_C=3.0 NOMINAL_F=${NOMINAL_F:-0.032} NOMINAL_C=${NOMINAL_C:-2.47}
-fail=0
-check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
-alive() { for n in controller motor; do kill -0 "$(cat "$L/$n.pid")" 2>/dev/null || { echo "FAIL $n exited: $(tail -n 2 "$L/$n.log")"; exit 1; }; done; }
-for _ in $(seq 120); do grep -q 'script started' "$L/controller.log" && break; alive; sleep 0.5; done
-check "the controller's script started (normal control)" "grep -q 'script started' '$L/controller.log'"
-cycle=$(grep -o 'script started at cycle [0-9]*' "$L/controller.log" | head -n 1 | awk '{print $NF}')
-[ -n "$cycle" ] || { tail -n 5 "$L/controller.log"; exit 1; }
-# Until the truth covers SECONDS of the script (lock step: the plant's time is the SYNC count).
-end=$(awk -v c="$cycle" -v s="$seconds" 'BEGIN { printf "%.3f", c * 1e-3 + s }')
-last=0
-for i in $(seq 1200); do
-  last=$(tail -n 1 "$L/truth.csv" 2>/dev/null | cut -d, -f1)
-  awk -v t="${last:-0}" -v e="$end" 'BEGIN { exit !(t >= e) }' && break
-  alive
-  [ $((i % 20)) -eq 0 ] && echo "progress: simulated ${last:-0} of $end s; $(tail -n 1 "$L/motor.log")"
-  sleep 0.5
-done
-check "the run covered ${seconds} s of the script (simulated up to ${last} s)" "awk -v t='${last:-0}' -v e='$end' 'BEGIN { exit !(t >= e) }'"
+started script "$seconds"
+simulate_until "$end"
 grep -E 'controller: (state|script)' "$L/controller.log"
 grep 'sync-timeouts' "$L/controller.log" | tail -n 1
 tail -n 1 "$L/motor.log"
