@@ -108,12 +108,18 @@ if(LINUX_UML)
   add_test(NAME hil_scenario_wall_push_lossy
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${wall_motor} --drop 0.05" --start "${wall_controller} --sync-timeout-ms 20"
                    -- ${s}/scenario-wall-push.sh 9 lossy)
+  # The simulator as the lock step's clock (SYNC master), the controller following its SYNCs.
+  add_test(NAME hil_scenario_wall_push_sim_master
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${wall_motor} --sync-master" --start "${wall_controller} --mode follow"
+                   -- ${s}/scenario-wall-push.sh 9 sim-master)
   set_tests_properties(hil_sim_forearm_press hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
-                       hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy PROPERTIES
+                       hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy
+                       hil_scenario_wall_push_sim_master PROPERTIES
                        LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE
                        ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_RESULTS=${PROJECT_BINARY_DIR}/../results")
   set_tests_properties(hil_scenario_forearm_force_no_skin PROPERTIES DEPENDS hil_scenario_forearm_force_skin)
-  set_tests_properties(hil_scenario_wall_push hil_scenario_wall_push_lossy hil_scenario_forearm_force_parallel PROPERTIES TIMEOUT 450)
+  set_tests_properties(hil_scenario_wall_push hil_scenario_wall_push_lossy hil_scenario_wall_push_sim_master hil_scenario_forearm_force_parallel
+                       PROPERTIES TIMEOUT 450)
   set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode hil_controller_dds_lock_step
                        hil_controller_dds_free_running PROPERTIES LABELS "runtime;hil" TIMEOUT 200
                        RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")

@@ -19,9 +19,10 @@ for k in 1 2 3 4 5; do $B/host/apps/boards/skinwbc-boards discover --expect 2,3 
 cat "$L/discover.txt"
 $B/host/apps/candump/skinwbc-candump --can vcan0 --seconds 2 --throttle-ms 1000 --stats | tail -n 6
 echo "== scenario wall-push over vcan1: the right hand pushes 20 N on a wall, the COM shifts 3 cm towards it and back ($seconds s simulated)"
+# The simulator is the lock step's clock (SYNC master); the controller follows its SYNCs.
 $B/host/apps/motor_sim/skinwbc-motor-sim --can vcan1 --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco --scene wall-push \
-  --motor-cutoff-hz 0 --truth "$L/truth.csv" > "$L/motor.log" 2>&1 & motor=$!
-$B/host/apps/controller/skinwbc-controller "$here/controller-demo.yaml" > "$L/controller.log" 2>&1 & controller=$!
+  --motor-cutoff-hz 0 --truth "$L/truth.csv" --sync-master > "$L/motor.log" 2>&1 & motor=$!
+$B/host/apps/controller/skinwbc-controller "$here/controller-demo.yaml" --mode follow > "$L/controller.log" 2>&1 & controller=$!
 stop() { kill "$controller" "$motor" 2>/dev/null; wait "$controller" "$motor" 2>/dev/null; }
 trap stop EXIT
 for _ in $(seq 60); do grep -q 'script started' "$L/controller.log" && break; sleep 0.5; done

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The bench demo (make demo): in User-Mode Linux, two blank skin boards (the posix bootloader) on
 # vcan0 get the skin firmware flashed over CAN, then stream their taxels; on vcan1 the simulated
-# robot (MuJoCo, floating base, 8 motor boards) and the host controller run scenario wall-push
-# (chapter 6, Test 3) in lock step, with the live monitor; then the results table beside direct
+# robot (MuJoCo, floating base, 8 motor boards, the SYNC master) and the host controller run scenario
+# wall-push (chapter 6, Test 3) in lock step, with the live monitor; then the results table beside direct
 # mode and the thesis, and where the plots are (build/results/demo/). About 2.5 min.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -17,7 +17,7 @@ mkdir -p "$out"
 echo "== skinwbc bench demo: booting User-Mode Linux with vcan0 and vcan1 (about 2 s)"
 echo "   vcan0: skin boards 2 and 3, blank (bootloader only): flashed with the skin firmware over CAN"
 echo "   vcan1: the robot (23-DoF humanoid on MuJoCo's ground, floating base) as motor boards 6-13,"
-echo "          skinwbc-controller (FloatingTsid, the SYNC master, everything on DDS)"
+echo "          the simulator the lock step's clock (SYNC master); skinwbc-controller (FloatingTsid, following it, everything on DDS)"
 boot="$B/boards/posix/skinwbc-posix-boot --board-type skin"
 S=$root/boards/posix/stimuli
 SKINWBC_BIN=$B SKINWBC_DEMO_OUT=$out "$here/skinwbc-bench" --vcans 2 --timeout 280 \

@@ -4,9 +4,10 @@
 # with control.script in lock step (tests/hil/controller-wall-push.yaml). Scored from the
 # simulator's truth as direct mode scores itself (skinwbc-scenario score-wall-push), then compared
 # with direct mode over the same time.
-# Usage (inside the bench): scenario-wall-push.sh SECONDS [lossy]. lossy: the motor boards lose 5 %
-# of the frames they receive (skinwbc-motor-sim --drop 0.05: torque commands and SYNCs); the robot
-# must stay up and the force error within 2x of the nominal run's.
+# Usage (inside the bench): scenario-wall-push.sh SECONDS [lossy|sim-master]. lossy: the motor
+# boards lose 5 % of the frames they receive (skinwbc-motor-sim --drop 0.05: torque commands and
+# SYNCs); the robot must stay up and the force error within 2x of the nominal run's. sim-master:
+# the simulator is the clock (--sync-master, the controller --mode follow); as nominal.
 # Writes $SKINWBC_RESULTS/wall-push-hil[-lossy].json if set.
 set -uo pipefail
 : "${SKINWBC_BENCH_LOGS:?}" "${SKINWBC_BIN:?}"
@@ -33,6 +34,9 @@ read -r df dc <<< "$(awk '{ for (i = 1; i <= NF; ++i) { if ($i == "force" && $(i
 hf=${hf%,} hc=${hc%,} df=${df%,} dc=${dc%,} ff=${ff%,}
 echo "wall-push${fault:+ ($fault)} over ${seconds} s: hil force RMSE ${hf} N, COM RMSE ${hc} mm, final force ${ff} N; direct ${df} N, ${dc} mm"
 check "the hand pushes the wall ($ff N along y at the end, -20 N asked)" "awk -v f='$ff' 'BEGIN { exit !(f < -18 && f > -22) }'"
+if [ "$fault" = sim-master ]; then
+  check "the simulator was the SYNC master" "grep -q 'the SYNC master' '$L/motor.log' && grep -q 'following the SYNC master' '$L/controller.log'"
+fi
 if [ "$fault" = lossy ]; then
   # Nominal over vcan: 2x its force error (docs/results.md) and the COM within 2x too.
   check "with 5 % of the frames lost, the force error stays within 2x of nominal ($hf <= 2 x $NOMINAL_F N)" "awk -v a='$hf' -v n='$NOMINAL_F' 'BEGIN { exit !(a <= 2 * n) }'"

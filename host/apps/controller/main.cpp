@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", seconds, "stop after this long (0: until SIGINT/SIGTERM)")->check(CLI::NonNegativeNumber);
   std::string mode;
   double rate_hz = 0;
-  app.add_option("--mode", mode, "override rt.mode: periodic or sync (lock step, the SYNC master)")->check(CLI::IsMember({"periodic", "sync"}));
+  app.add_option("--mode", mode, "override rt.mode: periodic, sync (lock step, the SYNC master) or follow (lock step on the simulator's SYNC)")
+      ->check(CLI::IsMember({"periodic", "sync", "follow"}));
   app.add_option("--rate-hz", rate_hz, "override rt.rate_hz")->check(CLI::Range(1.0, 10000.0));
   double sync_timeout_ms = 0;
   app.add_option("--sync-timeout-ms", sync_timeout_ms, "override rt.sync_timeout_ms (lock step)")->check(CLI::Range(0.1, 10000.0));
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, [](int) { g_stop = 1; });
   try {
     rt::ControllerConfig cfg = rt::load_config(path);
-    if (!mode.empty()) cfg.rt.mode = mode == "sync" ? rt::LoopMode::sync : rt::LoopMode::periodic;
+    if (!mode.empty()) cfg.rt.mode = mode == "sync" ? rt::LoopMode::sync : mode == "follow" ? rt::LoopMode::follow : rt::LoopMode::periodic;
     if (rate_hz > 0) cfg.rt.rate_hz = rate_hz;
     if (sync_timeout_ms > 0) cfg.rt.sync_timeout_ms = sync_timeout_ms;
     model::UrdfOptions uo;
@@ -78,6 +79,8 @@ int main(int argc, char** argv) {
       // Kernel acceptance filters: only frames whose source is one of this bus's boards.
       std::vector<std::uint32_t> ids, masks;
       for (const auto& bd : b.boards) ids.push_back(proto::make_id(proto::MsgClass{}, bd.address, 0)), masks.push_back(0x0F0);
+      // Following: the master's SYNCs too (the host side's, as a SYNC always is).
+      if (cfg.rt.mode == rt::LoopMode::follow) ids.push_back(proto::make_id(proto::MsgClass::sync, proto::kHostAddress, 0)), masks.push_back(0x7F0);
       if (!buses.back()->set_filters(ids.data(), masks.data(), static_cast<int>(ids.size())))
         std::fprintf(stderr, "controller: warning: %s: acceptance filters refused; filtering in software\n", b.interface.c_str());
     }
@@ -85,7 +88,8 @@ int main(int argc, char** argv) {
     ro.priority = cfg.rt.priority, ro.cpu = cfg.rt.cpu, ro.lock_memory = cfg.rt.lock_memory;
     ro.period_ns = static_cast<std::int64_t>(1e9 / cfg.rt.rate_hz);
     for (const auto& w : rt::configure_current_thread(ro)) std::fprintf(stderr, "controller: warning: %s\n", w.c_str());
-    const bool lock_step = cfg.rt.mode == rt::LoopMode::sync;
+    const bool follow = cfg.rt.mode == rt::LoopMode::follow;
+    const bool lock_step = cfg.rt.mode == rt::LoopMode::sync || follow;
     rt::LoopStats stats;
     rt::PeriodicClock clock(ro.period_ns);
     std::uint32_t cycle = 0;
@@ -97,7 +101,7 @@ int main(int argc, char** argv) {
     auto sync_time = [&] { return t0 + static_cast<std::int64_t>(cycle) * ro.period_ns; };
     std::int64_t last_status = t0;
     std::printf("controller: %d DoF, %zu tasks, %s at %.0f Hz, %s\n", m.nv, cfg.tasks.size(), (loop.controller().floating ? "FloatingTsid" : loop.controller().solver->name()), cfg.rt.rate_hz,
-                lock_step ? "lock step (SYNC master)" : "periodic");
+                follow ? "lock step (following the SYNC master)" : lock_step ? "lock step (SYNC master)" : "periodic");
     std::fflush(stdout);
     // The side thread: prints state changes and the status, and runs the DDS side (publishes the
     // loop's snapshots, validates references). The loop never waits for it.
@@ -155,10 +159,23 @@ int main(int argc, char** argv) {
       // Read: in lock step, SYNC then every motor board's complete answer for this very cycle (a
       // late answer to an earlier SYNC does not count), or rt.sync_timeout_ms.
       std::int64_t woke;
+      if (follow) {  // the master's next SYNC (its cycle number), frames before it taken in as they come
+        bool synced = false;
+        while (!synced && !g_stop && (seconds <= 0 || rt::now_ns() - t0 < static_cast<std::int64_t>(seconds * 1e9)))
+          for (std::size_t b = 0; b < buses.size(); ++b) {
+            if (!buses[b]->wait(buses.size() == 1 ? 100'000 : 200)) continue;
+            while (buses[b]->receive(f))
+              if (const auto s = proto::decode<proto::Sync>(f)) cycle = s->msg.cycle, synced = true;
+              else hub.on_frame(static_cast<int>(b), f, sync_time());
+          }
+        if (!synced) break;
+      }
       if (lock_step) {  // paced at the rate too: a SYNC per period, never faster
-        woke = clock.pace(stats);
-        ++cycle;
-        for (auto& b : buses) b->send(*proto::encode(proto::Sync{cycle}, proto::kHostAddress));
+        woke = follow ? rt::now_ns() : clock.pace(stats);
+        if (!follow) {
+          ++cycle;
+          for (auto& b : buses) b->send(*proto::encode(proto::Sync{cycle}, proto::kHostAddress));
+        }
         const std::int64_t deadline = woke + sync_timeout_ns;
         for (;;) {
           if (hub.motors_complete(static_cast<std::uint8_t>(cycle))) break;

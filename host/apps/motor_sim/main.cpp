@@ -5,7 +5,8 @@
 // Joint states go out after every SYNC (lock step) or at --free-run-hz. A board whose commands
 // stop for --watchdog-ms zeroes its torques and flags a fault until commands return.
 // --scene wall-push: the floating robot (its joints on the boards; the base is the plant's).
-// In lock step, time is the SYNC count: after a lost SYNC the plant steps twice. --drop loses
+// In lock step, time is the SYNC count: after a lost SYNC the plant steps twice. With
+// --sync-master the simulator is the clock (the controller follows: rt.mode follow). --drop loses
 // received frames at random (the fault scenarios).
 #include <CLI/CLI.hpp>
 #include <csignal>
@@ -73,12 +74,18 @@ int main(int argc, char** argv) {
   app.add_option("--ft-board", so.ft_board, "mujoco: the upper-arm F/T board's address")->check(CLI::Range(1, 14));
   app.add_option("--truth", so.truth, "mujoco: write the true forearm contact to this CSV every 10 ms");
   app.add_option("--motor-cutoff-hz", so.plant.motor_cutoff_hz, "mujoco: the motors' first-order low-pass (§4.3.1; 0: ideal)")->capture_default_str();
+  bool sync_master = false;
+  double master_hz = 1000, master_timeout_ms = 400;
+  app.add_flag("--sync-master", sync_master, "be the lock step's clock: send SYNC, step, wait for every board's command (the controller follows: rt.mode follow)");
+  app.add_option("--rate-hz", master_hz, "--sync-master: at most this many cycles a second")->capture_default_str()->check(CLI::Range(1.0, 10000.0));
+  app.add_option("--sync-timeout-ms", master_timeout_ms, "--sync-master: how long a cycle waits for the commands")->capture_default_str()->check(CLI::Range(1.0, 10000.0));
   double drop = 0;
   app.add_option("--drop", drop, "lose this fraction of received frames at random (torque commands and SYNCs)")->capture_default_str()->check(CLI::Range(0.0, 0.5));
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });
   try {
+    if (sync_master && free_hz > 0) throw std::runtime_error("--sync-master and --free-run-hz: one clock or the other");
     const bool floating = so.scene == "wall-push";
     if (floating && plant != "mujoco") throw std::runtime_error("--scene wall-push needs --plant mujoco");
     if (floating && !app.count("--twin")) so.twin = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23_floating.xml";
@@ -141,13 +148,15 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       last_status = now;
     };
-    auto step_and_send = [&](std::uint32_t cyc) {
+    auto advance = [&] {
       check_watchdog();
       status();
       sim.advance(tau, 1e-3);
       if (commands > 0) held = std::max(held, (sim.q() - q_first).tail(nj).cwiseAbs().maxCoeff());
       ++steps;
       status();
+    };
+    auto send_states = [&](std::uint32_t cyc) {
       std::array<proto::CanFrame, 3 * 14> out;
       int no = 0;
       for (std::size_t b = 0; b < nb; ++b) {
@@ -172,12 +181,14 @@ int main(int argc, char** argv) {
       }
       bus.send_batch(out.data(), no);  // one system call
     };
+    auto step_and_send = [&](std::uint32_t cyc) {
+      advance();
+      send_states(cyc);
+    };
     proto::CanFrame f;
-    // Each turn: drain the bus first (a torque command waiting in the socket is not a silent host),
-    // then the watchdog, then the free-running step when it is due.
-    while (!g_stop) {
-      const bool readable = bus.wait(free_hz > 0 ? 500 : 1000);
-      while (readable && bus.receive(f)) {
+    // Torque commands in (and, as a follower, SYNCs); --drop loses some first.
+    auto drain = [&](auto on_sync) {
+      while (bus.receive(f)) {
         if (drop > 0 && lose(rng)) {
           ++dropped;
           continue;
@@ -193,16 +204,58 @@ int main(int argc, char** argv) {
                 if (commands++ == 0) q_first = sim.q();
               }
           } else if constexpr (std::is_same_v<M, proto::Sync>) {
-            if (free_hz <= 0) {
-              // SYNCs lost since the last: the plant keeps time with the SYNC count (a few at most).
-              const std::uint32_t gap = last_sync && d.msg.cycle > last_sync ? d.msg.cycle - last_sync : 1;
-              for (std::uint32_t k = 1; k < gap && k < 10; ++k) sim.advance(tau, 1e-3), ++steps, ++catch_up;
-              last_sync = d.msg.cycle;
-              step_and_send(d.msg.cycle);
-            }
+            on_sync(d.msg.cycle);
           }
         });
       }
+    };
+    if (sync_master) {
+      // The clock: SYNC k, a step under the last commands, the states of cycle k; then every
+      // board's command (newer than the SYNC) or the timeout. Until the first command, SYNC 1 again
+      // every 100 ms without a step (the controller is not up yet: the robot must not fall first).
+      rt::PeriodicClock clock(static_cast<std::int64_t>(1e9 / master_hz));
+      rt::LoopStats ls;
+      std::uint32_t k = 1;
+      std::uint64_t timeouts = 0;
+      bool running = false;
+      std::fprintf(stderr, "motor-sim: the SYNC master at up to %.0f Hz, waiting up to %.0f ms for the commands\n", master_hz, master_timeout_ms);
+      while (!g_stop) {
+        clock.pace(ls);
+        bus.send(*proto::encode(proto::Sync{k}, proto::kHostAddress));  // the host side's clock
+        if (running) advance();
+        send_states(k);
+        const std::int64_t sent = rt::now_ns(), deadline = sent + static_cast<std::int64_t>((running ? master_timeout_ms : 100) * 1e6);
+        bool all = false;
+        while (!g_stop) {
+          all = true;
+          for (std::size_t b = 0; b < nb; ++b) all = all && last_cmd[b] != rt::kNever && last_cmd[b] >= sent;
+          const std::int64_t now = rt::now_ns();
+          if (all || now >= deadline) break;
+          if (bus.wait(static_cast<int>(std::min<std::int64_t>((deadline - now) / 1000 + 1, 100'000)))) drain([](std::uint32_t) {});
+        }
+        check_watchdog();
+        status();
+        if (all) running = true;
+        if (running) ++k;
+        if (running && !all) ++timeouts;
+      }
+      std::printf("motor-sim: %llu steps, %llu commands, %llu cycles without every command in time\n", static_cast<unsigned long long>(steps),
+                  static_cast<unsigned long long>(commands), static_cast<unsigned long long>(timeouts));
+      return 0;
+    }
+    // Each turn: drain the bus first (a torque command waiting in the socket is not a silent host),
+    // then the watchdog, then the free-running step when it is due.
+    while (!g_stop) {
+      const bool readable = bus.wait(free_hz > 0 ? 500 : 1000);
+      if (readable)
+        drain([&](std::uint32_t cyc) {
+          if (free_hz > 0) return;
+          // SYNCs lost since the last: the plant keeps time with the SYNC count (a few at most).
+          const std::uint32_t gap = last_sync && cyc > last_sync ? cyc - last_sync : 1;
+          for (std::uint32_t k = 1; k < gap && k < 10; ++k) sim.advance(tau, 1e-3), ++steps, ++catch_up;
+          last_sync = cyc;
+          step_and_send(cyc);
+        });
       check_watchdog();
       const std::int64_t now = rt::now_ns();
       if (free_hz > 0 && now >= next_free) {

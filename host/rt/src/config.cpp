@@ -133,7 +133,7 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
     if (rt["cpu"]) c.rt.cpu = p.integer(rt["cpu"], "rt.cpu", -1, 1023);
     if (rt["lock_memory"]) c.rt.lock_memory = p.scalar<bool>(rt["lock_memory"], "rt.lock_memory");
     if (rt["sync_timeout_ms"]) c.rt.sync_timeout_ms = p.number(rt["sync_timeout_ms"], "rt.sync_timeout_ms", 0.1, 10000);
-    if (rt["mode"]) c.rt.mode = p.choice<LoopMode>(rt["mode"], "rt.mode", {{"periodic", LoopMode::periodic}, {"sync", LoopMode::sync}});
+    if (rt["mode"]) c.rt.mode = p.choice<LoopMode>(rt["mode"], "rt.mode", {{"periodic", LoopMode::periodic}, {"sync", LoopMode::sync}, {"follow", LoopMode::follow}});
   }
 
   const YAML::Node buses = root["buses"];

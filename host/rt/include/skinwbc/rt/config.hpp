@@ -19,7 +19,7 @@ struct ConfigError : std::runtime_error {
 };
 
 enum class BoardKind { skin, ft, motor };
-enum class LoopMode { periodic, sync };
+enum class LoopMode { periodic, sync, follow };  // follow: lock step on an outside SYNC master (the simulator)
 enum class SafeMode { gravity_damping, zero_torque };
 enum class SolverKind { tsid, uf, wbcf };
 enum class TaskKind { frame, com, force_rigid, force_soft };
