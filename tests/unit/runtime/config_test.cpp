@@ -100,7 +100,7 @@ TEST(Config, ErrorsNameTheLineAndTheKey) {
       {"rate_hz: 1000", "rate_hz: 0", "c.yaml:4: rt.rate_hz: must be in [1, 10000], got 0"},
       {"rate_hz: 1000", "rate_hz: fast", "c.yaml:4: rt.rate_hz: not a valid number"},
       {"  priority: 80", "  priorty: 80", "c.yaml:5: rt.priorty: unknown key"},
-      {"mode: sync", "mode: lockstep", "c.yaml:6: rt.mode: must be one of periodic, sync, got 'lockstep'"},
+      {"mode: sync", "mode: lockstep", "c.yaml:6: rt.mode: must be one of periodic, sync, follow, got 'lockstep'"},
       {"{address: 3, type: skin}", "{address: 2, type: skin}", "c.yaml:11: buses[0].boards[1].address: two boards at address 2"},
       {"{address: 9, type: motor}", "{address: 15, type: motor}", "c.yaml:13: buses[0].boards[3].address: must be in [1, 14], got 15"},
       {"{address: 9, type: motor}", "{address: 9, type: servo}", "buses[0].boards[3].type: must be one of skin, ft, motor"},
