@@ -56,7 +56,6 @@ class Script {
     }
     std::stable_sort(steps_.begin(), steps_.end(), [](const Step& a, const Step& b) { return a.at_s < b.at_s; });
   }
-  bool empty() const { return steps_.empty(); }
 
   // At the start of normal control, after the tasks latched their references.
   void start() {
@@ -101,7 +100,6 @@ class Script {
     }
     t_ += dt_;
   }
-  double time() const { return t_; }
 
  private:
   double dt_, t_ = 0;

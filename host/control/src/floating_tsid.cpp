@@ -311,9 +311,9 @@ void FloatingTsid::distribute(const Indices& support, const DofVector& b, bool q
     Jc.middleRows(r, c.dim()) = c.J;
     r += c.dim();
   }
-  if (!have_last_support_ || !(support == last_support_)) {  // allocates: once per support set
+  if (!(support == last_support_)) {  // allocates: once per support set
     sufficiency_ = sufficiently_constrained(MatrixXd(Jc), n_);
-    last_support_ = support, have_last_support_ = true;
+    last_support_ = support;
   }
   qp_status_ = QpStatus::unused;
   if (qp) {

@@ -135,8 +135,7 @@ class FloatingTsid {
   DofVector qdd_;
   CornerForces lambda_;
   SufficiencyReport sufficiency_;
-  Indices last_support_;
-  bool have_last_support_ = false;
+  Indices last_support_{{}, -1};  // none yet: n = -1 matches no set
   using Qp = QpSolver<32, 128>;  // 8 corners x 3 forces; 6 + 40 + 46 constraints
   std::unique_ptr<Qp> qp_;       // made on the first QP step
   QpStatus qp_status_ = QpStatus::unused;
