@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
         app, can, clock, wd, lo,
         [&](fw::FtApp& a, fw::FtApp::Out& out, std::uint32_t now) {
           const auto raw = stim.strain_raw(now / 1000);
-          const bool sim = shm && shm->read(a.address(), sr);
+          // Lock step: now is SYNC cycle x 1 ms, and the physics read are that of the cycle before.
+          const bool sim = shm && (o.lock_step ? shm->read_for_sync(a.address(), now / 1000, sr) : shm->read(a.address(), sr));
           std::uint16_t r[6];
           for (int j = 0; j < 6; ++j)
             r[j] = shm ? (sim ? sr.strain[static_cast<std::size_t>(j)] : posix::Stimulus::kStrainRest) : raw[static_cast<std::size_t>(j)];

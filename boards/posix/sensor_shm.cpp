@@ -64,7 +64,12 @@ ShmSensors::~ShmSensors() {
 
 bool ShmSensors::read(int address, simshm::Reading& out) const {
   if (address < 0 || address >= simshm::kSlots) return false;
-  return simshm::read(map_->slot[static_cast<std::size_t>(address)], out);
+  return simshm::read_latest(map_->slot[static_cast<std::size_t>(address)], out);
+}
+
+bool ShmSensors::read_for_sync(int address, std::uint32_t sync_cycle, simshm::Reading& out) const {
+  if (address < 0 || address >= simshm::kSlots) return false;
+  return simshm::read_cycle(map_->slot[static_cast<std::size_t>(address)], sync_cycle - 1u, out) || read(address, out);
 }
 
 }  // namespace skinwbc::posix

@@ -17,6 +17,9 @@ class ShmSensors {
   ShmSensors& operator=(const ShmSensors&) = delete;
   // This address's latest reading; false until the simulator has written one.
   bool read(int address, simshm::Reading& out) const;
+  // Lock step: the reading for SYNC `sync_cycle`, that of cycle sync_cycle - 1 (the latest when the
+  // simulator did not write that one: it missed a SYNC, or runs free).
+  bool read_for_sync(int address, std::uint32_t sync_cycle, simshm::Reading& out) const;
 
  private:
   const simshm::Layout* map_ = nullptr;

@@ -42,8 +42,9 @@ int main(int argc, char** argv) {
     const std::uint32_t end_us = o.seconds > 0 ? static_cast<std::uint32_t>(o.seconds * 1e6) : 0;
     fw::SkinApp::Readings r{};
     simshm::Reading sr;
+    // Lock step: t_ms is the SYNC cycle (1 ms each), and the physics read are that of the cycle before.
     auto read = [&](std::uint32_t t_ms) {
-      const bool sim = shm && shm->read(app.address(), sr);  // until the simulator writes: resting values
+      const bool sim = shm && (o.lock_step ? shm->read_for_sync(app.address(), t_ms, sr) : shm->read(app.address(), sr));  // until the simulator writes: resting values
       for (int t = 0; t < 16; ++t) {
         r[static_cast<std::size_t>(t)].connected = r[static_cast<std::size_t>(t)].acked = true;
         for (int i = 0; i < 12; ++i)

@@ -157,7 +157,8 @@ int main(int argc, char** argv) {
     std::array<proto::CanFrame, 16> out;  // a bus's torque frames
     while (!g_stop && (seconds <= 0 || rt::now_ns() - t0 < static_cast<std::int64_t>(seconds * 1e9))) {
       // Read: in lock step, SYNC then every motor board's complete answer for this very cycle (a
-      // late answer to an earlier SYNC does not count), or rt.sync_timeout_ms.
+      // late answer to an earlier SYNC does not count) and every regular sensor's, or
+      // rt.sync_timeout_ms: each cycle then sees the same inputs however UML schedules the boards.
       std::int64_t woke;
       if (follow) {  // the master's next SYNC (its cycle number), frames before it taken in as they come
         bool synced = false;
@@ -178,7 +179,7 @@ int main(int argc, char** argv) {
         }
         const std::int64_t deadline = woke + sync_timeout_ns;
         for (;;) {
-          if (hub.motors_complete(static_cast<std::uint8_t>(cycle))) break;
+          if (hub.motors_complete(static_cast<std::uint8_t>(cycle)) && hub.sensors_answered(sync_time(), ro.period_ns)) break;
           if (rt::now_ns() > deadline) {
             ++sync_timeouts;
             break;

@@ -36,7 +36,8 @@ class Plant {
     if (mujoco) robot_ = std::make_unique<sim::SimRobot>(m, q, *mujoco);
     else ours_.reset(q, model::VectorX::Zero(m.nv));
   }
-  void advance(const model::VectorX& tau, double) { robot_ ? robot_->step(tau) : ours_.advance(tau, 1e-3); }
+  // 1 ms; the sensor readings of the step carry `sync_cycle` (0: the step count).
+  void advance(const model::VectorX& tau, std::uint32_t sync_cycle) { robot_ ? robot_->step(tau, sync_cycle) : ours_.advance(tau, 1e-3); }
   const model::VectorX& q() const { return robot_ ? robot_->q() : ours_.q(); }
   const model::VectorX& v() const { return robot_ ? robot_->v() : ours_.v(); }
   double time() const { return robot_ ? robot_->time() : ours_.time(); }
@@ -148,10 +149,10 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       last_status = now;
     };
-    auto advance = [&] {
+    auto advance = [&](std::uint32_t cyc) {
       check_watchdog();
       status();
-      sim.advance(tau, 1e-3);
+      sim.advance(tau, cyc);
       if (commands > 0) held = std::max(held, (sim.q() - q_first).tail(nj).cwiseAbs().maxCoeff());
       ++steps;
       status();
@@ -182,7 +183,7 @@ int main(int argc, char** argv) {
       bus.send_batch(out.data(), no);  // one system call
     };
     auto step_and_send = [&](std::uint32_t cyc) {
-      advance();
+      advance(cyc);
       send_states(cyc);
     };
     proto::CanFrame f;
@@ -222,7 +223,7 @@ int main(int argc, char** argv) {
       while (!g_stop) {
         clock.pace(ls);
         bus.send(*proto::encode(proto::Sync{k}, proto::kHostAddress));  // the host side's clock
-        if (running) advance();
+        if (running) advance(k);
         send_states(k);
         const std::int64_t sent = rt::now_ns(), deadline = sent + static_cast<std::int64_t>((running ? master_timeout_ms : 100) * 1e6);
         bool all = false;
@@ -252,7 +253,7 @@ int main(int argc, char** argv) {
           if (free_hz > 0) return;
           // SYNCs lost since the last: the plant keeps time with the SYNC count (a few at most).
           const std::uint32_t gap = last_sync && cyc > last_sync ? cyc - last_sync : 1;
-          for (std::uint32_t k = 1; k < gap && k < 10; ++k) sim.advance(tau, 1e-3), ++steps, ++catch_up;
+          for (std::uint32_t k = 1; k < gap && k < 10; ++k) sim.advance(tau, last_sync + k), ++steps, ++catch_up;
           last_sync = cyc;
           step_and_send(cyc);
         });

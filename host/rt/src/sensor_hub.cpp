@@ -21,6 +21,7 @@ SensorHub::SensorHub(const ControllerConfig& c) : routes_(c.buses.size() * 16) {
     for (std::size_t k = 0; k < c.skin[p].addresses.size(); ++k) {
       route(bus_index(c.skin[p].bus), c.skin[p].addresses[k]) = {Route::skin, static_cast<int>(p), static_cast<int>(k)};
       skin_asm_.emplace_back();
+      skin_sample_.emplace_back();
     }
     Skin s;
     s.taxels.assign(c.skin[p].addresses.size() * proto::kTrianglesPerBoard * proto::kTaxelsPerTriangle, 0);
@@ -61,6 +62,7 @@ void SensorHub::on_frame(int bus, const proto::CanFrame& f, std::int64_t t_ns) {
       auto& ft = ft_[static_cast<std::size_t>(r.index)];
       const auto& fs = ft_scale_[static_cast<std::size_t>(r.index)];
       for (int i = 0; i < 6; ++i) ft.wrench[i] = s.q15[static_cast<std::size_t>(i)] / 32768.0 * fs[static_cast<std::size_t>(i)];
+      ft.prev_t_ns = ft.t_ns;
       ft.t_ns = t_ns;
       ft.samples = a.samples();
       ft.lost = a.lost();
@@ -69,8 +71,15 @@ void SensorHub::on_frame(int bus, const proto::CanFrame& f, std::int64_t t_ns) {
       if (r.kind != Route::skin) return;
       used = true;
       proto::SkinTriangleSample s;
-      auto& a = skin_asm_[static_cast<std::size_t>(skin_asm_base_[static_cast<std::size_t>(r.index)] + r.slot)];
+      const auto flat = static_cast<std::size_t>(skin_asm_base_[static_cast<std::size_t>(r.index)] + r.slot);
+      auto& a = skin_asm_[flat];
       if (!a.push(d.msg, s)) return;
+      auto& ss = skin_sample_[flat];
+      if (ss.count == 0 || s.seq != ss.seq) {  // a new sample: the one before is whole
+        if (ss.count) ss.last_count = ss.count;
+        ss.seq = s.seq, ss.count = 0;
+      }
+      if (++ss.count == ss.last_count) ss.prev_done_ns = ss.done_ns, ss.done_ns = t_ns;
       auto& patch = skin_[static_cast<std::size_t>(r.index)];
       const std::size_t base = (static_cast<std::size_t>(r.slot) * proto::kTrianglesPerBoard + s.triangle) * proto::kTaxelsPerTriangle;
       for (std::size_t k = 0; k < proto::kTaxelsPerTriangle; ++k) patch.taxels[base + k] = s.taxel[k];
@@ -103,6 +112,17 @@ void SensorHub::on_frame(int bus, const proto::CanFrame& f, std::int64_t t_ns) {
 bool SensorHub::motors_complete(std::uint8_t cycle) const {
   for (const auto& mo : motor_)
     if (!mo.complete || mo.complete_cycle != cycle) return false;
+  return true;
+}
+
+bool SensorHub::sensors_answered(std::int64_t stamp, std::int64_t period_ns) const {
+  for (const auto& ft : ft_)
+    if (ft.t_ns == stamp - period_ns && ft.prev_t_ns == stamp - 2 * period_ns) return false;
+  for (const auto& ss : skin_sample_) {
+    if (ss.prev_done_ns == kNever) continue;
+    const std::int64_t spacing = ss.done_ns - ss.prev_done_ns;
+    if (spacing > 0 && ss.done_ns + spacing == stamp) return false;
+  }
   return true;
 }
 

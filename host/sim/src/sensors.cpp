@@ -72,7 +72,7 @@ SensorWriter::~SensorWriter() {
 
 void SensorWriter::write(int address, const simshm::Reading& r) {
   if (address < 0 || address >= simshm::kSlots) throw std::invalid_argument("SensorWriter: address out of range");
-  simshm::write(map_->slot[static_cast<std::size_t>(address)], r);
+  simshm::write(map_->slot[static_cast<std::size_t>(address)][r.cycle & 1u], r);
 }
 
 }  // namespace skinwbc::sim

@@ -69,7 +69,7 @@ SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptio
   }
 }
 
-void SimRobot::step(const VectorX& tau) {
+void SimRobot::step(const VectorX& tau, std::uint32_t sync_cycle) {
   if (has_object_ && !pressed_ && plant_.time() >= o_.press_at) {  // the bar arrives where the forearm is now
     model::forward_kinematics(m_, d_, plant_.q());
     const model::SE3 X = model::frame_placement(m_, d_, forearm_);
@@ -106,7 +106,7 @@ void SimRobot::step(const VectorX& tau) {
   if (fn > 0) p_ /= fn;
   if (writer_) {
     simshm::Reading r;
-    r.cycle = cycle_;
+    r.cycle = sync_cycle ? sync_cycle : cycle_;
     r.skin.fill(20000);
     if (o_.skin_board >= 0) {
       skin_.sample(local, plant_.time(), raw_);

@@ -106,6 +106,60 @@ TEST(SensorHub, LockStepWaitsForEveryMotorsCompleteSetOfTheCycle) {
   EXPECT_FALSE(hub.motors_complete(8));
 }
 
+// The lock step also waits for the sensors that answer every SYNC (an F/T board at 1 kHz) and
+// for a skin board's sample when its spacing says one is due; one that misses its turn, or runs
+// at another rate, is not waited for. Stamps are the cycles' times (period 1000 here).
+TEST(SensorHub, LockStepWaitsForTheRegularSensorsOfTheCycle) {
+  SensorHub hub(config());
+  constexpr std::int64_t P = 1000;
+  auto ft_sample = [&](std::uint8_t seq, std::int64_t stamp) {
+    proto::FtForce f;
+    proto::FtTorque t;
+    f.seq = t.seq = seq;
+    hub.on_frame(0, frame(f, 5), stamp);
+    hub.on_frame(0, frame(t, 5), stamp);
+  };
+  EXPECT_TRUE(hub.sensors_answered(1 * P, P));  // nothing has come: nothing to wait for
+  ft_sample(1, 1 * P);
+  EXPECT_TRUE(hub.sensors_answered(2 * P, P));  // one sample is not yet a rate
+  ft_sample(2, 2 * P);
+  EXPECT_FALSE(hub.sensors_answered(3 * P, P));  // answered cycles 1 and 2: its answer to 3 is awaited
+  ft_sample(3, 3 * P);
+  EXPECT_TRUE(hub.sensors_answered(3 * P, P));
+  EXPECT_FALSE(hub.sensors_answered(4 * P, P));
+  EXPECT_TRUE(hub.sensors_answered(5 * P, P));  // it missed cycle 4: not waited for at 5
+  ft_sample(4, 6 * P);
+  EXPECT_TRUE(hub.sensors_answered(7 * P, P));  // answered 6 only
+  // A skin board with two triangles, a sample every 20 cycles (stamped 10, 30, 50).
+  auto skin_sample = [&](std::uint8_t seq, std::int64_t stamp, int triangles) {
+    for (int tr = 0; tr < triangles; ++tr) {
+      proto::SkinTaxelsLo lo;
+      proto::SkinTaxelsHi hi;
+      lo.triangle = hi.triangle = static_cast<std::uint8_t>(tr);
+      lo.seq = hi.seq = seq;
+      hub.on_frame(0, frame(lo, 2), stamp);
+      hub.on_frame(0, frame(hi, 2), stamp);
+    }
+  };
+  skin_sample(1, 10 * P, 2);
+  skin_sample(2, 30 * P, 2);  // whole once as many triangles came as of sample 1
+  EXPECT_TRUE(hub.sensors_answered(50 * P, P));  // one whole sample: no spacing yet
+  skin_sample(3, 50 * P, 2);  // spacing 20: the next is due at 70
+  EXPECT_TRUE(hub.sensors_answered(69 * P, P));
+  EXPECT_FALSE(hub.sensors_answered(70 * P, P));
+  skin_sample(4, 70 * P, 1);
+  EXPECT_FALSE(hub.sensors_answered(70 * P, P)) << "one of its two triangles is not the sample";
+  proto::SkinTaxelsLo lo;
+  proto::SkinTaxelsHi hi;
+  lo.triangle = hi.triangle = 1;
+  lo.seq = hi.seq = 4;
+  hub.on_frame(0, frame(lo, 2), 70 * P);
+  hub.on_frame(0, frame(hi, 2), 70 * P);
+  EXPECT_TRUE(hub.sensors_answered(70 * P, P));
+  EXPECT_FALSE(hub.sensors_answered(90 * P, P));
+  EXPECT_TRUE(hub.sensors_answered(91 * P, P));  // it missed 90: not waited for
+}
+
 TEST(SensorHub, SkinTrianglesLandInTheirPatch) {
   SensorHub hub(config());
   proto::SkinTaxelsLo lo;

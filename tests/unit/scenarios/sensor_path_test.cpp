@@ -46,6 +46,37 @@ TEST(SensorChannel, TheBoardsReadWhatTheSimulatorWrote) {
   EXPECT_THROW(w.write(16, in), std::invalid_argument);
 }
 
+// Lock step: a board answering SYNC k reads the physics of cycle k - 1, even once the simulator
+// has written k (two slots by parity); the latest when k - 1 is not there.
+TEST(SensorChannel, ABoardInLockStepReadsTheCycleBeforeItsSync) {
+  sim::SensorWriter w(channel_name());
+  posix::ShmSensors r(channel_name());
+  simshm::Reading in, out;
+  EXPECT_FALSE(r.read_for_sync(5, 11, out));
+  for (std::uint32_t c : {10u, 11u}) {
+    in.cycle = c;
+    in.strain.fill(static_cast<std::uint16_t>(c));
+    w.write(5, in);
+  }
+  ASSERT_TRUE(r.read_for_sync(5, 11, out));
+  EXPECT_EQ(out.cycle, 10u);
+  EXPECT_EQ(out.strain[0], 10u);
+  ASSERT_TRUE(r.read_for_sync(5, 12, out));
+  EXPECT_EQ(out.cycle, 11u);
+  ASSERT_TRUE(r.read_for_sync(5, 40, out));  // the simulator missed SYNCs: the latest
+  EXPECT_EQ(out.cycle, 11u);
+  ASSERT_TRUE(r.read(5, out));
+  EXPECT_EQ(out.cycle, 11u);
+  in.cycle = 0xFFFFFFFFu;  // wrap: 0 after 0xFFFFFFFF is the newer
+  w.write(5, in);
+  in.cycle = 0;
+  w.write(5, in);
+  ASSERT_TRUE(r.read(5, out));
+  EXPECT_EQ(out.cycle, 0u);
+  ASSERT_TRUE(r.read_for_sync(5, 0, out));
+  EXPECT_EQ(out.cycle, 0xFFFFFFFFu);
+}
+
 // The seqlock: a reader racing a writer never sees a torn reading (every value of one reading
 // equals its cycle).
 TEST(SensorChannel, AReaderNeverSeesATornReading) {

@@ -28,7 +28,7 @@ class SensorHub {
 
   struct Ft {
     Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();  // [f; m], N and N m, sensor frame
-    std::int64_t t_ns = kNever;
+    std::int64_t t_ns = kNever, prev_t_ns = kNever;  // the last sample's time, and the one before's
     std::uint32_t samples = 0, lost = 0;
     bool saturated = false;
   };
@@ -42,6 +42,12 @@ class SensorHub {
   };
   // Every motor board's set for SYNC cycle `cycle` has arrived (the lock step's read is done).
   bool motors_complete(std::uint8_t cycle) const;
+  // Lock step, at the cycle stamped `stamp` (frames are stamped with their cycle's time): every
+  // sensor that answers SYNCs regularly has answered this one. Regular: an F/T sensor that sent a
+  // sample on each of the two cycles before; a skin board whose next sample, at the spacing of its
+  // last two, is due now. One that missed its turn is not waited for until it is regular again.
+  // With motors_complete, the read stage of a deterministic lock step.
+  bool sensors_answered(std::int64_t stamp, std::int64_t period_ns) const;
   struct Skin {
     std::vector<std::uint8_t> taxels;     // the patch's activations
     std::vector<std::int64_t> board_t_ns;  // per configured board: last complete triangle
@@ -77,6 +83,12 @@ class SensorHub {
   std::vector<Skin> skin_;
   std::vector<proto::SkinAssembler> skin_asm_;  // per (patch, board slot), flattened
   std::vector<int> skin_asm_base_;
+  struct SkinSample {  // per (patch, board slot), flattened: a sample is complete when as many
+    std::uint8_t seq = 0;  // triangles of its seq came as of the sample before
+    int count = 0, last_count = 0;
+    std::int64_t done_ns = kNever, prev_done_ns = kNever;
+  };
+  std::vector<SkinSample> skin_sample_;
   Eigen::VectorXd q_, v_, tau_;
   std::uint64_t frames_ = 0, ignored_ = 0;
 };

@@ -29,8 +29,9 @@ struct SimRobotOptions {
 class SimRobot {
  public:
   SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptions& o);
-  // 1 ms under the commanded torques (MuJoCo substeps), then the sensors and the truth.
-  void step(const VectorX& tau);
+  // 1 ms under the commanded torques (MuJoCo substeps), then the sensors and the truth. The
+  // sensor readings carry `sync_cycle` (lock step: the SYNC this step answers), or when 0 the step count.
+  void step(const VectorX& tau, std::uint32_t sync_cycle = 0);
   const VectorX& q() const { return plant_.q(); }
   const VectorX& v() const { return plant_.v(); }
   double time() const { return plant_.time(); }
