@@ -51,7 +51,7 @@ control:
     - {at_s: 6.0, task: com_xy, offset: [0, 0], filter_s: 1.5}
 safety:
   stale_board_ms: 1000
-  safe_mode: gravity_damping
+  safe_mode: stand   # the floating controller on, its references frozen (gravity_damping lets a humanoid fall)
   torque_limit: 100
   torque_rate_limit: 20000
 dds:

@@ -278,9 +278,9 @@ class ControlLoop {
     const model::VectorX &q = q_model(), &v = v_model();
     est_->step(hub_, q, v, s == rt::LoopState::normal);  // normal: every source is fresh
     changed_ = s != state_;
-    if (changed_ && s == rt::LoopState::normal) ctl_.latch(q);
+    if (changed_ && s == rt::LoopState::normal) ctl_.latch(q), been_normal_ = true;
     state_ = s;
-    if (cfg_.safety.safe_mode == rt::SafeMode::gravity_damping) {
+    if (cfg_.safety.safe_mode != rt::SafeMode::zero_torque) {  // stand's too, before its first latch
       safe_ = model::gravity_torques(m_, ctl_.d, q).tail(nj_);
       safe_.noalias() -= cfg_.safety.damping * v_;
     } else {
@@ -300,6 +300,8 @@ class ControlLoop {
       if (ctl_.script) ctl_.script->update();
       if (ctl_.floating) tau_ = ctl_.floating->compute(qf_, vf_, dt_);
       else tau_ = ctl_.solver->solve(m_, ctl_.d, control::RobotState{q_, v_}, ctl_.tasks);
+    } else if (cfg_.safety.safe_mode == rt::SafeMode::stand && ctl_.floating && been_normal_) {
+      tau_ = ctl_.floating->compute(qf_, vf_, dt_);  // the references as they were: the script paused
     } else {
       tau_ = safe_;
     }
@@ -331,6 +333,7 @@ class ControlLoop {
   int nj_;  // joints (the model's nv less a floating base's 6)
   model::VectorX q_, v_, tau_, prev_, safe_, qf_, vf_;
   rt::LoopState state_ = rt::LoopState::safe;
+  bool been_normal_ = false;  // stand: the floating controller has references only once latched
   bool changed_ = false, law_on_ = false, law_started_ = false;
   std::uint8_t seq_ = 0;
   std::uint64_t limited_ = 0, non_finite_ = 0;

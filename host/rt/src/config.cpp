@@ -417,7 +417,11 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
     if (s["stale_ft_ms"]) c.safety.stale_ft_ms = p.number(s["stale_ft_ms"], "safety.stale_ft_ms", 0.1, 1000);
     if (s["stale_board_ms"]) c.safety.stale_board_ms = p.number(s["stale_board_ms"], "safety.stale_board_ms", 0.1, 10000);
     if (s["safe_mode"])
-      c.safety.safe_mode = p.choice<SafeMode>(s["safe_mode"], "safety.safe_mode", {{"gravity_damping", SafeMode::gravity_damping}, {"zero_torque", SafeMode::zero_torque}});
+    {
+      c.safety.safe_mode = p.choice<SafeMode>(s["safe_mode"], "safety.safe_mode",
+                                              {{"gravity_damping", SafeMode::gravity_damping}, {"zero_torque", SafeMode::zero_torque}, {"stand", SafeMode::stand}});
+      if (c.safety.safe_mode == SafeMode::stand && !c.floating_base) p.fail(s["safe_mode"], "safety.safe_mode", "stand needs robot.floating_base: true");
+    }
     if (s["damping"]) c.safety.damping = p.number(s["damping"], "safety.damping", 0, 1e3);
     if (s["torque_limit"]) c.safety.torque_limit = p.number(s["torque_limit"], "safety.torque_limit", 0.01, 1e4);
     if (s["torque_rate_limit"]) c.safety.torque_rate_limit = p.number(s["torque_rate_limit"], "safety.torque_rate_limit", 0.01, 1e7);

@@ -88,3 +88,72 @@ TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
   EXPECT_LT(std::abs(s.force_rmse_N - df), 0.05);
   EXPECT_LT(std::abs(s.com_rmse_mm - dc), 3.0);
 }
+
+// Safe mode on the floating base: wall-push's humanoid under normal control for 1 s (the script
+// has not begun to push), then an F/T sensor falls silent and the controller stays in safe mode
+// for 3 s. `stand` (the floating controller on, its references frozen) keeps it up;
+// `gravity_damping` (the joints' gravity torques with the base held) lets it fall. Oracle:
+// MuJoCo's dynamics: the base's height and the COM's travel over those 3 s.
+TEST(ControllerOnMujoco, SafeModeStandKeepsTheHumanoidUpWhereGravityDampingFalls) {
+  model::UrdfOptions uo;
+  uo.floating_base = true;
+  rt::ControllerConfig base_cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  const model::Model m = model::model_from_urdf_file(base_cfg.urdf, uo);
+  const int nj = m.nv - 6;
+  const model::VectorX q0 = sim::wall_push_posture(m);
+  base_cfg.buses[0].boards.push_back({5, rt::BoardKind::ft});
+  rt::FtSensorConfig silent;
+  silent.name = "r_arm", silent.frame = "r_upper_arm_ft", silent.bus = base_cfg.buses[0].interface, silent.address = 5;
+  base_cfg.ft_sensors.push_back(silent);
+  base_cfg.safety.stale_ft_ms = 5;
+  struct Outcome {
+    double base_drop_m = 0, com_travel_m = 0;
+  };
+  auto run = [&](rt::SafeMode mode) {
+    rt::ControllerConfig cfg = base_cfg;
+    cfg.safety.safe_mode = mode;
+    sim::PlantOptions po;
+    po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
+    sim::MujocoPlant plant(sim::wall_push_scene(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", q0), m, po);
+    plant.reset(q0, model::VectorX::Zero(m.nv));
+    app::ControlLoop loop(cfg, m);
+    model::Data d(m);
+    model::VectorX tau = model::VectorX::Zero(nj);
+    Outcome o;
+    double z_safe = 0;
+    Eigen::Vector3d com_safe = Eigen::Vector3d::Zero();
+    for (std::uint32_t k = 0; k < 4000; ++k) {
+      const std::int64_t t = static_cast<std::int64_t>(k) * 1'000'000;
+      feed(loop, plant.q(), plant.v(), 7, 6, nj, k, t);
+      if (k < 1000) {  // the F/T sensor's samples (their values unused), then silence
+        proto::FtForce f;
+        proto::FtTorque tq;
+        f.seq = tq.seq = static_cast<std::uint8_t>(k);
+        loop.hub().on_frame(0, *proto::encode(f, 5), t);
+        loop.hub().on_frame(0, *proto::encode(tq, 5), t);
+      }
+      loop.step(t);
+      if (k >= 1 && k < 1000) EXPECT_EQ(loop.state(), rt::LoopState::normal) << k;
+      if (k >= 1010) EXPECT_EQ(loop.state(), rt::LoopState::safe) << k;
+      for (std::size_t b = 0; b < loop.frames().size(); ++b) {
+        const auto c = proto::decode<proto::TorqueCommand>(loop.frames()[b]);
+        for (int j = 0; j < 3; ++j)
+          if (3 * static_cast<int>(b) + j < nj) tau[3 * static_cast<int>(b) + j] = c->msg.torque[static_cast<std::size_t>(j)] * 1e-2;
+      }
+      plant.step(tau), plant.step(tau);
+      model::forward_kinematics(m, d, plant.q());
+      const Eigen::Vector3d com = model::center_of_mass(m, d);
+      if (k == 999) z_safe = plant.q()[2], com_safe = com;
+      if (k < 1000) continue;
+      o.base_drop_m = std::max(o.base_drop_m, z_safe - plant.q()[2]);
+      o.com_travel_m = std::max(o.com_travel_m, (com - com_safe).norm());
+    }
+    return o;
+  };
+  const Outcome stand = run(rt::SafeMode::stand), gd = run(rt::SafeMode::gravity_damping);
+  std::printf("3 s of safe mode after 1 s of control: stand: base down %.2f mm, COM moved %.2f mm; gravity_damping: base down %.0f mm, COM moved %.0f mm\n",
+              1e3 * stand.base_drop_m, 1e3 * stand.com_travel_m, 1e3 * gd.base_drop_m, 1e3 * gd.com_travel_m);
+  EXPECT_LT(stand.base_drop_m, 0.005);
+  EXPECT_LT(stand.com_travel_m, 0.005);
+  EXPECT_GT(gd.base_drop_m, 0.10);  // it falls: the case stand is for
+}

@@ -20,7 +20,9 @@ struct ConfigError : std::runtime_error {
 
 enum class BoardKind { skin, ft, motor };
 enum class LoopMode { periodic, sync, follow };  // follow: lock step on an outside SYNC master (the simulator)
-enum class SafeMode { gravity_damping, zero_torque };
+// stand (a floating base only): the floating controller keeps running with its references frozen
+// where safe mode began (control.script paused), so that a standing humanoid stays up.
+enum class SafeMode { gravity_damping, zero_torque, stand };
 enum class SolverKind { tsid, uf, wbcf };
 enum class TaskKind { frame, com, force_rigid, force_soft };
 
