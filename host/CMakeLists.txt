@@ -19,6 +19,8 @@ add_subdirectory(apps/rt_probe)
 add_subdirectory(apps/motor_sim)
 add_subdirectory(apps/controller)
 add_subdirectory(apps/monitor)
+add_subdirectory(apps/skin_record)
+add_subdirectory(apps/poke_sim)
 
 # Umbrella target for downstream projects: find_package(skinwbc) + skinwbc::host.
 add_library(skinwbc_host INTERFACE)

@@ -98,6 +98,11 @@ if(LINUX_UML)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${mujoco_motor} --scene forearm-bar"
                    --start ${sensor_ft} --start ${sensor_skin} --start "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-forearm-force-parallel.yaml"
                    -- ${s}/scenario-forearm-force.sh skin 10 parallel-normal)
+  # Scenario calibrate-skin (§2.3): the pokes of Table 2.1's poses through the skin and F/T boards,
+  # recorded from the bus by skinwbc-skin-record, calibrated by skinwbc-calibrate.
+  add_test(NAME hil_scenario_calibrate_skin
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start ${sensor_ft} --start ${sensor_skin}
+                   -- ${s}/scenario-calibrate-skin.sh 20)
   # Scenario wall-push (chapter 6, Test 3): the floating robot on MuJoCo's ground, FloatingTsid over
   # CAN; and with 5 % of the frames the motor boards receive lost (SYNCs too: a short SYNC timeout).
   set(wall_motor "motor=${B}/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco --scene wall-push --motor-cutoff-hz 0 --truth \$SKINWBC_BENCH_LOGS/truth.csv")
@@ -112,7 +117,7 @@ if(LINUX_UML)
   add_test(NAME hil_scenario_wall_push_sim_master
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${wall_motor} --sync-master" --start "${wall_controller} --mode follow"
                    -- ${s}/scenario-wall-push.sh 9 sim-master)
-  set_tests_properties(hil_sim_forearm_press hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
+  set_tests_properties(hil_sim_forearm_press hil_scenario_calibrate_skin hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
                        hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy
                        hil_scenario_wall_push_sim_master PROPERTIES
                        LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE

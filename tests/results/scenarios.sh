@@ -2,7 +2,8 @@
 # make results: the scenarios in direct mode, MuJoCo as the robot:
 # build/results/forearm-force.{json,csv,svg} (§4.3.2) and build/results/wall-push-mujoco.json (§6.4.4);
 # then forearm-force and wall-push over vcan (the hil tests, about 8 min): build/results/forearm-force-hil.json,
-# build/results/wall-push-hil.json (+ -truth.csv, -force.svg, -com.svg).
+# build/results/wall-push-hil.json (+ -truth.csv, -force.svg, -com.svg); and calibrate-skin over vcan:
+# build/results/calibrate-skin-hil.json (+ -table.json).
 set -euo pipefail
 build=${1:?usage: scenarios.sh BUILD_DIR OUT_DIR}
 out=${2:?usage: scenarios.sh BUILD_DIR OUT_DIR}
@@ -22,6 +23,11 @@ if command -v linux.uml > /dev/null; then
   [ -f "$wp" ] || { echo "scenarios.sh: the hil run wrote no wall-push-hil.json" >&2; exit 1; }
   [ "$(cd "$(dirname "$wp")" && pwd)" = "$(cd "$out" && pwd)" ] || cp "$build/../results"/wall-push-hil* "$out/"
   echo "wrote $out/wall-push-hil.json: $(cat "$out/wall-push-hil.json")"
+  echo "calibrate-skin over vcan (about 2 min) ..."
+  ctest --test-dir "$build" -R '^hil_scenario_calibrate_skin$' --output-on-failure | grep -E 'hil \(|direct \(|thesis|Passed|Failed|wrote' || true
+  cs="$build/../results/calibrate-skin-hil.json"
+  [ -f "$cs" ] || { echo "scenarios.sh: the hil run wrote no calibrate-skin-hil.json" >&2; exit 1; }
+  [ "$(cd "$(dirname "$cs")" && pwd)" = "$(cd "$out" && pwd)" ] || cp "$build/../results"/calibrate-skin-hil* "$out/"
 else
   echo "scenarios.sh: linux.uml not found: forearm-force-hil.json not made (toolchain/install-deps installs it)" >&2
 fi

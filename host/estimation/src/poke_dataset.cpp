@@ -129,7 +129,7 @@ Eigen::VectorXd event_configuration(const model::Model& m, const PokeDataset& d,
   return q;
 }
 
-PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const PokeSimulatorOptions& o) {
+PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const PokeSimulatorOptions& o, std::vector<PokeTruth>* truth) {
   PokeDataset d;
   d.robot = m.name;
   d.skin_frame = patch.frame;
@@ -146,7 +146,7 @@ PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const 
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.nv);
 
   // One poke: the contact point on the cover near a random taxel, its force and moment.
-  struct Poke { Vector3 c, f, mu; };
+  using Poke = PokeContact;
   auto poke_near = [&](int taxel) {
     const Taxel& t = patch.taxels[static_cast<std::size_t>(taxel)];
     const Vector3 u = any_perpendicular(t.n), v = t.n.cross(u);
@@ -203,7 +203,9 @@ PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const 
         fext[static_cast<std::size_t>(skin.body)].tail<3>() += c.cross(f) + mu;
       }
       model::rnea(m, data, q, zero, zero, fext);
-      e.wrench = model::frame_transmitted_wrench(m, data, sensor) + offset;
+      const Vector6 w = model::frame_transmitted_wrench(m, data, sensor);
+      if (truth) truth->push_back({static_cast<int>(pose), std::vector<double>(joints, joints + 4), pokes_now, w});
+      e.wrench = w + offset;
       for (int i = 0; i < 6; ++i) e.wrench[i] += (i < 3 ? o.force_noise : o.torque_noise) * N(rng);
       for (int kq = 0; kq < 4; ++kq) e.q.push_back(joints[kq] + o.encoder_noise_deg * deg * N(rng));
       d.events.push_back(std::move(e));

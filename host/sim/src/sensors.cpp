@@ -48,7 +48,10 @@ std::array<std::uint16_t, 6> FtModel::sample(const Vector6& w) {
   const Vector6 x = inverse_ * y;  // the strains the board's calibration maps to y
   std::uniform_real_distribution<double> U(-1, 1);
   std::array<std::uint16_t, 6> raw{};
-  for (int k = 0; k < 6; ++k) raw[static_cast<std::size_t>(k)] = clamp16(32768 + x[k] + offset_[static_cast<std::size_t>(k)] + o_.noise * U(rng_));
+  for (int k = 0; k < 6; ++k) {
+    const double n = k >= 3 && o_.torque_noise >= 0 ? o_.torque_noise : o_.noise;
+    raw[static_cast<std::size_t>(k)] = clamp16(32768 + x[k] + offset_[static_cast<std::size_t>(k)] + n * U(rng_));
+  }
   return raw;
 }
 

@@ -65,8 +65,24 @@ struct PokeSimulatorOptions {
   double double_contact_rate = 0.08;  // a second simultaneous poke, >= 25 mm away
 };
 
+// The truth behind one simulated event: the arm's true joints (PokeDataset::joints order), the
+// pokes on the patch (skin frame: point on the cover, force on the robot, contact moment) and the
+// wrench the F/T sensor truly feels (without its offset and noise). The HIL bench plays these
+// through the boards (skinwbc-poke-sim).
+struct PokeContact {
+  Vector3 c, f, mu;
+};
+struct PokeTruth {
+  int dataset = 0;
+  std::vector<double> q;
+  std::vector<PokeContact> pokes;  // none: a rest sample
+  Vector6 wrench = Vector6::Zero();
+};
+
 // Generates the 7 datasets of Table 2.1 on `patch` (true taxel positions), with the F/T wrench from
-// the model's RNEA (the sub-chain's weight included, as a sensor sees it).
-PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const PokeSimulatorOptions& o = {});
+// the model's RNEA (the sub-chain's weight included, as a sensor sees it); and, given `truth`,
+// each event's truth (the same random draws either way).
+PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const PokeSimulatorOptions& o = {},
+                           std::vector<PokeTruth>* truth = nullptr);
 
 }  // namespace skinwbc::estimation

@@ -43,6 +43,7 @@ struct FtModelOptions {
   Eigen::Matrix<double, 6, 6> calibration = Eigen::Matrix<double, 6, 6>::Identity() * (32767.0 / 32768.0);  // the board's Q15 matrix / 32768
   std::array<double, 6> full_scale = {100, 100, 100, 100, 100, 100};  // N, N m
   double offset_spread = 50, noise = 2;  // counts
+  double torque_noise = -1;              // counts on the torque channels; < 0: `noise`
   unsigned seed = 2;
 };
 

@@ -1,0 +1,93 @@
+// skinwbc-skin-record: records a poke dataset (§2.3) from a CAN bus for skinwbc-calibrate: the
+// skin board's samples, the F/T board's and the arm's joints (PokeRecorder). Stops on SIGINT /
+// SIGTERM or after --idle-s without a frame, then writes the dataset.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+
+#include "poke_recorder.hpp"
+#include "skinwbc/io/can_bus.hpp"
+#include "skinwbc/model/urdf.hpp"
+#include "skinwbc/rt/periodic.hpp"
+
+using namespace skinwbc;
+
+namespace {
+volatile std::sig_atomic_t g_stop = 0;
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"Record a poke dataset (skin + F/T + joints) from a CAN bus for skinwbc-calibrate."};
+  std::string can = "can0", out, urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
+  std::vector<int> motors = {6, 7, 8, 9, 10, 11, 12, 13};
+  std::vector<std::string> joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"};
+  int skin = 2, ft = 5, taxels = 84;
+  double idle_s = 0;
+  estimation::PokeDataset header;
+  app::PokeRecorderOptions o;
+  std::vector<double> full_scale(o.full_scale.begin(), o.full_scale.end());
+  app.add_option("--can", can, "the bus")->capture_default_str();
+  app.add_option("-o,--output", out, "the poke dataset to write")->required();
+  app.add_option("--skin", skin, "the skin board's address")->capture_default_str()->check(CLI::Range(0, 15));
+  app.add_option("--ft", ft, "the F/T board's address")->capture_default_str()->check(CLI::Range(0, 15));
+  app.add_option("--motors", motors, "the motor boards' addresses, 3 joints each in the model's order")->capture_default_str()->check(CLI::Range(0, 15));
+  app.add_option("--joints", joints, "the joints to record")->capture_default_str();
+  app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
+  app.add_option("--taxels", taxels, "taxels of the patch (triangle-major, 12 a triangle)")->capture_default_str()->check(CLI::Range(1, 192));
+  app.add_option("--threshold", o.threshold, "a taxel is active at or above this")->capture_default_str()->check(CLI::Range(1, 255));
+  app.add_option("--full-scale", full_scale, "the F/T board's full scale: Fx Fy Fz (N) Tx Ty Tz (N m)")->expected(6)->capture_default_str();
+  app.add_option("--pose-change-deg", o.pose_change_deg, "a new dataset when a joint moves this much")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--sensor-frame", header.sensor_frame, "the F/T sensor's frame in the model")->capture_default_str();
+  app.add_option("--skin-frame", header.skin_frame, "the skin patch's frame in the model")->capture_default_str();
+  app.add_option("--idle-s", idle_s, "stop after this long without a frame, once recording (0: only on a signal)")->check(CLI::NonNegativeNumber);
+  CLI11_PARSE(app, argc, argv);
+  std::signal(SIGTERM, [](int) { g_stop = 1; });
+  std::signal(SIGINT, [](int) { g_stop = 1; });
+  try {
+    const model::Model m = model::model_from_urdf_file(urdf);
+    header.robot = m.name, header.ntaxels = taxels, header.joints = joints;
+    for (const auto& name : joints) {
+      int idx = -1;
+      for (const auto& j : m.joints)
+        if (j.name == name) idx = j.idx_q;
+      if (idx < 0) throw std::runtime_error("the model has no joint '" + name + "'");
+      o.joints.push_back(idx);
+    }
+    for (int a : motors) o.motor_addresses.push_back(static_cast<std::uint8_t>(a));
+    o.skin_address = static_cast<std::uint8_t>(skin), o.ft_address = static_cast<std::uint8_t>(ft);
+    for (int i = 0; i < 6; ++i) o.full_scale[static_cast<std::size_t>(i)] = full_scale[static_cast<std::size_t>(i)];
+    app::PokeRecorder rec(header, o);
+    io::CanBus bus(can);
+    std::fprintf(stderr, "skin-record: recording on %s (skin %d, F/T %d, %zu motor boards)\n", can.c_str(), skin, ft, motors.size());
+    proto::CanFrame f;
+    std::int64_t last_frame = rt::now_ns(), last_status = last_frame;
+    std::uint64_t frames = 0;
+    while (!g_stop) {
+      if (bus.wait(100'000))
+        while (bus.receive(f)) rec.on_frame(f), ++frames, last_frame = rt::now_ns();
+      const std::int64_t now = rt::now_ns();
+      if (now - last_status > 2'000'000'000) {
+        const auto& s = rec.stats();
+        std::fprintf(stderr, "skin-record: %llu frames, %llu SYNCs, %zu events (%llu rest) in %d datasets\n", static_cast<unsigned long long>(frames),
+                     static_cast<unsigned long long>(s.syncs), rec.dataset().events.size(), static_cast<unsigned long long>(s.rest), rec.dataset().datasets());
+        last_status = now;
+      }
+      if (idle_s > 0 && frames > 0 && now - last_frame > static_cast<std::int64_t>(idle_s * 1e9)) break;
+    }
+    rec.finish();
+    const auto& s = rec.stats();
+    estimation::write_dataset_file(out, rec.dataset());
+    if (s.syncs_lost || s.skin_lost || s.ft_lost)
+      std::fprintf(stderr, "skinwbc-skin-record: frames were lost (the host did not keep up, or the bus drops them): check the events' pairing\n");
+    std::printf("skin-record: wrote %zu events (%llu rest) in %d datasets to %s; %llu skin samples, %llu without their F/T sample, "
+                "%llu skin and %llu F/T samples and %llu SYNCs lost\n",
+                rec.dataset().events.size(), static_cast<unsigned long long>(s.rest), rec.dataset().datasets(), out.c_str(),
+                static_cast<unsigned long long>(s.skin_samples), static_cast<unsigned long long>(s.unpaired),
+                static_cast<unsigned long long>(s.skin_lost), static_cast<unsigned long long>(s.ft_lost),
+                static_cast<unsigned long long>(s.syncs_lost));
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skinwbc-skin-record: %s\n", e.what());
+    return 1;
+  }
+}
