@@ -8,7 +8,6 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
-#include <unistd.h>
 
 #include "skinwbc/estimation/poke_dataset.hpp"
 #include "skinwbc/io/can_bus.hpp"
@@ -59,6 +58,9 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, [](int) { g_stop = 1; });
   try {
     const model::Model m = model::model_from_urdf_file(urdf);
+    for (int a : motors)
+      if (a == skin_addr || a == ft_addr) throw std::runtime_error("--motors: address " + std::to_string(a) + " is the skin or the F/T board's");
+    if (skin_addr == ft_addr) throw std::runtime_error("--skin-board and --ft-board: the same address");
     if (m.nv > 3 * static_cast<int>(motors.size())) throw std::runtime_error("--motors: " + std::to_string(motors.size()) + " boards cannot report " + std::to_string(m.nv) + " joints");
     const estimation::SkinPatch patch = estimation::make_forearm_patch();
     std::vector<estimation::PokeTruth> truth;
@@ -156,13 +158,7 @@ int main(int argc, char** argv) {
     };
     // Physics at rest before the first SYNC (the skin board's baselines), then rest cycles in the
     // first pose until both boards answer regularly.
-    estimation::PokeTruth rest = truth.front();
-    rest.pokes.clear();
-    for (const auto& e : truth)
-      if (e.pokes.empty() && e.dataset == 0) {
-        rest = e;
-        break;
-      }
+    const estimation::PokeTruth rest = truth.front();  // a pose's events begin with its rest samples
     write_physics(rest);
     std::fprintf(stderr, "poke-sim: %zu events (%d poses) on %s; waiting for the skin board %d and the F/T board %d\n", truth.size(), direct.datasets(),
                  can.c_str(), skin_addr, ft_addr);
@@ -177,7 +173,6 @@ int main(int argc, char** argv) {
                      hub.ft()[0].t_ns == rt::kNever ? "F/T board" : "skin board", can.c_str());
         return 1;
       }
-      if (k % 200 == 0) usleep(1000);  // SYNC 1 again and again is not useful faster
     }
     std::fprintf(stderr, "poke-sim: both boards answer (after %u cycles); poking\n", k);
     std::int64_t last_status = rt::now_ns();

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });
   try {
+    if (skin == ft) throw std::runtime_error("--skin and --ft: the same address");
     const model::Model m = model::model_from_urdf_file(urdf);
     header.robot = m.name, header.ntaxels = taxels, header.joints = joints;
     for (const auto& name : joints) {
