@@ -301,7 +301,8 @@ class ControlLoop {
       if (ctl_.floating) tau_ = ctl_.floating->compute(qf_, vf_, dt_);
       else tau_ = ctl_.solver->solve(m_, ctl_.d, control::RobotState{q_, v_}, ctl_.tasks);
     } else if (cfg_.safety.safe_mode == rt::SafeMode::stand && ctl_.floating && been_normal_) {
-      tau_ = ctl_.floating->compute(qf_, vf_, dt_);  // the references as they were: the script paused
+      if (changed_ && ctl_.script) ctl_.script->hold();  // the references stop where they are
+      tau_ = ctl_.floating->compute(qf_, vf_, dt_);
     } else {
       tau_ = safe_;
     }

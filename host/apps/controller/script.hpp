@@ -76,6 +76,16 @@ class Script {
       t.filter.reset(t.origin);
     }
   }
+  // Safe mode `stand`: every task target stops where it is (its reference's velocity and
+  // acceleration zero); contact forces keep their value. update() resumes from there.
+  void hold() {
+    for (auto& t : targets_) {
+      if (t.contact) continue;
+      model::Vector3& v = t.com ? t.com->v_r : t.frame->v_r;
+      model::Vector3& a = t.com ? t.com->a_r : t.frame->a_r;
+      for (int i = 0; i < t.dim; ++i) v[t.axis[static_cast<std::size_t>(i)]] = 0, a[t.axis[static_cast<std::size_t>(i)]] = 0;
+    }
+  }
   // One cycle: the steps that are due, then every filter, into the references.
   void update() {
     for (auto& s : steps_)

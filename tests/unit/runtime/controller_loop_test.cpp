@@ -192,4 +192,28 @@ TEST(ControlLoop, FloatingBaseWallPushScriptWithoutAllocating) {
   EXPECT_NEAR(com->p_r.y() - com0.y(), -0.03, 1e-3);  // 6 s: 3 cm towards the wall
   EXPECT_TRUE(loop.tau().allFinite());
   EXPECT_GT(loop.tau().cwiseAbs().maxCoeff(), 1.0);  // the legs carry the robot
+  // A motor board falls silent: safe mode `stand` (the config's) keeps FloatingTsid on with its
+  // references stopped where they were (the script paused): the torques then stay constant (the
+  // joints do not move), unlike gravity_damping's; and nothing allocates.
+  ASSERT_EQ(cfg.safety.safe_mode, rt::SafeMode::stand);
+  const double f_held = hand.f_desired[0];
+  const long before_safe = g_allocs.load();
+  model::VectorX tau_safe = loop.tau();
+  double v_before = 0;
+  for (std::uint32_t k = 6001; k <= 8000; ++k) {
+    t += ms;
+    feed(loop, qj, k, t, 7);
+    loop.step(t);
+    if (k == 7000) v_before = com->v_r.norm();  // the COM on its way back (6 s to 7.5 s)
+    if (k == 7002) tau_safe = loop.tau();       // safe from 7001 (stale_board_ms 1000)
+  }
+  EXPECT_GT(v_before, 1e-3);
+  EXPECT_EQ(com->v_r.norm(), 0.0);  // stopped where it was
+  EXPECT_EQ(com->a_r.norm(), 0.0);
+  EXPECT_EQ(g_allocs.load() - before_safe, 0);
+  EXPECT_EQ(loop.state(), rt::LoopState::safe);
+  EXPECT_NEAR(hand.f_desired[0], f_held, 1e-6);
+  EXPECT_LT((loop.tau() - tau_safe).cwiseAbs().maxCoeff(), 1e-6);
+  model::Data dg(m);
+  EXPECT_GT((loop.tau() - model::gravity_torques(m, dg, loop.q_model()).tail(m.nv - 6)).cwiseAbs().maxCoeff(), 1.0);
 }
