@@ -1,21 +1,20 @@
 #!/usr/bin/env bash
 # HIL: bus-load accounting against a hand-computed frame count. An F/T board in lock step answers
 # N SYNCs with exactly N force and N torque frames; can-utils candump records the bus and
-# skinwbc-candump counts the recording (the marker Pings count as mgmt).
+# skinwbc-candump counts the recording.
 set -uo pipefail
 : "${SKINWBC_BIN:?}" "${SKINWBC_BENCH_LOGS:?}"
 n=500
 log=$SKINWBC_BENCH_LOGS/bus.log
-# Line-buffered, so that the log is whole when candump is stopped; recording once a marker (a
-# Ping to address 14, where no board is: mgmt, decodable) is in the log, not after a guessed sleep.
-stdbuf -oL candump -L vcan0 > "$log" &
+# Recording once candump's socket is bound (its receiver appears in the kernel's list), not after
+# a guessed sleep: CI once lost the first 24 cycles that way. A 16 MiB socket buffer: in UML,
+# candump may not run until the 1500 frames have come (a 1 MiB one held 992 of them).
+receivers() { grep -c vcan0 /proc/net/can/rcvlist_all 2>/dev/null || echo 0; }
+before=$(receivers)
+candump -L -r 16777216 vcan0 > "$log" &
 dump=$!
-for _ in $(seq 100); do
-  cansend vcan0 20E#01
-  sleep 0.1
-  grep -q '20E#01' "$log" && break
-done
-grep -q '20E#01' "$log" || { echo "FAIL: candump recorded nothing in 10 s"; exit 1; }
+for _ in $(seq 100); do [ "$(receivers)" -gt "$before" ] && break; sleep 0.05; done
+[ "$(receivers)" -gt "$before" ] || { echo "FAIL: candump's receiver never appeared (/proc/net/can/rcvlist_all)"; cat /proc/net/can/rcvlist_all; exit 1; }
 "$SKINWBC_BIN/tests/hil/skinwbc-sync-master" --cycles $n --wait-ft 5 || exit 1
 sleep 0.3
 kill $dump; wait $dump 2>/dev/null
