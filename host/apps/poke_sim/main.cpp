@@ -67,15 +67,7 @@ int main(int argc, char** argv) {
     const estimation::PokeDataset direct = estimation::simulate_pokes(m, patch, po, &truth);
     if (!direct_out.empty()) estimation::write_dataset_file(direct_out, direct);
     if (!reference.empty()) estimation::write_taxel_file(reference, patch.taxels);
-    if (!mesh_out.empty()) {
-      std::FILE* f = std::fopen(mesh_out.c_str(), "w");
-      if (!f) throw std::runtime_error(mesh_out + ": cannot write");
-      for (const auto& t : patch.mesh) {
-        for (const auto& v : t.v) std::fprintf(f, "%.9g %.9g %.9g ", v.x(), v.y(), v.z());
-        std::fprintf(f, "\n");
-      }
-      std::fclose(f);
-    }
+    if (!mesh_out.empty()) estimation::write_mesh_file(mesh_out, patch.mesh);
     std::vector<int> joint_q;
     for (const auto& name : direct.joints)
       for (const auto& j : m.joints)

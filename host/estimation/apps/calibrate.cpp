@@ -12,21 +12,6 @@ using namespace skinwbc;
 using namespace skinwbc::estimation;
 
 namespace {
-std::vector<MeshTriangle> read_mesh(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw EstimationError(path + ": cannot open the mesh");
-  std::vector<MeshTriangle> mesh;
-  std::string line;
-  for (int no = 1; std::getline(in, line); ++no) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    MeshTriangle t;
-    for (auto& v : t.v)
-      if (!(ls >> v.x() >> v.y() >> v.z())) throw EstimationError(path + ":" + std::to_string(no) + ": expected 9 numbers");
-    mesh.push_back(t);
-  }
-  return mesh;
-}
 void json_stats(std::ostream& o, const char* name, const ErrorStats& s) {
   o << "\"" << name << "\": {\"mean_mm\": " << 1e3 * s.mean << ", \"std_mm\": " << 1e3 * s.std << ", \"max_mm\": " << 1e3 * s.max
     << ", \"taxels\": " << s.n << ", \"missing\": " << s.missing << "}";
@@ -98,7 +83,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "reading %s ...\n", dataset.c_str());
     const PokeDataset d = read_dataset_file(dataset);
     std::vector<MeshTriangle> mesh;
-    if (!mesh_path.empty()) mesh = read_mesh(mesh_path);
+    if (!mesh_path.empty()) mesh = read_mesh_file(mesh_path);
     else if (generated_mesh) mesh = make_forearm_patch().mesh;
     std::vector<Taxel> ref;
     if (!reference.empty()) ref = read_taxel_file(reference);

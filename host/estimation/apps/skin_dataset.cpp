@@ -30,14 +30,7 @@ int main(int argc, char** argv) {
     const estimation::PokeDataset d = estimation::simulate_pokes(m, patch, o);
     estimation::write_dataset_file(out, d);
     if (!reference.empty()) estimation::write_taxel_file(reference, patch.taxels);
-    if (!mesh_out.empty()) {
-      std::ofstream ms(mesh_out);
-      for (const auto& t : patch.mesh) {
-        for (const auto& v : t.v) ms << v.x() << ' ' << v.y() << ' ' << v.z() << ' ';
-        ms << '\n';
-      }
-      if (!ms) throw estimation::EstimationError(mesh_out + ": write failed");
-    }
+    if (!mesh_out.empty()) estimation::write_mesh_file(mesh_out, patch.mesh);
     std::fprintf(stderr, "wrote %zu events (%d datasets) to %s\n", d.events.size(), d.datasets(), out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-skin-dataset: %s\n", e.what());

@@ -53,6 +53,46 @@ void write_taxel_file(const std::string& path, const std::vector<Taxel>& taxels)
   if (!out) throw EstimationError(path + ": write failed");
 }
 
+std::vector<MeshTriangle> parse_mesh(std::istream& in, const std::string& origin) {
+  std::vector<MeshTriangle> mesh;
+  std::string line;
+  for (int no = 1; std::getline(in, line); ++no) {
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream ls(line);
+    std::string first;
+    if (!(ls >> first)) continue;
+    ls.seekg(0);
+    MeshTriangle t;
+    for (auto& v : t.v)
+      if (!(ls >> v.x() >> v.y() >> v.z()) || !v.allFinite()) throw EstimationError(origin + ":" + std::to_string(no) + ": expected 9 finite numbers");
+    std::string extra;
+    if (ls >> extra) throw EstimationError(origin + ":" + std::to_string(no) + ": more than 9 numbers");
+    mesh.push_back(t);
+  }
+  return mesh;
+}
+
+std::vector<MeshTriangle> read_mesh_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw EstimationError(path + ": cannot open the mesh");
+  return parse_mesh(in, path);
+}
+
+void write_mesh(std::ostream& out, const std::vector<MeshTriangle>& mesh) {
+  out << std::setprecision(9);
+  for (const auto& t : mesh) {
+    for (std::size_t i = 0; i < t.v.size(); ++i) out << (i ? " " : "") << t.v[i].x() << ' ' << t.v[i].y() << ' ' << t.v[i].z();
+    out << '\n';
+  }
+}
+
+void write_mesh_file(const std::string& path, const std::vector<MeshTriangle>& mesh) {
+  std::ofstream out(path);
+  if (!out) throw EstimationError(path + ": cannot write the mesh");
+  write_mesh(out, mesh);
+  if (!out) throw EstimationError(path + ": write failed");
+}
+
 std::array<Eigen::Vector2d, kTaxelsPerModule> module_layout() {
   const double h = kTaxelPitch;
   const Eigen::Vector2d e1(h, 0), e2(h / 2, h * std::sqrt(3.0) / 2);

@@ -38,6 +38,30 @@ TEST(TaxelFile, BadLinesNameTheLine) {
   EXPECT_NE(error_of("nan 0 0 0 0 1\n").find("f.txt:1"), std::string::npos);
 }
 
+TEST(MeshFile, RoundTripsThePatchAndNamesBadLines) {
+  const SkinPatch p = make_forearm_patch();
+  std::stringstream s;
+  write_mesh(s, p.mesh);
+  const auto back = parse_mesh(s, "mem");
+  ASSERT_EQ(back.size(), p.mesh.size());
+  for (std::size_t i = 0; i < back.size(); ++i)
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_LT((back[i].v[k] - p.mesh[i].v[k]).norm(), 1e-9);
+  auto error_of = [](const std::string& text) {
+    std::istringstream in(text);
+    try {
+      parse_mesh(in, "m.txt");
+    } catch (const EstimationError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of("# a mesh\n\n0 0 0 1 0 0 0 1 0 # one triangle\n"), "no error");
+  EXPECT_NE(error_of("0 0 0 1 0 0 0 1 0\n0 0 0 1 0 0 0 1\n").find("m.txt:2: expected 9"), std::string::npos);
+  EXPECT_NE(error_of("0 0 0 1 0 0 0 1 0 5\n").find("m.txt:1: more than 9"), std::string::npos);
+  EXPECT_NE(error_of("0 0 0 1 0 0 0 1 inf\n").find("m.txt:1"), std::string::npos);
+  EXPECT_THROW(read_mesh_file("/nonexistent/mesh.txt"), EstimationError);
+}
+
 TEST(ForearmPatch, SevenModulesOfTwelveTaxelsAtTheThesisPitch) {
   const SkinPatch p = make_forearm_patch();
   ASSERT_EQ(p.taxels.size(), 84u);

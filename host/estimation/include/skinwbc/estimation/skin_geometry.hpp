@@ -55,6 +55,14 @@ std::vector<Taxel> read_taxel_file(const std::string& path);
 void write_taxels(std::ostream& out, const std::vector<Taxel>& taxels);
 void write_taxel_file(const std::string& path, const std::vector<Taxel>& taxels);
 
+// Mesh files (a skin patch's surface, the link's frame): one triangle a line, its three vertices'
+// nine numbers; blank lines and '#' comments are skipped; anything else throws EstimationError
+// naming file and line.
+std::vector<MeshTriangle> parse_mesh(std::istream& in, const std::string& origin);
+std::vector<MeshTriangle> read_mesh_file(const std::string& path);
+void write_mesh(std::ostream& out, const std::vector<MeshTriangle>& mesh);
+void write_mesh_file(const std::string& path, const std::vector<MeshTriangle>& mesh);
+
 // The 12-taxel layout of one triangle module in its own plane (metres, centroid at the origin):
 // a triangular lattice of pitch kTaxelPitch, four pitches a side, without its three corners.
 std::array<Eigen::Vector2d, kTaxelsPerModule> module_layout();
