@@ -1,11 +1,15 @@
 # The simulated robot for the scenarios: MuJoCo as the plant (simulation and tests only).
 find_package(mujoco REQUIRED)
-add_library(skinwbc_sim STATIC src/mujoco_plant.cpp src/forearm_force.cpp src/floating_scenarios.cpp src/sensors.cpp src/sim_robot.cpp)
+find_package(yaml-cpp REQUIRED)
+add_library(skinwbc_sim STATIC src/mujoco_plant.cpp src/forearm_force.cpp src/floating_scenarios.cpp src/sensors.cpp src/sim_robot.cpp
+            src/scenario_file.cpp src/scenario_run.cpp)
 target_include_directories(skinwbc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(skinwbc_sim PUBLIC skinwbc_model skinwbc_control skinwbc_estimation skinwbc_common PRIVATE mujoco::mujoco)
+target_link_libraries(skinwbc_sim PUBLIC skinwbc_model skinwbc_control skinwbc_estimation skinwbc_common PRIVATE mujoco::mujoco yaml-cpp)
 target_compile_options(skinwbc_sim PRIVATE -Wall -Wextra -Werror -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)
 
 add_executable(skinwbc-scenario apps/scenario.cpp)
 target_link_libraries(skinwbc-scenario PRIVATE skinwbc_sim skinwbc_control skinwbc_model CLI11::CLI11)
-target_compile_definitions(skinwbc-scenario PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+target_compile_definitions(skinwbc-scenario PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots"
+                           SKINWBC_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios" SKINWBC_HIL_DIR="${PROJECT_SOURCE_DIR}/tests/hil"
+                           SKINWBC_BUILD_DIR="${PROJECT_BINARY_DIR}")
 install(TARGETS skinwbc-scenario)

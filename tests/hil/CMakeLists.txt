@@ -70,53 +70,31 @@ if(LINUX_UML)
            COMMAND ${bench} --start "${motor} --free-run-hz 1000" --start "${ft_dds}-free.txt" --start "${skin_dds}-free.txt"
                    --start "controller=${full} --mode periodic --rate-hz 100" -- ${s}/scenario-controller-dds.sh)
   # MuJoCo as the robot (skinwbc-motor-sim --plant mujoco), its skin and F/T physics through the
-  # posix boards' own firmware: a bar pressed into the forearm, and scenario forearm-force
-  # (feedforward, with the skin and with the end-effector assumed; the skin run first).
+  # posix boards' own firmware: a bar pressed into the forearm.
   set(mujoco_motor "motor=${B}/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco --sensors /skinwbc-sensors --skin-board 2 --ft-board 5 --truth \$SKINWBC_BENCH_LOGS/truth.csv")
   set(sensor_ft "ft=${B}/boards/posix/skinwbc-ft-board --address 5 --serial 200 --sensors /skinwbc-sensors --lock-step")
   set(sensor_skin "skin=${B}/boards/posix/skinwbc-skin-board --address 2 --serial 100 --triangles 0x007F --sensors /skinwbc-sensors --lock-step")
   add_test(NAME hil_sim_forearm_press
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 220 --start "${mujoco_motor} --arms-forward --motor-cutoff-hz 0 --scene forearm-press"
                    --start ${sensor_ft} --start ${sensor_skin} --start "controller=${full}" -- ${s}/scenario-sim-forearm-press.sh)
-  foreach(run skin no_skin)
-    set(cfg ${s}/controller-forearm-force.yaml)
-    if(run STREQUAL no_skin)
-      set(cfg ${s}/controller-forearm-force-no-skin.yaml)
-    endif()
-    add_test(NAME hil_scenario_forearm_force_${run}
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 300 --start "${mujoco_motor} --scene forearm-rope"
-                     --start ${sensor_ft} --start ${sensor_skin} --start "controller=${B}/host/apps/controller/skinwbc-controller ${cfg}"
-                     -- ${s}/scenario-forearm-force.sh ${run} 3 feedforward)
+  # Scenario forearm-force over vcan, from its file (host/sim/scenarios/forearm-force.yaml: the
+  # bench's processes, the script, the bounds and tolerances): feedforward with the skin and with
+  # the end-effector assumed (the skin run first), the skin board reset mid-run (a fault; the F/T
+  # board's loss is hil_controller_ft_safe_mode), and parallel control (4.10) on the bar.
+  set(scenario $<TARGET_FILE:skinwbc-scenario>)
+  set(scn ${PROJECT_SOURCE_DIR}/host/sim/scenarios)
+  foreach(run skin no_skin skin_reset parallel)
+    add_test(NAME hil_scenario_forearm_force_${run} COMMAND ${scenario} ${scn}/forearm-force.yaml --mode hil --run ${run})
   endforeach()
-  # Fault: the skin board reset mid-run (the F/T board's loss is hil_controller_ft_safe_mode).
-  add_test(NAME hil_scenario_forearm_force_skin_reset
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 300 --start "${mujoco_motor} --scene forearm-rope"
-                   --start ${sensor_ft} --start ${sensor_skin} --start "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-forearm-force.yaml"
-                   -- ${s}/scenario-forearm-force.sh skin 3 feedforward skin-reset)
-  # Parallel control (4.10) with the skin on the bar, f_d along the contact normal (10 s of the law).
-  add_test(NAME hil_scenario_forearm_force_parallel
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${mujoco_motor} --scene forearm-bar"
-                   --start ${sensor_ft} --start ${sensor_skin} --start "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-forearm-force-parallel.yaml"
-                   -- ${s}/scenario-forearm-force.sh skin 10 parallel-normal)
-  # Scenario calibrate-skin (§2.3): the pokes of Table 2.1's poses through the skin and F/T boards,
-  # recorded from the bus by skinwbc-skin-record, calibrated by skinwbc-calibrate.
-  add_test(NAME hil_scenario_calibrate_skin
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start ${sensor_ft} --start ${sensor_skin}
-                   -- ${s}/scenario-calibrate-skin.sh 20)
-  # Scenario wall-push (chapter 6, Test 3): the floating robot on MuJoCo's ground, FloatingTsid over
-  # CAN; and with 5 % of the frames the motor boards receive lost (SYNCs too: a short SYNC timeout).
-  set(wall_motor "motor=${B}/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco --scene wall-push --motor-cutoff-hz 0 --truth \$SKINWBC_BENCH_LOGS/truth.csv")
-  set(wall_controller "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-wall-push.yaml")
-  add_test(NAME hil_scenario_wall_push
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${wall_motor}" --start "${wall_controller}"
-                   -- ${s}/scenario-wall-push.sh 9)
-  add_test(NAME hil_scenario_wall_push_lossy
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${wall_motor} --drop 0.05" --start "${wall_controller} --sync-timeout-ms 20"
-                   -- ${s}/scenario-wall-push.sh 9 lossy)
-  # The simulator as the lock step's clock (SYNC master), the controller following its SYNCs.
-  add_test(NAME hil_scenario_wall_push_sim_master
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 400 --start "${wall_motor} --sync-master" --start "${wall_controller} --mode follow"
-                   -- ${s}/scenario-wall-push.sh 9 sim-master)
+  # Scenario calibrate-skin (§2.3) from its file: the pokes of Table 2.1's poses through the skin
+  # and F/T boards, recorded from the bus by skinwbc-skin-record, calibrated by skinwbc-calibrate.
+  add_test(NAME hil_scenario_calibrate_skin COMMAND ${scenario} ${scn}/calibrate-skin.yaml --mode hil --run hil_rate)
+  # Scenario wall-push (chapter 6, Test 3) from its file: the floating robot on MuJoCo's ground,
+  # FloatingTsid over CAN; with 5 % of the frames the motor boards receive lost (SYNCs too: a short
+  # SYNC timeout); and with the simulator as the lock step's clock (the controller following).
+  add_test(NAME hil_scenario_wall_push COMMAND ${scenario} ${scn}/wall-push.yaml --mode hil --run nominal)
+  add_test(NAME hil_scenario_wall_push_lossy COMMAND ${scenario} ${scn}/wall-push.yaml --mode hil --run lossy)
+  add_test(NAME hil_scenario_wall_push_sim_master COMMAND ${scenario} ${scn}/wall-push.yaml --mode hil --run sim-master)
   set_tests_properties(hil_sim_forearm_press hil_scenario_calibrate_skin hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
                        hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy
                        hil_scenario_wall_push_sim_master PROPERTIES

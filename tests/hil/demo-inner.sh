@@ -50,11 +50,13 @@ grep -E 'controller: (state|script)' "$L/controller.log"
 echo "== results (the simulator's truth, scored as direct mode scores itself):"
 awk -F, -v e="$end" 'NR == 1 || $1 <= e' "$L/truth.csv" > "$out/wall-push-demo-truth.csv"
 $B/host/sim/skinwbc-scenario score-wall-push --truth "$out/wall-push-demo-truth.csv@$cycle" --out "$out" > "$L/hil.txt" 2>/dev/null || exit 1
-$B/host/sim/skinwbc-scenario wall-push --no-qp --duration "$seconds" > "$L/direct.txt" 2>/dev/null || exit 1
+mkdir -p "$L/direct"
+$B/host/sim/skinwbc-scenario wall-push --only equality --duration "$seconds" --out "$L/direct" > "$L/direct.txt" 2>/dev/null || exit 1
+dnum() { grep -o "\"$1\": [-0-9.e]*" "$L/direct/wall-push-mujoco.json" | head -n 1 | awk '{printf "%.4f", $2}'; }
 num() { grep -o "$2 [-0-9.]*" "$1" | head -n 1 | awk '{print $NF}'; }
 printf '%-34s %16s %16s %12s\n' "wall-push, $seconds s" "force RMSE (N)" "COM RMSE (mm)" "final (N)"
 printf '%-34s %16s %16s %12s\n' "over vcan (boards, lock step)" "$(num "$L/hil.txt" 'force RMSE')" "$(num "$L/hil.txt" 'COM RMSE')" "$(num "$L/hil.txt" 'final force')"
-printf '%-34s %16s %16s %12s\n' "direct mode (MuJoCo, true base)" "$(num "$L/direct.txt" 'force RMSE')" "$(num "$L/direct.txt" 'COM RMSE')" "-20 asked"
+printf '%-34s %16s %16s %12s\n' "direct mode (MuJoCo, true base)" "$(dnum force_rmse_N)" "$(dnum com_rmse_mm)" "-20 asked"
 printf '%-34s %16s %16s %12s\n' "thesis (Test 3, §6.4.4)" "0.01" "0.6" ""
 mv "$out/wall-push-hil.json" "$out/wall-push-demo.json"
 mv "$out/wall-push-hil-force.svg" "$out/wall-push-demo-force.svg"

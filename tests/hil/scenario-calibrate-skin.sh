@@ -4,6 +4,8 @@
 # boards' own firmware (baselines and compensation, 6x6 calibration) onto vcan0, where
 # skinwbc-skin-record records the dataset; skinwbc-calibrate then calibrates it. The same pokes go
 # through direct mode's sensor model (poke-sim --direct) and are calibrated too.
+# Run as `skinwbc-scenario calibrate-skin --mode hil` (host/sim/scenarios/calibrate-skin.yaml: the
+# boards, the bounds and the tolerance asserted here).
 # Usage (inside the bench, the skin board 2 and the F/T board 5 started in lock step on the sensor
 # channel): scenario-calibrate-skin.sh [POKES_PER_MINUTE]. Writes $SKINWBC_RESULTS/calibrate-skin-hil.json if set.
 set -uo pipefail
@@ -11,6 +13,10 @@ set -uo pipefail
 source "$(dirname "$0")/scenario-common.sh"
 ppm=${1:-20}
 B=$SKINWBC_BIN/host
+SCN=${SKINWBC_SCENARIO:-calibrate-skin}  # the scenario file
+sget() { "$B/sim/skinwbc-scenario" "$SCN" --get "$1" || { echo "scenario-calibrate-skin.sh: $SCN has no $1" >&2; exit 2; }; }
+mu=$(sget max.hil_rate.mean_error_mm_unconstrained) mm=$(sget max.hil_rate.mean_error_mm_mesh) tol=$(sget hil.tolerance.mean_error_mm)
+tu=$(sget thesis.hil_rate.mean_error_mm_unconstrained) tm=$(sget thesis.hil_rate.mean_error_mm_mesh)
 "$B/apps/skin_record/skinwbc-skin-record" --can vcan0 -o "$L/pokes-hil.txt" --idle-s 3 --full-scale 100 100 100 10 10 10 > "$L/record.log" 2>&1 &
 rec=$!
 for _ in $(seq 50); do grep -q recording "$L/record.log" && break; sleep 0.1; done
@@ -33,16 +39,16 @@ hu=$(get "$L/hil.json" mean_error_mm_unconstrained) hm=$(get "$L/hil.json" mean_
 du=$(get "$L/direct.json" mean_error_mm_unconstrained) dm=$(get "$L/direct.json" mean_error_mm_mesh)
 hd=$(grep -o '"dataset": [0-9]*' "$L/hil.json" | wc -l)
 echo "calibrate-skin, all datasets, mean taxel error (mm)   unconstrained   mesh"
-printf '%-52s %13.2f %6.2f\n' "hil (boards, CAN, skinwbc-skin-record)" "$hu" "$hm" "direct (the same pokes, direct mode's model)" "$du" "$dm" "thesis (Fig. 2.9)" 7.2 6.6
+printf '%-52s %13.2f %6.2f\n' "hil (boards, CAN, skinwbc-skin-record)" "$hu" "$hm" "direct (the same pokes, direct mode's model)" "$du" "$dm" "thesis (Fig. 2.9)" "$tu" "$tm"
 check "the recording holds the 7 poses ($hd datasets)" "[ '$hd' -eq 7 ]"
-check "hil within 2x the thesis's (unconstrained $hu <= 14.4 mm, mesh $hm <= 13.2 mm)" "awk -v u='$hu' -v m='$hm' 'BEGIN { exit !(u <= 14.4 && m <= 13.2) }'"
+check "hil within the file's bounds, 2x the thesis's (unconstrained $hu <= $mu mm, mesh $hm <= $mm mm)" "awk -v u='$hu' -v m='$hm' -v a='$mu' -v b='$mm' 'BEGIN { exit !(u <= a && m <= b) }'"
 # Agreement with direct mode on the same pokes: the boards' 8 bits, their compensation and the
 # skin model's noise differ from direct mode's model (docs/scenarios.md).
-check "hil agrees with direct mode (within 2 mm: $hu vs $du, $hm vs $dm)" "awk -v a='$hu' -v b='$du' -v c='$hm' -v d='$dm' 'BEGIN { x = a - b; y = c - d; exit !(x <= 2 && x >= -2 && y <= 2 && y >= -2) }'"
+check "hil agrees with direct mode (within $tol mm: $hu vs $du, $hm vs $dm)" "awk -v a='$hu' -v b='$du' -v c='$hm' -v d='$dm' -v t='$tol' 'BEGIN { x = a - b; y = c - d; exit !(x <= t && x >= -t && y <= t && y >= -t) }'"
 if [ -n "${SKINWBC_RESULTS:-}" ]; then
   mkdir -p "$SKINWBC_RESULTS"
-  printf '{"hil": {"mean_error_mm_unconstrained": %s, "mean_error_mm_mesh": %s}, "direct": {"mean_error_mm_unconstrained": %s, "mean_error_mm_mesh": %s}, "thesis": {"mean_error_mm_unconstrained": 7.2, "mean_error_mm_mesh": 6.6}, "pokes_per_minute": %s, "events": %s}\n' \
-    "$hu" "$hm" "$du" "$dm" "$ppm" "${events:-0}" > "$SKINWBC_RESULTS/calibrate-skin-hil.json" && echo "wrote $SKINWBC_RESULTS/calibrate-skin-hil.json"
+  printf '{"hil": {"mean_error_mm_unconstrained": %s, "mean_error_mm_mesh": %s}, "direct": {"mean_error_mm_unconstrained": %s, "mean_error_mm_mesh": %s}, "thesis": {"mean_error_mm_unconstrained": %s, "mean_error_mm_mesh": %s}, "pokes_per_minute": %s, "events": %s}\n' \
+    "$hu" "$hm" "$du" "$dm" "$tu" "$tm" "$ppm" "${events:-0}" > "$SKINWBC_RESULTS/calibrate-skin-hil.json" && echo "wrote $SKINWBC_RESULTS/calibrate-skin-hil.json"
   cp "$L/hil.json" "$SKINWBC_RESULTS/calibrate-skin-hil-table.json"
 fi
 exit $fail

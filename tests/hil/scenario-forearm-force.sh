@@ -4,6 +4,8 @@
 # own firmware, skinwbc-controller running control.force_law in lock step. Scored from the
 # simulator's truth CSV as direct mode scores itself (skinwbc-scenario score-forearm-force), then
 # compared with direct mode over the same time.
+# Run as `skinwbc-scenario forearm-force --mode hil --run NAME` (host/sim/scenarios/forearm-force.yaml:
+# the bench's processes, and the thesis's figures, bounds and tolerances this script asserts).
 # Usage (inside the bench): scenario-forearm-force.sh RUN SECONDS LAW [skin-reset], RUN = skin or
 # no_skin, LAW = feedforward, parallel or parallel-normal (direction: normal); the controller's
 # config and the scene must match.
@@ -18,6 +20,8 @@ direct_run=$run extra=()
 [ "$law" = parallel-normal ] && law=parallel extra=(--fixed-direction)  # control.force_law.direction: normal
 source "$(dirname "$0")/scenario-common.sh"
 S=$SKINWBC_BIN/host/sim/skinwbc-scenario
+SCN=${SKINWBC_SCENARIO:-forearm-force}  # the scenario file
+get() { "$S" "$SCN" --get "$1" || { echo "scenario-forearm-force.sh: $SCN has no $1" >&2; exit 2; }; }
 started "force law" "$seconds"
 reset_at=$(awk -v c="$cycle" 'BEGIN { printf "%.3f", c * 1e-3 + 1 }') reset_done=
 each_turn() {  # the fault: the skin board killed 1 s into the law and started again
@@ -44,32 +48,32 @@ tag=$run
 [ "$law" = parallel ] && tag=parallel-$run
 [ -n "$results" ] && mkdir -p "$results" && cp "$L/truth.csv" "$results/forearm-force-hil-$tag-truth.csv"
 "$S" score-forearm-force "${extra[@]}" --law "$law" --score "$run=$L/truth-scored.csv@$cycle" --out "$L/results" | tee "$L/hil.txt"
-"$S" forearm-force "${extra[@]}" --duration "$seconds" --only "$direct_run" | tee "$L/direct.txt"
+mkdir -p "$L/direct"
+"$S" "$SCN" "${extra[@]}" --duration "$seconds" --only "$direct_run" --out "$L/direct" | tee "$L/direct.txt"
 read -r hf hp <<< "$(awk -v r="$run" '$1 == r { print $2, $3 }' "$L/hil.txt")"
-read -r df dp <<< "$(awk -v r="$direct_run" '$1 == r { print $2, $3 }' "$L/direct.txt")"
+dj=$L/direct/$(get results).json
+df=$(metric "$dj" "$direct_run" force_error_N) dp=$(metric "$dj" "$direct_run" position_error_cm)
 echo "forearm-force $run ($law) over ${seconds} s: hil force error ${hf} N, position error ${hp} cm; direct ${df} N, ${dp} cm"
-# Within 2x of the thesis (feedforward: 1.7 N with skin, 4 N without; parallel: 1.1 N / 1.5 cm
-# with skin, 1.4 N / 2.3 cm without).
-if [ "$law" = feedforward ]; then
-  if [ "$run" = skin ]; then tf=1.7; else tf=4; fi
-  tp=1000
-elif [ "$run" = skin ]; then tf=1.1 tp=1.5; else tf=1.4 tp=2.3; fi
-check "hil force error within 2x the thesis's ($hf <= 2 x $tf N)" "awk -v a='$hf' -v t='$tf' 'BEGIN { exit !(a <= 2 * t) }'"
-check "hil position error within 2x the thesis's ($hp <= 2 x $tp cm)" "awk -v a='$hp' -v t='$tp' 'BEGIN { exit !(a <= 2 * t) }'"
-# Agreement with direct mode: the boards' quantisation, their skin physics and the lock step's
-# start differ from direct mode's, so within 0.5 N and 0.5 cm (docs/scenarios.md).
-check "hil agrees with direct mode (force within 0.5 N)" "awk -v a='$hf' -v b='$df' 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 0.5) }'"
-# Parallel: the position within 1 cm (docs/results.md: the F/T path's lag and the boards' skin
-# physics move the end-effector's error more than the force's).
-tol_p=0.5
-[ "$law" = parallel ] && tol_p=1.0
+# The file's bounds on direct mode's run (within 2x of the thesis), and its tolerances against
+# direct mode over the same time: the boards' quantisation, their skin physics and the lock step's
+# start differ from direct mode's (docs/scenarios.md).
+tf=$(get "thesis.$direct_run.force_error_N") mf=$(get "max.$direct_run.force_error_N") tol_f=$(get hil.tolerance.force_error_N)
+check "hil force error within the file's bound ($hf <= $mf N; thesis $tf N)" "awk -v a='$hf' -v t='$mf' 'BEGIN { exit !(a <= t) }'"
+if [ "$law" = parallel ]; then
+  tp=$(get "thesis.$direct_run.position_error_cm") mp=$(get "max.$direct_run.position_error_cm") tol_p=$(get hil.tolerance.parallel_position_error_cm)
+  check "hil position error within the file's bound ($hp <= $mp cm; thesis $tp cm)" "awk -v a='$hp' -v t='$mp' 'BEGIN { exit !(a <= t) }'"
+else
+  tol_p=$(get hil.tolerance.position_error_cm)
+fi
+check "hil agrees with direct mode (force within $tol_f N)" "awk -v a='$hf' -v b='$df' -v t='$tol_f' 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'"
 check "hil agrees with direct mode (position within $tol_p cm)" "awk -v a='$hp' -v b='$dp' -v t='$tol_p' 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'"
 if [ "$fault" = skin-reset ]; then
   check "the skin board was reset mid-run" "[ -n '$reset_done' ]"
   sleep 1
   check "the new skin board runs (its log: $(tail -n 1 "$L/skin2.log" | cut -c1-80))" "grep -q 'skin board' '$L/skin2.log'"
   check "control stayed normal through the reset (the skin is not a stale-checked input)" "! grep -q 'state SAFE' '$L/controller.log'"
-  check "the force error stays within 2x of the nominal run's ($hf <= 2 x 0.099 N)" "awk -v a='$hf' 'BEGIN { exit !(a <= 0.198) }'"
+  tr=$(get hil.tolerance.skin_reset_force_error_N)
+  check "the force error stays within 2x of the nominal run's ($hf <= $tr N)" "awk -v a='$hf' -v t='$tr' 'BEGIN { exit !(a <= t) }'"
   exit $fail
 fi
 if [ -n "$results" ] && [ "$law" = parallel ]; then

@@ -4,6 +4,8 @@
 # with control.script in lock step (tests/hil/controller-wall-push.yaml). Scored from the
 # simulator's truth as direct mode scores itself (skinwbc-scenario score-wall-push), then compared
 # with direct mode over the same time.
+# Run as `skinwbc-scenario wall-push --mode hil --run nominal|lossy|sim-master`
+# (host/sim/scenarios/wall-push.yaml: the bench's processes and the tolerances asserted here).
 # Usage (inside the bench): scenario-wall-push.sh SECONDS [lossy|sim-master]. lossy: the motor
 # boards lose 5 % of the frames they receive (skinwbc-motor-sim --drop 0.05: torque commands and
 # SYNCs); the robot must stay up and the force error within 2x of the nominal run's. sim-master:
@@ -14,9 +16,12 @@ set -uo pipefail
 seconds=${1:-9} fault=${2:-}
 source "$(dirname "$0")/scenario-common.sh"
 S=$SKINWBC_BIN/host/sim/skinwbc-scenario
+SCN=${SKINWBC_SCENARIO:-wall-push}  # the scenario file
+get() { "$S" "$SCN" --get "$1" || { echo "scenario-wall-push.sh: $SCN has no $1" >&2; exit 2; }; }
 # Tolerances against direct mode (the true base there, leg odometry and the boards' quantisation
 # here: docs/results.md), and the nominal run's figures for the lossy one.
-TOL_F=0.05 TOL_C=3.0 NOMINAL_F=${NOMINAL_F:-0.032} NOMINAL_C=${NOMINAL_C:-2.47}
+TOL_F=$(get hil.tolerance.force_rmse_N) TOL_C=$(get hil.tolerance.com_rmse_mm)
+NOMINAL_F=$(get hil.tolerance.nominal_force_rmse_N) NOMINAL_C=$(get hil.tolerance.nominal_com_rmse_mm)
 started script "$seconds"
 simulate_until "$end"
 grep -E 'controller: (state|script)' "$L/controller.log"
@@ -28,10 +33,12 @@ zmax=$(awk -F, 'NR == 2 { z0 = $6 } NR > 1 { d = $6 - z0; if (d < 0) d = -d; if 
 check "the robot stood (its base moved ${zmax} m at most in height, < 0.05)" "awk -v z='$zmax' 'BEGIN { exit !(z < 0.05) }'"
 mkdir -p "$L/results"
 "$S" score-wall-push --truth "$L/truth-scored.csv@$cycle" --out "$L/results" | tee "$L/hil.txt"
-"$S" wall-push --no-qp --duration "$seconds" | tee "$L/direct.txt"
+mkdir -p "$L/direct"
+"$S" "$SCN" --only equality --duration "$seconds" --out "$L/direct" | tee "$L/direct.txt"
 read -r hf hc ff <<< "$(awk '{ for (i = 1; i <= NF; ++i) { if ($i == "force" && $(i+1) == "RMSE") f = $(i+2); if ($i == "COM" && $(i+1) == "RMSE") c = $(i+2); if ($i == "final") g = $(i+2) } } END { print f, c, g }' "$L/hil.txt")"
-read -r df dc <<< "$(awk '{ for (i = 1; i <= NF; ++i) { if ($i == "force" && $(i+1) == "RMSE") f = $(i+2); if ($i == "COM" && $(i+1) == "RMSE") c = $(i+2) } } END { print f, c }' "$L/direct.txt")"
-hf=${hf%,} hc=${hc%,} df=${df%,} dc=${dc%,} ff=${ff%,}
+dj=$L/direct/$(get results).json
+df=$(metric "$dj" equality force_rmse_N) dc=$(metric "$dj" equality com_rmse_mm)
+hf=${hf%,} hc=${hc%,} ff=${ff%,}
 echo "wall-push${fault:+ ($fault)} over ${seconds} s: hil force RMSE ${hf} N, COM RMSE ${hc} mm, final force ${ff} N; direct ${df} N, ${dc} mm"
 check "the hand pushes the wall ($ff N along y at the end, -20 N asked)" "awk -v f='$ff' 'BEGIN { exit !(f < -18 && f > -22) }'"
 if [ "$fault" = sim-master ]; then

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# make results: the scenarios in direct mode, MuJoCo as the robot:
-# build/results/forearm-force.{json,csv,svg} (§4.3.2) and build/results/wall-push-mujoco.json (§6.4.4);
+# make results: every scenario file in direct mode: build/results/forearm-force.{json,csv,svg}
+# (§4.3.2), build/results/wall-push-mujoco.json (§6.4.4), build/results/scenario-NAME.json (the others);
 # then forearm-force and wall-push over vcan (the hil tests, about 8 min): build/results/forearm-force-hil.json,
 # build/results/wall-push-hil.json (+ -truth.csv, -force.svg, -com.svg); and calibrate-skin over vcan:
 # build/results/calibrate-skin-hil.json (+ -table.json).
@@ -8,8 +8,10 @@ set -euo pipefail
 build=${1:?usage: scenarios.sh BUILD_DIR OUT_DIR}
 out=${2:?usage: scenarios.sh BUILD_DIR OUT_DIR}
 mkdir -p "$out"
-"$build/host/sim/skinwbc-scenario" forearm-force --out "$out"
-"$build/host/sim/skinwbc-scenario" wall-push --out "$out"
+# Every scenario file in direct mode (host/sim/scenarios/*.yaml): RESULTS.json each, its bounds checked.
+for f in "$(dirname "$0")"/../../host/sim/scenarios/*.yaml; do
+  "$build/host/sim/skinwbc-scenario" "$f" --out "$out"
+done
 if command -v linux.uml > /dev/null; then
   echo "forearm-force over vcan (User-Mode Linux bench, 2 runs of about 2.5 min) ..."
   ctest --test-dir "$build" -R '^hil_scenario_forearm_force' --output-on-failure | grep -E 'forearm-force (skin|no_skin)|Passed|Failed|wrote' || true

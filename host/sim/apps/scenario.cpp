@@ -1,48 +1,135 @@
-// skinwbc-scenario: the thesis's experiments end to end on the MuJoCo plant (direct mode: the
-// host library and MuJoCo in one process). Prints each metric beside the thesis's and writes
-// OUT/NAME.json and OUT/NAME.csv. `score-forearm-force` scores hil runs from the simulator's truth
-// CSV the same way (OUT/forearm-force-hil.json), `score-wall-push` a wall-push run's (OUT/wall-push-hil.json).
+// skinwbc-scenario: a scenario file (host/sim/scenarios/NAME.yaml) run in direct mode (the host
+// library and the plant in one process) or over vcan (--mode hil: the bench with the simulator,
+// the posix boards and skinwbc-controller). Direct mode prints each metric beside the thesis's,
+// checks the file's bounds (exit 1 if one fails) and writes OUT/RESULTS.json (forearm-force: .csv
+// and Fig. 4.4-4.6 plots too). `score-forearm-force` and `score-wall-push` score a hil run from
+// the simulator's truth CSV the same way.
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/sim/floating_scenarios.hpp"
 #include "skinwbc/sim/forearm_force.hpp"
+#include "skinwbc/sim/scenario_file.hpp"
+#include "skinwbc/sim/scenario_run.hpp"
 #include "skinwbc/sim/svg_plot.hpp"
 
 using namespace skinwbc;
 using namespace skinwbc::sim;
 
+namespace {
+
+// forearm-force's CSV and its plots in the style of Fig. 4.4-4.6.
+void write_forearm_force_files(const std::string& out, const DirectResult& r) {
+  std::ofstream cs(out + "/forearm-force.csv");
+  cs << "run,t,force_N,force_ref_N,position_error_m,localisation_error_m\n";
+  for (const auto& [run, trace] : r.traces)
+    for (const auto& row : trace) cs << run << ',' << row[0] << ',' << row[1] << ',' << row[2] << ',' << row[3] << ',' << row[4] << '\n';
+  if (!cs) throw std::runtime_error(out + "/forearm-force.csv: write failed");
+  auto series = [&](const char* key, int col, const char* label, const char* color) {
+    PlotSeries p{label, color, {}, {}};
+    const auto it = r.traces.find(key);
+    if (it != r.traces.end())
+      for (const auto& row : it->second) p.x.push_back(row[0]), p.y.push_back(col == 3 ? 100 * row[3] : row[static_cast<std::size_t>(col)]);
+    return p;
+  };
+  std::vector<std::string> plots;
+  auto plot = [&](const std::string& file, const std::string& title, const std::string& ylabel, std::vector<PlotSeries> s) {
+    std::erase_if(s, [](const PlotSeries& p) { return p.x.empty(); });
+    if (s.empty()) return;
+    write_svg_plot(out + "/" + file, title, "time (s)", ylabel, s);
+    plots.push_back(file);
+  };
+  plot("forearm-force-feedforward.svg", "forearm-force, feedforward (4.4): |f| (Fig. 4.4)", "contact force (N)",
+       {series("feedforward_skin", 1, "with skin", "#1f77b4"), series("feedforward_no_skin", 1, "end-effector", "#d62728"),
+        series("feedforward_skin", 2, "desired", "#555555")});
+  plot("forearm-force-parallel.svg", "forearm-force, parallel (4.10): |f| (Fig. 4.5)", "contact force (N)",
+       {series("skin", 1, "with skin", "#1f77b4"), series("no_skin", 1, "end-effector", "#d62728"), series("skin", 2, "desired", "#555555")});
+  plot("forearm-force-parallel-position.svg", "forearm-force, parallel: |x_d - x| (Fig. 4.6)", "position error (cm)",
+       {series("skin", 3, "with skin", "#1f77b4"), series("no_skin", 3, "end-effector", "#d62728")});
+  std::fprintf(stderr, "wrote %s/forearm-force.csv", out.c_str());
+  for (const auto& p : plots) std::fprintf(stderr, ", %s", p.c_str());
+  std::fprintf(stderr, "\n");
+}
+
+// Over vcan: the bench's command from the file, run with the file in SKINWBC_SCENARIO (the
+// script reads its tolerances there) and SKINWBC_BIN this build, unless set.
+int run_hil(const Scenario& sc, const std::string& run_name, bool dry_run) {
+  if (sc.hil_runs.empty()) throw ScenarioError(sc.path + ": no hil section: this scenario runs in direct mode only");
+  const ScenarioHilRun& run = run_name.empty() ? sc.hil_runs.front() : sc.hil_run(run_name);
+  const char* bin = std::getenv("SKINWBC_BIN");
+  const std::string build = bin && *bin ? bin : SKINWBC_BUILD_DIR;
+  const std::vector<std::string> cmd = hil_bench_command(sc, run, build, SKINWBC_HIL_DIR);
+  std::string line;
+  for (const auto& a : cmd) line += (line.empty() ? "" : " ") + (a.find(' ') != std::string::npos ? "'" + a + "'" : a);
+  std::fprintf(stderr, "%s over vcan, run %s:\n  %s\n", sc.name.c_str(), run.name.c_str(), line.c_str());
+  if (dry_run) {
+    std::printf("%s\n", line.c_str());
+    return 0;
+  }
+  const std::string abs = std::filesystem::absolute(sc.path).string();
+  setenv("SKINWBC_SCENARIO", abs.c_str(), 1);
+  setenv("SKINWBC_BIN", build.c_str(), 0);
+  std::vector<char*> argv;
+  for (const auto& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::fflush(nullptr);
+  execv(argv[0], argv.data());
+  throw std::runtime_error(cmd[0] + ": cannot run the bench");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"Run a scenario in direct mode (our controller and estimators, MuJoCo as the robot)."};
-  std::string name = "forearm-force", out, robots = SKINWBC_ROBOTS_DIR;
-  app.add_option("scenario", name, "the scenario, or score-forearm-force (a hil run's truth)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"forearm-force", "wall-push", "score-forearm-force", "score-wall-push"}));
+  CLI::App app{"Run a scenario file in direct mode (our controller and estimators, the plant in one process) or over vcan (--mode hil)."};
+  std::string name = "forearm-force", out, robots = SKINWBC_ROBOTS_DIR, scenarios = SKINWBC_SCENARIOS_DIR;
+  app.add_option("scenario", name, "a scenario file, a scenario's name in --scenarios, or score-forearm-force / score-wall-push (a hil run's truth)")
+      ->capture_default_str();
+  std::string mode = "direct", hil_run, get;
+  bool dry_run = false;
+  app.add_option("--mode", mode, "direct (one process) or hil (over vcan, in the User-Mode Linux bench)")->capture_default_str()->check(CLI::IsMember({"direct", "hil"}));
+  app.add_option("--run", hil_run, "hil: the file's hil run (default: its first)");
+  app.add_flag("--dry-run", dry_run, "hil: print the bench's command, do not run it");
+  app.add_option("--get", get, "print the file's value at a dotted key (hil.tolerance.force_rmse_N), or a metric's thesis.RUN.METRIC or max.RUN.METRIC, and exit");
   double duration = 0;
   std::vector<std::string> only, scores;
   std::string law = "parallel";
-  double force_cutoff = 0, k_f = 0.5, k_i = 0.02;
   bool fixed_direction = false;
-  app.add_option("--k-f", k_f, "forearm-force, parallel: the force gain k_f")->capture_default_str();
-  app.add_option("--k-i", k_i, "forearm-force, parallel: the force integral gain k_i")->capture_default_str();
-  app.add_flag("--fixed-direction", fixed_direction, "forearm-force and score-forearm-force, parallel: f_d along the contact normal, not along the measured force");
-  app.add_option("--force-cutoff-hz", force_cutoff, "forearm-force: low-pass the measured force (an F/T path; 0: none)")->check(CLI::NonNegativeNumber);
-  app.add_option("--duration", duration, "forearm-force: seconds per run (0: 6 s feedforward, 16 s parallel); wall-push: seconds (0: 9 s)")->check(CLI::NonNegativeNumber);
+  app.add_flag("--fixed-direction", fixed_direction,
+               "forearm-force and score-forearm-force, parallel: f_d along the contact normal, not along the measured force (direct: its bounds are then not checked)");
+  bool list = false;
+  app.add_flag("--list", list, "list the scenario files in --scenarios and exit");
+  app.add_option("--duration", duration, "direct: seconds per run, in place of the file's (its bounds are then not checked)")->check(CLI::NonNegativeNumber);
   std::string truth;
   app.add_option("--truth", truth, "score-wall-push: TRUTH_CSV@CYCLE (the cycle the controller's script started)");
-  bool eq_only = false;
-  app.add_flag("--no-qp", eq_only, "wall-push: the equality law only (not also with the QP)");
-  app.add_option("--only", only, "forearm-force: only these runs (feedforward_skin, feedforward_no_skin, skin, no_skin)")->delimiter(',');
+  app.add_option("--only", only, "direct: only these runs of the file (its bounds are then not checked)")->delimiter(',');
   app.add_option("--score", scores, "score-forearm-force: KEY=TRUTH_CSV@CYCLE (the cycle the controller's force law started), repeated");
   app.add_option("--law", law, "score-forearm-force: the law the runs used")->capture_default_str()->check(CLI::IsMember({"feedforward", "parallel"}));
-  app.add_option("--out", out, "directory for NAME.json and NAME.csv")->check(CLI::ExistingDirectory);
+  app.add_option("--out", out, "direct: the directory for RESULTS.json (and .csv)")->check(CLI::ExistingDirectory);
   app.add_option("--robots", robots, "the robots' URDF and MJCF directory")->capture_default_str()->check(CLI::ExistingDirectory);
+  app.add_option("--scenarios", scenarios, "the scenario files' directory")->capture_default_str()->check(CLI::ExistingDirectory);
   CLI11_PARSE(app, argc, argv);
   try {
+    if (list) {
+      std::vector<std::string> files;
+      for (const auto& e : std::filesystem::directory_iterator(scenarios))
+        if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+      std::sort(files.begin(), files.end());
+      for (const auto& f : files) {
+        const Scenario s = load_scenario(f);
+        std::printf("%-16s %-24s %-8s %zu runs, %zu metrics%s\n", s.name.c_str(), s.section.c_str(), s.plant.c_str(), s.runs.size(), s.metrics.size(),
+                    s.hil_runs.empty() ? "" : (", hil: " + std::to_string(s.hil_runs.size()) + " runs").c_str());
+      }
+      return 0;
+    }
     if (name == "score-forearm-force") {
       if (scores.empty()) throw std::runtime_error("score-forearm-force needs --score KEY=TRUTH_CSV@CYCLE");
       const bool parallel = law == "parallel";
@@ -127,113 +214,85 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (name == "wall-push") {
-      model::UrdfOptions uo;
-      uo.floating_base = true;
-      const model::Model m = model::model_from_urdf_file(robots + "/humanoid23.urdf", uo);
-      std::map<std::string, double> mt;
-      for (const bool qp : {false, true}) {
-        if (qp && eq_only) break;
-        std::fprintf(stderr, "running wall-push on MuJoCo%s ...\n", qp ? " with the QP" : "");
-        control::FloatingOptions o;
-        o.inequalities = qp;
-        o.duration_s = duration;
-        const auto r = run_wall_push_mujoco(m, robots + "/humanoid23_floating.xml", o);
-        if (!r.finite || r.fell) throw std::runtime_error("wall-push: the robot fell or the simulation diverged");
-        for (const auto& [k, v] : r.metrics) mt[(qp ? "qp_" : "") + k] = v;
-      }
-      if (eq_only)
-        std::printf("wall-push on MuJoCo: force RMSE %.4f N, COM RMSE %.4f mm; thesis 0.01 N, 0.6 mm\n", mt["force_rmse_N"], mt["com_rmse_mm"]);
-      else
-        std::printf("wall-push on MuJoCo: force RMSE %.4f N (QP %.4f), COM RMSE %.4f mm (QP %.4f); thesis 0.01 N, 0.6 mm\n", mt["force_rmse_N"],
-                    mt["qp_force_rmse_N"], mt["com_rmse_mm"], mt["qp_com_rmse_mm"]);
-      if (!out.empty()) {
-        std::ofstream js(out + "/wall-push-mujoco.json");
-        js << "{";
-        bool first = true;
-        for (const auto& [k, v] : mt) js << (first ? "" : ", ") << "\"" << k << "\": " << v, first = false;
-        js << "}\n";
-        if (!js) throw std::runtime_error(out + ": write failed");
-        std::fprintf(stderr, "wrote %s/wall-push-mujoco.json\n", out.c_str());
-      }
+    // A scenario file: by path, or by name from the scenarios directory.
+    std::string file = name;
+    if (file.find('/') == std::string::npos && file.find(".yaml") == std::string::npos) file = scenarios + "/" + name + ".yaml";
+    if (!std::filesystem::is_regular_file(file)) {
+      std::string known;
+      for (const auto& e : std::filesystem::directory_iterator(scenarios))
+        if (e.path().extension() == ".yaml") known += (known.empty() ? "" : ", ") + e.path().stem().string();
+      throw std::runtime_error(file + ": no such scenario file (" + scenarios + " has " + known + ")");
+    }
+    Scenario sc = load_scenario(file);
+    if (!get.empty()) {
+      // thesis.RUN.METRIC and max.RUN.METRIC: a metric's figures; anything else: the file's value.
+      for (const char* f : {"thesis.", "max."})
+        if (get.rfind(f, 0) == 0) {
+          const std::string key = get.substr(std::string(f).size());
+          for (const auto& m : sc.metrics) {
+            const double v = f[0] == 't' ? m.thesis : m.max;
+            if (m.key == key && !std::isnan(v)) {
+              std::printf("%g\n", v);
+              return 0;
+            }
+          }
+          throw ScenarioError(file + ": no metric " + key + " with a " + std::string(f, std::string(f).size() - 1));
+        }
+      std::printf("%s\n", scenario_value(file, get).c_str());
       return 0;
     }
-    const model::Model m = model::model_from_urdf_file(robots + "/humanoid23.urdf");
-    struct Run {
-      const char* key;
-      ForearmForceOptions::Mode mode;
-      bool skin;
-      ForearmForceResult r;
-    };
-    std::vector<Run> runs = {{"feedforward_skin", ForearmForceOptions::Mode::feedforward, true, {}},
-                             {"feedforward_no_skin", ForearmForceOptions::Mode::feedforward, false, {}},
-                             {"skin", ForearmForceOptions::Mode::parallel, true, {}},
-                             {"no_skin", ForearmForceOptions::Mode::parallel, false, {}}};
-    if (!only.empty()) {
-      std::vector<Run> kept;
-      for (const auto& k : only) {
-        auto it = std::find_if(runs.begin(), runs.end(), [&](const Run& r) { return k == r.key; });
-        if (it == runs.end()) throw std::runtime_error("--only " + k + ": no such run (feedforward_skin, feedforward_no_skin, skin, no_skin)");
-        kept.push_back(*it);
+    if (fixed_direction && mode == "direct") sc.options["fixed_direction"] = 1;  // as a hil run's law (control.force_law.direction: normal)
+    if (mode == "hil") return run_hil(sc, hil_run, dry_run);
+    DirectOptions o;
+    o.robots_dir = robots;
+    o.duration_s = duration > 0 ? duration : -1;
+    o.only = only;
+    const DirectResult r = run_direct(sc, o);
+    // The table: each metric beside the thesis's, and its bound.
+    std::printf("%s (%s), direct mode on %s%s\n", sc.name.c_str(), sc.section.c_str(), sc.plant == "mujoco" ? "MuJoCo" : sc.plant == "rig" ? "the poking rig" : "our simulator",
+                o.duration_s > 0 ? (", " + std::to_string(o.duration_s) + " s a run").c_str() : "");
+    std::printf("%-20s", "run");
+    std::vector<std::string> cols;
+    for (const auto& [run, ms] : r.metrics)
+      for (const auto& [k, v] : ms)
+        if (std::find(cols.begin(), cols.end(), k) == cols.end()) cols.push_back(k);
+    for (const auto& c : cols) std::printf(" %*s", static_cast<int>(std::max<std::size_t>(10, c.size())), c.c_str());
+    std::printf("\n");
+    for (const auto& [run, ms] : r.metrics) {
+      std::printf("%-20s", run.c_str());
+      for (const auto& c : cols) {
+        const auto it = ms.find(c);
+        const int w = static_cast<int>(std::max<std::size_t>(10, c.size()));
+        if (it == ms.end()) std::printf(" %*s", w, "-");
+        else std::printf(" %*.4g", w, it->second);
       }
-      runs = kept;
+      std::printf("\n");
     }
-    for (auto& run : runs) {
-      std::fprintf(stderr, "running forearm-force %s ...\n", run.key);
-      ForearmForceOptions o;
-      o.duration = duration;
-      o.force_cutoff_hz = force_cutoff;
-      o.k_f = k_f, o.k_i = k_i, o.fixed_direction = fixed_direction;
-      o.mode = run.mode;
-      o.use_skin = run.skin;
-      o.twin = robots + "/humanoid23.xml";
-      run.r = run_forearm_force(m, o);
-      if (!run.r.finite) throw std::runtime_error(std::string(run.key) + ": the simulation diverged");
+    std::printf("%s\n", r.thesis.c_str());
+    int failed = 0;
+    const bool as_written = only.empty() && duration <= 0 && !fixed_direction;
+    if (as_written) {
+      std::printf("%-56s %10s %10s  %s\n", "metric", "ours", "thesis", "asserted");
+      for (const auto& c : check_metrics(sc, r.metrics)) {
+        char th[32] = "-";
+        if (!std::isnan(c.spec->thesis)) std::snprintf(th, sizeof th, "%.4g", c.spec->thesis);
+        std::printf("%-56s %10.4g %10s  %s  %s\n", (c.spec->key + (c.spec->label.empty() ? "" : " (" + c.spec->label + ")")).c_str(), c.value, th,
+                    c.bound.c_str(), c.ok ? "ok" : "FAILED");
+        failed += !c.ok;
+      }
+      std::printf("%s: %zu metrics, %d failed\n", sc.name.c_str(), sc.metrics.size(), failed);
+    } else {
+      std::printf("(not the runs as the file has them: its bounds are not checked)\n");
     }
-    std::printf("%-20s %14s %14s %16s %12s %14s\n", "forearm-force", "force err (N)", "pos err (cm)", "localisation (mm)", "mean |f| (N)",
-                "max |dq| (deg)");
-    for (const auto& run : runs)
-      std::printf("%-20s %14.3f %14.3f %16.1f %12.2f %14.1f\n", run.key, run.r.force_error_N, run.r.position_error_cm, run.r.localisation_error_mm,
-                  run.r.mean_force_N, run.r.max_joint_travel_deg);
-    std::printf("thesis: feedforward 1.7 N with skin, 4 N without; parallel 1.1 N / 1.5 cm with skin, 1.4 N / 2.3 cm without\n");
     if (!out.empty()) {
-      std::ofstream js(out + "/forearm-force.json");
-      js << "{";
-      for (std::size_t i = 0; i < runs.size(); ++i)
-        js << (i ? ", " : "") << "\"" << runs[i].key << "\": {\"force_error_N\": " << runs[i].r.force_error_N
-           << ", \"position_error_cm\": " << runs[i].r.position_error_cm << ", \"localisation_error_mm\": " << runs[i].r.localisation_error_mm << "}";
-      js << "}\n";
-      std::ofstream cs(out + "/forearm-force.csv");
-      cs << "run,t,force_N,force_ref_N,position_error_m,localisation_error_m\n";
-      for (const auto& run : runs)
-        for (const auto& row : run.r.trace) cs << run.key << ',' << row[0] << ',' << row[1] << ',' << row[2] << ',' << row[3] << ',' << row[4] << '\n';
-      if (!js || !cs) throw std::runtime_error(out + ": write failed");
-      // Fig. 4.4-4.6: the contact force against time, with the skin and with the end-effector assumed.
-      auto series = [&](const char* key, int col, const char* label, const char* color) {
-        PlotSeries p{label, color, {}, {}};
-        for (const auto& run : runs)
-          if (std::string(run.key) == key)
-            for (const auto& row : run.r.trace) p.x.push_back(row[0]), p.y.push_back(col == 3 ? 100 * row[3] : row[static_cast<std::size_t>(col)]);
-        return p;
-      };
-      std::vector<std::string> plots;
-      auto plot = [&](const std::string& file, const std::string& title, const std::string& ylabel, std::vector<PlotSeries> s) {
-        std::erase_if(s, [](const PlotSeries& p) { return p.x.empty(); });
-        if (s.empty()) return;
-        write_svg_plot(out + "/" + file, title, "time (s)", ylabel, s);
-        plots.push_back(file);
-      };
-      plot("forearm-force-feedforward.svg", "forearm-force, feedforward (4.4): |f| (Fig. 4.4)", "contact force (N)",
-           {series("feedforward_skin", 1, "with skin", "#1f77b4"), series("feedforward_no_skin", 1, "end-effector", "#d62728"),
-            series("feedforward_skin", 2, "desired", "#555555")});
-      plot("forearm-force-parallel.svg", "forearm-force, parallel (4.10): |f| (Fig. 4.5)", "contact force (N)",
-           {series("skin", 1, "with skin", "#1f77b4"), series("no_skin", 1, "end-effector", "#d62728"), series("skin", 2, "desired", "#555555")});
-      plot("forearm-force-parallel-position.svg", "forearm-force, parallel: |x_d - x| (Fig. 4.6)", "position error (cm)",
-           {series("skin", 3, "with skin", "#1f77b4"), series("no_skin", 3, "end-effector", "#d62728")});
-      std::fprintf(stderr, "wrote %s/forearm-force.json (.csv)", out.c_str());
-      for (const auto& p : plots) std::fprintf(stderr, ", %s", p.c_str());
-      std::fprintf(stderr, "\n");
+      const std::string base = out + "/" + sc.results;
+      std::ofstream js(base + ".json");
+      js << metrics_json(r.metrics);
+      if (!js) throw std::runtime_error(base + ".json: write failed");
+      std::fprintf(stderr, "wrote %s.json\n", base.c_str());
+      if (!r.traces.empty()) write_forearm_force_files(out, r);
     }
+    return failed ? 1 : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-scenario: %s\n", e.what());
     return 1;

@@ -73,7 +73,7 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   model::Data d(m);
   const model::VectorX q0 = forearm_force_posture(m);
   const int forearm = m.frame_id("r_forearm");
-  std::string scene = edit_mjcf(read_text(o.twin), {{"r_forearm", kForearmSkinGeom}}, forearm_force_object(m, q0, parallel), "");
+  std::string scene = edit_mjcf(read_text(o.twin), {{"r_forearm", kForearmSkinGeom}}, forearm_force_object(m, q0, o.object == ForearmForceOptions::Object::by_law ? parallel : o.object == ForearmForceOptions::Object::bar), "");
   scene.insert(scene.find("<size"), "<option timestep=\"0.0005\"/>\n");
   PlantOptions po;
   po.motor_cutoff_hz = o.motor_cutoff_hz;
@@ -89,7 +89,8 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
 
   control::ContactForceLawOptions lo;
   lo.law = parallel ? control::ContactForceLawOptions::Law::parallel : control::ContactForceLawOptions::Law::feedforward;
-  lo.force_N = parallel ? 3 : 5;  // §4.3.2.2, §4.3.2.1
+  lo.force_N = o.force_N > 0 ? o.force_N : parallel ? 3 : 5;  // §4.3.2.2, §4.3.2.1
+  lo.amplitude_m = o.amplitude_m, lo.period_s = o.period_s;
   lo.hold_kp = o.hold_kp, lo.hold_kd = o.hold_kd;
   lo.use_skin = o.use_skin;
   lo.k_f = o.k_f, lo.k_i = o.k_i, lo.fixed_direction = o.fixed_direction;

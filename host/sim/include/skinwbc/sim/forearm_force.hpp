@@ -26,6 +26,9 @@ struct ForearmForceOptions {
   double k_f = 0.5, k_i = 0.02;  // parallel: §4.3.2.2's force gains
   bool fixed_direction = false;  // parallel: f_d along the contact normal, not the measured force
   double force_cutoff_hz = 0;  // the measured force through a first-order low-pass (an F/T path's; 0: none)
+  double force_N = 0;          // |f_d| (feedforward) or f_N (parallel); 0: §4.3.2's 5 N and 3 N
+  double amplitude_m = 0.05, period_s = 8;  // parallel: the end-effector's path back and forth
+  enum class Object { by_law, rope, bar } object = Object::by_law;  // by_law: the rope for feedforward, the bar for parallel
 };
 
 struct ForearmTruthRow {

@@ -1,0 +1,46 @@
+# wall-push (§6.4.4, chapter 6's Test 3): the floating humanoid's right hand pushes 20 N on a wall by
+# partial force control while the COM shifts 3 cm towards it and back. Direct:
+# `skinwbc-scenario wall-push`; over vcan: `skinwbc-scenario wall-push --mode hil` (`make demo` runs it too).
+name: wall-push
+section: "§6.4.4, Test 3"
+summary: >
+  FloatingTsid at 1 kHz on MuJoCo's floating twin, standing on the ground, a frictionless wall at
+  its right hand. Tasks, top first: the hand's force along y, the COM's xy, the posture.
+experiment: wall-push
+plant: mujoco
+robot: humanoid23.urdf
+floating: true
+results: wall-push-mujoco         # build/results/wall-push-mujoco.json
+duration_s: 9
+references: {push_N: 20}          # the force through a 1 s minimum-jerk filter; the COM 3 cm over 1.5 s
+runs:
+  - {name: equality, qp: false}
+  - {name: qp, qp: true}          # with the inequalities (friction cones, torque limits): none active here
+metrics:
+  - {key: equality.force_rmse_N, thesis: 0.01, max: 0.02}
+  - {key: equality.com_rmse_mm, thesis: 0.6, max: 1.2}
+  - {key: qp.force_rmse_N, thesis: 0.01, max: 0.02}
+  - {key: qp.com_rmse_mm, thesis: 0.6, max: 1.2}
+# Over vcan: MuJoCo's floating robot as the 8 motor boards, skinwbc-controller with the base from
+# the joints (leg odometry), the script in control.script (tests/hil/controller-wall-push.yaml).
+hil:
+  tolerance:
+    force_rmse_N: 0.05            # |hil - direct| (docs/results.md: leg odometry, the boards' quantisation)
+    com_rmse_mm: 3.0
+    nominal_force_rmse_N: 0.032   # the nominal run over vcan, for the fault runs' 2x
+    nominal_com_rmse_mm: 2.47
+  runs:
+    - name: nominal
+      plant: --scene wall-push --motor-cutoff-hz 0
+      controller: ../../../tests/hil/controller-wall-push.yaml
+      script: scenario-wall-push.sh 9
+    - name: lossy                  # fault: the motor boards lose 5 % of the frames they receive
+      plant: --scene wall-push --motor-cutoff-hz 0 --drop 0.05
+      controller: ../../../tests/hil/controller-wall-push.yaml
+      controller_args: --sync-timeout-ms 20
+      script: scenario-wall-push.sh 9 lossy
+    - name: sim-master             # the simulator as the lock step's clock
+      plant: --scene wall-push --motor-cutoff-hz 0 --sync-master
+      controller: ../../../tests/hil/controller-wall-push.yaml
+      controller_args: --mode follow
+      script: scenario-wall-push.sh 9 sim-master

@@ -1,0 +1,429 @@
+#include "skinwbc/sim/scenario_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+namespace skinwbc::sim {
+namespace {
+
+// What each experiment takes: run settings, options, references, plants, single run name.
+struct Experiment {
+  const char* name;
+  std::set<std::string> settings, options, references, plants;
+};
+const std::vector<Experiment>& experiments() {
+  static const std::set<std::string> floating_options = {"com_kp", "com_kd", "posture_kp", "posture_kd", "mu", "leg_splay"};
+  static const std::vector<Experiment> e = {
+      {"forearm-force", {"law", "skin", "scene"}, {"k_f", "k_i", "fixed_direction", "force_cutoff_hz", "seed", "motor_cutoff_hz"},
+       {"feedforward_force_N", "parallel_force_N", "amplitude_m", "period_s"}, {"mujoco"}},
+      {"wall-push", {"qp"}, floating_options, {"push_N"}, {"mujoco", "ours"}},
+      {"table-5-3", {"solver"}, {}, {}, {"ours"}},
+      {"balance", {"axis", "qp"}, floating_options, {}, {"ours"}},
+      {"squat", {"qp"}, floating_options, {}, {"ours"}},
+      {"switch-support", {"qp"}, floating_options, {}, {"ours"}},
+      {"calibrate-skin", {"pokes_per_minute", "rest_samples"}, {"seed", "force_noise", "torque_noise", "double_contacts"}, {}, {"rig"}},
+  };
+  return e;
+}
+
+// Setting values that each key may take (anything else is an error).
+const std::map<std::string, std::set<std::string>>& setting_values() {
+  static const std::map<std::string, std::set<std::string>> v = {
+      {"law", {"feedforward", "parallel"}}, {"skin", {"true", "false"}}, {"scene", {"forearm-rope", "forearm-bar"}},
+      {"qp", {"true", "false"}},           {"solver", {"tsid", "uf", "wbcf"}}, {"axis", {"x", "y"}},
+      {"pokes_per_minute", {}},            {"rest_samples", {}}};  // empty: a positive number
+  return v;
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& why) const {
+    const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+    throw ScenarioError(origin_ + (line ? ":" + std::to_string(line) : "") + ": " + key + ": " + why);
+  }
+  void keys(const YAML::Node& n, const std::string& where, const std::set<std::string>& known) const {
+    if (!n.IsMap()) fail(n, where, "expected a map");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      if (!known.count(k)) fail(kv.first, where.empty() ? k : where + "." + k, "unknown key");
+    }
+  }
+  std::string text(const YAML::Node& n, const std::string& key) const {
+    if (!n || !n.IsScalar()) fail(n, key, "expected a string");
+    return n.as<std::string>();
+  }
+  double number(const YAML::Node& n, const std::string& key) const {
+    if (!n || !n.IsScalar()) fail(n, key, "expected a number");
+    try {
+      const double v = n.as<double>();
+      if (!std::isfinite(v)) fail(n, key, "not finite");
+      return v;
+    } catch (const YAML::Exception&) {
+      fail(n, key, "expected a number, got '" + n.as<std::string>() + "'");
+    }
+  }
+  bool boolean(const YAML::Node& n, const std::string& key) const {
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "expected true or false");
+    }
+  }
+  std::map<std::string, double> numbers(const YAML::Node& n, const std::string& where, const std::set<std::string>& known) const {
+    std::map<std::string, double> out;
+    if (!n) return out;
+    keys(n, where, known);
+    for (const auto& kv : n) out[kv.first.as<std::string>()] = number(kv.second, where + "." + kv.first.as<std::string>());
+    return out;
+  }
+
+ private:
+  std::string origin_;
+};
+
+std::string joined(const std::set<std::string>& s) {
+  std::string out;
+  for (const auto& k : s) out += (out.empty() ? "" : ", ") + k;
+  return out.empty() ? "none" : out;
+}
+
+std::vector<std::string> words(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> w;
+  for (std::string x; in >> x;) w.push_back(x);
+  return w;
+}
+
+std::string resolve(const std::string& file, const std::string& base_dir) {
+  namespace fs = std::filesystem;
+  const fs::path p(file);
+  return (p.is_absolute() ? p : fs::path(base_dir) / p).lexically_normal().string();
+}
+
+}  // namespace
+
+std::string ScenarioRun::setting(const std::string& key, const std::string& fallback) const {
+  const auto it = settings.find(key);
+  return it == settings.end() ? fallback : it->second;
+}
+double Scenario::reference(const std::string& key, double fallback) const {
+  const auto it = references.find(key);
+  return it == references.end() ? fallback : it->second;
+}
+double Scenario::option(const std::string& key, double fallback) const {
+  const auto it = options.find(key);
+  return it == options.end() ? fallback : it->second;
+}
+const ScenarioHilRun& Scenario::hil_run(const std::string& run) const {
+  std::string known;
+  for (const auto& r : hil_runs) {
+    if (r.name == run) return r;
+    known += (known.empty() ? "" : ", ") + r.name;
+  }
+  throw ScenarioError(path + ": no hil run '" + run + "' (" + (known.empty() ? "the file has no hil section" : "it has " + known) + ")");
+}
+
+Scenario load_scenario(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ScenarioError(path + ": cannot read");
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  const Reader rd(path);
+  if (!root || !root.IsMap()) throw ScenarioError(path + ": not a scenario (expected a map of keys)");
+  rd.keys(root, "", {"name", "section", "summary", "experiment", "plant", "robot", "floating", "results", "duration_s", "references", "options",
+                     "runs", "metrics", "hil"});
+  Scenario s;
+  s.path = path;
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  try {
+    for (const char* k : {"name", "experiment", "robot", "runs", "metrics"})
+      if (!root[k]) rd.fail(root, k, "missing");
+    s.name = rd.text(root["name"], "name");
+    s.experiment = rd.text(root["experiment"], "experiment");
+    const auto& ex = experiments();
+    const auto e = std::find_if(ex.begin(), ex.end(), [&](const Experiment& x) { return s.experiment == x.name; });
+    if (e == ex.end()) {
+      std::string known;
+      for (const auto& x : ex) known += (known.empty() ? "" : ", ") + std::string(x.name);
+      rd.fail(root["experiment"], "experiment", "'" + s.experiment + "' is not one of " + known);
+    }
+    if (root["section"]) s.section = rd.text(root["section"], "section");
+    if (root["summary"]) s.summary = rd.text(root["summary"], "summary");
+    if (root["plant"]) s.plant = rd.text(root["plant"], "plant");
+    if (!e->plants.count(s.plant)) rd.fail(root["plant"], "plant", s.experiment + " runs on " + joined(e->plants) + ", not " + s.plant);
+    s.robot = rd.text(root["robot"], "robot");
+    if (root["floating"]) s.floating = rd.boolean(root["floating"], "floating");
+    s.results = root["results"] ? rd.text(root["results"], "results") : "scenario-" + s.name;
+    if (root["duration_s"]) {
+      s.duration_s = rd.number(root["duration_s"], "duration_s");
+      if (s.duration_s < 0 || s.duration_s > 600) rd.fail(root["duration_s"], "duration_s", "must be in [0, 600] s");
+    }
+    s.references = rd.numbers(root["references"], "references", e->references);
+    s.options = rd.numbers(root["options"], "options", e->options);
+
+    const YAML::Node runs = root["runs"];
+    if (!runs.IsSequence() || runs.size() == 0) rd.fail(runs, "runs", "expected a list of runs");
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const std::string where = "runs[" + std::to_string(i) + "]";
+      std::set<std::string> known = e->settings;
+      known.insert("name");
+      rd.keys(runs[i], where, known);
+      ScenarioRun r;
+      if (!runs[i]["name"]) rd.fail(runs[i], where + ".name", "missing");
+      r.name = rd.text(runs[i]["name"], where + ".name");
+      for (const auto& kv : runs[i]) {
+        const std::string k = kv.first.as<std::string>();
+        if (k == "name") continue;
+        const std::string v = rd.text(kv.second, where + "." + k);
+        const auto& allowed = setting_values().at(k);
+        if (allowed.empty() && !(rd.number(kv.second, where + "." + k) > 0)) rd.fail(kv.second, where + "." + k, "must be > 0");
+        if (!allowed.empty() && !allowed.count(v)) rd.fail(kv.second, where + "." + k, "'" + v + "' is not one of " + joined(allowed));
+        r.settings[k] = v;
+      }
+      if (std::any_of(s.runs.begin(), s.runs.end(), [&](const ScenarioRun& o) { return o.name == r.name; }))
+        rd.fail(runs[i]["name"], where + ".name", "run '" + r.name + "' twice");
+      s.runs.push_back(r);
+    }
+
+    auto check_key = [&](const YAML::Node& n, const std::string& where, const std::string& key) {
+      const auto dot = key.find('.');
+      if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) rd.fail(n, where, "'" + key + "': expected RUN.METRIC");
+      const std::string run = key.substr(0, dot);
+      if (std::none_of(s.runs.begin(), s.runs.end(), [&](const ScenarioRun& r) { return r.name == run; }))
+        rd.fail(n, where, "'" + key + "': no run named " + run);
+    };
+    const YAML::Node metrics = root["metrics"];
+    if (!metrics.IsSequence() || metrics.size() == 0) rd.fail(metrics, "metrics", "expected a list of metrics");
+    for (std::size_t i = 0; i < metrics.size(); ++i) {
+      const std::string where = "metrics[" + std::to_string(i) + "]";
+      const YAML::Node m = metrics[i];
+      rd.keys(m, where, {"key", "thesis", "max", "min", "below", "label"});
+      ScenarioMetric sm;
+      if (!m["key"]) rd.fail(m, where + ".key", "missing");
+      sm.key = rd.text(m["key"], where + ".key");
+      check_key(m["key"], where + ".key", sm.key);
+      if (m["label"]) sm.label = rd.text(m["label"], where + ".label");
+      if (m["thesis"]) sm.thesis = rd.number(m["thesis"], where + ".thesis");
+      if (m["max"]) sm.max = rd.number(m["max"], where + ".max");
+      if (m["min"]) sm.min = rd.number(m["min"], where + ".min");
+      if (m["below"]) {
+        sm.below = rd.text(m["below"], where + ".below");
+        check_key(m["below"], where + ".below", sm.below);
+      }
+      if (std::isnan(sm.max) && std::isnan(sm.min) && sm.below.empty()) rd.fail(m, where, "asserts nothing: give max, min or below");
+      if (!std::isnan(sm.max) && !std::isnan(sm.min) && sm.min > sm.max) rd.fail(m, where, "min above max");
+      s.metrics.push_back(sm);
+    }
+
+    if (const YAML::Node hil = root["hil"]) {
+      rd.keys(hil, "hil", {"tolerance", "runs"});
+      if (const YAML::Node tol = hil["tolerance"]) {
+        if (!tol.IsMap()) rd.fail(tol, "hil.tolerance", "expected a map of metric: tolerance");
+        for (const auto& kv : tol) {
+          const std::string k = kv.first.as<std::string>();
+          const double v = rd.number(kv.second, "hil.tolerance." + k);
+          if (v < 0) rd.fail(kv.second, "hil.tolerance." + k, "must be >= 0");
+          s.hil_tolerance[k] = v;
+        }
+      }
+      const YAML::Node hr = hil["runs"];
+      if (!hr || !hr.IsSequence() || hr.size() == 0) rd.fail(hil, "hil.runs", "expected a list of runs");
+      for (std::size_t i = 0; i < hr.size(); ++i) {
+        const std::string where = "hil.runs[" + std::to_string(i) + "]";
+        rd.keys(hr[i], where, {"name", "plant", "boards", "controller", "controller_args", "script", "timeout_s"});
+        ScenarioHilRun r;
+        for (const char* k : {"name", "script"})
+          if (!hr[i][k]) rd.fail(hr[i], where + "." + k, "missing");
+        r.name = rd.text(hr[i]["name"], where + ".name");
+        r.script = rd.text(hr[i]["script"], where + ".script");
+        if (hr[i]["plant"]) r.plant_args = rd.text(hr[i]["plant"], where + ".plant");
+        if (hr[i]["controller"]) {
+          r.controller = resolve(rd.text(hr[i]["controller"], where + ".controller"), dir);
+          if (!std::filesystem::is_regular_file(r.controller)) rd.fail(hr[i]["controller"], where + ".controller", r.controller + ": no such file");
+        }
+        if (hr[i]["controller_args"]) r.controller_args = rd.text(hr[i]["controller_args"], where + ".controller_args");
+        if (hr[i]["timeout_s"]) {
+          const double t = rd.number(hr[i]["timeout_s"], where + ".timeout_s");
+          if (t < 10 || t > 3600) rd.fail(hr[i]["timeout_s"], where + ".timeout_s", "must be in [10, 3600] s");
+          r.timeout_s = static_cast<int>(t);
+        }
+        if (const YAML::Node b = hr[i]["boards"]) {
+          if (!b.IsSequence()) rd.fail(b, where + ".boards", "expected a list of boards");
+          for (std::size_t j = 0; j < b.size(); ++j) {
+            const std::string bw = where + ".boards[" + std::to_string(j) + "]";
+            rd.keys(b[j], bw, {"kind", "address", "serial", "triangles"});
+            ScenarioBoard sb;
+            const std::string kind = rd.text(b[j]["kind"], bw + ".kind");
+            if (kind != "skin" && kind != "ft") rd.fail(b[j]["kind"], bw + ".kind", "'" + kind + "' is not skin or ft");
+            sb.kind = kind == "skin" ? ScenarioBoard::Kind::skin : ScenarioBoard::Kind::ft;
+            const double a = rd.number(b[j]["address"], bw + ".address");
+            if (a < 1 || a > 15 || a != std::floor(a)) rd.fail(b[j]["address"], bw + ".address", "a CAN board address is 1..15");
+            sb.address = static_cast<int>(a);
+            sb.serial = b[j]["serial"] ? static_cast<int>(rd.number(b[j]["serial"], bw + ".serial")) : 100 * sb.address;
+            if (b[j]["triangles"]) {
+              if (sb.kind != ScenarioBoard::Kind::skin) rd.fail(b[j]["triangles"], bw + ".triangles", "only a skin board has triangles");
+              const std::string t = rd.text(b[j]["triangles"], bw + ".triangles");
+              std::size_t used = 0;
+              unsigned long v = 0;
+              try {
+                v = std::stoul(t, &used, 0);  // 0x007F or 127
+              } catch (const std::exception&) {
+                used = 0;
+              }
+              if (used != t.size() || v < 1 || v > 0xFFFF) rd.fail(b[j]["triangles"], bw + ".triangles", "'" + t + "' is not a mask of 1..16 modules (0x0001..0xFFFF)");
+              sb.triangles = static_cast<unsigned>(v);
+            }
+            r.boards.push_back(sb);
+          }
+        }
+        if (std::any_of(s.hil_runs.begin(), s.hil_runs.end(), [&](const ScenarioHilRun& o) { return o.name == r.name; }))
+          rd.fail(hr[i]["name"], where + ".name", "run '" + r.name + "' twice");
+        s.hil_runs.push_back(r);
+      }
+    }
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  return s;
+}
+
+std::string scenario_value(const std::string& path, const std::string& dotted_key) {
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(path);
+  } catch (const YAML::Exception&) {
+    throw ScenarioError(path + ": cannot read");
+  }
+  std::size_t p = 0;
+  while (p <= dotted_key.size()) {
+    const auto e = dotted_key.find('.', p);
+    const std::string k = dotted_key.substr(p, e == std::string::npos ? std::string::npos : e - p);
+    if (!n.IsMap() || !n[k]) throw ScenarioError(path + ": no key " + dotted_key);
+    n = n[k];
+    if (e == std::string::npos) break;
+    p = e + 1;
+  }
+  if (!n.IsScalar()) throw ScenarioError(path + ": " + dotted_key + " is not a single value");
+  return n.as<std::string>();
+}
+
+std::vector<MetricCheck> check_metrics(const Scenario& s, const ScenarioMetrics& r) {
+  auto value = [&](const std::string& key) {
+    const auto dot = key.find('.');
+    const auto run = r.find(key.substr(0, dot));
+    if (run == r.end()) throw ScenarioError(s.path + ": no results for run " + key.substr(0, dot));
+    const auto m = run->second.find(key.substr(dot + 1));
+    if (m == run->second.end()) {
+      std::string known;
+      for (const auto& [k, v] : run->second) known += (known.empty() ? "" : ", ") + k;
+      throw ScenarioError(s.path + ": run " + run->first + " has no metric " + key.substr(dot + 1) + " (it has " + known + ")");
+    }
+    return m->second;
+  };
+  std::vector<MetricCheck> out;
+  for (const auto& m : s.metrics) {
+    MetricCheck c;
+    c.spec = &m;
+    c.value = value(m.key);
+    c.ok = std::isfinite(c.value);
+    char b[160];
+    std::string bound;
+    if (!std::isnan(m.max)) {
+      c.ok = c.ok && c.value <= m.max;
+      std::snprintf(b, sizeof b, "<= %g", m.max);
+      bound += b;
+    }
+    if (!std::isnan(m.min)) {
+      c.ok = c.ok && c.value >= m.min;
+      std::snprintf(b, sizeof b, "%s>= %g", bound.empty() ? "" : ", ", m.min);
+      bound += b;
+    }
+    if (!m.below.empty()) {
+      c.other = value(m.below);
+      c.ok = c.ok && c.value < c.other;
+      std::snprintf(b, sizeof b, "%s< %s (%.4g)", bound.empty() ? "" : ", ", m.below.c_str(), c.other);
+      bound += b;
+    }
+    c.bound = bound;
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string metrics_json(const ScenarioMetrics& r) {
+  std::string js = "{";
+  bool first_run = true;
+  for (const auto& [run, ms] : r) {
+    js += std::string(first_run ? "" : ", ") + "\"" + run + "\": {";
+    first_run = false;
+    bool first = true;
+    for (const auto& [k, v] : ms) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%.6g", v);
+      js += std::string(first ? "" : ", ") + "\"" + k + "\": " + (std::isfinite(v) ? b : "null");
+      first = false;
+    }
+    js += "}";
+  }
+  return js + "}\n";
+}
+
+std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilRun& run, const std::string& build_dir, const std::string& hil_dir) {
+  if (s.plant == "ours") throw ScenarioError(s.path + ": over vcan the plant is MuJoCo's (skinwbc-motor-sim --plant mujoco) or the rig, not ours");
+  std::vector<std::string> cmd = {hil_dir + "/skinwbc-bench", "--timeout", std::to_string(run.timeout_s)};
+  const bool motors = s.plant == "mujoco";  // the rig (skinwbc-poke-sim) is the script's to start
+  std::string motor = "motor=" + build_dir +
+                      "/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco"
+                      " --truth $SKINWBC_BENCH_LOGS/truth.csv";
+  const ScenarioBoard* skin = nullptr;
+  const ScenarioBoard* ft = nullptr;
+  for (const auto& b : run.boards) {
+    if (b.kind == ScenarioBoard::Kind::skin && !skin) skin = &b;
+    if (b.kind == ScenarioBoard::Kind::ft && !ft) ft = &b;
+  }
+  if (skin || ft) motor += " --sensors /skinwbc-sensors";
+  if (skin) motor += " --skin-board " + std::to_string(skin->address);
+  if (ft) motor += " --ft-board " + std::to_string(ft->address);
+  if (!run.plant_args.empty()) motor += " " + run.plant_args;
+  if (motors) cmd.insert(cmd.end(), {"--start", motor});
+  int n_skin = 0, n_ft = 0;
+  for (const auto& b : run.boards) {
+    const bool is_skin = b.kind == ScenarioBoard::Kind::skin;
+    const int k = is_skin ? ++n_skin : ++n_ft;
+    std::string name = is_skin ? "skin" : "ft";
+    if (k > 1) name += std::to_string(k);
+    std::string c = name + "=" + build_dir + "/boards/posix/skinwbc-" + (is_skin ? "skin" : "ft") + "-board --address " + std::to_string(b.address) +
+                    " --serial " + std::to_string(b.serial);
+    if (is_skin) {
+      char t[16];
+      std::snprintf(t, sizeof t, "0x%04X", b.triangles);
+      c += std::string(" --triangles ") + t;
+    }
+    c += " --sensors /skinwbc-sensors --lock-step";
+    cmd.insert(cmd.end(), {"--start", c});
+  }
+  if (!run.controller.empty()) {
+    std::string c = "controller=" + build_dir + "/host/apps/controller/skinwbc-controller " + run.controller;
+    if (!run.controller_args.empty()) c += " " + run.controller_args;
+    cmd.insert(cmd.end(), {"--start", c});
+  }
+  cmd.push_back("--");
+  const auto w = words(run.script);
+  if (w.empty()) throw ScenarioError(s.path + ": hil run " + run.name + ": an empty script");
+  cmd.push_back(hil_dir + "/" + w[0]);
+  cmd.insert(cmd.end(), w.begin() + 1, w.end());
+  return cmd;
+}
+
+}  // namespace skinwbc::sim

@@ -1,0 +1,134 @@
+// Scenario files (host/sim/scenarios/*.yaml): every shipped file loads; bad files are refused with
+// the file, line and key; the metrics' bounds fail when a result breaks them; the hil bench command
+// carries the file's processes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "skinwbc/sim/scenario_file.hpp"
+
+using namespace skinwbc::sim;
+
+namespace {
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string p = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(p) << text;
+  return p;
+}
+const char* kMinimal = R"(name: t
+experiment: squat
+plant: ours
+robot: humanoid23.urdf
+floating: true
+runs:
+  - {name: squat}
+metrics:
+  - {key: squat.com_z_rmse_mm, thesis: 0.34, max: 0.68}
+)";
+std::string error_of(const std::string& text) {
+  try {
+    load_scenario(write_file("skinwbc-scenario-test.yaml", text));
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ScenarioFile, EveryShippedScenarioLoadsWithItsRunsAndBounds) {
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(SKINWBC_SCENARIOS_DIR)) {
+    if (e.path().extension() != ".yaml") continue;
+    ++files;
+    const Scenario s = load_scenario(e.path().string());
+    EXPECT_EQ(s.name, e.path().stem().string()) << e.path();
+    EXPECT_FALSE(s.runs.empty()) << e.path();
+    EXPECT_FALSE(s.metrics.empty()) << e.path();
+  }
+  EXPECT_EQ(files, 7);  // forearm-force, wall-push, table-5-3, balance, squat, switch-support, calibrate-skin
+  const Scenario ff = load_scenario(SKINWBC_SCENARIOS_DIR "/forearm-force.yaml");
+  EXPECT_EQ(ff.results, "forearm-force");
+  EXPECT_DOUBLE_EQ(ff.reference("parallel_force_N", 0), 3);
+  ASSERT_EQ(ff.hil_runs.size(), 4u);
+  EXPECT_EQ(ff.hil_run("parallel").boards.size(), 2u);
+  EXPECT_EQ(ff.hil_run("skin").boards[1].triangles, 0x007Fu);
+  EXPECT_DOUBLE_EQ(std::stod(scenario_value(ff.path, "hil.tolerance.force_error_N")), 0.5);
+}
+
+TEST(ScenarioFile, BadFilesAreRefusedWithFileLineAndKey) {
+  EXPECT_EQ(error_of(kMinimal), "");
+  auto with = [](const std::string& from, const std::string& to) {
+    std::string t = kMinimal;
+    const auto p = t.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    return t.replace(p, from.size(), to);
+  };
+  EXPECT_NE(error_of(with("experiment: squat", "experiment: sqat")).find("experiment: 'sqat' is not one of"), std::string::npos);
+  EXPECT_NE(error_of(with("plant: ours", "plant: mujoco")).find("squat runs on ours, not mujoco"), std::string::npos);
+  EXPECT_NE(error_of(with("floating: true", "floating: true\nduration: 3")).find(":6: duration: unknown key"), std::string::npos);
+  EXPECT_NE(error_of(with("{name: squat}", "{name: squat, qp: maybe}")).find("runs[0].qp: 'maybe' is not one of false, true"), std::string::npos);
+  EXPECT_NE(error_of(with("squat.com_z_rmse_mm", "sqaut.com_z_rmse_mm")).find("no run named sqaut"), std::string::npos);
+  EXPECT_NE(error_of(with("squat.com_z_rmse_mm", "com_z_rmse_mm")).find("expected RUN.METRIC"), std::string::npos);
+  EXPECT_NE(error_of(with(", max: 0.68", "")).find("asserts nothing"), std::string::npos);
+  EXPECT_NE(error_of(with("max: 0.68", "max: lots")).find("expected a number, got 'lots'"), std::string::npos);
+  EXPECT_NE(error_of(with("runs:\n  - {name: squat}", "runs: []")).find("runs: expected a list of runs"), std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "hil:\n  runs:\n    - {name: a}\n").find("hil.runs[0].script: missing"), std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "hil:\n  runs:\n    - {name: a, script: x.sh, boards: [{kind: skin, address: 2, triangles: 0x1FFFF}]}\n")
+                .find("is not a mask of 1..16 modules"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "hil:\n  runs:\n    - {name: a, script: x.sh, controller: nowhere.yaml}\n").find("no such file"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: [1, 2\n").find("skinwbc-scenario-test.yaml:"), std::string::npos);  // yaml-cpp's own, with the line
+  try {
+    load_scenario("/nonexistent/x.yaml");
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read"), std::string::npos);
+  }
+}
+
+TEST(ScenarioFile, MetricsFailWhenAResultBreaksTheirBound) {
+  const Scenario s = load_scenario(SKINWBC_SCENARIOS_DIR "/forearm-force.yaml");
+  ScenarioMetrics r;
+  for (const char* run : {"feedforward_skin", "feedforward_no_skin", "skin", "no_skin"})
+    r[run] = {{"force_error_N", 0.5}, {"position_error_cm", 0.5}, {"localisation_error_mm", 1}};
+  r["feedforward_no_skin"]["force_error_N"] = 4, r["no_skin"]["force_error_N"] = 1.4, r["no_skin"]["position_error_cm"] = 1;
+  auto failed = [&] {
+    std::vector<std::string> f;
+    for (const auto& c : check_metrics(s, r))
+      if (!c.ok) f.push_back(c.spec->key + (c.spec->below.empty() ? "" : "<"));
+    return f;
+  };
+  EXPECT_TRUE(failed().empty());
+  r["skin"]["force_error_N"] = 2.3;  // above 2 x the thesis's 1.1 N, and above no_skin's: two failures
+  EXPECT_EQ(failed(), (std::vector<std::string>{"skin.force_error_N", "skin.force_error_N<"}));
+  r["skin"]["force_error_N"] = std::nan("");
+  EXPECT_EQ(failed().size(), 2u);  // NaN is never within a bound
+  r["skin"].erase("force_error_N");
+  EXPECT_THROW(check_metrics(s, r), ScenarioError);  // a metric the runs did not produce
+  EXPECT_EQ(metrics_json({{"a", {{"x", 1.5}}}, {"b", {{"y", 2}}}}), "{\"a\": {\"x\": 1.5}, \"b\": {\"y\": 2}}\n");
+}
+
+TEST(ScenarioFile, TheHilBenchCommandCarriesTheFilesProcesses) {
+  const Scenario s = load_scenario(SKINWBC_SCENARIOS_DIR "/forearm-force.yaml");
+  const auto cmd = hil_bench_command(s, s.hil_run("no_skin"), "/B", "/H");
+  const std::vector<std::string> want = {
+      "/H/skinwbc-bench", "--timeout", "300", "--start",
+      "motor=/B/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco "
+      "--truth $SKINWBC_BENCH_LOGS/truth.csv --sensors /skinwbc-sensors --skin-board 2 --ft-board 5 --scene forearm-rope",
+      "--start", "ft=/B/boards/posix/skinwbc-ft-board --address 5 --serial 200 --sensors /skinwbc-sensors --lock-step", "--start",
+      "skin=/B/boards/posix/skinwbc-skin-board --address 2 --serial 100 --triangles 0x007F --sensors /skinwbc-sensors --lock-step", "--start",
+      "controller=/B/host/apps/controller/skinwbc-controller " + std::filesystem::path(SKINWBC_HIL_DIR "/controller-forearm-force-no-skin.yaml").lexically_normal().string(),
+      "--", "/H/scenario-forearm-force.sh", "no_skin", "3", "feedforward"};
+  EXPECT_EQ(cmd, want);
+  const Scenario w = load_scenario(SKINWBC_SCENARIOS_DIR "/wall-push.yaml");
+  const auto lossy = hil_bench_command(w, w.hil_run("lossy"), "/B", "/H");
+  EXPECT_NE(lossy[4].find("--drop 0.05"), std::string::npos);
+  EXPECT_EQ(lossy[4].find("--sensors"), std::string::npos);  // no sensor boards on this bench
+  EXPECT_NE(lossy[6].find("controller-wall-push.yaml --sync-timeout-ms 20"), std::string::npos);
+  EXPECT_THROW(w.hil_run("nominal2"), ScenarioError);
+  const Scenario b = load_scenario(SKINWBC_SCENARIOS_DIR "/balance.yaml");
+  EXPECT_TRUE(b.hil_runs.empty());
+}
