@@ -107,7 +107,7 @@ struct Controller {
               if (o->name() == n) return o.get();
             return static_cast<control::Task*>(nullptr);
           },
-          [&](const std::string& n) { return &floating->contact(n); });
+          [&](const std::string& n) { return &floating->contact(n); }, floating.get());
     if (c.solver == rt::SolverKind::tsid) solver = std::make_unique<control::Tsid>();
     else if (c.solver == rt::SolverKind::uf) solver = std::make_unique<control::UnifiedFramework>();
     else solver = std::make_unique<control::Wbcf>();

@@ -1,6 +1,7 @@
 // control.script in the loop: each target (a task's position, a contact's force) follows a
 // minimum-jerk filter (§5.6.2) whose input steps at the script's times, from the start of normal
-// control. Built from the configuration; a cycle allocates nothing.
+// control; a support is released or engaged (§6.4.5) at its steps' times. Built from the
+// configuration; a cycle allocates nothing.
 #pragma once
 #include <algorithm>
 #include <vector>
@@ -30,12 +31,25 @@ class Script {
     std::size_t target;
     Vec value;  // a task's offset, a contact's force
     bool done = false;
+    rt::ScriptStep::Switch switch_kind = rt::ScriptStep::Switch::none;
+    double switch_s = 0;
+    std::string contact;  // a switch's
   };
 
-  // `find_task`/`find_contact` turn names into the controller's objects.
+  // `find_task`/`find_contact` turn names into the controller's objects; `floating` switches the
+  // supports (the script's switch steps need it).
   template <class FindTask, class FindContact>
-  Script(const rt::ControllerConfig& c, double dt, FindTask find_task, FindContact find_contact) : dt_(dt) {
+  Script(const rt::ControllerConfig& c, double dt, FindTask find_task, FindContact find_contact, control::FloatingTsid* floating = nullptr)
+      : dt_(dt), floating_(floating) {
     for (const auto& s : c.script) {
+      if (s.switch_kind != rt::ScriptStep::Switch::none) {
+        if (!floating_) throw rt::ConfigError(c.path + ": control.script: a contact's switch needs control.floating");
+        Step st{s.at_s, 0, Vec::Zero()};
+        st.switch_kind = s.switch_kind, st.switch_s = s.switch_s, st.contact = s.contact;
+        steps_.push_back(st);
+        switched_.push_back(s.contact);
+        continue;
+      }
       std::size_t k = 0;
       while (k < targets_.size() && !(names_[k] == s.task + "\n" + s.contact)) ++k;
       if (k == targets_.size()) {
@@ -61,6 +75,7 @@ class Script {
   void start() {
     t_ = 0;
     for (auto& s : steps_) s.done = false;
+    for (const auto& n : switched_) floating_->make_support(n);  // the configured supports again
     for (auto& t : targets_) {
       t.origin.setZero(), t.dim = 0;
       if (t.contact) {
@@ -90,6 +105,13 @@ class Script {
   void update() {
     for (auto& s : steps_)
       if (!s.done && s.at_s <= t_ + 1e-9) {
+        s.done = true;
+        if (s.switch_kind != rt::ScriptStep::Switch::none) {
+          const bool support = floating_->contact(s.contact).mode == control::Contact::Mode::support;
+          if (s.switch_kind == rt::ScriptStep::Switch::release && support) floating_->release(s.contact, s.switch_s);
+          if (s.switch_kind == rt::ScriptStep::Switch::engage && !support) floating_->engage(s.contact, s.switch_s);
+          continue;
+        }
         Target& t = targets_[s.target];
         t.input = t.contact ? s.value : Vec(t.origin + s.value);
         s.done = true;
@@ -113,6 +135,8 @@ class Script {
 
  private:
   double dt_, t_ = 0;
+  control::FloatingTsid* floating_ = nullptr;
+  std::vector<std::string> switched_;  // the contacts the script switches
   std::vector<Target> targets_;
   std::vector<std::string> names_;
   std::vector<Step> steps_;

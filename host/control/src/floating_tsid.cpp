@@ -114,6 +114,12 @@ void FloatingTsid::turn_off(const std::string& name) {
   ramps_[static_cast<std::size_t>(&c - contacts_.data())] = {};
 }
 
+void FloatingTsid::make_support(const std::string& name) {
+  Contact& c = contact(name);
+  c.mode = Contact::Mode::support;
+  ramps_[static_cast<std::size_t>(&c - contacts_.data())] = {};
+}
+
 bool FloatingTsid::switching() const {
   return std::any_of(ramps_.begin(), ramps_.end(), [](const Ramp& r) { return r.kind != Ramp::Kind::none; });
 }

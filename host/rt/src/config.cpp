@@ -370,11 +370,41 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
     if (!sc.IsSequence()) p.fail(sc, w, "expected a list");
     for (std::size_t i = 0; i < sc.size(); ++i) {
       const std::string wi = at(w, i);
-      p.keys(sc[i], wi, {"at_s", "task", "contact", "offset", "force", "filter_s"}, {"at_s"});
+      p.keys(sc[i], wi, {"at_s", "task", "contact", "offset", "force", "filter_s", "release_s", "engage_s"}, {"at_s"});
       ScriptStep st;
       st.at_s = p.number(sc[i]["at_s"], wi + ".at_s", 0, 1e6);
       if (sc[i]["filter_s"]) st.filter_s = p.number(sc[i]["filter_s"], wi + ".filter_s", 0.01, 100);
       if (!sc[i]["task"] == !sc[i]["contact"]) p.fail(sc[i], wi, "names a task or a contact (one of them)");
+      if (sc[i]["release_s"] || sc[i]["engage_s"]) {  // a contact's switch (§6.4.5)
+        const bool rel = static_cast<bool>(sc[i]["release_s"]);
+        const std::string k = rel ? "release_s" : "engage_s";
+        if (sc[i]["release_s"] && sc[i]["engage_s"]) p.fail(sc[i], wi, "releases or engages (one of them)");
+        if (!sc[i]["contact"]) p.fail(sc[i], wi + "." + k, "switches a contact, not a task");
+        for (const char* other : {"force", "offset", "filter_s"})
+          if (sc[i][other]) p.fail(sc[i][other], wi + "." + other, "a switch takes no " + std::string(other));
+        st.contact = p.text(sc[i]["contact"], wi + ".contact");
+        const ContactConfig* cc = nullptr;
+        for (const auto& o : c.floating.contacts)
+          if (o.name == st.contact) cc = &o;
+        if (!cc) p.fail(sc[i]["contact"], wi + ".contact", "no contact named '" + st.contact + "' in control.floating.contacts");
+        if (!cc->support) p.fail(sc[i]["contact"], wi + ".contact", "'" + st.contact + "' is force-controlled: only a support switches");
+        st.switch_kind = rel ? ScriptStep::Switch::release : ScriptStep::Switch::engage;
+        st.switch_s = p.number(sc[i][k], wi + "." + k, 0, 100);
+        // In time order, a support's switches alternate: release, engage, release, ...
+        bool supporting = true;
+        std::vector<const ScriptStep*> earlier;
+        for (const auto& o : c.script)
+          if (o.contact == st.contact && o.switch_kind != ScriptStep::Switch::none && o.at_s <= st.at_s) earlier.push_back(&o);
+        for (const auto* o : earlier) supporting = o->switch_kind == ScriptStep::Switch::engage;
+        if (rel != supporting)
+          p.fail(sc[i], wi, rel ? "'" + st.contact + "' is not a support then (released before, not engaged again)"
+                                : "'" + st.contact + "' is a support then: release it first");
+        for (const auto& o : c.script)
+          if (o.contact == st.contact && o.switch_kind != ScriptStep::Switch::none && o.at_s > st.at_s)
+            p.fail(sc[i], wi + ".at_s", "a contact's switches in time order");
+        c.script.push_back(st);
+        continue;
+      }
       int dim = 0;
       const char* values_key = "offset";
       if (sc[i]["task"]) {

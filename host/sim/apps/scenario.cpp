@@ -249,8 +249,10 @@ int main(int argc, char** argv) {
     o.only = only;
     const DirectResult r = run_direct(sc, o);
     // The table: each metric beside the thesis's, and its bound.
-    std::printf("%s (%s), direct mode on %s%s\n", sc.name.c_str(), sc.section.c_str(), sc.plant == "mujoco" ? "MuJoCo" : sc.plant == "rig" ? "the poking rig" : "our simulator",
-                o.duration_s > 0 ? (", " + std::to_string(o.duration_s) + " s a run").c_str() : "");
+    char runs_for[48] = "";
+    if (o.duration_s > 0) std::snprintf(runs_for, sizeof runs_for, ", %g s a run", o.duration_s);
+    std::printf("%s (%s), direct mode on %s%s\n", sc.name.c_str(), sc.section.c_str(),
+                sc.plant == "mujoco" ? "MuJoCo" : sc.plant == "rig" ? "the poking rig" : "our simulator", runs_for);
     std::printf("%-20s", "run");
     std::vector<std::string> cols;
     for (const auto& [run, ms] : r.metrics)

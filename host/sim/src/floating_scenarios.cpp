@@ -17,6 +17,21 @@ model::VectorX wall_push_posture(const model::Model& m, double leg_splay) {
   return q0;
 }
 
+namespace {
+// The floating twin on a ground plane, a box under each sole (l_foot, r_foot); `extra` geoms in the world, `hand`
+// a 1 cm sphere on the right hand.
+std::string standing_scene(const std::string& twin_path, const std::string& extra, bool hand) {
+  auto sole = [](const char* name) {
+    return std::string("<geom name=\"") + name + "\" type=\"box\" size=\"0.1 0.05 0.005\" pos=\"0 0 0.005\" friction=\"1 0.005 0.0001\" solref=\"0.002 1\"/>";
+  };
+  std::vector<std::pair<std::string, std::string>> bodies = {{"l_sole", sole("l_foot")}, {"r_sole", sole("r_foot")}};
+  if (hand) bodies.push_back({"r_hand", "<geom name=\"hand\" type=\"sphere\" size=\"0.01\" condim=\"1\"/>"});
+  std::string sc = edit_mjcf(read_text(twin_path), bodies, std::string("<geom name=\"ground\" type=\"plane\" size=\"5 5 0.1\"/>") + extra, "");
+  sc.insert(sc.find("<size"), "<option timestep=\"0.0005\" noslip_iterations=\"20\"/>\n");
+  return sc;
+}
+}  // namespace
+
 std::string wall_push_scene(const model::Model& m, const std::string& twin_path, const model::VectorX& q0) {
   model::Data d(m);
   model::forward_kinematics(m, d, q0);
@@ -25,13 +40,10 @@ std::string wall_push_scene(const model::Model& m, const std::string& twin_path,
   char wall[300];  // its face just touching the hand's sphere
   std::snprintf(wall, sizeof wall, "<geom name=\"wall\" type=\"box\" size=\"0.3 0.02 0.4\" pos=\"%.6f %.6f %.6f\" condim=\"1\"/>", ph.x(),
                 ph.y() - r_hand - 0.02, ph.z());
-  const std::string sole = "<geom type=\"box\" size=\"0.1 0.05 0.005\" pos=\"0 0 0.005\" friction=\"1 0.005 0.0001\" solref=\"0.002 1\"/>";
-  std::string sc =
-      edit_mjcf(read_text(twin_path), {{"l_sole", sole}, {"r_sole", sole}, {"r_hand", "<geom name=\"hand\" type=\"sphere\" size=\"0.01\" condim=\"1\"/>"}},
-                std::string("<geom name=\"ground\" type=\"plane\" size=\"5 5 0.1\"/>") + wall, "");
-  sc.insert(sc.find("<size"), "<option timestep=\"0.0005\" noslip_iterations=\"20\"/>\n");
-  return sc;
+  return standing_scene(twin_path, wall, true);
 }
+
+std::string stand_scene(const std::string& twin_path) { return standing_scene(twin_path, "", false); }
 
 WallPushReference::WallPushReference(double push_N, double dt) : push_N_(push_N), fref_(1.0, dt), cref_(1.5, dt) {
   fref_.reset(Eigen::Matrix<double, 1, 1>(0.0));

@@ -241,3 +241,36 @@ TEST(Config, FloatingAndScriptParseAndNameTheirErrors) {
                 .find("must be one of support, force"), std::string::npos);
   EXPECT_NE(err("{at_s: 0.5, contact: r_hand,", "{at_s: 0.5, task: com_xy, contact: r_hand,").find("names a task or a contact"), std::string::npos);
 }
+
+TEST(Config, SupportSwitchesParseInTimeOrderAndNameTheirErrors) {
+  const ControllerConfig c = load_config(SKINWBC_HIL_DIR "/controller-switch-support.yaml");
+  ASSERT_EQ(c.script.size(), 4u);
+  EXPECT_TRUE(c.floating.inequalities);
+  EXPECT_EQ(c.script[1].contact, "r_sole");
+  EXPECT_EQ(c.script[1].switch_kind, ScriptStep::Switch::release);
+  EXPECT_DOUBLE_EQ(c.script[1].switch_s, 2.0);
+  EXPECT_EQ(c.script[2].switch_kind, ScriptStep::Switch::engage);
+  EXPECT_TRUE(c.script[2].values.empty());
+  const std::string text = read_file(SKINWBC_HIL_DIR "/controller-switch-support.yaml");
+  auto err = [&](const std::string& from, const std::string& to) { return error_of(replace(text, from, to)); };
+  EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_sole, engage_s: 2.0}").find("is a support then: release it first"),
+            std::string::npos);
+  EXPECT_NE(err("{at_s: 6.0, contact: r_sole, engage_s: 2.0}", "{at_s: 6.0, contact: r_sole, release_s: 2.0}").find("is not a support then"),
+            std::string::npos);
+  EXPECT_NE(err("{at_s: 6.0, contact: r_sole, engage_s: 2.0}", "{at_s: 3.0, contact: r_sole, engage_s: 2.0}").find("is a support then"),
+            std::string::npos);
+  EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_sole, release_s: 2.0, engage_s: 1}").find("one of them"),
+            std::string::npos);
+  EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, task: com_xy, release_s: 2.0}").find("switches a contact, not a task"),
+            std::string::npos);
+  EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_sole, release_s: 2.0, force: [1]}").find("a switch takes no force"),
+            std::string::npos);
+  EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_foot, release_s: 2.0}").find("no contact named 'r_foot'"),
+            std::string::npos);
+  EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_sole, release_s: -1}").find("release_s"), std::string::npos);
+  // A force-controlled contact does not switch.
+  const std::string wall = read_file(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  EXPECT_NE(error_of(replace(wall, "{at_s: 0.5, contact: r_hand, force: [-20], filter_s: 1.0}", "{at_s: 0.5, contact: r_hand, release_s: 1}"))
+                .find("only a support switches"),
+            std::string::npos);
+}

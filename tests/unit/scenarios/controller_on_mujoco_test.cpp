@@ -6,7 +6,10 @@
 
 #include <cmath>
 
+#include "../count_allocations.hpp"
 #include "controller_loop.hpp"
+#include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/control/trajectory.hpp"
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/sim/floating_scenarios.hpp"
 #include "skinwbc/sim/mujoco_plant.hpp"
@@ -156,4 +159,79 @@ TEST(ControllerOnMujoco, SafeModeStandKeepsTheHumanoidUpWhereGravityDampingFalls
   EXPECT_LT(stand.base_drop_m, 0.005);
   EXPECT_LT(stand.com_travel_m, 0.005);
   EXPECT_GT(gd.base_drop_m, 0.10);  // it falls: the case stand is for
+}
+
+// Test 4 (§6.4.5) from the controller's script (tests/hil/controller-switch-support.yaml): the COM
+// over the left foot, the right foot released at 4 s and engaged again at 6 s, on MuJoCo's ground,
+// with the base from the joints. Oracle: MuJoCo's contact forces on the right sole (about zero
+// once released, a support's share again after the engage), the robot's height, and the COM
+// against the script's reference (2x the thesis's 3 mm). The switching cycles allocate nothing.
+TEST(ControllerOnMujoco, TheScriptSwitchesTheSupportingLeg) {
+  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-switch-support.yaml");
+  model::UrdfOptions uo;
+  uo.floating_base = true;
+  const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
+  const int nj = m.nv - 6;
+  const model::VectorX q0 = control::standing_posture(m);
+  sim::PlantOptions po;
+  po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
+  sim::MujocoPlant plant(sim::stand_scene(SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml"), m, po);
+  plant.reset(q0, model::VectorX::Zero(m.nv));
+  app::ControlLoop loop(cfg, m);
+  model::Data d(m);
+  model::VectorX tau = model::VectorX::Zero(nj);
+  control::MinJerkFilter<2> cref(1.5, 1e-3);  // the script's COM reference
+  cref.reset(Eigen::Vector2d::Zero());
+  Eigen::Vector2d com0 = Eigen::Vector2d::Zero();
+  double ec = 0, z_drop = 0, f_released = 1e9, f_engaged = 0, f_start = 0;
+  int nc = 0;
+  long allocs = 0;
+  auto right_force = [&] {
+    double f = 0;
+    for (const auto& c : plant.contacts("r_foot")) f += c.normal_force;
+    return f;
+  };
+  for (std::uint32_t k = 0; k < 12000; ++k) {
+    const std::int64_t t = static_cast<std::int64_t>(k) * 1'000'000;
+    feed(loop, plant.q(), plant.v(), 7, 6, nj, k, t);
+    const long a0 = g_allocs.load();
+    loop.step(t);
+    if (k >= 3900 && k < 8100) allocs += g_allocs.load() - a0;  // around both switches
+    ASSERT_EQ(loop.state(), rt::LoopState::normal) << "cycle " << k;
+    for (std::size_t b = 0; b < loop.frames().size(); ++b) {
+      const auto c = proto::decode<proto::TorqueCommand>(loop.frames()[b]);
+      ASSERT_TRUE(c);
+      for (int j = 0; j < 3; ++j)
+        if (3 * static_cast<int>(b) + j < nj) tau[3 * static_cast<int>(b) + j] = c->msg.torque[static_cast<std::size_t>(j)] * 1e-2;
+    }
+    plant.step(tau), plant.step(tau);
+    ASSERT_TRUE(plant.q().allFinite());
+    const double ts = k * 1e-3;
+    cref.step(Eigen::Vector2d(0, ts >= 0.5 && ts < 9 ? 0.06 : 0));
+    model::forward_kinematics(m, d, plant.q());
+    const Eigen::Vector2d com = model::center_of_mass(m, d).head<2>();
+    if (k == 0) com0 = com;
+    ec += (com - com0 - cref.x()).squaredNorm(), ++nc;
+    z_drop = std::max(z_drop, q0[2] - plant.q()[2]);
+    const double f = right_force();
+    if (k == 3999) f_start = f;
+    if (ts >= 5.95 && ts < 6.0) f_released = std::min(f_released, f);
+    if (ts >= 7.95 && ts < 8.0) f_engaged = f;
+  }
+  const double com_rmse_mm = 1e3 * std::sqrt(ec / nc);
+  const auto ours = control::run_switch_support(m, [] {
+    control::FloatingOptions o;
+    o.inequalities = true;
+    return o;
+  }());
+  std::printf("switch-support from the script on MuJoCo: right sole %.1f N at the release, %.2f N released, %.1f N engaged; COM RMSE %.3f mm; "
+              "base down %.2f mm at most; %ld allocations while switching; our simulator: right foot %.1f -> %.1f N, COM %.3f mm\n",
+              f_start, f_released, f_engaged, com_rmse_mm, 1e3 * z_drop, allocs, ours.metrics.at("released_from_N"), ours.metrics.at("engaged_to_N"),
+              ours.metrics.at("com_rmse_mm"));
+  EXPECT_GT(f_start, 50);      // a support's share before: about a third of 32 kg with the COM over the left foot
+  EXPECT_LT(f_released, 5);    // released: the sole barely touches
+  EXPECT_GT(f_engaged, 0.5 * f_start);  // engaged again: it carries its share
+  EXPECT_LT(com_rmse_mm, 6.0);  // 2x the thesis's 3 mm
+  EXPECT_LT(z_drop, 0.02);
+  EXPECT_EQ(allocs, 0);
 }

@@ -75,6 +75,8 @@ class FloatingTsid {
   void release(const std::string& name, double duration);
   void engage(const std::string& name, double duration);
   void turn_off(const std::string& name);
+  // Back to a support at once, its ramp dropped (a script that restarts from the configured set).
+  void make_support(const std::string& name);
   bool switching() const;
 
   struct Inequalities {

@@ -87,10 +87,15 @@ struct FloatingConfig {
 // control.script: references against time from the start of normal control, each through a
 // minimum-jerk filter (§5.6.2) of filter_s: a task's position `offset` from where it was latched
 // (on its linear axes), or a contact's force (on its axes; robot on the environment).
+// Or a contact's switch (§6.4.5): `release_s` turns a support into a force-controlled contact
+// whose force goes to zero in that time; `engage_s` ramps a released contact's force to what it
+// would carry as a support, then makes it one.
 struct ScriptStep {
   double at_s = 0, filter_s = 1;
   std::string task, contact;  // one of the two
   std::vector<double> values;
+  enum class Switch { none, release, engage } switch_kind = Switch::none;
+  double switch_s = 0;  // the ramp's duration
 };
 struct SafetyConfig {
   double stale_ft_ms = 3, stale_board_ms = 50;

@@ -17,6 +17,9 @@ model::VectorX wall_push_posture(const model::Model& m, double leg_splay = 0);
 // Its MuJoCo scene for the floating twin at q0: a ground plane, a box under each sole, a 1 cm
 // sphere on the right hand ("hand") and a frictionless wall just touching it, at its right.
 std::string wall_push_scene(const model::Model& m, const std::string& twin_path, const model::VectorX& q0);
+// The floating twin standing on the ground alone (switch-support): the same ground and soles, the
+// soles' boxes named l_foot and r_foot.
+std::string stand_scene(const std::string& twin_path);
 // Test 3's references at t from the start (the same in direct mode, in control.script and in the
 // scorer of a vcan run): the hand's force on the wall (y, robot on the wall) through a 1 s
 // minimum-jerk filter, and the COM's xy offset from where it started through a 1.5 s one.
