@@ -95,14 +95,17 @@ if(LINUX_UML)
   add_test(NAME hil_scenario_wall_push COMMAND ${scenario} ${scn}/wall-push.yaml --mode hil --run nominal)
   add_test(NAME hil_scenario_wall_push_lossy COMMAND ${scenario} ${scn}/wall-push.yaml --mode hil --run lossy)
   add_test(NAME hil_scenario_wall_push_sim_master COMMAND ${scenario} ${scn}/wall-push.yaml --mode hil --run sim-master)
+  # Scenario switch-support (chapter 6, Test 4) from its file: the script releases the right sole
+  # and engages it again, FloatingTsid's QP over CAN, MuJoCo's floating robot standing on the ground.
+  add_test(NAME hil_scenario_switch_support COMMAND ${scenario} ${scn}/switch-support-mujoco.yaml --mode hil --run nominal)
   set_tests_properties(hil_sim_forearm_press hil_scenario_calibrate_skin hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
                        hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy
-                       hil_scenario_wall_push_sim_master PROPERTIES
+                       hil_scenario_wall_push_sim_master hil_scenario_switch_support PROPERTIES
                        LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE
                        ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_RESULTS=${PROJECT_BINARY_DIR}/../results")
   set_tests_properties(hil_scenario_forearm_force_no_skin PROPERTIES DEPENDS hil_scenario_forearm_force_skin)
   set_tests_properties(hil_scenario_wall_push hil_scenario_wall_push_lossy hil_scenario_wall_push_sim_master hil_scenario_forearm_force_parallel
-                       PROPERTIES TIMEOUT 450)
+                       hil_scenario_switch_support PROPERTIES TIMEOUT 450)
   set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode hil_controller_dds_lock_step
                        hil_controller_dds_free_running PROPERTIES LABELS "runtime;hil" TIMEOUT 200
                        RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")

@@ -4,7 +4,7 @@
 // skin and F/T physics written to the posix boards' shared-memory channel, the truth to CSV).
 // Joint states go out after every SYNC (lock step) or at --free-run-hz. A board whose commands
 // stop for --watchdog-ms zeroes its torques and flags a fault until commands return.
-// --scene wall-push: the floating robot (its joints on the boards; the base is the plant's).
+// --scene wall-push or stand: the floating robot (its joints on the boards; the base is the plant's).
 // In lock step, time is the SYNC count: after a lost SYNC the plant steps twice. With
 // --sync-master the simulator is the clock (the controller follows: rt.mode follow). --drop loses
 // received frames at random (the fault scenarios).
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   so.twin = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.xml";
   app.add_option("--plant", plant, "ours (our dynamics) or mujoco (MuJoCo in --scene, with sensor physics)")
       ->capture_default_str()->check(CLI::IsMember({"ours", "mujoco"}));
-  app.add_option("--scene", so.scene, "mujoco: empty, forearm-press, forearm-rope or forearm-bar (forearm-force's objects; the robot starts in its pose)")->capture_default_str();
+  app.add_option("--scene", so.scene, "mujoco: empty, forearm-press, forearm-rope or forearm-bar (forearm-force's objects; the robot starts in its pose); floating: wall-push, stand (switch-support)")->capture_default_str();
   app.add_option("--twin", so.twin, "mujoco: the robot's MJCF twin")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--press-depth", so.press_depth, "forearm-press: how deep the bar is pressed into the skin (m)")->capture_default_str();
   app.add_option("--sensors", so.sensors, "mujoco: write the boards' sensor channel (e.g. /skinwbc-sensors)");
@@ -87,8 +87,8 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, [](int) { g_stop = 1; });
   try {
     if (sync_master && free_hz > 0) throw std::runtime_error("--sync-master and --free-run-hz: one clock or the other");
-    const bool floating = so.scene == "wall-push";
-    if (floating && plant != "mujoco") throw std::runtime_error("--scene wall-push needs --plant mujoco");
+    const bool floating = so.scene == "wall-push" || so.scene == "stand";
+    if (floating && plant != "mujoco") throw std::runtime_error("--scene " + so.scene + " needs --plant mujoco");
     if (floating && !app.count("--twin")) so.twin = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23_floating.xml";
     model::UrdfOptions uo;
     uo.floating_base = floating;
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
       throw std::runtime_error(std::to_string(addresses.size()) + " boards drive " + std::to_string(3 * addresses.size()) + " joints; the model has " + std::to_string(nj));
     model::VectorX q = arms_forward ? control::table53_posture(m) : m.neutral();
     if (plant == "mujoco" && (so.scene == "forearm-rope" || so.scene == "forearm-bar")) q = sim::forearm_force_posture(m);
-    if (floating) q = sim::wall_push_posture(m);
+    if (floating) q = so.scene == "stand" ? control::standing_posture(m) : sim::wall_push_posture(m);
     if (!q0.empty()) {
       if (static_cast<int>(q0.size()) != m.nq) throw std::runtime_error("--q0 needs " + std::to_string(m.nq) + " values");
       for (int i = 0; i < m.nq; ++i) q[i] = q0[static_cast<std::size_t>(i)];

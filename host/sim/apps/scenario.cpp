@@ -91,7 +91,7 @@ int run_hil(const Scenario& sc, const std::string& run_name, bool dry_run) {
 int main(int argc, char** argv) {
   CLI::App app{"Run a scenario file in direct mode (our controller and estimators, the plant in one process) or over vcan (--mode hil)."};
   std::string name = "forearm-force", out, robots = SKINWBC_ROBOTS_DIR, scenarios = SKINWBC_SCENARIOS_DIR;
-  app.add_option("scenario", name, "a scenario file, a scenario's name in --scenarios, or score-forearm-force / score-wall-push (a hil run's truth)")
+  app.add_option("scenario", name, "a scenario file, a scenario's name in --scenarios, or score-forearm-force / score-wall-push / score-switch-support (a hil run's truth)")
       ->capture_default_str();
   std::string mode = "direct", hil_run, get;
   bool dry_run = false;
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
   app.add_flag("--list", list, "list the scenario files in --scenarios and exit");
   app.add_option("--duration", duration, "direct: seconds per run, in place of the file's (its bounds are then not checked)")->check(CLI::NonNegativeNumber);
   std::string truth;
-  app.add_option("--truth", truth, "score-wall-push: TRUTH_CSV@CYCLE (the cycle the controller's script started)");
+  app.add_option("--truth", truth, "score-wall-push, score-switch-support: TRUTH_CSV@CYCLE (the cycle the controller's script started)");
   app.add_option("--only", only, "direct: only these runs of the file (its bounds are then not checked)")->delimiter(',');
   app.add_option("--score", scores, "score-forearm-force: KEY=TRUTH_CSV@CYCLE (the cycle the controller's force law started), repeated");
   app.add_option("--law", law, "score-forearm-force: the law the runs used")->capture_default_str()->check(CLI::IsMember({"feedforward", "parallel"}));
@@ -174,16 +174,19 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (name == "score-wall-push") {
+    if (name == "score-wall-push" || name == "score-switch-support") {
+      const bool wall = name == "score-wall-push";
       const auto at = truth.rfind('@');
-      if (at == std::string::npos) throw std::runtime_error("score-wall-push needs --truth TRUTH_CSV@CYCLE");
+      if (at == std::string::npos) throw std::runtime_error(name + " needs --truth TRUTH_CSV@CYCLE");
       const std::string file = truth.substr(0, at);
       const double t0 = std::stod(truth.substr(at + 1)) * 1e-3;  // lock step: the plant has made CYCLE 1 ms steps by then
       std::ifstream in(file);
       if (!in) throw std::runtime_error(file + ": cannot read");
       std::string line;
       std::getline(in, line);
-      if (line.find("f_wall_y") == std::string::npos) throw std::runtime_error(file + ": not a wall-push truth CSV (no f_wall_y column)");
+      const char* column = wall ? "f_wall_y" : "f_r_sole_z";
+      if (line.find(column) == std::string::npos)
+        throw std::runtime_error(file + ": not a " + (wall ? "wall-push" : "switch-support (scene stand)") + " truth CSV (no " + column + " column)");
       std::vector<WallPushTruthRow> rows;
       while (std::getline(in, line)) {
         double c[6];
@@ -193,6 +196,19 @@ int main(int argc, char** argv) {
         rows.push_back({c[0] - t0, model::Vector3(c[1], c[2], c[3]), c[4]});
       }
       if (rows.empty()) throw std::runtime_error(file + ": no rows after the script started");
+      if (!wall) {
+        const SwitchSupportScore r = score_switch_support(rows);
+        std::printf("switch-support hil: COM RMSE %.4f mm, right sole %.2f N at the release, %.2f N released, %.2f N engaged, over %.2f s (%d rows); thesis COM 3 mm\n",
+                    r.com_rmse_mm, r.force_at_release_N, r.force_released_N, r.force_engaged_N, rows.back().t, r.rows);
+        if (!out.empty()) {
+          std::ofstream js(out + "/switch-support-hil.json");
+          js << "{\"com_rmse_mm\": " << r.com_rmse_mm << ", \"force_at_release_N\": " << r.force_at_release_N << ", \"force_released_N\": " << r.force_released_N
+             << ", \"force_engaged_N\": " << r.force_engaged_N << ", \"seconds\": " << rows.back().t << "}\n";
+          if (!js) throw std::runtime_error(out + ": write failed");
+          std::fprintf(stderr, "wrote %s/switch-support-hil.json\n", out.c_str());
+        }
+        return 0;
+      }
       const WallPushScore r = score_wall_push(rows);
       std::printf("wall-push hil: force RMSE %.4f N, COM RMSE %.4f mm, final force %.3f N, over %.2f s (%d rows); thesis 0.01 N, 0.6 mm\n", r.force_rmse_N,
                   r.com_rmse_mm, r.final_force_N, rows.back().t, r.rows);

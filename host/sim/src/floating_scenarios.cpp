@@ -75,6 +75,27 @@ WallPushScore score_wall_push(const std::vector<WallPushTruthRow>& rows, double 
   return s;
 }
 
+SwitchSupportScore score_switch_support(const std::vector<WallPushTruthRow>& rows, double dt) {
+  SwitchSupportScore s;
+  if (rows.empty()) return s;
+  control::MinJerkFilter<2> ref(1.5, dt);
+  ref.reset(Eigen::Vector2d::Zero());
+  const Vector3 com0 = rows.front().com;
+  double ec = 0, least = 1e9;
+  int k = 0;
+  for (const auto& r : rows) {
+    const int step = static_cast<int>(std::lround(r.t / dt));
+    for (; k <= step; ++k) ref.step(Eigen::Vector2d(0, k * dt >= 0.5 && k * dt < 9 ? 0.06 : 0));
+    ec += (r.com.head<2>() - com0.head<2>() - ref.x()).squaredNorm(), ++s.rows;
+    if (r.t <= 4.0 + 1e-9) s.force_at_release_N = r.force;
+    if (r.t >= 5.9 && r.t <= 6.0 + 1e-9) least = std::min(least, r.force);
+    if (r.t <= 8.0 + 1e-9) s.force_engaged_N = r.force;
+  }
+  s.com_rmse_mm = 1e3 * std::sqrt(ec / s.rows);
+  s.force_released_N = least < 1e9 ? least : std::nan("");
+  return s;
+}
+
 control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o) {
   using namespace control;
   model::Data d(m);
@@ -133,6 +154,78 @@ control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::s
   }
   res.metrics["force_rmse_N"] = nf ? std::sqrt(ef / nf) : 0;
   res.metrics["com_rmse_mm"] = nc ? 1e3 * std::sqrt(ec / nc) : 0;
+  return res;
+}
+
+control::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o) {
+  using namespace control;
+  model::Data d(m);
+  const model::VectorX q0 = standing_posture(m, o.leg_splay);
+  model::forward_kinematics(m, d, q0);
+  const double y_left = model::frame_placement(m, d, m.frame_id("l_sole")).p.y();
+  PlantOptions po;
+  po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
+  MujocoPlant plant(stand_scene(twin_path), m, po);
+  plant.reset(q0, model::VectorX::Zero(m.nv));
+  FloatingTsid tsid(m);
+  for (const char* s : {"l_sole", "r_sole"}) {
+    Contact& c = tsid.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, Contact::Mode::support);
+    c.corners = {{0.1, 0.05, 0}, {0.1, -0.05, 0}, {-0.1, 0.05, 0}, {-0.1, -0.05, 0}};
+    c.mu = 0.8;
+  }
+  tsid.inequalities.enabled = o.inequalities;
+  Contact& rf = tsid.contact("r_sole");
+  ComTask com("com_xy", m, {true, true, false});
+  com.kp = o.com_kp, com.kd = o.com_kd;
+  tsid.add_task(com, 2);
+  tsid.set_posture(q0, o.posture_kp, o.posture_kd);
+  const Vector3 com0 = model::center_of_mass(m, d);
+  com.p_r = com0;
+  MinJerkFilter<2> cref(1.5, o.control_dt);
+  cref.reset(com0.head<2>());
+  const int substeps = static_cast<int>(std::lround(o.control_dt / plant.timestep()));
+  FloatingResult res;
+  double ef = 0, ec = 0, jump = 0, f_start = 0, f_end = 0;
+  int nf = 0, nc = 0;
+  bool released = false, engaged = false;
+  model::VectorX tau_prev;
+  const double T = o.duration_s > 0 ? o.duration_s : 12;
+  for (double t = 0; t < T - 1e-9; t += o.control_dt) {
+    Eigen::Vector2d xd = com0.head<2>();
+    if (t >= 0.5 && t < 9) xd.y() = y_left - 0.01;  // over the left sole, as run_switch_support
+    cref.step(xd);
+    com.p_r.head<2>() = cref.x(), com.v_r.head<2>() = cref.v(), com.a_r.head<2>() = cref.a();
+    if (!released && t >= 4) tsid.release("r_sole", 2.0), released = true, f_start = rf.force[2];
+    if (!engaged && t >= 6) tsid.engage("r_sole", 2.0), engaged = true;
+    const bool force_mode = rf.mode == Contact::Mode::force;
+    const auto t0 = std::chrono::steady_clock::now();
+    const model::VectorX tau = tsid.compute(plant.q(), plant.v(), o.control_dt);
+    res.step_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    if (!tau.allFinite()) {
+      res.finite = false;
+      break;
+    }
+    if (tau_prev.size()) jump = std::max(jump, (tau - tau_prev).cwiseAbs().maxCoeff());
+    tau_prev = tau;
+    for (int s = 0; s < substeps; ++s) plant.step(tau);
+    if (!plant.q().allFinite() || std::abs(plant.q()[2] - q0[2]) > 0.25) {
+      res.fell = true;
+      break;
+    }
+    if (engaged && rf.mode == Contact::Mode::support && f_end == 0) f_end = rf.force[2];
+    Vector3 f = Vector3::Zero();  // the right sole on the ground (robot on environment)
+    for (const auto& c : plant.contacts("r_foot")) f -= c.force;
+    if (force_mode) ef += (f - rf.f_desired.head<3>()).squaredNorm(), ++nf;
+    model::forward_kinematics(m, d, plant.q());
+    const Vector3 cm = model::center_of_mass(m, d);
+    ec += (cm.head<2>() - cref.x()).squaredNorm(), ++nc;
+    if (std::fmod(t + 1e-9, 0.01) < o.control_dt) res.trace.push_back({t, cm.x(), cm.y(), cm.z(), cref.x().x(), cref.x().y(), com0.z(), f.z(), rf.force[2]});
+  }
+  res.metrics["force_rmse_N"] = nf ? std::sqrt(ef / nf) : 0;
+  res.metrics["com_rmse_mm"] = nc ? 1e3 * std::sqrt(ec / nc) : 0;
+  res.metrics["max_torque_jump_Nm"] = jump;
+  res.metrics["released_from_N"] = f_start;
+  res.metrics["engaged_to_N"] = f_end;
   return res;
 }
 

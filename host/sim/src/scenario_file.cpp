@@ -26,7 +26,7 @@ const std::vector<Experiment>& experiments() {
       {"table-5-3", {"solver"}, {}, {}, {"ours"}},
       {"balance", {"axis", "qp"}, floating_options, {}, {"ours"}},
       {"squat", {"qp"}, floating_options, {}, {"ours"}},
-      {"switch-support", {"qp"}, floating_options, {}, {"ours"}},
+      {"switch-support", {"qp"}, floating_options, {}, {"ours", "mujoco"}},
       {"calibrate-skin", {"pokes_per_minute", "rest_samples"}, {"seed", "force_noise", "torque_noise", "double_contacts"}, {}, {"rig"}},
   };
   return e;

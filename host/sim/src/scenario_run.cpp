@@ -122,6 +122,7 @@ DirectResult run_direct(const Scenario& s, const DirectOptions& o) {
       else if (s.experiment == "wall-push") r = control::run_wall_push(m, fo);
       else if (s.experiment == "balance") r = control::run_balance(m, fo);
       else if (s.experiment == "squat") r = control::run_squat(m, fo);
+      else if (s.plant == "mujoco") r = run_switch_support_mujoco(m, o.robots_dir + "/" + twin_of(s), fo);
       else r = control::run_switch_support(m, fo);
       if (!r.finite || r.fell) throw ScenarioError(s.name + " " + run.name + ": the robot fell or the simulation diverged");
       mt = r.metrics;

@@ -11,9 +11,9 @@
 namespace skinwbc::sim {
 
 std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobotOptions& o) {
-  if (o.scene == "wall-push") {
-    if (!m.floating()) throw std::invalid_argument("scene wall-push: needs the floating-base model");
-    return wall_push_scene(m, o.twin, q0);
+  if (o.scene == "wall-push" || o.scene == "stand") {
+    if (!m.floating()) throw std::invalid_argument("scene " + o.scene + ": needs the floating-base model");
+    return o.scene == "stand" ? stand_scene(o.twin) : wall_push_scene(m, o.twin, q0);
   }
   std::string world, opt = "<option timestep=\"0.0005\"/>\n";
   std::vector<std::pair<std::string, std::string>> bodies = {{"r_upper_arm_ft", "<site name=\"r_arm_ft\"/>"}};
@@ -33,7 +33,7 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
     world = forearm_force_object(m, q0, o.scene == "forearm-bar");
     bodies.push_back({"r_forearm", kForearmSkinGeom});
   } else if (o.scene != "empty") {
-    throw std::invalid_argument("unknown scene '" + o.scene + "' (empty, forearm-press, forearm-rope, forearm-bar, wall-push)");
+    throw std::invalid_argument("unknown scene '" + o.scene + "' (empty, forearm-press, forearm-rope, forearm-bar, wall-push, stand)");
   }
   std::string x = edit_mjcf(read_text(o.twin), bodies, world, sensors);
   x.insert(x.find("<size"), opt);
@@ -42,13 +42,13 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
 
 SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptions& o)
     : m_(m), d_(m), o_(o), plant_(build_scene(m, q0, o), m, o.plant), skin_(estimation::make_forearm_patch()), forearm_(m.frame_id("r_forearm")), hand_(m.frame_id("r_hand")) {
-  wall_ = o.scene == "wall-push";
-  has_object_ = o.scene != "empty" && !wall_;
+  wall_ = o.scene == "wall-push", stand_ = o.scene == "stand";
+  has_object_ = o.scene != "empty" && !wall_ && !stand_;
   pressed_ = o.scene != "forearm-press";  // the rope and the bar are there from the start
   if (!pressed_) plant_.set_collides("object", false);
   plant_.reset(q0, VectorX::Zero(m.nv));
-  if (wall_ && (o.skin_board >= 0 || o.ft_board >= 0)) throw std::invalid_argument("scene wall-push: no skin or F/T physics in it");
-  if (!wall_) plant_.update_ft("r_arm_ft");
+  if ((wall_ || stand_) && (o.skin_board >= 0 || o.ft_board >= 0)) throw std::invalid_argument("scene " + o.scene + ": no skin or F/T physics in it");
+  if (!wall_ && !stand_) plant_.update_ft("r_arm_ft");
   if (!o.sensors.empty()) {
     writer_ = std::make_unique<SensorWriter>(o.sensors);
     // The resting readings before the first step: the boards take their baselines from them.
@@ -64,8 +64,9 @@ SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptio
   if (!o.truth.empty()) {
     truth_.open(o.truth);
     if (!truth_) throw std::runtime_error(o.truth + ": cannot write");
-    truth_ << (wall_ ? "t,com_x,com_y,com_z,f_wall_y,base_z\n"
-                     : "t,x,y,z,fx,fy,fz,x_forearm,y_forearm,z_forearm,fx_forearm,fy_forearm,fz_forearm,x_hand,y_hand,z_hand\n");
+    truth_ << (wall_    ? "t,com_x,com_y,com_z,f_wall_y,base_z\n"
+               : stand_ ? "t,com_x,com_y,com_z,f_r_sole_z,base_z\n"
+                        : "t,x,y,z,fx,fy,fz,x_forearm,y_forearm,z_forearm,fx_forearm,fy_forearm,fz_forearm,x_hand,y_hand,z_hand\n");
   }
 }
 
@@ -81,10 +82,14 @@ void SimRobot::step(const VectorX& tau, std::uint32_t sync_cycle) {
   const int n = std::max(1, static_cast<int>(std::lround(1e-3 / plant_.timestep())));
   for (int k = 0; k < n; ++k) plant_.step(tau);
   ++cycle_;
-  if (wall_) {  // the truth: the COM, the hand's force on the wall (y, robot on the wall), the base's height
+  if (wall_ || stand_) {  // the truth: the COM, the hand's force on the wall (y, robot on the wall) or the
+                         // ground's on the right sole (z), the base's height
     if (truth_.is_open() && cycle_ % 10 == 0) {
       double f = 0;
-      for (const auto& c : plant_.contacts("hand")) f -= c.force.y();
+      if (wall_)
+        for (const auto& c : plant_.contacts("hand")) f -= c.force.y();
+      else
+        for (const auto& c : plant_.contacts("r_foot")) f += c.force.z();
       model::forward_kinematics(m_, d_, plant_.q());
       const Vector3 c = model::center_of_mass(m_, d_);
       truth_ << plant_.time() << ',' << c.x() << ',' << c.y() << ',' << c.z() << ',' << f << ',' << plant_.q()[2] << '\n';

@@ -52,8 +52,23 @@ struct WallPushScore {
 };
 WallPushScore score_wall_push(const std::vector<WallPushTruthRow>& rows, double push_N = 20, double dt = 1e-3);
 
+// A vcan run of Test 4 (tests/hil/controller-switch-support.yaml's script) scored from the
+// simulator's truth (rows every 10 ms from the script's start; force: the ground's on the right
+// sole, z): the COM against the script's reference (0.06 m towards the left sole from 0.5 s to
+// 9 s, a 1.5 s minimum-jerk filter), and the right sole's force at the release (4 s), released
+// (its least in 5.9-6.0 s) and engaged again (at 8 s).
+struct SwitchSupportScore {
+  double com_rmse_mm = 0, force_at_release_N = 0, force_released_N = 0, force_engaged_N = 0;
+  int rows = 0;
+};
+SwitchSupportScore score_switch_support(const std::vector<WallPushTruthRow>& rows, double dt = 1e-3);
+
 // Test 3 (§6.4.4) on MuJoCo: the right hand pushes push_N on a frictionless wall at its right
 // while the COM shifts 3 cm towards it and back. Metrics as run_wall_push's.
 control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o = {});
+
+// Test 4 (§6.4.5) on MuJoCo (stand_scene): as control::run_switch_support, the right sole's force
+// from MuJoCo's contacts. Use the inequalities (the equality split tips the robot over).
+control::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o = {});
 
 }  // namespace skinwbc::sim

@@ -17,7 +17,7 @@ namespace skinwbc::sim {
 
 struct SimRobotOptions {
   std::string twin;                   // the MJCF twin (the floating one for wall-push)
-  std::string scene = "forearm-press";  // empty, forearm-press, forearm-rope, forearm-bar, wall-push
+  std::string scene = "forearm-press";  // empty, forearm-press, forearm-rope, forearm-bar; floating: wall-push, stand
   double press_depth = 0.003;         // m
   double press_at = 0.5;              // s: the bar arrives then, at the forearm (after the skin baselines and the F/T tare)
   std::string sensors;                // shared-memory channel name; empty: none
@@ -52,7 +52,7 @@ class SimRobot {
   Vector3 p_ = Vector3::Zero(), f_ = Vector3::Zero();
   std::vector<std::uint16_t> raw_;
   int forearm_, hand_;
-  bool has_object_ = false, pressed_ = false, wall_ = false;
+  bool has_object_ = false, pressed_ = false, wall_ = false, stand_ = false;
 };
 
 // The scene's MJCF for the robot at q0.

@@ -1,0 +1,35 @@
+# switch-support-mujoco (§6.4.5, Test 4) on MuJoCo's ground, and over vcan with skinwbc-controller:
+# the COM over the left foot, the right foot released at 4 s (its force to zero in 2 s) and engaged
+# again at 6 s. switch-support.yaml is the same test on our own simulator.
+name: switch-support-mujoco
+section: "§6.4.5, Test 4"
+summary: >
+  FloatingTsid with its inequalities on MuJoCo's floating twin standing on the ground (scene stand).
+  Tasks: the right sole's wrench while it is force-controlled, COM xy, posture.
+experiment: switch-support
+plant: mujoco
+robot: humanoid23.urdf
+floating: true
+results: switch-support-mujoco
+duration_s: 12
+runs:
+  - {name: switch, qp: true}
+# MuJoCo's soft contact does not give the sole the force FloatingTsid asks as our spring-dampers do:
+# 2.1 N RMSE over the 100 N ramps, against the thesis's 0.01 N (docs/results.md). That bound is
+# MuJoCo's, not 2x the thesis; the COM's and the torque steps' are.
+metrics:
+  - {key: switch.com_rmse_mm, thesis: 3, max: 6}
+  - {key: switch.force_rmse_N, thesis: 0.01, max: 4, label: "MuJoCo's soft contact, not 2x the thesis"}
+  - {key: switch.max_torque_jump_Nm, max: 1.0, label: no discontinuity at the switches}
+  - {key: switch.released_from_N, max: -50, label: a support's share before the release}
+  - {key: switch.engaged_to_N, max: -50, label: and after the engage}
+hil:
+  tolerance:
+    com_rmse_mm: 3.0              # |hil - direct|: leg odometry and the boards' quantisation (as wall-push)
+    released_N: 5                 # the right sole's force once released, at most
+  runs:
+    - name: nominal
+      plant: --scene stand --motor-cutoff-hz 0
+      controller: ../../../tests/hil/controller-switch-support.yaml
+      script: scenario-switch-support.sh 12
+      timeout_s: 450
