@@ -68,6 +68,7 @@ Contact& FloatingTsid::add_contact(const std::string& name, int frame, std::arra
   c.f_desired = VectorXd::Zero(c.dim());
   c.force = VectorXd::Zero(c.dim());
   contacts_.push_back(std::move(c));
+  table_built_ = false;
   ramps_.emplace_back();
   return contacts_.back();
 }
@@ -124,6 +125,22 @@ bool FloatingTsid::switching() const {
   return std::any_of(ramps_.begin(), ramps_.end(), [](const Ramp& r) { return r.kind != Ramp::Kind::none; });
 }
 
+// (6.28)'s test for each set of contacts, at the Jacobians of the first step: whether a set
+// constrains the robot sufficiently is its structure's, not the posture's (away from singularities).
+void FloatingTsid::build_sufficiency_table() {
+  const unsigned sets = 1u << contacts_.size();
+  for (unsigned mask = 1; mask < sets; ++mask) {
+    int k = 0;
+    for (std::size_t i = 0; i < contacts_.size(); ++i)
+      if (mask & (1u << i)) k += contacts_[i].dim();
+    MatrixXd Jc(k, m_.nv);
+    for (std::size_t i = 0, r = 0; i < contacts_.size(); ++i)
+      if (mask & (1u << i)) Jc.middleRows(static_cast<Eigen::Index>(r), contacts_[i].dim()) = contacts_[i].J, r += static_cast<std::size_t>(contacts_[i].dim());
+    sufficiency_table_[mask] = sufficiently_constrained(Jc, n_);
+  }
+  table_built_ = true;
+}
+
 void FloatingTsid::update_contacts(const model::Model& m) {
   for (auto& c : contacts_) {
     const auto& J6 = model::frame_jacobian(m, d_, c.frame, model::ReferenceFrame::local_world_aligned);
@@ -144,6 +161,7 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
     for (auto* t : L.tasks)
       if (t->enabled) t->update(m_, d_, s);
   update_contacts(m_);
+  if (!table_built_) build_sufficiency_table();  // allocates: once
 
   // The release ramps: f* from f0 to zero.
   for (std::size_t i = 0; i < contacts_.size(); ++i)
@@ -317,10 +335,9 @@ void FloatingTsid::distribute(const Indices& support, const DofVector& b, bool q
     Jc.middleRows(r, c.dim()) = c.J;
     r += c.dim();
   }
-  if (!(support == last_support_)) {  // allocates: once per support set
-    sufficiency_ = sufficiently_constrained(MatrixXd(Jc), n_);
-    last_support_ = support;
-  }
+  unsigned mask = 0;
+  for (int i : support) mask |= 1u << i;
+  sufficiency_ = sufficiency_table_[mask];
   qp_status_ = QpStatus::unused;
   if (qp) {
     if (solve_qp(support, b, tau)) {

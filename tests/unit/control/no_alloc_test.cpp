@@ -1,5 +1,5 @@
-// The controllers allocate nothing per cycle: operator new is counted over 10 000 cycles of TSID,
-// UF and WBCF on Table 5.3's task set.
+// The controllers allocate nothing per cycle: the heap (operator new and malloc, which Eigen's
+// dynamic matrices use) is counted over 10 000 cycles of TSID, UF and WBCF on Table 5.3's task set.
 #include <gtest/gtest.h>
 
 #include "../count_allocations.hpp"
@@ -17,6 +17,23 @@
 
 using namespace skinwbc;
 using namespace skinwbc::control;
+
+// The counter itself: it must see Eigen's heap (malloc), not only operator new.
+TEST(ControlNoAlloc, TheCounterSeesEigensHeapAndOperatorNew) {
+  long a0 = g_allocs.load();
+  Eigen::VectorXd v(1000);
+  v.setOnes();
+  EXPECT_GE(g_allocs.load() - a0, 1);
+  a0 = g_allocs.load();
+  auto* p = new std::array<double, 16>();
+  EXPECT_EQ(g_allocs.load() - a0, 1);
+  delete p;
+  a0 = g_allocs.load();
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8> bounded(5, 5);  // bounded: on the stack
+  bounded.setZero();
+  EXPECT_EQ(g_allocs.load() - a0, 0);
+  EXPECT_DOUBLE_EQ(v.sum() + bounded.sum(), 1000);
+}
 
 TEST(ControlNoAlloc, SolversAllocateNothingPerCycle) {
   const model::Model m = model::model_from_urdf_file(robot_path("humanoid23"));

@@ -197,8 +197,8 @@ TEST(ControlLoop, FloatingBaseWallPushScriptWithoutAllocating) {
   // joints do not move), unlike gravity_damping's; and nothing allocates.
   ASSERT_EQ(cfg.safety.safe_mode, rt::SafeMode::stand);
   const double f_held = hand.f_desired[0];
-  const long before_safe = g_allocs.load();
   model::VectorX tau_safe = loop.tau();
+  const long before_safe = g_allocs.load();
   double v_before = 0;
   for (std::uint32_t k = 6001; k <= 8000; ++k) {
     t += ms;

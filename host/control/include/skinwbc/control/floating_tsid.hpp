@@ -12,10 +12,10 @@
 // Beyond the thesis (§6.5.1): with `inequalities.enabled`, the supporting forces come from a QP
 // (Goldfarb-Idnani, qp.hpp) over the forces at each support's corners: linearised friction cones,
 // unilateral normals and torque limits. q̈* (the strict hierarchy) is kept exactly.
-// Bounded sizes (kMaxContacts contacts, kMaxContactRows rows): once the first step has run with
-// a support set, a step allocates nothing (ControlNoAlloc.FloatingTsid...). Two rare paths still
-// do: the sufficiency check when the support set changes, and the SVD fallback of a rank-deficient
-// support (§6.3.4).
+// Bounded sizes (kMaxContacts contacts, kMaxContactRows rows): once the first step has run, a
+// step allocates nothing (ControlNoAlloc.FloatingTsid...), switching supports too: the first step
+// checks the sufficiency of every set of its contacts once. One rare path still allocates: the SVD
+// fallback of a rank-deficient support (§6.3.4).
 #pragma once
 #include <algorithm>
 #include <array>
@@ -90,7 +90,7 @@ class FloatingTsid {
   const model::VectorX& compute(const model::VectorX& q, const model::VectorX& v, double dt);
   const model::VectorX& tau() const { return tau_; }
   const DofVector& qdd() const { return qdd_; }
-  const SufficiencyReport& sufficiency() const { return sufficiency_; }  // of the last support set
+  const SufficiencyReport& sufficiency() const { return sufficiency_; }  // of the last step's support set
   QpStatus qp_status() const { return qp_status_; }
   int qp_iterations() const { return qp_iterations_; }
   // The forces at the corners of the support contacts from the last QP (3 per corner, robot on
@@ -137,7 +137,10 @@ class FloatingTsid {
   DofVector qdd_;
   CornerForces lambda_;
   SufficiencyReport sufficiency_;
-  Indices last_support_{{}, -1};  // none yet: n = -1 matches no set
+  // Every set of contacts (bit i: contact i) checked once, by the first step after add_contact.
+  std::array<SufficiencyReport, (1u << kMaxContacts)> sufficiency_table_{};
+  bool table_built_ = false;
+  void build_sufficiency_table();
   using Qp = QpSolver<32, 128>;  // 8 corners x 3 forces; 6 + 40 + 46 constraints
   std::unique_ptr<Qp> qp_;       // made on the first QP step
   QpStatus qp_status_ = QpStatus::unused;
