@@ -2,7 +2,7 @@
 # make results: every scenario file in direct mode: build/results/forearm-force.{json,csv,svg}
 # (§4.3.2), build/results/wall-push-mujoco.json (§6.4.4), build/results/scenario-NAME.json (the others);
 # then forearm-force and wall-push over vcan (the hil tests, about 8 min): build/results/forearm-force-hil.json,
-# build/results/wall-push-hil.json (+ -truth.csv, -force.svg, -com.svg); and calibrate-skin over vcan:
+# build/results/wall-push-hil.json (+ -truth.csv, -force.svg, -com.svg), switch-support-hil.json; and calibrate-skin over vcan:
 # build/results/calibrate-skin-hil.json (+ -table.json).
 set -euo pipefail
 build=${1:?usage: scenarios.sh BUILD_DIR OUT_DIR}
@@ -25,6 +25,11 @@ if command -v linux.uml > /dev/null; then
   [ -f "$wp" ] || { echo "scenarios.sh: the hil run wrote no wall-push-hil.json" >&2; exit 1; }
   [ "$(cd "$(dirname "$wp")" && pwd)" = "$(cd "$out" && pwd)" ] || cp "$build/../results"/wall-push-hil* "$out/"
   echo "wrote $out/wall-push-hil.json: $(cat "$out/wall-push-hil.json")"
+  echo "switch-support over vcan (about 3 min) ..."
+  ctest --test-dir "$build" -R '^hil_scenario_switch_support$' --output-on-failure | grep -E 'switch-support over|Passed|Failed|wrote' || true
+  ss="$build/../results/switch-support-hil.json"
+  [ -f "$ss" ] || { echo "scenarios.sh: the hil run wrote no switch-support-hil.json" >&2; exit 1; }
+  [ "$(cd "$(dirname "$ss")" && pwd)" = "$(cd "$out" && pwd)" ] || cp "$build/../results"/switch-support-hil* "$out/"
   echo "calibrate-skin over vcan (about 2 min) ..."
   ctest --test-dir "$build" -R '^hil_scenario_calibrate_skin$' --output-on-failure | grep -E 'hil \(|direct \(|thesis|Passed|Failed|wrote' || true
   cs="$build/../results/calibrate-skin-hil.json"
