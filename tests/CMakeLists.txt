@@ -68,6 +68,9 @@ target_compile_definitions(test_controller_on_mujoco PRIVATE SKINWBC_ROBOTS_DIR=
 skinwbc_gtest(test_scenario_file scenarios unit/scenarios/scenario_file_test.cpp)
 target_link_libraries(test_scenario_file PRIVATE skinwbc_sim)
 target_compile_definitions(test_scenario_file PRIVATE SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios" SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil")
+# skinwbc-sim is skinwbc-motor-sim as the plant simulator: MuJoCo unless told otherwise.
+add_test(NAME sim_is_the_mujoco_plant COMMAND $<TARGET_FILE_DIR:skinwbc-motor-sim>/skinwbc-sim --help)
+set_tests_properties(sim_is_the_mujoco_plant PROPERTIES LABELS scenarios PASS_REGULAR_EXPRESSION "The plant simulator.*--plant TEXT:\\{ours,mujoco\\}=mujoco")
 # Every scenario file in direct mode, its metrics' bounds asserted by skinwbc-scenario (exit 1).
 file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/host/sim/scenarios/*.yaml)
 foreach(f ${scenario_files})

@@ -10,6 +10,7 @@
 // received frames at random (the fault scenarios).
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <filesystem>
 #include <memory>
 #include <cstdio>
 #include <random>
@@ -49,7 +50,11 @@ class Plant {
 }
 
 int main(int argc, char** argv) {
-  CLI::App app{"Simulated motor boards on CAN: torque commands in, joint states out, with a torque watchdog."};
+  // As skinwbc-sim (a link to this program), the plant simulator of [scenarios]: MuJoCo by default.
+  const bool as_sim = std::filesystem::path(argv[0]).filename() == "skinwbc-sim";
+  CLI::App app{as_sim ? "The plant simulator: MuJoCo's robot in a scene as the motor boards on CAN (torque commands in, joint states out), "
+                        "its skin and F/T physics to the posix boards' sensor channel, the truth to CSV."
+                      : "Simulated motor boards on CAN: torque commands in, joint states out, with a torque watchdog."};
   std::string can = "vcan0", urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
   std::vector<int> addresses;
   double watchdog_ms = 50, free_hz = 0;
@@ -62,7 +67,7 @@ int main(int argc, char** argv) {
   app.add_option("--q0", q0, "initial joint positions (rad), model order")->delimiter(',');
   bool arms_forward = false;
   app.add_flag("--arms-forward", arms_forward, "start in Table 5.3's posture (arms forward and bent: gravity loads them)");
-  std::string plant = "ours";
+  std::string plant = as_sim ? "mujoco" : "ours";
   sim::SimRobotOptions so;
   so.twin = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.xml";
   app.add_option("--plant", plant, "ours (our dynamics) or mujoco (MuJoCo in --scene, with sensor physics)")
