@@ -96,6 +96,30 @@ SwitchSupportScore score_switch_support(const std::vector<WallPushTruthRow>& row
   return s;
 }
 
+namespace {
+// FloatingTsid standing on both soles (their corners, μ = 0.8, the QP if asked) with the COM's xy
+// task (priority 2) at q0's COM and the posture q0: chapter 6's controller on MuJoCo.
+struct StandingController {
+  control::FloatingTsid tsid;
+  control::ComTask com;
+  StandingController(const model::Model& m, const model::VectorX& q0, const control::FloatingOptions& o) : tsid(m), com("com_xy", m, {true, true, false}) {
+    using control::Contact;
+    for (const char* s : {"l_sole", "r_sole"}) {
+      Contact& c = tsid.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, Contact::Mode::support);
+      c.corners = {{0.1, 0.05, 0}, {0.1, -0.05, 0}, {-0.1, 0.05, 0}, {-0.1, -0.05, 0}};
+      c.mu = 0.8;
+    }
+    tsid.inequalities.enabled = o.inequalities;
+    com.kp = o.com_kp, com.kd = o.com_kd;
+    tsid.add_task(com, 2);
+    tsid.set_posture(q0, o.posture_kp, o.posture_kd);
+    model::Data d(m);
+    model::forward_kinematics(m, d, q0);
+    com.p_r = model::center_of_mass(m, d);
+  }
+};
+}  // namespace
+
 control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o) {
   using namespace control;
   model::Data d(m);
@@ -108,20 +132,11 @@ control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::s
   MujocoPlant plant(wall_push_scene(m, twin_path, q0), m, po);
   plant.reset(q0, model::VectorX::Zero(m.nv));
 
-  FloatingTsid tsid(m);
-  for (const char* s : {"l_sole", "r_sole"}) {
-    Contact& c = tsid.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, Contact::Mode::support);
-    c.corners = {{0.1, 0.05, 0}, {0.1, -0.05, 0}, {-0.1, 0.05, 0}, {-0.1, -0.05, 0}};
-    c.mu = 0.8;
-  }
-  tsid.inequalities.enabled = o.inequalities;
+  StandingController sc(m, q0, o);
+  FloatingTsid& tsid = sc.tsid;
+  ComTask& com = sc.com;
   Contact& push = tsid.add_contact("r_hand", hand, {false, true, false, false, false, false}, Contact::Mode::force);
-  ComTask com("com_xy", m, {true, true, false});
-  com.kp = o.com_kp, com.kd = o.com_kd;
-  tsid.add_task(com, 2);
-  tsid.set_posture(q0, o.posture_kp, o.posture_kd);
-  const Vector3 com0 = model::center_of_mass(m, d);
-  com.p_r = com0;
+  const Vector3 com0 = com.p_r;
   WallPushReference ref(o.push_N, o.control_dt);
   const int substeps = static_cast<int>(std::lround(o.control_dt / plant.timestep()));
   FloatingResult res;
@@ -167,20 +182,11 @@ control::FloatingResult run_switch_support_mujoco(const model::Model& m, const s
   po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
   MujocoPlant plant(stand_scene(twin_path), m, po);
   plant.reset(q0, model::VectorX::Zero(m.nv));
-  FloatingTsid tsid(m);
-  for (const char* s : {"l_sole", "r_sole"}) {
-    Contact& c = tsid.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, Contact::Mode::support);
-    c.corners = {{0.1, 0.05, 0}, {0.1, -0.05, 0}, {-0.1, 0.05, 0}, {-0.1, -0.05, 0}};
-    c.mu = 0.8;
-  }
-  tsid.inequalities.enabled = o.inequalities;
+  StandingController sc(m, q0, o);
+  FloatingTsid& tsid = sc.tsid;
+  ComTask& com = sc.com;
   Contact& rf = tsid.contact("r_sole");
-  ComTask com("com_xy", m, {true, true, false});
-  com.kp = o.com_kp, com.kd = o.com_kd;
-  tsid.add_task(com, 2);
-  tsid.set_posture(q0, o.posture_kp, o.posture_kd);
-  const Vector3 com0 = model::center_of_mass(m, d);
-  com.p_r = com0;
+  const Vector3 com0 = com.p_r;
   MinJerkFilter<2> cref(1.5, o.control_dt);
   cref.reset(com0.head<2>());
   const int substeps = static_cast<int>(std::lround(o.control_dt / plant.timestep()));

@@ -37,6 +37,15 @@ void feed(app::ControlLoop& loop, const model::VectorX& q, const model::VectorX&
     hub.on_frame(0, *proto::encode(tq, hub.motor_address(b)), t);
   }
 }
+// The cycle's torque frames, decoded as skinwbc-motor-sim applies them (0.01 N m).
+void read_torques(const app::ControlLoop& loop, int nj, model::VectorX& tau) {
+  for (std::size_t b = 0; b < loop.frames().size(); ++b) {
+    const auto c = proto::decode<proto::TorqueCommand>(loop.frames()[b]);
+    ASSERT_TRUE(c);
+    for (int j = 0; j < 3; ++j)
+      if (3 * static_cast<int>(b) + j < nj) tau[3 * static_cast<int>(b) + j] = c->msg.torque[static_cast<std::size_t>(j)] * 1e-2;
+  }
+}
 }  // namespace
 
 TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
@@ -60,12 +69,7 @@ TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
     feed(loop, plant.q(), plant.v(), 7, 6, nj, k, t);
     loop.step(t);
     ASSERT_EQ(loop.state(), rt::LoopState::normal) << "cycle " << k;
-    for (std::size_t b = 0; b < loop.frames().size(); ++b) {
-      const auto c = proto::decode<proto::TorqueCommand>(loop.frames()[b]);
-      ASSERT_TRUE(c);
-      for (int j = 0; j < 3; ++j)
-        if (3 * static_cast<int>(b) + j < nj) tau[3 * static_cast<int>(b) + j] = c->msg.torque[static_cast<std::size_t>(j)] * 1e-2;
-    }
+    ASSERT_NO_FATAL_FAILURE(read_torques(loop, nj, tau));
     worst_base = std::max(worst_base, (loop.q_model().head<3>() - plant.q().head<3>()).norm());
     plant.step(tau), plant.step(tau);  // 2 x 0.5 ms
     ASSERT_TRUE(plant.q().allFinite());
@@ -138,11 +142,7 @@ TEST(ControllerOnMujoco, SafeModeStandKeepsTheHumanoidUpWhereGravityDampingFalls
       loop.step(t);
       if (k >= 1 && k < 1000) EXPECT_EQ(loop.state(), rt::LoopState::normal) << k;
       if (k >= 1010) EXPECT_EQ(loop.state(), rt::LoopState::safe) << k;
-      for (std::size_t b = 0; b < loop.frames().size(); ++b) {
-        const auto c = proto::decode<proto::TorqueCommand>(loop.frames()[b]);
-        for (int j = 0; j < 3; ++j)
-          if (3 * static_cast<int>(b) + j < nj) tau[3 * static_cast<int>(b) + j] = c->msg.torque[static_cast<std::size_t>(j)] * 1e-2;
-      }
+      read_torques(loop, nj, tau);
       plant.step(tau), plant.step(tau);
       model::forward_kinematics(m, d, plant.q());
       const Eigen::Vector3d com = model::center_of_mass(m, d);
@@ -198,12 +198,7 @@ TEST(ControllerOnMujoco, TheScriptSwitchesTheSupportingLeg) {
     loop.step(t);
     if (k >= 3900 && k < 8100) allocs += g_allocs.load() - a0;  // around both switches
     ASSERT_EQ(loop.state(), rt::LoopState::normal) << "cycle " << k;
-    for (std::size_t b = 0; b < loop.frames().size(); ++b) {
-      const auto c = proto::decode<proto::TorqueCommand>(loop.frames()[b]);
-      ASSERT_TRUE(c);
-      for (int j = 0; j < 3; ++j)
-        if (3 * static_cast<int>(b) + j < nj) tau[3 * static_cast<int>(b) + j] = c->msg.torque[static_cast<std::size_t>(j)] * 1e-2;
-    }
+    ASSERT_NO_FATAL_FAILURE(read_torques(loop, nj, tau));
     plant.step(tau), plant.step(tau);
     ASSERT_TRUE(plant.q().allFinite());
     const double ts = k * 1e-3;
