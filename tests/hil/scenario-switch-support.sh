@@ -39,6 +39,7 @@ check "hil COM RMSE within the file's bound ($hc <= $MAX_C mm, 2x the thesis's)"
 check "hil agrees with direct mode: COM RMSE within $TOL_C mm ($hc against $dc)" "awk -v a='$hc' -v b='$dc' -v t='$TOL_C' 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'"
 if [ -n "${SKINWBC_RESULTS:-}" ]; then
   mkdir -p "$SKINWBC_RESULTS" && cp "$hj" "$SKINWBC_RESULTS/switch-support-hil.json" && cp "$L/truth-scored.csv" "$SKINWBC_RESULTS/switch-support-hil-truth.csv" &&
+    cp "$L"/results/switch-support-hil-*.svg "$SKINWBC_RESULTS/" &&
     echo "wrote $SKINWBC_RESULTS/switch-support-hil.json"
 fi
 exit $fail

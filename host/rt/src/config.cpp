@@ -388,14 +388,15 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
           if (o.name == st.contact) cc = &o;
         if (!cc) p.fail(sc[i]["contact"], wi + ".contact", "no contact named '" + st.contact + "' in control.floating.contacts");
         if (!cc->support) p.fail(sc[i]["contact"], wi + ".contact", "'" + st.contact + "' is force-controlled: only a support switches");
+        if (cc->frame == c.floating.anchor)
+          p.fail(sc[i]["contact"], wi + ".contact", "'" + st.contact + "' holds the base estimate (control.floating.anchor: " + c.floating.anchor + "): it stays a support");
         st.switch_kind = rel ? ScriptStep::Switch::release : ScriptStep::Switch::engage;
         st.switch_s = p.number(sc[i][k], wi + "." + k, 0, 100);
         // In time order, a support's switches alternate: release, engage, release, ...
         bool supporting = true;
-        std::vector<const ScriptStep*> earlier;
         for (const auto& o : c.script)
-          if (o.contact == st.contact && o.switch_kind != ScriptStep::Switch::none && o.at_s <= st.at_s) earlier.push_back(&o);
-        for (const auto* o : earlier) supporting = o->switch_kind == ScriptStep::Switch::engage;
+          if (o.contact == st.contact && o.switch_kind != ScriptStep::Switch::none && o.at_s <= st.at_s)
+            supporting = o.switch_kind == ScriptStep::Switch::engage;
         if (rel != supporting)
           p.fail(sc[i], wi, rel ? "'" + st.contact + "' is not a support then (released before, not engaged again)"
                                 : "'" + st.contact + "' is a support then: release it first");

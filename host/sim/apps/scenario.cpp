@@ -206,6 +206,13 @@ int main(int argc, char** argv) {
              << ", \"force_engaged_N\": " << r.force_engaged_N << ", \"seconds\": " << rows.back().t << "}\n";
           if (!js) throw std::runtime_error(out + ": write failed");
           std::fprintf(stderr, "wrote %s/switch-support-hil.json\n", out.c_str());
+          // Fig. 6.7 style: the right sole's force through the release and the engage; the COM over the left sole.
+          PlotSeries f{"right sole (hil)", "#1f77b4", {}, {}}, c{"COM y (hil)", "#1f77b4", {}, {}}, cr{"reference", "#ff7f0e", {}, {}};
+          for (const auto& t : r.trace)
+            f.x.push_back(t[0]), f.y.push_back(t[1]), c.x.push_back(t[0]), c.y.push_back(1e3 * t[2]), cr.x.push_back(t[0]), cr.y.push_back(1e3 * t[3]);
+          write_svg_plot(out + "/switch-support-hil-force.svg", "switch-support over vcan: the ground's force on the right sole", "t (s)", "f_z (N)", {f});
+          write_svg_plot(out + "/switch-support-hil-com.svg", "switch-support over vcan: the COM towards the left sole", "t (s)", "COM y (mm)", {c, cr});
+          std::fprintf(stderr, "wrote %s/switch-support-hil-force.svg and switch-support-hil-com.svg\n", out.c_str());
         }
         return 0;
       }

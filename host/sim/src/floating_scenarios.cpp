@@ -87,6 +87,7 @@ SwitchSupportScore score_switch_support(const std::vector<WallPushTruthRow>& row
     const int step = static_cast<int>(std::lround(r.t / dt));
     for (; k <= step; ++k) ref.step(Eigen::Vector2d(0, k * dt >= 0.5 && k * dt < 9 ? 0.06 : 0));
     ec += (r.com.head<2>() - com0.head<2>() - ref.x()).squaredNorm(), ++s.rows;
+    s.trace.push_back({r.t, r.force, r.com.y() - com0.y(), ref.x().y()});
     if (r.t <= 4.0 + 1e-9) s.force_at_release_N = r.force;
     if (r.t >= 5.9 && r.t <= 6.0 + 1e-9) least = std::min(least, r.force);
     if (r.t <= 8.0 + 1e-9) s.force_engaged_N = r.force;

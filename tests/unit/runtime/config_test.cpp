@@ -268,6 +268,9 @@ TEST(Config, SupportSwitchesParseInTimeOrderAndNameTheirErrors) {
   EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_foot, release_s: 2.0}").find("no contact named 'r_foot'"),
             std::string::npos);
   EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_sole, release_s: -1}").find("release_s"), std::string::npos);
+  // The anchor's sole carries the base estimate (leg odometry): it is not released.
+  EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: l_sole, release_s: 2.0}").find("holds the base estimate"),
+            std::string::npos);
   // A force-controlled contact does not switch.
   const std::string wall = read_file(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
   EXPECT_NE(error_of(replace(wall, "{at_s: 0.5, contact: r_hand, force: [-20], filter_s: 1.0}", "{at_s: 0.5, contact: r_hand, release_s: 1}"))

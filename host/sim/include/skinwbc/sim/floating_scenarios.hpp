@@ -60,6 +60,7 @@ WallPushScore score_wall_push(const std::vector<WallPushTruthRow>& rows, double 
 struct SwitchSupportScore {
   double com_rmse_mm = 0, force_at_release_N = 0, force_released_N = 0, force_engaged_N = 0;
   int rows = 0;
+  std::vector<std::array<double, 4>> trace;  // t, the right sole's force, COM y from the start, its reference
 };
 SwitchSupportScore score_switch_support(const std::vector<WallPushTruthRow>& rows, double dt = 1e-3);
 
