@@ -37,8 +37,8 @@ const simshm::Layout* try_map(const std::string& name, std::string& why, bool& r
   }
   const auto* map = static_cast<const simshm::Layout*>(p);
   if (map->magic != simshm::kMagic || map->version != simshm::kVersion || map->size != sizeof(simshm::Layout)) {
+    retry = map->magic == 0;  // not initialised yet (read before the unmapping)
     munmap(p, sizeof(simshm::Layout));
-    retry = map->magic == 0;  // not initialised yet
     why = "not a skinwbc sensor channel of version " + std::to_string(simshm::kVersion);
     return nullptr;
   }

@@ -225,6 +225,7 @@ ErrorStats position_errors(const std::vector<TaxelEstimate>& est, const std::vec
 CalibrationReport run_calibration(const model::Model& m, const PokeDataset& d, const std::vector<MeshTriangle>& mesh,
                                   const std::vector<Taxel>* reference, const CalibrationOptions& o,
                                   const std::function<void(int, int)>& progress) {
+  if (d.events.empty()) throw EstimationError("the dataset has no poking events: nothing to calibrate (was the skin or the F/T sensor recorded?)");
   if (reference && reference->size() != static_cast<std::size_t>(d.ntaxels))
     throw EstimationError("the reference has " + std::to_string(reference->size()) + " taxels, the dataset " + std::to_string(d.ntaxels));
   SkinCalibrator cal(m, d, mesh, o);

@@ -118,6 +118,21 @@ TEST(MeshConstrained, TriangleMinimiserMatchesBruteForce) {
   }
 }
 
+// A recording with no events (the bench's skin board died in one CI run) is an error, not an
+// empty table or a crash.
+TEST(SkinCalibration, AnEmptyDatasetIsAClearError) {
+  const auto& m = humanoid();
+  const SkinPatch patch = make_forearm_patch();
+  PokeDataset d = simulate_pokes(m, patch, PokeSimulatorOptions{});
+  d.events.clear();
+  try {
+    run_calibration(m, d, patch.mesh, &patch.taxels);
+    ADD_FAILURE() << "no error";
+  } catch (const EstimationError& e) {
+    EXPECT_NE(std::string(e.what()).find("no poking events"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SkinCalibration, NoiseFreePokesLocateEveryTaxelWithinTheTipsSpread) {
   PokeSimulatorOptions o;
   o.force_noise = o.torque_noise = o.encoder_noise_deg = o.moment_arm = o.taxel_noise = 0;

@@ -3,6 +3,8 @@
 // board's compensation and the host's contact detector, and the F/T model through the F/T board's
 // calibration. Oracles: the true contact point and wrench.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -119,6 +121,24 @@ TEST(SensorChannel, AMissingChannelIsAClearError) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("simulator running"), std::string::npos) << e.what();
   }
+}
+
+// A channel that exists at its full size but is not initialised yet (the simulator between its
+// ftruncate and its header): the board waits, then gives a clear error; it read the header after
+// unmapping it once, and crashed (a CI run's skin board).
+TEST(SensorChannel, AChannelNotYetInitialisedIsWaitedForThenAClearError) {
+  const std::string name = channel_name() + "-blank";
+  const int fd = shm_open(name.c_str(), O_CREAT | O_RDWR, 0600);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(ftruncate(fd, sizeof(simshm::Layout)), 0);  // all zeros: no magic yet
+  close(fd);
+  try {
+    posix::ShmSensors r(name, 0.3);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not a skinwbc sensor channel"), std::string::npos) << e.what();
+  }
+  shm_unlink(name.c_str());
 }
 
 // A 2 N press at a point of the forearm patch: raw counts (offsets, drift, noise) -> the skin
