@@ -34,9 +34,8 @@ check "an event recorded for each played (${events:-0} recorded, ${played:-?} pl
 C=$B/estimation/apps/skinwbc-calibrate
 "$C" "$L/pokes-hil.txt" --mesh "$L/mesh.txt" -o "$L/taxels-hil.txt" --reference "$L/true.taxels" --json "$L/hil.json" | tee "$L/hil.txt"
 "$C" "$L/pokes-direct.txt" --mesh "$L/mesh.txt" -o "$L/taxels-direct.txt" --reference "$L/true.taxels" --json "$L/direct.json" > "$L/direct.txt"
-get() { grep -o "\"$2\": [0-9.]*" "$1" | head -n 1 | awk '{print $2}'; }
-hu=$(get "$L/hil.json" mean_error_mm_unconstrained) hm=$(get "$L/hil.json" mean_error_mm_mesh)
-du=$(get "$L/direct.json" mean_error_mm_unconstrained) dm=$(get "$L/direct.json" mean_error_mm_mesh)
+hu=$(json_num "$L/hil.json" mean_error_mm_unconstrained) hm=$(json_num "$L/hil.json" mean_error_mm_mesh)
+du=$(json_num "$L/direct.json" mean_error_mm_unconstrained) dm=$(json_num "$L/direct.json" mean_error_mm_mesh)
 hd=$(grep -o '"dataset": [0-9]*' "$L/hil.json" | wc -l)
 echo "calibrate-skin, all datasets, mean taxel error (mm)   unconstrained   mesh"
 printf '%-52s %13.2f %6.2f\n' "hil (boards, CAN, skinwbc-skin-record)" "$hu" "$hm" "direct (the same pokes, direct mode's model)" "$du" "$dm" "thesis (Fig. 2.9)" "$tu" "$tm"

@@ -5,6 +5,8 @@ L=$SKINWBC_BENCH_LOGS
 fail=0
 # metric JSON RUN METRIC: a value from skinwbc-scenario's RESULTS.json ({"RUN": {"METRIC": v, ...}, ...}).
 metric() { sed -n "s/.*\"$2\": {\([^}]*\)}.*/\1/p" "$1" | grep -o "\"$3\": [^,}]*" | awk '{ print $2 }'; }
+# json_num JSON KEY: the first number under "KEY" anywhere in a JSON file (a flat result).
+json_num() { grep -o "\"$2\": [-0-9.e+]*" "$1" | head -n 1 | awk '{ print $2 }'; }
 check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
 alive() { for n in controller motor; do kill -0 "$(cat "$L/$n.pid")" 2>/dev/null || { echo "FAIL $n exited: $(tail -n 2 "$L/$n.log")"; exit 1; }; done; }
 # started WHAT SECONDS: waits (up to 60 s) for "controller: WHAT started at cycle N"; sets cycle,

@@ -28,8 +28,7 @@ mkdir -p "$L/results" "$L/direct"
 "$S" score-switch-support --truth "$L/truth-scored.csv@$cycle" --out "$L/results" | tee "$L/hil.txt"
 "$S" "$SCN" --duration "$seconds" --out "$L/direct" | tee "$L/direct.txt"
 hj=$L/results/switch-support-hil.json dj=$L/direct/$(get results).json
-num() { grep -o "\"$2\": [-0-9.e]*" "$1" | head -n 1 | awk '{ print $2 }'; }
-hc=$(num "$hj" com_rmse_mm) f0=$(num "$hj" force_at_release_N) fr=$(num "$hj" force_released_N) fe=$(num "$hj" force_engaged_N)
+hc=$(json_num "$hj" com_rmse_mm) f0=$(json_num "$hj" force_at_release_N) fr=$(json_num "$hj" force_released_N) fe=$(json_num "$hj" force_engaged_N)
 dc=$(metric "$dj" switch com_rmse_mm)
 echo "switch-support over ${seconds} s: hil COM RMSE ${hc} mm, the right sole ${f0} N at the release, ${fr} N released, ${fe} N engaged; direct COM ${dc} mm"
 check "the right sole carried a support's share before its release ($f0 N > 50)" "awk -v f='$f0' 'BEGIN { exit !(f > 50) }'"

@@ -114,7 +114,6 @@ class Script {
         }
         Target& t = targets_[s.target];
         t.input = t.contact ? s.value : Vec(t.origin + s.value);
-        s.done = true;
       }
     for (auto& t : targets_) {
       t.filter.step(t.input);

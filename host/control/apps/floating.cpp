@@ -5,7 +5,7 @@
 // OUT/NAME-force.svg.
 #include <CLI/CLI.hpp>
 
-#include "percentile.hpp"
+#include "skinwbc/control/percentile.hpp"
 #include <algorithm>
 #include <cstdio>
 #include <fstream>

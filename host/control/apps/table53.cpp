@@ -2,7 +2,7 @@
 // soft-force sweep, on the 23-DoF humanoid with its base fixed; JSON and CSV out.
 #include <CLI/CLI.hpp>
 
-#include "percentile.hpp"
+#include "skinwbc/control/percentile.hpp"
 #include <algorithm>
 #include <cstdio>
 #include <fstream>

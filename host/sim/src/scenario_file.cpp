@@ -227,7 +227,23 @@ Scenario load_scenario(const std::string& path) {
     }
 
     if (const YAML::Node hil = root["hil"]) {
-      rd.keys(hil, "hil", {"tolerance", "runs"});
+      rd.keys(hil, "hil", {"tolerance", "motors", "runs"});
+      if (const YAML::Node mo = hil["motors"]) {
+        rd.keys(mo, "hil.motors", {"addresses", "watchdog_ms"});
+        if (const YAML::Node a = mo["addresses"]) {
+          if (!a.IsSequence() || a.size() == 0) rd.fail(a, "hil.motors.addresses", "expected a list of CAN addresses");
+          s.hil_motor_addresses.clear();
+          for (std::size_t j = 0; j < a.size(); ++j) {
+            const double v = rd.number(a[j], "hil.motors.addresses[" + std::to_string(j) + "]");
+            if (v < 1 || v > 15 || v != std::floor(v)) rd.fail(a[j], "hil.motors.addresses[" + std::to_string(j) + "]", "a CAN board address is 1..15");
+            s.hil_motor_addresses.push_back(static_cast<int>(v));
+          }
+        }
+        if (const YAML::Node w = mo["watchdog_ms"]) {
+          s.hil_motor_watchdog_ms = rd.number(w, "hil.motors.watchdog_ms");
+          if (s.hil_motor_watchdog_ms <= 0) rd.fail(w, "hil.motors.watchdog_ms", "must be > 0");
+        }
+      }
       if (const YAML::Node tol = hil["tolerance"]) {
         if (!tol.IsMap()) rd.fail(tol, "hil.tolerance", "expected a map of metric: tolerance");
         for (const auto& kv : tol) {
@@ -383,9 +399,12 @@ std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilR
   if (s.plant == "ours") throw ScenarioError(s.path + ": over vcan the plant is MuJoCo's (skinwbc-motor-sim --plant mujoco) or the rig, not ours");
   std::vector<std::string> cmd = {hil_dir + "/skinwbc-bench", "--timeout", std::to_string(run.timeout_s)};
   const bool motors = s.plant == "mujoco";  // the rig (skinwbc-poke-sim) is the script's to start
-  std::string motor = "motor=" + build_dir +
-                      "/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco"
-                      " --truth $SKINWBC_BENCH_LOGS/truth.csv";
+  std::string addresses;
+  for (const int a : s.hil_motor_addresses) addresses += (addresses.empty() ? "" : ",") + std::to_string(a);
+  char watchdog[32];
+  std::snprintf(watchdog, sizeof watchdog, "%g", s.hil_motor_watchdog_ms);
+  std::string motor = "motor=" + build_dir + "/host/apps/motor_sim/skinwbc-motor-sim --addresses " + addresses + " --watchdog-ms " + watchdog +
+                      " --plant mujoco --truth $SKINWBC_BENCH_LOGS/truth.csv";
   const ScenarioBoard* skin = nullptr;
   const ScenarioBoard* ft = nullptr;
   for (const auto& b : run.boards) {

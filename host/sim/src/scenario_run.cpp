@@ -5,6 +5,7 @@
 
 #include "skinwbc/control/experiments.hpp"
 #include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/control/percentile.hpp"
 #include "skinwbc/control/solvers.hpp"
 #include "skinwbc/estimation/poke_dataset.hpp"
 #include "skinwbc/estimation/skin_calibration.hpp"
@@ -15,13 +16,6 @@
 
 namespace skinwbc::sim {
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
 
 std::string twin_of(const Scenario& s) {
   const auto dot = s.robot.rfind('.');
@@ -113,7 +107,7 @@ DirectResult run_direct(const Scenario& s, const DirectOptions& o) {
       const control::Table53Result r = control::run_table_5_3(m, ts, to);
       if (!r.finite) throw ScenarioError(s.name + " " + run.name + ": the simulation diverged");
       mt = {{"err_F_N", r.err_F_N}, {"err_T2_mm", r.err_T2_mm}, {"err_T1_mm", r.err_T1_mm}, {"err_P_deg", r.err_P_deg},
-            {"time_us_median", median(r.time_us)}};
+            {"time_us_median", control::percentile(r.time_us, 0.5)}};
       out.thesis = "thesis: TSID 0.46 N 0.3 mm 0.7 mm 10.4 deg 298 us; WBCF 0.46 0.1 0.9 10.4 681 us; UF 0.46 139.7 145.2 6.2 316 us";
     } else {
       const control::FloatingOptions fo = floating_options(s, run, duration);
@@ -126,7 +120,7 @@ DirectResult run_direct(const Scenario& s, const DirectOptions& o) {
       else r = control::run_switch_support(m, fo);
       if (!r.finite || r.fell) throw ScenarioError(s.name + " " + run.name + ": the robot fell or the simulation diverged");
       mt = r.metrics;
-      if (!r.step_us.empty()) mt["step_us_median"] = median(r.step_us);
+      if (!r.step_us.empty()) mt["step_us_median"] = control::percentile(r.step_us, 0.5);
       out.thesis = s.experiment == "wall-push" ? "thesis: force RMSE 0.01 N, COM 0.6 mm"
                    : s.experiment == "balance" ? "thesis: COM RMSE about 0.03 mm"
                    : s.experiment == "squat"   ? "thesis: COM xy RMSE 0.03 mm, COM z 0.34 mm"

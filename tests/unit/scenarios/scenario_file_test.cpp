@@ -80,6 +80,11 @@ TEST(ScenarioFile, BadFilesAreRefusedWithFileLineAndKey) {
             std::string::npos);
   EXPECT_NE(error_of(std::string(kMinimal) + "hil:\n  runs:\n    - {name: a, script: x.sh, controller: nowhere.yaml}\n").find("no such file"),
             std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "hil:\n  motors: {addresses: [6, 16]}\n  runs:\n    - {name: a, script: x.sh}\n")
+                .find("hil.motors.addresses[1]: a CAN board address is 1..15"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "hil:\n  motors: {watchdog_ms: 0}\n  runs:\n    - {name: a, script: x.sh}\n").find("must be > 0"),
+            std::string::npos);
   EXPECT_NE(error_of("name: [1, 2\n").find("skinwbc-scenario-test.yaml:"), std::string::npos);  // yaml-cpp's own, with the line
   try {
     load_scenario("/nonexistent/x.yaml");
@@ -129,6 +134,14 @@ TEST(ScenarioFile, TheHilBenchCommandCarriesTheFilesProcesses) {
   EXPECT_EQ(lossy[4].find("--sensors"), std::string::npos);  // no sensor boards on this bench
   EXPECT_NE(lossy[6].find("controller-wall-push.yaml --sync-timeout-ms 20"), std::string::npos);
   EXPECT_THROW(w.hil_run("nominal2"), ScenarioError);
+  // hil.motors: another robot's motor boards and watchdog, in place of the humanoid's 8 at 6..13.
+  const Scenario m = load_scenario(write_file("skinwbc-scenario-motors.yaml", std::string(kMinimal) +
+                                                                               "hil:\n  motors: {addresses: [3, 4], watchdog_ms: 50}\n  runs:\n    - {name: a, script: x.sh}\n"));
+  EXPECT_EQ(m.hil_motor_addresses, (std::vector<int>{3, 4}));
+  Scenario w2 = w;
+  w2.hil_motor_addresses = m.hil_motor_addresses, w2.hil_motor_watchdog_ms = m.hil_motor_watchdog_ms;
+  const std::string motor = hil_bench_command(w2, w2.hil_run("nominal"), "/B", "/H")[4];
+  EXPECT_TRUE(motor.starts_with("motor=/B/host/apps/motor_sim/skinwbc-motor-sim --addresses 3,4 --watchdog-ms 50 --plant mujoco ")) << motor;
   const Scenario b = load_scenario(SKINWBC_SCENARIOS_DIR "/balance.yaml");
   EXPECT_TRUE(b.hil_runs.empty());
 }

@@ -59,6 +59,10 @@ struct Scenario {
   std::vector<ScenarioRun> runs;
   std::vector<ScenarioMetric> metrics;
   std::map<std::string, double> hil_tolerance;  // |hil - direct| per metric name
+  // hil.motors: the simulated motor boards' CAN addresses (3 joints each, in the model's joint
+  // order) and their torque watchdog; by default the humanoid's 8 boards at 6..13, 500 ms.
+  std::vector<int> hil_motor_addresses = {6, 7, 8, 9, 10, 11, 12, 13};
+  double hil_motor_watchdog_ms = 500;
   std::vector<ScenarioHilRun> hil_runs;
   double reference(const std::string& key, double fallback) const;
   double option(const std::string& key, double fallback) const;

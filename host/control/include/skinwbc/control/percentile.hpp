@@ -1,4 +1,4 @@
-// The p-quantile of a sample (nearest rank), for the apps' timing reports.
+// The p-quantile of a sample (nearest rank), for timing reports (apps and scenario results).
 #pragma once
 #include <algorithm>
 #include <vector>
