@@ -80,13 +80,11 @@ if(LINUX_UML)
   # Scenario forearm-force over vcan, from its file (host/sim/scenarios/forearm-force.yaml: the
   # bench's processes, the script, the bounds and tolerances): feedforward with the skin and with
   # the end-effector assumed (the skin run first), the skin board reset mid-run (a fault; the F/T
-  # board's loss is hil_controller_ft_safe_mode). The file's parallel run (4.10 on the bar) is not
-  # here: one fresh-clone CI run in several went unstable (4.53 N, the joints 70 deg), and over vcan
-  # the F/T estimate of the contact force is about 1.1 N off MuJoCo's (docs/results.md). By hand:
-  # skinwbc-scenario forearm-force --mode hil --run parallel.
+  # board's loss is hil_controller_ft_safe_mode), and parallel control (4.10) on the bar, its force
+  # the F/T sensor's estimate.
   set(scenario $<TARGET_FILE:skinwbc-scenario>)
   set(scn ${PROJECT_SOURCE_DIR}/host/sim/scenarios)
-  foreach(run skin no_skin skin_reset)
+  foreach(run skin no_skin skin_reset parallel)
     add_test(NAME hil_scenario_forearm_force_${run} COMMAND ${scenario} ${scn}/forearm-force.yaml --mode hil --run ${run})
   endforeach()
   # Scenario calibrate-skin (§2.3) from its file: the pokes of Table 2.1's poses through the skin
@@ -102,12 +100,12 @@ if(LINUX_UML)
   # and engages it again, FloatingTsid's QP over CAN, MuJoCo's floating robot standing on the ground.
   add_test(NAME hil_scenario_switch_support COMMAND ${scenario} ${scn}/switch-support-mujoco.yaml --mode hil --run nominal)
   set_tests_properties(hil_sim_forearm_press hil_scenario_calibrate_skin hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
-                       hil_scenario_forearm_force_skin_reset hil_scenario_wall_push hil_scenario_wall_push_lossy
+                       hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy
                        hil_scenario_wall_push_sim_master hil_scenario_switch_support PROPERTIES
                        LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE
                        ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_RESULTS=${PROJECT_BINARY_DIR}/../results")
   set_tests_properties(hil_scenario_forearm_force_no_skin PROPERTIES DEPENDS hil_scenario_forearm_force_skin)
-  set_tests_properties(hil_scenario_wall_push hil_scenario_wall_push_lossy hil_scenario_wall_push_sim_master
+  set_tests_properties(hil_scenario_wall_push hil_scenario_wall_push_lossy hil_scenario_wall_push_sim_master hil_scenario_forearm_force_parallel
                        hil_scenario_switch_support PROPERTIES TIMEOUT 450)
   set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode hil_controller_dds_lock_step
                        hil_controller_dds_free_running PROPERTIES LABELS "runtime;hil" TIMEOUT 200

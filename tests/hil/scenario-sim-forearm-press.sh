@@ -35,13 +35,16 @@ read -r tx ty tz tf <<< "$(awk -F, 'NR > 1 { f = sqrt($5 * $5 + $6 * $6 + $7 * $
 read -r ex ey ez ef n <<< "$(awk -F, 'NR > 1 && $3 == "r_forearm" { x += $4; y += $5; z += $6; s += sqrt($10 * $10 + $11 * $11 + $12 * $12); n++ }
   END { if (n) printf "%.4f %.4f %.4f %.3f %d\n", x / n, y / n, z / n, s / n, n; else print "nan nan nan nan 0" }' "$L/csv/contacts.csv" 2>/dev/null)"
 echo "truth rows pressed: $(awk -F, 'NR > 1 && sqrt($5 * $5 + $6 * $6 + $7 * $7) > 0.5' "$L/truth.csv" | wc -l) of $(wc -l < "$L/truth.csv"); last: $(tail -n 1 "$L/truth.csv")"
-echo "truth:    contact at ($tx, $ty, $tz) m in r_forearm, |f| $tf N"
+echo "truth:    contact at ($tx, $ty, $tz) m in r_forearm, |f| $tf N at the impact (rows above 0.5 N)"
 echo "estimate: contact at ($ex, $ey, $ez) m in r_forearm, |f| $ef N ($n samples)"
 check "the controller sees the contact on r_forearm" "[ '${n:-0}' -gt 0 ]"
 d=$(awk -v a="$tx" -v b="$ty" -v c="$tz" -v x="$ex" -v y="$ey" -v z="$ez" 'BEGIN { printf "%.1f", 1000 * sqrt((a-x)^2 + (b-y)^2 + (c-z)^2) }')
 check "the skin locates it within 8 mm of MuJoCo's contact (${d} mm)" "awk -v d='$d' 'BEGIN { exit !(d < 8) }'"
-# Reported, not asserted: the two means cover different samples (the truth's rows above 0.5 N,
-# mostly the bar's impact; the estimate's, whenever the monitor sampled a skin contact). The F/T
-# path's accuracy is asserted without the bus in FtPhysics (0.02 N).
-check "the F/T sensor gives the contact a force (mean |f| $ef N; truth's mean above 0.5 N: $tf N)" "awk -v e='$ef' 'BEGIN { exit !(e > 0.2) }'"
+# The force: the truth's mean |f| once the impact is over (0.2 s after the first row above 0.5 N,
+# while the monitor samples), against the F/T estimate's mean. A tare biased by the start's
+# transient read about 1.1 N more than the truth here (docs/results.md).
+ts=$(awk -F, 'NR > 1 { f = sqrt($5 * $5 + $6 * $6 + $7 * $7); if (!t0 && f > 0.5) t0 = $1; if (t0 && $1 >= t0 + 0.2) { s += f; n++ } }
+  END { if (n) printf "%.3f\n", s / n; else print "nan" }' "$L/truth.csv")
+echo "force:    truth's mean |f| after the impact $ts N; the estimate's $ef N"
+check "the F/T sensor gives the contact its force (estimate $ef N, truth $ts N, within 0.15 N)" "awk -v e='$ef' -v t='$ts' 'BEGIN { d = e - t; if (d < 0) d = -d; exit !(t > 0.1 && d < 0.15) }'"
 exit $fail

@@ -42,8 +42,8 @@ hil:
   tolerance:                      # |hil - direct| (docs/results.md: quantisation, skin physics, the lock step's start)
     force_error_N: 0.5
     position_error_cm: 0.5
-    parallel_position_error_cm: 1.0   # the F/T path's 20 Hz lag moves the end-effector's error more
-    skin_reset_force_error_N: 0.198   # the fault: within 2x of the nominal run's 0.099 N
+    parallel_position_error_cm: 0.5   # parallel (4.10): 1.70-1.72 cm over vcan against 1.78 direct (docs/results.md)
+    skin_reset_force_error_N: 0.106   # the fault: within 2x of the nominal run's 0.053 N
   runs:
     - name: skin
       plant: --scene forearm-rope

@@ -176,6 +176,14 @@ void MujocoPlant::update_ft(const std::string& name) {
   else ft->filtered += a * (w - ft->filtered);
 }
 
+void MujocoPlant::prime_ft(const VectorX& tau_hold) {
+  if (tau_hold.size() != tau_.size()) throw std::invalid_argument("MujocoPlant::prime_ft: wrong torque size (the actuated joints')");
+  mju_zero(d_->qfrc_applied, m_->nv);
+  for (std::size_t i = 0; i < vadr_.size(); ++i) d_->qfrc_applied[vadr_[i]] = tau_hold[static_cast<long>(i)];
+  mj_forward(m_, d_);
+  for (auto& f : fts_) f.primed = false, update_ft(f.name);
+}
+
 void MujocoPlant::set_collides(const std::string& geom, bool on) {
   const int g = mj_name2id(m_, mjOBJ_GEOM, geom.c_str());
   if (g < 0) throw std::invalid_argument("MujocoPlant: no geom '" + geom + "'");

@@ -48,7 +48,10 @@ SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptio
   if (!pressed_) plant_.set_collides("object", false);
   plant_.reset(q0, VectorX::Zero(m.nv));
   if ((wall_ || stand_) && (o.skin_board >= 0 || o.ft_board >= 0)) throw std::invalid_argument("scene " + o.scene + ": no skin or F/T physics in it");
-  if (!wall_ && !stand_) plant_.update_ft("r_arm_ft");
+  if (!wall_ && !stand_) {
+    plant_.update_ft("r_arm_ft");
+    plant_.prime_ft(model::gravity_torques(m_, d_, q0).tail(plant_.tau_applied().size()));  // the resting reading: the arm held, not falling
+  }
   if (!o.sensors.empty()) {
     writer_ = std::make_unique<SensorWriter>(o.sensors);
     // The resting readings before the first step: the boards take their baselines from them.

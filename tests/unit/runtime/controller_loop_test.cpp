@@ -79,7 +79,7 @@ TEST(ControlLoop, ContactWrenchFromSkinAndFtAndReferencesWithoutAllocating) {
     for (int tri = 0; tri < 16; ++tri) feed_triangle(loop, 2, tri, tri == 0 ? skin_value : 0, static_cast<std::uint8_t>(k & 63), t);
     loop.step(t);
   };
-  for (int i = 0; i < app::Estimator::kTareCycles + 5; ++i) cycle(raw0, 0);
+  for (int i = 0; i < app::Estimator::kSettleCycles + app::Estimator::kTareCycles + 5; ++i) cycle(raw0, 0);
   ASSERT_TRUE(loop.estimator().tared(0));
   EXPECT_EQ(loop.estimator().contacts().size(), 0u);
   EXPECT_LT(loop.estimator().external_wrench(0).norm(), 0.01);

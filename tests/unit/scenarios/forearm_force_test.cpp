@@ -136,7 +136,8 @@ TEST(WallPushOnMujoco, ForceAndComTrackWithAndWithoutTheQp) {
 }
 
 // An F/T site in MuJoCo (force and torque sensors on the fixed link beyond the cut) reads what our
-// RNEA says the sensor transmits (ch. 3's w_0): same frame, same sign, in a held static pose.
+// RNEA says the sensor transmits (ch. 3's w_0): same frame, same sign, in a held static pose, and
+// so does its resting reading once primed with the holding torques (MujocoPlant::prime_ft).
 TEST(MujocoPlant, AnFtSiteReadsOurTransmittedWrench) {
   const model::Model& m = humanoid();
   model::Data d(m);
@@ -152,9 +153,14 @@ TEST(MujocoPlant, AnFtSiteReadsOurTransmittedWrench) {
   plant.reset(q, model::VectorX::Zero(m.nv));
   const model::VectorX g = model::gravity_torques(m, d, q);
   plant.update_ft("r_arm_ft");
-  for (int k = 0; k < 5; ++k) plant.step(g);
   model::rnea(m, d, q, model::VectorX::Zero(m.nv), model::VectorX::Zero(m.nv));
   const Vector6 ours = model::frame_transmitted_wrench(m, d, m.frame_id("r_upper_arm_ft"));
+  // Straight after reset MuJoCo's state has no torques: the arm falls, and the site reads that.
+  EXPECT_GT((plant.ft("r_arm_ft") - ours).head<3>().norm(), 1);
+  // Held by g(q), before any step: the resting reading the boards take their first samples from.
+  plant.prime_ft(g);
+  EXPECT_LT((plant.ft("r_arm_ft") - ours).cwiseAbs().maxCoeff(), 1e-3) << plant.ft("r_arm_ft").transpose() << "\nours " << ours.transpose();
+  for (int k = 0; k < 5; ++k) plant.step(g);
   const Vector6 mj = plant.ft("r_arm_ft");
   EXPECT_GT(ours.head<3>().norm(), 5);  // the forearm's weight, not nothing
   EXPECT_LT((mj - ours).cwiseAbs().maxCoeff(), 1e-3) << "MuJoCo " << mj.transpose() << "\nours   " << ours.transpose();

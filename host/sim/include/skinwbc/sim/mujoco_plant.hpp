@@ -55,6 +55,9 @@ class MujocoPlant {
   // the site frame, as the child's side receives them (low-passed as PlantOptions says).
   Vector6 ft(const std::string& name) const;
   void update_ft(const std::string& name);  // once a step, for the filter
+  // The F/T readings of the robot held still by these torques (no step): after reset(), whose
+  // MuJoCo state has no torques and so reads the arm falling. Their filters restart there.
+  void prime_ft(const VectorX& tau_hold);
   // Turns a geom's collisions on or off (a scene object appearing).
   void set_collides(const std::string& geom, bool on);
   // Moves a world geom (its local z axis along `axis`).
