@@ -118,6 +118,25 @@ struct StandingController {
     model::forward_kinematics(m, d, q0);
     com.p_r = model::center_of_mass(m, d);
   }
+  // One control period on the plant: τ (its time into res.step_us), then the plant's steps under
+  // it. False, with res saying why, when τ is not finite or the robot fell (its base 25 cm off z0).
+  bool step(MujocoPlant& plant, double dt, double z0, control::FloatingResult& res) {
+    const auto t0 = std::chrono::steady_clock::now();
+    tau = tsid.compute(plant.q(), plant.v(), dt);
+    res.step_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    if (!tau.allFinite()) {
+      res.finite = false;
+      return false;
+    }
+    const int substeps = static_cast<int>(std::lround(dt / plant.timestep()));
+    for (int s = 0; s < substeps; ++s) plant.step(tau);
+    if (!plant.q().allFinite() || std::abs(plant.q()[2] - z0) > 0.25) {
+      res.fell = true;
+      return false;
+    }
+    return true;
+  }
+  model::VectorX tau;  // the last step's
 };
 }  // namespace
 
@@ -139,7 +158,6 @@ control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::s
   Contact& push = tsid.add_contact("r_hand", hand, {false, true, false, false, false, false}, Contact::Mode::force);
   const Vector3 com0 = com.p_r;
   WallPushReference ref(o.push_N, o.control_dt);
-  const int substeps = static_cast<int>(std::lround(o.control_dt / plant.timestep()));
   FloatingResult res;
   double ef = 0, ec = 0;
   int nf = 0, nc = 0;
@@ -148,18 +166,7 @@ control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::s
     ref.step(t);
     push.f_desired[0] = ref.force();
     com.p_r.head<2>() = com0.head<2>() + ref.com_offset(), com.v_r.head<2>() = ref.com_velocity(), com.a_r.head<2>() = ref.com_acceleration();
-    const auto t0 = std::chrono::steady_clock::now();
-    const model::VectorX tau = tsid.compute(plant.q(), plant.v(), o.control_dt);
-    res.step_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-    if (!tau.allFinite()) {
-      res.finite = false;
-      break;
-    }
-    for (int s = 0; s < substeps; ++s) plant.step(tau);
-    if (!plant.q().allFinite() || std::abs(plant.q()[2] - q0[2]) > 0.25) {
-      res.fell = true;
-      break;
-    }
+    if (!sc.step(plant, o.control_dt, q0[2], res)) break;
     double f = 0;  // the hand's force on the wall along y (robot on environment)
     for (const auto& c : plant.contacts("hand")) f -= c.force.y();
     model::forward_kinematics(m, d, plant.q());
@@ -190,7 +197,6 @@ control::FloatingResult run_switch_support_mujoco(const model::Model& m, const s
   const Vector3 com0 = com.p_r;
   MinJerkFilter<2> cref(1.5, o.control_dt);
   cref.reset(com0.head<2>());
-  const int substeps = static_cast<int>(std::lround(o.control_dt / plant.timestep()));
   FloatingResult res;
   double ef = 0, ec = 0, jump = 0, f_start = 0, f_end = 0;
   int nf = 0, nc = 0;
@@ -205,20 +211,9 @@ control::FloatingResult run_switch_support_mujoco(const model::Model& m, const s
     if (!released && t >= 4) tsid.release("r_sole", 2.0), released = true, f_start = rf.force[2];
     if (!engaged && t >= 6) tsid.engage("r_sole", 2.0), engaged = true;
     const bool force_mode = rf.mode == Contact::Mode::force;
-    const auto t0 = std::chrono::steady_clock::now();
-    const model::VectorX tau = tsid.compute(plant.q(), plant.v(), o.control_dt);
-    res.step_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-    if (!tau.allFinite()) {
-      res.finite = false;
-      break;
-    }
-    if (tau_prev.size()) jump = std::max(jump, (tau - tau_prev).cwiseAbs().maxCoeff());
-    tau_prev = tau;
-    for (int s = 0; s < substeps; ++s) plant.step(tau);
-    if (!plant.q().allFinite() || std::abs(plant.q()[2] - q0[2]) > 0.25) {
-      res.fell = true;
-      break;
-    }
+    if (!sc.step(plant, o.control_dt, q0[2], res)) break;
+    if (tau_prev.size()) jump = std::max(jump, (sc.tau - tau_prev).cwiseAbs().maxCoeff());
+    tau_prev = sc.tau;
     if (engaged && rf.mode == Contact::Mode::support && f_end == 0) f_end = rf.force[2];
     Vector3 f = Vector3::Zero();  // the right sole on the ground (robot on environment)
     for (const auto& c : plant.contacts("r_foot")) f -= c.force;
