@@ -302,6 +302,7 @@ class ControlLoop {
       else tau_ = ctl_.solver->solve(m_, ctl_.d, control::RobotState{q_, v_}, ctl_.tasks);
     } else if (cfg_.safety.safe_mode == rt::SafeMode::stand && ctl_.floating && been_normal_) {
       if (changed_ && ctl_.script) ctl_.script->hold();  // the references stop where they are
+      if (changed_) ctl_.floating->cancel_releases();      // a sole being released is still down
       tau_ = ctl_.floating->compute(qf_, vf_, dt_);
     } else {
       tau_ = safe_;

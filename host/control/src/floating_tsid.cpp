@@ -121,6 +121,14 @@ void FloatingTsid::make_support(const std::string& name) {
   ramps_[static_cast<std::size_t>(&c - contacts_.data())] = {};
 }
 
+void FloatingTsid::cancel_releases() {
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    Ramp& r = ramps_[k];
+    if (r.kind != Ramp::Kind::release) continue;
+    r = {Ramp::Kind::engage, 0, std::max(r.t, 0.1), contacts_[k].f_desired};  // from the last step's f*
+  }
+}
+
 bool FloatingTsid::switching() const {
   return std::any_of(ramps_.begin(), ramps_.end(), [](const Ramp& r) { return r.kind != Ramp::Kind::none; });
 }

@@ -165,6 +165,35 @@ TEST(FloatingTsid, ReleaseAndEngageLeaveTheTorquesUnchanged) {
   }
 }
 
+// Safe mode (stand) during a release: the sole is still down, so the release turns back into an
+// engage from the force it had reached; a release that has finished stays released.
+TEST(FloatingTsid, CancelledReleasesEngageAgainFromWhereTheyWere) {
+  Stand s;
+  FloatingTsid t(s.m);
+  s.feet(t);
+  t.set_posture(s.q);
+  t.compute(s.q, s.v, 1e-3);
+  const double share = t.contact("r_sole").force[2];
+  ASSERT_LT(share, -50);  // about half the robot's weight, robot on the ground
+  t.release("r_sole", 1.0);
+  for (int k = 0; k < 500; ++k) t.compute(s.q, s.v, 1e-3);
+  const double halfway = t.contact("r_sole").f_desired[2];
+  EXPECT_NEAR(halfway, 0.5 * share, 0.05 * -share);  // the quintic's midpoint
+  t.cancel_releases();
+  t.compute(s.q, s.v, 1e-3);
+  EXPECT_NEAR(t.contact("r_sole").f_desired[2], halfway, 0.01 * -share);  // no jump
+  EXPECT_EQ(t.contact("r_sole").mode, Contact::Mode::force);
+  for (int k = 0; k < 600; ++k) t.compute(s.q, s.v, 1e-3);  // engaged over the 0.5 s the release ran
+  EXPECT_EQ(t.contact("r_sole").mode, Contact::Mode::support);
+  EXPECT_NEAR(t.contact("r_sole").force[2], share, 0.01 * -share);
+  t.release("r_sole", 0.2);
+  for (int k = 0; k < 300; ++k) t.compute(s.q, s.v, 1e-3);
+  t.cancel_releases();
+  for (int k = 0; k < 300; ++k) t.compute(s.q, s.v, 1e-3);
+  EXPECT_EQ(t.contact("r_sole").mode, Contact::Mode::force);  // released: it may be in the air
+  EXPECT_NEAR(t.contact("r_sole").f_desired.norm(), 0, 1e-12);
+}
+
 TEST(FloatingTsid, BadInputIsAClearError) {
   Stand s;
   FloatingTsid t(s.m);

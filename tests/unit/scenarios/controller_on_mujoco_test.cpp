@@ -18,9 +18,11 @@ using namespace skinwbc;
 
 namespace {
 // The motor boards' frames of cycle k at the plant's state (joints only).
-void feed(app::ControlLoop& loop, const model::VectorX& q, const model::VectorX& v, int nq0, int nv0, int nj, std::uint32_t k, std::int64_t t) {
+// Every motor board's states for cycle k, but board `silent`'s (-1: none).
+void feed(app::ControlLoop& loop, const model::VectorX& q, const model::VectorX& v, int nq0, int nv0, int nj, std::uint32_t k, std::int64_t t, int silent = -1) {
   auto& hub = loop.hub();
   for (int b = 0; b < static_cast<int>(hub.motors().size()); ++b) {
+    if (b == silent) continue;
     proto::JointPosition p;
     proto::JointVelocity w;
     proto::JointTorque tq;
@@ -229,4 +231,57 @@ TEST(ControllerOnMujoco, TheScriptSwitchesTheSupportingLeg) {
   EXPECT_LT(com_rmse_mm, 6.0);  // 2x the thesis's 3 mm
   EXPECT_LT(z_drop, 0.02);
   EXPECT_EQ(allocs, 0);
+}
+
+// Safe mode `stand` in the middle of the script's release (a motor board of the left arm silent
+// from 4.2 s to 6 s; safe after stale_board_ms, 1 s): the right sole is still down, so its release
+// turns back into an engage (FloatingTsid::cancel_releases) and it carries its share again while
+// still in safe mode, where the release running on would have left it at < 5 N by 6 s (the test
+// above). Back in normal control, the script restarts from the configured supports.
+TEST(ControllerOnMujoco, SafeModeStandEngagesASoleBeingReleased) {
+  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-switch-support.yaml");
+  ASSERT_EQ(cfg.safety.safe_mode, rt::SafeMode::stand);
+  model::UrdfOptions uo;
+  uo.floating_base = true;
+  const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
+  const int nj = m.nv - 6;
+  const model::VectorX q0 = control::standing_posture(m);
+  sim::PlantOptions po;
+  po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
+  sim::MujocoPlant plant(sim::stand_scene(SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml"), m, po);
+  plant.reset(q0, model::VectorX::Zero(m.nv));
+  app::ControlLoop loop(cfg, m);
+  model::VectorX tau = model::VectorX::Zero(nj);
+  auto right_force = [&] {
+    double f = 0;
+    for (const auto& c : plant.contacts("r_foot")) f += c.normal_force;
+    return f;
+  };
+  double f_start = 0, f_safe = 0, f_safe_end = 0, z_drop = 0;
+  bool was_safe = false, safe_at_end = false;
+  const int arm_board = 5;  // l_shoulder_pitch..l_shoulder_yaw
+  for (std::uint32_t k = 0; k < 7000; ++k) {
+    const std::int64_t t = static_cast<std::int64_t>(k) * 1'000'000;
+    feed(loop, plant.q(), plant.v(), 7, 6, nj, k, t, k >= 4200 && k < 6000 ? arm_board : -1);
+    loop.step(t);
+    ASSERT_NO_FATAL_FAILURE(read_torques(loop, nj, tau));
+    plant.step(tau), plant.step(tau);
+    ASSERT_TRUE(plant.q().allFinite());
+    z_drop = std::max(z_drop, q0[2] - plant.q()[2]);
+    if (k == 3999) f_start = right_force();
+    if (loop.state() == rt::LoopState::safe && !was_safe) was_safe = true, f_safe = right_force();
+    if (k == 5990) safe_at_end = loop.state() == rt::LoopState::safe, f_safe_end = right_force();
+  }
+  const control::Contact& rs = loop.controller().floating->contact("r_sole");
+  std::printf("safe mode stand mid-release: the right sole %.1f N at the release, %.1f N when safe mode began, %.1f N at its end (5.99 s), %.1f N at 7 s (%s)\n",
+              f_start, f_safe, f_safe_end, right_force(), rs.mode == control::Contact::Mode::support ? "a support" : "not a support");
+  EXPECT_TRUE(was_safe);
+  EXPECT_TRUE(safe_at_end);
+  EXPECT_GT(f_safe_end, 0.5 * f_start);  // engaged again in safe mode (the release alone: < 5 N by 6 s)
+  EXPECT_EQ(loop.state(), rt::LoopState::normal);  // the board is back
+  EXPECT_GT(f_start, 50);
+  EXPECT_LT(f_safe, 0.9 * f_start);  // the release was under way
+  EXPECT_EQ(rs.mode, control::Contact::Mode::support);
+  EXPECT_GT(right_force(), 0.5 * f_start);
+  EXPECT_LT(z_drop, 0.02);
 }

@@ -78,6 +78,9 @@ class FloatingTsid {
   // Back to a support at once, its ramp dropped (a script that restarts from the configured set).
   void make_support(const std::string& name);
   bool switching() const;
+  // Safe mode (stand): a release under way turns into an engage from where it is, over the time
+  // it has run (the sole is still down); engages run on. A released contact stays released.
+  void cancel_releases();
 
   struct Inequalities {
     bool enabled = false;
