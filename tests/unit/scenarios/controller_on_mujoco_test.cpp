@@ -163,23 +163,45 @@ TEST(ControllerOnMujoco, SafeModeStandKeepsTheHumanoidUpWhereGravityDampingFalls
   EXPECT_GT(gd.base_drop_m, 0.10);  // it falls: the case stand is for
 }
 
+// Test 4's bench without the bus: controller-switch-support.yaml's ControlLoop on MuJoCo's ground
+// (the floating humanoid standing), and the ground's normal force on the right sole.
+struct SwitchSupportBench {
+  rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-switch-support.yaml");
+  model::Model m = model::model_from_urdf_file(cfg.urdf, [] {
+    model::UrdfOptions uo;
+    uo.floating_base = true;
+    return uo;
+  }());
+  int nj = m.nv - 6;
+  model::VectorX q0 = control::standing_posture(m);
+  sim::MujocoPlant plant{sim::stand_scene(SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml"), m, [] {
+                           sim::PlantOptions po;
+                           po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
+                           return po;
+                         }()};
+  app::ControlLoop loop{cfg, m};
+  SwitchSupportBench() { plant.reset(q0, model::VectorX::Zero(m.nv)); }
+  double right_force() const {
+    double f = 0;
+    for (const auto& c : plant.contacts("r_foot")) f += c.normal_force;
+    return f;
+  }
+};
+
 // Test 4 (§6.4.5) from the controller's script (tests/hil/controller-switch-support.yaml): the COM
 // over the left foot, the right foot released at 4 s and engaged again at 6 s, on MuJoCo's ground,
 // with the base from the joints. Oracle: MuJoCo's contact forces on the right sole (about zero
 // once released, a support's share again after the engage), the robot's height, and the COM
 // against the script's reference (2x the thesis's 3 mm). The switching cycles allocate nothing.
 TEST(ControllerOnMujoco, TheScriptSwitchesTheSupportingLeg) {
-  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-switch-support.yaml");
-  model::UrdfOptions uo;
-  uo.floating_base = true;
-  const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
-  const int nj = m.nv - 6;
-  const model::VectorX q0 = control::standing_posture(m);
-  sim::PlantOptions po;
-  po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
-  sim::MujocoPlant plant(sim::stand_scene(SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml"), m, po);
-  plant.reset(q0, model::VectorX::Zero(m.nv));
-  app::ControlLoop loop(cfg, m);
+  SwitchSupportBench b;
+  const rt::ControllerConfig& cfg = b.cfg;
+  const model::Model& m = b.m;
+  const int nj = b.nj;
+  const model::VectorX& q0 = b.q0;
+  sim::MujocoPlant& plant = b.plant;
+  app::ControlLoop& loop = b.loop;
+  auto right_force = [&] { return b.right_force(); };
   model::Data d(m);
   model::VectorX tau = model::VectorX::Zero(nj);
   control::MinJerkFilter<2> cref(1.5, 1e-3);  // the script's COM reference
@@ -188,11 +210,6 @@ TEST(ControllerOnMujoco, TheScriptSwitchesTheSupportingLeg) {
   double ec = 0, z_drop = 0, f_released = 1e9, f_engaged = 0, f_start = 0;
   int nc = 0;
   long allocs = 0;
-  auto right_force = [&] {
-    double f = 0;
-    for (const auto& c : plant.contacts("r_foot")) f += c.normal_force;
-    return f;
-  };
   for (std::uint32_t k = 0; k < 12000; ++k) {
     const std::int64_t t = static_cast<std::int64_t>(k) * 1'000'000;
     feed(loop, plant.q(), plant.v(), 7, 6, nj, k, t);
@@ -239,49 +256,34 @@ TEST(ControllerOnMujoco, TheScriptSwitchesTheSupportingLeg) {
 // still in safe mode, where the release running on would have left it at < 5 N by 6 s (the test
 // above). Back in normal control, the script restarts from the configured supports.
 TEST(ControllerOnMujoco, SafeModeStandEngagesASoleBeingReleased) {
-  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-switch-support.yaml");
-  ASSERT_EQ(cfg.safety.safe_mode, rt::SafeMode::stand);
-  model::UrdfOptions uo;
-  uo.floating_base = true;
-  const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
-  const int nj = m.nv - 6;
-  const model::VectorX q0 = control::standing_posture(m);
-  sim::PlantOptions po;
-  po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
-  sim::MujocoPlant plant(sim::stand_scene(SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml"), m, po);
-  plant.reset(q0, model::VectorX::Zero(m.nv));
-  app::ControlLoop loop(cfg, m);
-  model::VectorX tau = model::VectorX::Zero(nj);
-  auto right_force = [&] {
-    double f = 0;
-    for (const auto& c : plant.contacts("r_foot")) f += c.normal_force;
-    return f;
-  };
+  SwitchSupportBench b;
+  ASSERT_EQ(b.cfg.safety.safe_mode, rt::SafeMode::stand);
+  model::VectorX tau = model::VectorX::Zero(b.nj);
   double f_start = 0, f_safe = 0, f_safe_end = 0, z_drop = 0;
   bool was_safe = false, safe_at_end = false;
   const int arm_board = 5;  // l_shoulder_pitch..l_shoulder_yaw
   for (std::uint32_t k = 0; k < 7000; ++k) {
     const std::int64_t t = static_cast<std::int64_t>(k) * 1'000'000;
-    feed(loop, plant.q(), plant.v(), 7, 6, nj, k, t, k >= 4200 && k < 6000 ? arm_board : -1);
-    loop.step(t);
-    ASSERT_NO_FATAL_FAILURE(read_torques(loop, nj, tau));
-    plant.step(tau), plant.step(tau);
-    ASSERT_TRUE(plant.q().allFinite());
-    z_drop = std::max(z_drop, q0[2] - plant.q()[2]);
-    if (k == 3999) f_start = right_force();
-    if (loop.state() == rt::LoopState::safe && !was_safe) was_safe = true, f_safe = right_force();
-    if (k == 5990) safe_at_end = loop.state() == rt::LoopState::safe, f_safe_end = right_force();
+    feed(b.loop, b.plant.q(), b.plant.v(), 7, 6, b.nj, k, t, k >= 4200 && k < 6000 ? arm_board : -1);
+    b.loop.step(t);
+    ASSERT_NO_FATAL_FAILURE(read_torques(b.loop, b.nj, tau));
+    b.plant.step(tau), b.plant.step(tau);
+    ASSERT_TRUE(b.plant.q().allFinite());
+    z_drop = std::max(z_drop, b.q0[2] - b.plant.q()[2]);
+    if (k == 3999) f_start = b.right_force();
+    if (b.loop.state() == rt::LoopState::safe && !was_safe) was_safe = true, f_safe = b.right_force();
+    if (k == 5990) safe_at_end = b.loop.state() == rt::LoopState::safe, f_safe_end = b.right_force();
   }
-  const control::Contact& rs = loop.controller().floating->contact("r_sole");
+  const control::Contact& rs = b.loop.controller().floating->contact("r_sole");
   std::printf("safe mode stand mid-release: the right sole %.1f N at the release, %.1f N when safe mode began, %.1f N at its end (5.99 s), %.1f N at 7 s (%s)\n",
-              f_start, f_safe, f_safe_end, right_force(), rs.mode == control::Contact::Mode::support ? "a support" : "not a support");
+              f_start, f_safe, f_safe_end, b.right_force(), rs.mode == control::Contact::Mode::support ? "a support" : "not a support");
   EXPECT_TRUE(was_safe);
   EXPECT_TRUE(safe_at_end);
   EXPECT_GT(f_safe_end, 0.5 * f_start);  // engaged again in safe mode (the release alone: < 5 N by 6 s)
-  EXPECT_EQ(loop.state(), rt::LoopState::normal);  // the board is back
+  EXPECT_EQ(b.loop.state(), rt::LoopState::normal);  // the board is back
   EXPECT_GT(f_start, 50);
   EXPECT_LT(f_safe, 0.9 * f_start);  // the release was under way
   EXPECT_EQ(rs.mode, control::Contact::Mode::support);
-  EXPECT_GT(right_force(), 0.5 * f_start);
+  EXPECT_GT(b.right_force(), 0.5 * f_start);
   EXPECT_LT(z_drop, 0.02);
 }
