@@ -67,6 +67,17 @@ bool ShmSensors::read(int address, simshm::Reading& out) const {
   return simshm::read_latest(map_->slot[static_cast<std::size_t>(address)], out);
 }
 
+void ShmSensors::wait_for_reading(int address, double wait_s) const {
+  simshm::Reading r;
+  for (int k = 0; !read(address, r); ++k) {  // the channel exists before the simulator's first write
+    if (k >= static_cast<int>(wait_s * 100))
+      throw std::runtime_error("sensor channel: no reading for address " + std::to_string(address) + " after " + std::to_string(wait_s) +
+                               " s (does the simulator write this board's physics?)");
+    if (k == 0) std::fprintf(stderr, "waiting for the simulator's first reading for address %d ...\n", address);
+    usleep(10000);
+  }
+}
+
 bool ShmSensors::read_for_sync(int address, std::uint32_t sync_cycle, simshm::Reading& out) const {
   if (address < 0 || address >= simshm::kSlots) return false;
   return simshm::read_cycle(map_->slot[static_cast<std::size_t>(address)], sync_cycle - 1u, out) || read(address, out);

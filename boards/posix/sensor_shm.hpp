@@ -20,6 +20,9 @@ class ShmSensors {
   // Lock step: the reading for SYNC `sync_cycle`, that of cycle sync_cycle - 1 (the latest when the
   // simulator did not write that one: it missed a SYNC, or runs free).
   bool read_for_sync(int address, std::uint32_t sync_cycle, simshm::Reading& out) const;
+  // Waits up to wait_s for the simulator's first reading for this address (its resting one, which
+  // a skin board takes its baselines from); throws std::runtime_error when none comes.
+  void wait_for_reading(int address, double wait_s) const;
 
  private:
   const simshm::Layout* map_ = nullptr;

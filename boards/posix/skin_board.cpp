@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
                                                       : stim.skin_raw(t_ms, t, i);
       }
     };
+    if (shm) shm->wait_for_reading(app.address(), 30.0);  // the baselines are the simulator's resting values, not ours
     for (int k = 0; k < fw::SkinApp::kBaselineSamples; ++k) {  // start-up baseline on resting values
       read(0);
       app.add_baseline_sample(r);

@@ -30,7 +30,7 @@ class Estimator {
   static constexpr int kTareCycles = 100;
   // Cycles of normal control before the tare: the motors take the arm and it settles. A tare in
   // that transient biased the offset by about 1 N (over vcan, docs/results.md).
-  static constexpr int kSettleCycles = 200;
+  static constexpr int kSettleCycles = 50;
 
   Estimator(const rt::ControllerConfig& c, const model::Model& m, const rt::SensorHub& hub) : m_(m), d_(m) {
     for (std::size_t i = 0; i < c.skin.size(); ++i) {

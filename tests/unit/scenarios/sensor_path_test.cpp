@@ -141,6 +141,33 @@ TEST(SensorChannel, AChannelNotYetInitialisedIsWaitedForThenAClearError) {
   shm_unlink(name.c_str());
 }
 
+// The channel exists before the simulator's first write (poke-sim builds its pokes in between): a
+// skin board that took its baselines then took our resting constants, not the simulator's
+// readings, and every taxel read as pressed (a CI run's calibrate-skin: no rest sample, every
+// poke dropped). The board now waits for the first reading of its address, or a clear error.
+TEST(SensorChannel, TheFirstReadingIsWaitedForThenAClearError) {
+  const std::string name = channel_name() + "-unwritten";
+  sim::SensorWriter w(name);
+  posix::ShmSensors r(name, 1.0);
+  try {
+    r.wait_for_reading(2, 0.2);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no reading for address 2"), std::string::npos) << e.what();
+  }
+  std::thread late([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    simshm::Reading x;
+    x.skin.fill(12345);
+    w.write(2, x);
+  });
+  EXPECT_NO_THROW(r.wait_for_reading(2, 5.0));
+  late.join();
+  simshm::Reading out;
+  ASSERT_TRUE(r.read(2, out));
+  EXPECT_EQ(out.skin[0], 12345);
+}
+
 // A 2 N press at a point of the forearm patch: raw counts (offsets, drift, noise) -> the skin
 // board's baseline and compensation -> its CAN frames -> the host's assembler -> the contact
 // detector. The contact must be found where it was pressed.
