@@ -11,7 +11,7 @@
 # config and the scene must match.
 # skin-reset: the skin board is killed 1 s into the law and started again (it takes its taxel
 # baselines anew, under the press); control must stay normal and the force error within 2x of
-# the nominal run's (0.053 N, docs/results.md). Writes $SKINWBC_RESULTS/forearm-force-hil-RUN.json if set.
+# the nominal run's (0.095 N, docs/results.md). Writes $SKINWBC_RESULTS/forearm-force-hil-RUN.json if set.
 set -uo pipefail
 : "${SKINWBC_BENCH_LOGS:?}" "${SKINWBC_BIN:?}"
 run=${1:?RUN: skin or no_skin} seconds=${2:-5} law=${3:-feedforward} fault=${4:-}
