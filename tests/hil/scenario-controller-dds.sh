@@ -11,7 +11,11 @@ check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
 for _ in $(seq 60); do grep -q 'state normal' "$L/controller.log" && break; sleep 0.5; done
 check "the controller reached normal control" "grep -q 'state normal' '$L/controller.log'"
 
-"$M/skinwbc-monitor" --seconds 8 --interval 2 --plain --expect-all --csv "$L/csv" > "$L/monitor.log" 2>&1
+# In lock step the stimuli run on board time (SYNCs), and UML's rate varies (35-100 Hz seen): record
+# until the controller has run 1300 cycles, past the press (600 ms) and its F/T ramp (to 1000 ms).
+span=(--seconds 8)
+grep -q 'lock step' "$L/controller.log" && span=(--seconds 120 --until-cycles 1300)
+"$M/skinwbc-monitor" "${span[@]}" --interval 2 --plain --expect-all --csv "$L/csv" > "$L/monitor.log" 2>&1
 rc=$?
 tail -n 22 "$L/monitor.log"
 check "the monitor saw every topic" "[ $rc -eq 0 ]"

@@ -73,11 +73,15 @@ int main(int argc, char** argv) {
   double seconds = 0, interval = 0.5;
   std::string csv;
   bool expect_all = false, plain = false;
+  unsigned long long until_cycles = 0;
   app.add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232))->capture_default_str();
   app.add_option("--seconds", seconds, "stop after this long (0: until Ctrl-C)")->check(CLI::NonNegativeNumber);
   app.add_option("--interval", interval, "seconds between screen updates")->check(CLI::Range(0.05, 60.0))->capture_default_str();
   app.add_option("--csv", csv, "record every topic to DIR/TOPIC.csv");
   app.add_flag("--plain", plain, "print each update below the last (no screen clearing; the default when not a terminal)");
+  app.add_option("--until-cycles", until_cycles,
+                 "stop once the controller reports this many cycles (lock step: board time); with --seconds as the bound, "
+                 "exit 1 if it is not reached");
   app.add_flag("--expect-all", expect_all, "exit 1 unless every published topic was seen (for tests)");
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGINT, [](int) { g_stop = 1; });
@@ -102,7 +106,9 @@ int main(int argc, char** argv) {
     const bool tty = isatty(1) && !plain;
     const auto t0 = Clock::now();
     auto last_draw = t0;
-    while (!g_stop && (seconds <= 0 || Clock::now() - t0 < std::chrono::duration<double>(seconds))) {
+    unsigned long long cycles = 0;  // the controller's, from its latest status
+    while (!g_stop && (seconds <= 0 || Clock::now() - t0 < std::chrono::duration<double>(seconds)) &&
+           (until_cycles == 0 || cycles < until_cycles)) {
       joints.take_each([&](const msg::JointState& s) {
         ++n["joint_state"].total;
         double qmax = 0;
@@ -182,6 +188,7 @@ int main(int argc, char** argv) {
       }, 64);
       status.take_each([&](const msg::ControllerStatus& s) {
         ++n["controller_status"].total;
+        cycles = std::max<unsigned long long>(cycles, s.cycles);
         char b[512];
         std::snprintf(b, sizeof b,
                       "controller %s  cycles %llu  overruns %u  missed %u  stale mask 0x%x  limited %llu\n"
@@ -248,6 +255,10 @@ int main(int argc, char** argv) {
     std::printf("\n");
     if (expect_all && !all) {
       std::printf("skinwbc-monitor: not every topic was seen\n");
+      return 1;
+    }
+    if (until_cycles > 0 && cycles < until_cycles && !g_stop) {
+      std::printf("skinwbc-monitor: the controller reached %llu cycles of the %llu asked for in %.1f s\n", cycles, until_cycles, seconds);
       return 1;
     }
     return 0;
