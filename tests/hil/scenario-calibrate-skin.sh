@@ -20,9 +20,17 @@ tu=$(sget thesis.hil_rate.mean_error_mm_unconstrained) tm=$(sget thesis.hil_rate
 "$B/apps/skin_record/skinwbc-skin-record" --can vcan0 -o "$L/pokes-hil.txt" --idle-s 3 --full-scale 100 100 100 10 10 10 > "$L/record.log" 2>&1 &
 rec=$!
 for _ in $(seq 50); do grep -q recording "$L/record.log" && break; sleep 0.1; done
+# A UML stall, made: the F/T board stopped for 1.5 s, 5 s into the pokes. poke-sim waits for its
+# answer (a late one would be labelled with the next SYNC, and the skin sample left unpaired).
+( for _ in $(seq 600); do grep -q poking "$L/poke.log" 2>/dev/null && break; sleep 0.1; done
+  sleep 5; pkill -STOP -f 'skinwbc-ft-board --address 5' && sleep 1.5 && pkill -CONT -f 'skinwbc-ft-board --address 5' &&
+    echo "scenario-calibrate-skin.sh: the F/T board stopped for 1.5 s" ) &
+stall=$!
 "$B/apps/poke_sim/skinwbc-poke-sim" --can vcan0 --pokes-per-minute "$ppm" --ft-full-scale 100 100 100 10 10 10 --direct "$L/pokes-direct.txt" \
   --reference "$L/true.taxels" --mesh "$L/mesh.txt" 2>&1 | tee "$L/poke.log"
 check "poke-sim played every event" "[ ${PIPESTATUS[0]} -eq 0 ]"
+wait "$stall"
+check "the F/T board was stopped for 1.5 s while poking" "[ $? -eq 0 ]"
 wait "$rec"
 check "the recorder stopped by itself" "[ $? -eq 0 ]"
 tail -n 1 "$L/record.log"

@@ -4,7 +4,9 @@
 // posix boards' sensor channel (raw capacitance counts through sim::SkinModel, raw strain counts of
 // the true sensor wrench through sim::FtModel) and the arm's joint positions sent as the motor
 // boards'. The lock step's clock: SYNC k, the physics and joints of cycle k (the boards read them on
-// SYNC k + 1), then every regular board's answer to SYNC k (rt::SensorHub), or --timeout-ms.
+// SYNC k + 1), then every regular board's answer to SYNC k (rt::SensorHub): while the boards
+// start, at most --timeout-ms; then the F/T board's strictly (a late one, labelled with SYNC k + 1,
+// would leave a skin sample without its F/T sample), at most --stall-s.
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
@@ -29,7 +31,7 @@ int main(int argc, char** argv) {
   std::string direct_out, reference, mesh_out;
   std::vector<int> motors = {6, 7, 8, 9, 10, 11, 12, 13};
   int skin_addr = 2, ft_addr = 5, hold = 20;
-  double timeout_ms = 400, warmup_s = 30, ft_noise = 0.3, rate_hz = 250;
+  double timeout_ms = 400, stall_s = 10, warmup_s = 30, ft_noise = 0.3, rate_hz = 250;
   std::vector<double> full_scale = {100, 100, 100, 10, 10, 10};
   estimation::PokeSimulatorOptions po;
   po.pokes_per_minute = 6, po.rest_samples = 10;
@@ -48,7 +50,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--ft-full-scale", full_scale, "the F/T board's Q15 full scale: Fx Fy Fz (N) Tx Ty Tz (N m); the recorder's --full-scale")
       ->expected(6)->capture_default_str();
-  app.add_option("--timeout-ms", timeout_ms, "wait for the boards' answers to a SYNC at most this long")->capture_default_str()->check(CLI::Range(1.0, 10000.0));
+  app.add_option("--timeout-ms", timeout_ms, "while the boards start: wait for their answers to a SYNC at most this long; then: an answer later is counted late")
+      ->capture_default_str()->check(CLI::Range(1.0, 10000.0));
+  app.add_option("--stall-s", stall_s, "once both boards answer: wait for the F/T board's answer to every SYNC at most this long (a UML stall); 3 such in a row end the run")
+      ->capture_default_str()->check(CLI::Range(0.01, 600.0));
   app.add_option("--warmup-s", warmup_s, "wait for the boards' first answers at most this long")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--direct", direct_out, "also write the same pokes through direct mode's sensor model (a poke dataset)");
   app.add_option("--reference", reference, "also write the true taxel positions (taxel file)");
@@ -96,7 +101,9 @@ int main(int argc, char** argv) {
 
     constexpr std::int64_t P = 1'000'000;  // a cycle's stamp
     std::uint32_t k = 0;
-    std::uint64_t timeouts = 0;
+    std::uint64_t late = 0, skin_missed = 0, ft_missed = 0;
+    int stalls_in_a_row = 0;
+    bool strict = false;  // once both boards answer: every answer before the next SYNC (a late one would pair with the wrong cycle)
     simshm::Reading r;
     std::vector<std::uint16_t> raw;
     std::vector<std::pair<sim::Vector3, double>> contacts;
@@ -136,17 +143,34 @@ int main(int argc, char** argv) {
         out[static_cast<std::size_t>(no++)] = *proto::encode(p, static_cast<std::uint8_t>(motors[b]));
       }
       bus.send_batch(out.data(), no);
-      const std::int64_t deadline = rt::now_ns() + static_cast<std::int64_t>(timeout_ms * 1e6);
-      while (!hub.sensors_answered(k * P, P)) {
+      // The F/T board answers every SYNC: once it does, its answer is waited for (at most --stall-s);
+      // the skin board's next answer is a guess from its spacing (SensorHub), so at most --timeout-ms.
+      const std::int64_t sent = rt::now_ns(), late_at = sent + static_cast<std::int64_t>(timeout_ms * 1e6);
+      const std::int64_t stall_at = sent + static_cast<std::int64_t>(stall_s * 1e9);
+      const auto ft_answered = [&] { return hub.ft()[0].t_ns == k * P; };
+      bool answered = true;
+      while (!g_stop) {
+        const bool sensors = hub.sensors_answered(k * P, P);
+        if (sensors && (!strict || ft_answered())) break;
         const std::int64_t now = rt::now_ns();
-        if (now > deadline) {
-          ++timeouts;
+        if (now > late_at && (!strict || ft_answered())) {
+          skin_missed += strict;  // the skin's answer, expected, did not come
           break;
         }
-        if (bus.wait(static_cast<int>(std::min<std::int64_t>((deadline - now) / 1000 + 1, 100'000))))
+        if (now > stall_at) {
+          ++ft_missed, answered = false;
+          break;
+        }
+        const std::int64_t until = now > late_at ? stall_at : late_at;
+        if (bus.wait(static_cast<int>(std::min<std::int64_t>((until - now) / 1000 + 1, 100'000))))
           while (bus.receive(f)) hub.on_frame(0, f, k * P);
       }
       while (bus.receive(f)) hub.on_frame(0, f, k * P);
+      if (strict && rt::now_ns() > late_at) ++late;
+      stalls_in_a_row = answered ? 0 : stalls_in_a_row + 1;
+      if (strict && stalls_in_a_row >= 3)
+        throw std::runtime_error("SYNC " + std::to_string(k) + ": the boards' answers missing " + std::to_string(stalls_in_a_row) +
+                                 " SYNCs in a row, " + std::to_string(stall_s) + " s each (has the F/T board stopped?)");
     };
     // Physics at rest before the first SYNC (the skin board's baselines), then rest cycles in the
     // first pose until both boards answer regularly.
@@ -167,19 +191,21 @@ int main(int argc, char** argv) {
       }
     }
     std::fprintf(stderr, "poke-sim: both boards answer (after %u cycles); poking\n", k);
+    strict = true;
     std::int64_t last_status = rt::now_ns();
-    const std::uint64_t timeouts_before = timeouts;
     for (std::size_t i = 0; i < truth.size() && !g_stop; ++i) {
       for (int c = 0; c < hold && !g_stop; ++c) cycle(truth[i]);
       if (rt::now_ns() - last_status > 2'000'000'000) {
-        std::fprintf(stderr, "poke-sim: event %zu/%zu (pose %d/%d), cycle %u, %llu timeouts\n", i + 1, truth.size(), truth[i].dataset + 1,
-                     direct.datasets(), k, static_cast<unsigned long long>(timeouts));
+        std::fprintf(stderr, "poke-sim: event %zu/%zu (pose %d/%d), cycle %u, %llu SYNCs answered late\n", i + 1, truth.size(),
+                     truth[i].dataset + 1, direct.datasets(), k, static_cast<unsigned long long>(late));
         last_status = rt::now_ns();
       }
     }
     for (int c = 0; c < 2 * hold && !g_stop; ++c) cycle(truth.back().pokes.empty() ? truth.back() : rest);  // the last sample out
-    std::printf("poke-sim: played %zu events in %u cycles (%.1f s of wall time), %llu SYNCs without every answer in time\n", truth.size(), k,
-                (rt::now_ns() - t0) / 1e9, static_cast<unsigned long long>(timeouts - timeouts_before));
+    std::printf("poke-sim: played %zu events in %u cycles (%.1f s of wall time), %llu SYNCs answered late (after %.0f ms), %llu F/T answers "
+                "missing (%.0f s), %llu skin answers expected and missing\n", truth.size(), k, (rt::now_ns() - t0) / 1e9,
+                static_cast<unsigned long long>(late), timeout_ms, static_cast<unsigned long long>(ft_missed), stall_s,
+                static_cast<unsigned long long>(skin_missed));
     return g_stop ? 1 : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-poke-sim: %s\n", e.what());
