@@ -83,8 +83,7 @@ elif [ -n "$results" ]; then
   mkdir -p "$R" && cp "$L/results/forearm-force-hil.json" "$R/forearm-force-hil-$run.json" && echo "wrote $R/forearm-force-hil-$run.json"
   # Both runs done: forearm-force-hil.json, shaped as direct mode's forearm-force.json.
   if [ -f "$R/forearm-force-hil-skin.json" ] && [ -f "$R/forearm-force-hil-no_skin.json" ]; then
-    fs=$(grep -o '"force_error_N": [0-9.]*' "$R/forearm-force-hil-skin.json" | awk '{print $2}')
-    fn=$(grep -o '"force_error_N": [0-9.]*' "$R/forearm-force-hil-no_skin.json" | awk '{print $2}')
+    fs=$(json_num "$R/forearm-force-hil-skin.json" force_error_N) fn=$(json_num "$R/forearm-force-hil-no_skin.json" force_error_N)
     check "over vcan too, the skin lowers the force error ($fs N with it, $fn N without)" "awk -v a='$fs' -v b='$fn' 'BEGIN { exit !(a < b) }'"
     { printf '{"law": "%s", ' "$law"; sed 's/^{//; s/}$//' "$R/forearm-force-hil-skin.json" | tr -d '\n'; printf ', ';
       sed 's/^{//' "$R/forearm-force-hil-no_skin.json"; } > "$R/forearm-force-hil.json" && echo "wrote $R/forearm-force-hil.json"

@@ -69,6 +69,11 @@ class Reader {
       fail(n, key, "expected a number, got '" + n.as<std::string>() + "'");
     }
   }
+  int can_address(const YAML::Node& n, const std::string& key) const {
+    const double v = number(n, key);
+    if (v < 1 || v > 15 || v != std::floor(v)) fail(n, key, "a CAN board address is 1..15");
+    return static_cast<int>(v);
+  }
   bool boolean(const YAML::Node& n, const std::string& key) const {
     try {
       return n.as<bool>();
@@ -234,9 +239,7 @@ Scenario load_scenario(const std::string& path) {
           if (!a.IsSequence() || a.size() == 0) rd.fail(a, "hil.motors.addresses", "expected a list of CAN addresses");
           s.hil_motor_addresses.clear();
           for (std::size_t j = 0; j < a.size(); ++j) {
-            const double v = rd.number(a[j], "hil.motors.addresses[" + std::to_string(j) + "]");
-            if (v < 1 || v > 15 || v != std::floor(v)) rd.fail(a[j], "hil.motors.addresses[" + std::to_string(j) + "]", "a CAN board address is 1..15");
-            s.hil_motor_addresses.push_back(static_cast<int>(v));
+            s.hil_motor_addresses.push_back(rd.can_address(a[j], "hil.motors.addresses[" + std::to_string(j) + "]"));
           }
         }
         if (const YAML::Node w = mo["watchdog_ms"]) {
@@ -283,9 +286,7 @@ Scenario load_scenario(const std::string& path) {
             const std::string kind = rd.text(b[j]["kind"], bw + ".kind");
             if (kind != "skin" && kind != "ft") rd.fail(b[j]["kind"], bw + ".kind", "'" + kind + "' is not skin or ft");
             sb.kind = kind == "skin" ? ScenarioBoard::Kind::skin : ScenarioBoard::Kind::ft;
-            const double a = rd.number(b[j]["address"], bw + ".address");
-            if (a < 1 || a > 15 || a != std::floor(a)) rd.fail(b[j]["address"], bw + ".address", "a CAN board address is 1..15");
-            sb.address = static_cast<int>(a);
+            sb.address = rd.can_address(b[j]["address"], bw + ".address");
             sb.serial = b[j]["serial"] ? static_cast<int>(rd.number(b[j]["serial"], bw + ".serial")) : 100 * sb.address;
             if (b[j]["triangles"]) {
               if (sb.kind != ScenarioBoard::Kind::skin) rd.fail(b[j]["triangles"], bw + ".triangles", "only a skin board has triangles");

@@ -83,6 +83,9 @@ TEST(ScenarioFile, BadFilesAreRefusedWithFileLineAndKey) {
   EXPECT_NE(error_of(std::string(kMinimal) + "hil:\n  motors: {addresses: [6, 16]}\n  runs:\n    - {name: a, script: x.sh}\n")
                 .find("hil.motors.addresses[1]: a CAN board address is 1..15"),
             std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "hil:\n  runs:\n    - {name: a, script: x.sh, boards: [{kind: ft, address: 2.5}]}\n")
+                .find("hil.runs[0].boards[0].address: a CAN board address is 1..15"),
+            std::string::npos);
   EXPECT_NE(error_of(std::string(kMinimal) + "hil:\n  motors: {watchdog_ms: 0}\n  runs:\n    - {name: a, script: x.sh}\n").find("must be > 0"),
             std::string::npos);
   EXPECT_NE(error_of("name: [1, 2\n").find("skinwbc-scenario-test.yaml:"), std::string::npos);  // yaml-cpp's own, with the line
