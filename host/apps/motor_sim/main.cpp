@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   so.twin = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.xml";
   app.add_option("--plant", plant, "ours (our dynamics) or mujoco (MuJoCo in --scene, with sensor physics)")
       ->capture_default_str()->check(CLI::IsMember({"ours", "mujoco"}));
-  app.add_option("--scene", so.scene, "mujoco: empty, forearm-press, forearm-rope or forearm-bar (forearm-force's objects; the robot starts in its pose); floating: wall-push, stand (switch-support)")->capture_default_str();
+  app.add_option("--scene", so.scene, "mujoco: empty, forearm-press, forearm-rope, forearm-bar or forearm-tripod (forearm-force's objects; the robot starts in its pose); floating: wall-push, stand (switch-support)")->capture_default_str();
   app.add_option("--twin", so.twin, "mujoco: the robot's MJCF twin")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--press-depth", so.press_depth, "forearm-press: how deep the bar is pressed into the skin (m)")->capture_default_str();
   app.add_option("--sensors", so.sensors, "mujoco: write the boards' sensor channel (e.g. /skinwbc-sensors)");

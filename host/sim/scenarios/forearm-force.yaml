@@ -5,8 +5,8 @@ name: forearm-force
 section: "§4.3.2"
 summary: >
   The humanoid (base fixed) in MuJoCo; the right shoulder pitch and roll and the elbow push on a
-  rope (feedforward, (4.4)) or a rigid bar (parallel, (4.10)) touching the forearm's skin 10 cm from
-  the elbow; the other joints hold the posture. 40 Hz motors, the skin's taxels from MuJoCo's contacts.
+  rope (feedforward, (4.4)), a rigid bar or a tripod's irregular head (parallel, (4.10); Fig. 4.7)
+  touching the forearm's skin 10 cm from the elbow; the other joints hold the posture. 40 Hz motors, the skin's taxels from MuJoCo's contacts.
 experiment: forearm-force
 plant: mujoco
 robot: humanoid23.urdf
@@ -23,6 +23,8 @@ runs:
   - {name: feedforward_no_skin, law: feedforward, skin: false, scene: forearm-rope}
   - {name: skin, law: parallel, skin: true, scene: forearm-bar}
   - {name: no_skin, law: parallel, skin: false, scene: forearm-bar}
+  - {name: skin_tripod, law: parallel, skin: true, scene: forearm-tripod}
+  - {name: no_skin_tripod, law: parallel, skin: false, scene: forearm-tripod}
 # Within 2x of the thesis's figures, and the skin's value: lower errors with it than without.
 metrics:
   - {key: feedforward_skin.force_error_N, thesis: 1.7, max: 3.4}
@@ -31,9 +33,16 @@ metrics:
   - {key: skin.position_error_cm, thesis: 1.5, max: 3.0}
   - {key: no_skin.force_error_N, thesis: 1.4, max: 2.8}
   - {key: no_skin.position_error_cm, thesis: 2.3, max: 4.6}
+  - {key: skin_tripod.force_error_N, thesis: 1.1, max: 2.2}
+  - {key: skin_tripod.position_error_cm, thesis: 1.5, max: 3.0}
+  - {key: no_skin_tripod.force_error_N, thesis: 1.4, max: 2.8}
+  - {key: no_skin_tripod.position_error_cm, thesis: 2.3, max: 4.6}
   - {key: feedforward_skin.force_error_N, below: feedforward_no_skin.force_error_N, label: the skin's value}
   - {key: skin.force_error_N, below: no_skin.force_error_N, label: the skin's value}
   - {key: skin.position_error_cm, below: no_skin.position_error_cm, label: the skin's value}
+  - {key: skin_tripod.force_error_N, below: no_skin_tripod.force_error_N, label: the skin's value}
+  - {key: skin_tripod.position_error_cm, below: no_skin_tripod.position_error_cm, label: the skin's value}
+  - {key: skin_tripod.localisation_error_mm, max: 15, label: the skin finds the contact}
   - {key: feedforward_skin.localisation_error_mm, max: 10, label: the skin finds the contact}
 # Over vcan: MuJoCo's robot as the 8 motor boards (skinwbc-motor-sim --plant mujoco), its skin and
 # F/T physics through the posix boards' own firmware, skinwbc-controller in lock step. The script

@@ -25,15 +25,29 @@ model::VectorX forearm_force_posture(const model::Model& m) {
   return q0;
 }
 
-std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, bool parallel) {
+std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, ForearmForceOptions::Object object) {
+  using Object = ForearmForceOptions::Object;
   model::Data d(m);
   model::forward_kinematics(m, d, q0);
   const model::SE3 Xf = model::frame_placement(m, d, m.frame_id("r_forearm"));
   const Vector3 up = Xf.R.col(0);  // the patch's side
   // The object touches the skin's surface at 10 cm from the elbow, 9 cm from the end-effector.
   const Vector3 touch = Xf.p + Xf.R * Vector3(kForearmRadius, 0, -0.10);
-  char g[600];
-  if (parallel) {
+  char g[1200];
+  if (object == Object::tripod) {
+    const Vector3 along = -Xf.R.col(2);              // towards the hand
+    const Vector3 across = up.cross(along).normalized();
+    const double r = 0.01, half = 0.05, slant = 30 * M_PI / 180, tilt = 10 * M_PI / 180;
+    const Vector3 dir = std::cos(tilt) * (std::cos(slant) * across + std::sin(slant) * along) + std::sin(tilt) * up;
+    const Vector3 c = touch + r * up;                // the pan bar, touching the skin at its middle
+    const Vector3 a = c - half * dir, b = c + half * dir;
+    const double rk = 0.008;
+    const Vector3 k = touch - 0.025 * along + (rk - 0.004) * up;  // the knob, 4 mm proud, towards the elbow
+    std::snprintf(g, sizeof g,
+                  "<geom name=\"object\" type=\"capsule\" size=\"%.4f\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\" friction=\"0.3 0.005 0.0001\"/>\n"
+                  "<geom name=\"object_knob\" type=\"sphere\" size=\"%.4f\" pos=\"%.6f %.6f %.6f\" friction=\"0.3 0.005 0.0001\"/>",
+                  r, a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), rk, k.x(), k.y(), k.z());
+  } else if (object != Object::rope) {
     const Vector3 c = touch + 0.01 * up;  // a rigid bar across the forearm, the forearm slides under it
     std::snprintf(g, sizeof g,
                   "<geom name=\"object\" type=\"capsule\" size=\"0.01\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\" friction=\"0.3 0.005 0.0001\"/>",
@@ -73,7 +87,7 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   model::Data d(m);
   const model::VectorX q0 = forearm_force_posture(m);
   const int forearm = m.frame_id("r_forearm");
-  std::string scene = edit_mjcf(read_text(o.twin), {{"r_forearm", kForearmSkinGeom}}, forearm_force_object(m, q0, o.object == ForearmForceOptions::Object::by_law ? parallel : o.object == ForearmForceOptions::Object::bar), "");
+  std::string scene = edit_mjcf(read_text(o.twin), {{"r_forearm", kForearmSkinGeom}}, forearm_force_object(m, q0, o.object != ForearmForceOptions::Object::by_law ? o.object : parallel ? ForearmForceOptions::Object::bar : ForearmForceOptions::Object::rope), "");
   scene.insert(scene.find("<size"), "<option timestep=\"0.0005\"/>\n");
   PlantOptions po;
   po.motor_cutoff_hz = o.motor_cutoff_hz;

@@ -35,7 +35,7 @@ const std::vector<Experiment>& experiments() {
 // Setting values that each key may take (anything else is an error).
 const std::map<std::string, std::set<std::string>>& setting_values() {
   static const std::map<std::string, std::set<std::string>> v = {
-      {"law", {"feedforward", "parallel"}}, {"skin", {"true", "false"}}, {"scene", {"forearm-rope", "forearm-bar"}},
+      {"law", {"feedforward", "parallel"}}, {"skin", {"true", "false"}}, {"scene", {"forearm-rope", "forearm-bar", "forearm-tripod"}},
       {"qp", {"true", "false"}},           {"solver", {"tsid", "uf", "wbcf"}}, {"axis", {"x", "y"}},
       {"pokes_per_minute", {}},            {"rest_samples", {}}};  // empty: a positive number
   return v;

@@ -59,7 +59,9 @@ DirectResult run_direct(const Scenario& s, const DirectOptions& o) {
       fo.mode = parallel ? ForearmForceOptions::Mode::parallel : ForearmForceOptions::Mode::feedforward;
       fo.use_skin = run.setting("skin", "true") == "true";
       const std::string scene = run.setting("scene", parallel ? "forearm-bar" : "forearm-rope");
-      fo.object = scene == "forearm-bar" ? ForearmForceOptions::Object::bar : ForearmForceOptions::Object::rope;
+      fo.object = scene == "forearm-bar"      ? ForearmForceOptions::Object::bar
+                  : scene == "forearm-tripod" ? ForearmForceOptions::Object::tripod
+                                              : ForearmForceOptions::Object::rope;
       fo.duration = duration;
       fo.twin = o.robots_dir + "/" + twin_of(s);
       fo.k_f = s.option("k_f", fo.k_f), fo.k_i = s.option("k_i", fo.k_i);

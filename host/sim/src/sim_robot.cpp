@@ -29,11 +29,12 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
                   c.y() - 0.06 * across.y(), c.z() - 0.06 * across.z(), c.x() + 0.06 * across.x(), c.y() + 0.06 * across.y(), c.z() + 0.06 * across.z());
     world = g;
     bodies.push_back({"r_forearm", kForearmSkinGeom});
-  } else if (o.scene == "forearm-rope" || o.scene == "forearm-bar") {  // forearm-force's objects, there from the start
-    world = forearm_force_object(m, q0, o.scene == "forearm-bar");
+  } else if (o.scene == "forearm-rope" || o.scene == "forearm-bar" || o.scene == "forearm-tripod") {  // forearm-force's objects, there from the start
+    using Object = ForearmForceOptions::Object;
+    world = forearm_force_object(m, q0, o.scene == "forearm-bar" ? Object::bar : o.scene == "forearm-tripod" ? Object::tripod : Object::rope);
     bodies.push_back({"r_forearm", kForearmSkinGeom});
   } else if (o.scene != "empty") {
-    throw std::invalid_argument("unknown scene '" + o.scene + "' (empty, forearm-press, forearm-rope, forearm-bar, wall-push, stand)");
+    throw std::invalid_argument("unknown scene '" + o.scene + "' (empty, forearm-press, forearm-rope, forearm-bar, forearm-tripod, wall-push, stand)");
   }
   std::string x = edit_mjcf(read_text(o.twin), bodies, world, sensors);
   x.insert(x.find("<size"), opt);

@@ -100,9 +100,10 @@ TEST(ScenarioFile, BadFilesAreRefusedWithFileLineAndKey) {
 TEST(ScenarioFile, MetricsFailWhenAResultBreaksTheirBound) {
   const Scenario s = load_scenario(SKINWBC_SCENARIOS_DIR "/forearm-force.yaml");
   ScenarioMetrics r;
-  for (const char* run : {"feedforward_skin", "feedforward_no_skin", "skin", "no_skin"})
+  for (const char* run : {"feedforward_skin", "feedforward_no_skin", "skin", "no_skin", "skin_tripod", "no_skin_tripod"})
     r[run] = {{"force_error_N", 0.5}, {"position_error_cm", 0.5}, {"localisation_error_mm", 1}};
   r["feedforward_no_skin"]["force_error_N"] = 4, r["no_skin"]["force_error_N"] = 1.4, r["no_skin"]["position_error_cm"] = 1;
+  r["no_skin_tripod"]["force_error_N"] = 1.4, r["no_skin_tripod"]["position_error_cm"] = 1;
   auto failed = [&] {
     std::vector<std::string> f;
     for (const auto& c : check_metrics(s, r))

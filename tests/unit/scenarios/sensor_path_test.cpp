@@ -20,6 +20,7 @@
 #include "skinwbc/control/experiments.hpp"
 #include "skinwbc/model/algorithms.hpp"
 #include "skinwbc/model/urdf.hpp"
+#include "skinwbc/sim/forearm_force.hpp"
 #include "skinwbc/sim/sensors.hpp"
 #include "skinwbc/sim/sim_robot.hpp"
 
@@ -292,4 +293,26 @@ TEST(SimRobot, ThePressReachesTheSensorChannel) {
   EXPECT_LT((patch.taxels[hottest].p - local).norm(), 0.01);
   ASSERT_TRUE(ch.read(5, after));
   EXPECT_NE(after.strain, before.strain);
+}
+
+// forearm-tripod (Fig. 4.7's irregular object): in forearm-force's pose the head's knob, 4 mm proud
+// of the bar, is in the forearm (it bears on it, 2.5 cm towards the elbow from the bar's touch:
+// forearm z = -0.075); the bar only touches it, at z = -0.10.
+TEST(SimRobot, TheTripodsKnobBearsOnTheForearm) {
+  const model::Model m = model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/humanoid23.urdf");
+  model::Data d(m);
+  sim::SimRobotOptions o;
+  o.twin = SKINWBC_ROBOTS_DIR "/humanoid23.xml";
+  o.sensors = channel_name();
+  o.skin_board = 2, o.ft_board = 5;
+  o.scene = "forearm-tripod";
+  const model::VectorX q0 = sim::forearm_force_posture(m);
+  sim::SimRobot robot(m, q0, o);
+  robot.step(model::gravity_torques(m, d, q0));
+  ASSERT_GT(robot.contact_force().norm(), 1.0);
+  model::forward_kinematics(m, d, robot.q());
+  const model::SE3 X = model::frame_placement(m, d, m.frame_id("r_forearm"));
+  const Eigen::Vector3d local = X.R.transpose() * (robot.contact_position() - X.p);
+  EXPECT_NEAR(local.z(), -0.075, 0.003) << local.transpose();
+  EXPECT_NEAR(local.x(), 0.032, 0.003) << local.transpose();  // on the skin's side
 }

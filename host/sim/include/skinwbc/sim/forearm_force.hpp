@@ -28,7 +28,7 @@ struct ForearmForceOptions {
   double force_cutoff_hz = 0;  // the measured force through a first-order low-pass (an F/T path's; 0: none)
   double force_N = 0;          // |f_d| (feedforward) or f_N (parallel); 0: §4.3.2's 5 N and 3 N
   double amplitude_m = 0.05, period_s = 8;  // parallel: the end-effector's path back and forth
-  enum class Object { by_law, rope, bar } object = Object::by_law;  // by_law: the rope for feedforward, the bar for parallel
+  enum class Object { by_law, rope, bar, tripod } object = Object::by_law;  // by_law: the rope for feedforward, the bar for parallel
 };
 
 struct ForearmTruthRow {
@@ -53,9 +53,13 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
 // The scenario's pose: upper arm forward and down, forearm horizontal pointing forward, its skin
 // patch (+x) up.
 model::VectorX forearm_force_posture(const model::Model& m);
-// The object's MJCF geom (named "object") for the robot at q0: a rope (feedforward) or a rigid bar
-// with friction (parallel) across the forearm, touching its skin 10 cm from the elbow.
-std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, bool parallel);
+// The object's MJCF geoms (the first named "object") for the robot at q0, touching the forearm's
+// skin 10 cm from the elbow: a rope (feedforward), a rigid bar across the forearm with friction
+// (parallel), or a tripod's head (Fig. 4.7's irregular object): its pan bar slanted 30 deg across
+// the forearm and tilted 10 deg, and a knob 2.5 cm towards the elbow, 4 mm proud of the bar. The
+// forearm bears on the knob; sliding back, the knob runs off the patch's hand-side edge and the
+// bar takes the contact over, 2.5 cm further along; sliding forth, the knob takes it back.
+std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, ForearmForceOptions::Object object);
 inline constexpr const char* kForearmSkinGeom =
     "<geom name=\"forearm_skin\" type=\"capsule\" size=\"0.032\" fromto=\"0 0 -0.03 0 0 -0.17\" mass=\"0\" contype=\"1\" conaffinity=\"1\"/>";
 

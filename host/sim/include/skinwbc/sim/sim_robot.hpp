@@ -1,8 +1,8 @@
 // The simulated robot the HIL bench drives ([scenarios] §1): the MuJoCo plant in a scene, the
 // sensor physics written to the posix boards' shared-memory channel, and the ground truth to CSV.
 // Scenes: "empty" (the robot alone), "forearm-press" (a rigid bar pressed `press_depth` into the
-// right forearm's skin, 9 cm from the hand; the F/T site on r_upper_arm_ft), "forearm-rope" and
-// "forearm-bar" (forearm-force's objects), "wall-push" (the floating robot standing, its right hand
+// right forearm's skin, 9 cm from the hand; the F/T site on r_upper_arm_ft), "forearm-rope",
+// "forearm-bar" and "forearm-tripod" (forearm-force's objects), "wall-push" (the floating robot standing, its right hand
 // on a wall: chapter 6's Test 3; no sensor physics, the truth is the COM and the wall's force).
 #pragma once
 #include <fstream>
@@ -17,7 +17,7 @@ namespace skinwbc::sim {
 
 struct SimRobotOptions {
   std::string twin;                   // the MJCF twin (the floating one for wall-push)
-  std::string scene = "forearm-press";  // empty, forearm-press, forearm-rope, forearm-bar; floating: wall-push, stand
+  std::string scene = "forearm-press";  // empty, forearm-press, forearm-rope, forearm-bar, forearm-tripod; floating: wall-push, stand
   double press_depth = 0.003;         // m
   double press_at = 0.5;              // s: the bar arrives then, at the forearm (after the skin baselines and the F/T tare)
   std::string sensors;                // shared-memory channel name; empty: none
