@@ -2,8 +2,8 @@
 // contacts' wrenches from the F/T sensor whose sub-chain holds them (ch. 3): w_ext from the
 // sensor and RNEA (FtCompensator, (3.1)-(3.2)), then A x = w_ext (ContactWrenchEstimator). The
 // F/T offset is tared over kTareCycles cycles with valid joint states and no skin contact, once the robot
-// has been in normal control for kSettleCycles. Nothing allocates
-// after construction.
+// has been still (every |v| below kStillRadS) for kSettleCycles of normal control, or has waited
+// kSettleMaxCycles. Nothing allocates after construction.
 #pragma once
 #include <array>
 #include <span>
@@ -28,9 +28,11 @@ struct EstimatedContact {
 class Estimator {
  public:
   static constexpr int kTareCycles = 100;
-  // Cycles of normal control before the tare: the motors take the arm and it settles. A tare in
-  // that transient biased the offset by about 1 N (over vcan, docs/results.md).
-  static constexpr int kSettleCycles = 50;
+  // Before the tare the motors take the arm and it settles: a tare in that transient biased the
+  // offset by about 1 N (over vcan, docs/results.md). So the tare waits for kSettleCycles still
+  // cycles in a row, at most kSettleMaxCycles (a robot that never stills is tared anyway).
+  static constexpr int kSettleCycles = 50, kSettleMaxCycles = 250;
+  static constexpr double kStillRadS = 0.02;
 
   Estimator(const rt::ControllerConfig& c, const model::Model& m, const rt::SensorHub& hub) : m_(m), d_(m) {
     for (std::size_t i = 0; i < c.skin.size(); ++i) {
@@ -48,7 +50,7 @@ class Estimator {
     if (c.ft_sensors.size() > ext_.size()) throw rt::ConfigError(c.path + ": ft_sensors: at most 8");
     for (const auto& f : c.ft_sensors) {
       comp_.emplace_back(m, m.frame_id(f.frame));
-      tare_.push_back(0), settle_.push_back(0);
+      tare_.push_back(0), settle_.push_back(0), waited_.push_back(0);
     }
     zero_ = model::VectorX::Zero(m.nv);
   }
@@ -70,8 +72,9 @@ class Estimator {
       const auto& ft = hub.ft()[s];
       if (ft.samples == 0) continue;
       const model::Vector6 model_w = comp_[s].model_wrench(d_, q, v, zero_);  // runs rnea, keeps the placements
-      if (settle_[s] < kSettleCycles) {
-        ++settle_[s];
+      if (settle_[s] < kSettleCycles && waited_[s] < kSettleMaxCycles) {
+        ++waited_[s];
+        settle_[s] = v.cwiseAbs().maxCoeff() < kStillRadS ? settle_[s] + 1 : 0;
         continue;
       }
       if (tare_[s] < kTareCycles) {
@@ -135,7 +138,7 @@ class Estimator {
   std::vector<estimation::SkinContactDetector> detectors_;
   std::vector<std::size_t> ntaxels_;
   std::vector<estimation::FtCompensator> comp_;
-  std::vector<int> tare_, settle_;
+  std::vector<int> tare_, settle_, waited_;
   std::array<model::Vector6, 8> ext_{};
   std::array<model::Vector3, 8> ext_force_world_{};
   estimation::ContactList skin_;

@@ -59,6 +59,44 @@ TEST(ControlLoop, NormalSafeAndBackWithoutAllocating) {
 }
 
 
+// The F/T tare waits for the robot to still: a reading taken while the joints move (the motors
+// taking the arm) is not the offset. Moving at 0.05 rad/s with one reading, then still with
+// another: the tare is the still one's. A robot that never stills is tared after the longest wait.
+TEST(ControlLoop, TheFtTareWaitsForTheRobotToStill) {
+  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-full.yaml");
+  const model::Model m = model::model_from_urdf_file(cfg.urdf);
+  const model::VectorX q = control::table53_posture(m);
+  constexpr std::int64_t ms = 1'000'000;
+  const model::Vector6 moving = (model::Vector6() << 3.0, -1.0, 9.5, 0.2, 0.0, -0.1).finished();
+  const model::Vector6 still = (model::Vector6() << 1.5, -2.0, 8.0, 0.1, 0.05, -0.2).finished();
+  using E = app::Estimator;
+  for (const bool stills : {true, false}) {
+    app::ControlLoop loop(cfg, m);
+    std::int64_t t = 0;
+    std::uint32_t k = 0;
+    auto cycle = [&](const model::Vector6& ft, double v) {
+      t += ms, ++k;
+      feed(loop, q, k, t, -1, v);
+      feed_ft(loop, ft, static_cast<std::uint8_t>(k), t);
+      for (int tri = 0; tri < 16; ++tri) feed_triangle(loop, 2, tri, 0, static_cast<std::uint8_t>(k & 63), t);
+      loop.step(t);
+    };
+    if (stills) {
+      for (int i = 0; i < 150; ++i) cycle(moving, 0.05);
+      EXPECT_FALSE(loop.estimator().tared(0));
+      for (int i = 0; i < E::kSettleCycles + E::kTareCycles - 1; ++i) cycle(still, 0);
+      EXPECT_FALSE(loop.estimator().tared(0));
+      cycle(still, 0);
+      ASSERT_TRUE(loop.estimator().tared(0));
+      cycle(still, 0);
+      EXPECT_LT(loop.estimator().external_wrench(0).norm(), 0.01);  // the moving reading's offset would leave 2.2 N
+    } else {
+      for (int i = 0; i < E::kSettleMaxCycles + E::kTareCycles + 1; ++i) cycle(moving, 0.05);
+      EXPECT_TRUE(loop.estimator().tared(0));
+    }
+  }
+}
+
 // The estimate stage on the whole bench robot: a press on module 0 of the forearm skin becomes one
 // contact at the module's taxels' centroid, and the F/T change (after the tare) becomes its wrench:
 // a wrench w_ext = [f; p x f] at the sensor must come back as the force f at p with no moment

@@ -6,8 +6,8 @@
 #include "controller_loop.hpp"
 
 namespace skinwbc::test {
-// Joint-state frames of every motor board for cycle k, at q (v = 0).
-inline void feed(app::ControlLoop& loop, const model::VectorX& q, std::uint32_t k, std::int64_t t, int skip_board = -1) {
+// Joint-state frames of every motor board for cycle k, at q (every joint's velocity v_all, rad/s).
+inline void feed(app::ControlLoop& loop, const model::VectorX& q, std::uint32_t k, std::int64_t t, int skip_board = -1, double v_all = 0) {
   auto& hub = loop.hub();
   for (int b = 0; b < static_cast<int>(hub.motors().size()); ++b) {
     if (b == skip_board) continue;
@@ -18,6 +18,7 @@ inline void feed(app::ControlLoop& loop, const model::VectorX& q, std::uint32_t 
       const int i = 3 * b + j;
       if (i >= q.size()) continue;
       p.value[static_cast<std::size_t>(j)] = static_cast<std::int16_t>(std::lround(q[i] / 1e-4));
+      v.value[static_cast<std::size_t>(j)] = static_cast<std::int16_t>(std::lround(v_all / 1e-3));
       p.valid_mask = v.valid_mask = static_cast<std::uint8_t>(p.valid_mask | (1u << j));
     }
     hub.on_frame(0, *proto::encode(p, hub.motor_address(b)), t);
