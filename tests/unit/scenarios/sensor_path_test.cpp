@@ -252,15 +252,22 @@ TEST(FtPhysics, TheBoardsCalibrationGivesTheWrenchBack) {
   EXPECT_LT((got - w).cwiseAbs().maxCoeff(), 0.02) << got.transpose();  // ±2 counts of noise at 100/32768 N a count
 }
 
+// The bench's simulated robot in a scene, with the skin board 2 and the F/T board 5 on our channel.
+sim::SimRobotOptions sim_robot_options(const std::string& scene) {
+  sim::SimRobotOptions o;
+  o.twin = SKINWBC_ROBOTS_DIR "/humanoid23.xml";
+  o.sensors = channel_name();
+  o.skin_board = 2, o.ft_board = 5;
+  o.scene = scene;
+  return o;
+}
+
 // The bench's simulated robot: the bar appears at press_at, MuJoCo's contact is on the skin 9-10 cm
 // from the hand, and the channel's skin slot shows the press there while the F/T slot changes.
 TEST(SimRobot, ThePressReachesTheSensorChannel) {
   const model::Model m = model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/humanoid23.urdf");
   model::Data d(m);
-  sim::SimRobotOptions o;
-  o.twin = SKINWBC_ROBOTS_DIR "/humanoid23.xml";
-  o.sensors = channel_name();
-  o.skin_board = 2, o.ft_board = 5;
+  sim::SimRobotOptions o = sim_robot_options("forearm-press");
   o.press_at = 0.05;
   const model::VectorX q0 = control::table53_posture(m);
   sim::SimRobot robot(m, q0, o);
@@ -301,13 +308,8 @@ TEST(SimRobot, ThePressReachesTheSensorChannel) {
 TEST(SimRobot, TheTripodsKnobBearsOnTheForearm) {
   const model::Model m = model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/humanoid23.urdf");
   model::Data d(m);
-  sim::SimRobotOptions o;
-  o.twin = SKINWBC_ROBOTS_DIR "/humanoid23.xml";
-  o.sensors = channel_name();
-  o.skin_board = 2, o.ft_board = 5;
-  o.scene = "forearm-tripod";
   const model::VectorX q0 = sim::forearm_force_posture(m);
-  sim::SimRobot robot(m, q0, o);
+  sim::SimRobot robot(m, q0, sim_robot_options("forearm-tripod"));
   robot.step(model::gravity_torques(m, d, q0));
   ASSERT_GT(robot.contact_force().norm(), 1.0);
   model::forward_kinematics(m, d, robot.q());
