@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     std::uint32_t k = 0;
     std::uint64_t late = 0, skin_missed = 0, ft_missed = 0;
     int stalls_in_a_row = 0;
-    bool strict = false;  // once both boards answer: every answer before the next SYNC (a late one would pair with the wrong cycle)
+    bool strict = false;  // once both boards answer: the F/T board's answer before the next SYNC (a late one would pair with the wrong cycle)
     simshm::Reading r;
     std::vector<std::uint16_t> raw;
     std::vector<std::pair<sim::Vector3, double>> contacts;
@@ -168,9 +168,12 @@ int main(int argc, char** argv) {
       while (bus.receive(f)) hub.on_frame(0, f, k * P);
       if (strict && rt::now_ns() > late_at) ++late;
       stalls_in_a_row = answered ? 0 : stalls_in_a_row + 1;
-      if (strict && stalls_in_a_row >= 3)
-        throw std::runtime_error("SYNC " + std::to_string(k) + ": the boards' answers missing " + std::to_string(stalls_in_a_row) +
-                                 " SYNCs in a row, " + std::to_string(stall_s) + " s each (has the F/T board stopped?)");
+      if (strict && stalls_in_a_row >= 3) {
+        char why[160];
+        std::snprintf(why, sizeof why, "SYNC %u: no answer from the F/T board %d to %d SYNCs in a row, %.1f s each (has it stopped?)", k, ft_addr,
+                      stalls_in_a_row, stall_s);
+        throw std::runtime_error(why);
+      }
     };
     // Physics at rest before the first SYNC (the skin board's baselines), then rest cycles in the
     // first pose until both boards answer regularly.
