@@ -57,8 +57,9 @@ fuzz: build
 	  $(HOST)/tests/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
 	    $(HOST)/tests/fuzz/corpus/$$t tests/fuzz/seeds || exit 1; done
 
+# Every run writes into an empty directory; a failed run or check fails make results.
 results: build
-	@mkdir -p build/results
+	@rm -rf build/results && mkdir -p build/results
 	@tests/results/skin-calibration.sh $(HOST) build/results
 	@tests/results/table-5-3.sh $(HOST) build/results
 	@tests/results/floating.sh $(HOST) build/results

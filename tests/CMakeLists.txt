@@ -10,7 +10,8 @@ endfunction()
 
 # --- protocol ---------------------------------------------------------------------------------------
 skinwbc_gtest(test_protocol protocol unit/protocol/golden_test.cpp unit/protocol/property_test.cpp
-              unit/protocol/malformed_test.cpp unit/protocol/assemble_test.cpp unit/protocol/bus_test.cpp)
+              unit/protocol/malformed_test.cpp unit/protocol/assemble_test.cpp unit/protocol/bus_test.cpp
+              unit/protocol/sync_cycle_test.cpp)
 target_link_libraries(test_protocol PRIVATE skinwbc_common)
 skinwbc_strict(test_protocol)
 
@@ -25,7 +26,7 @@ add_test(NAME protocol_doc_up_to_date
 set_tests_properties(protocol_doc_up_to_date PROPERTIES LABELS protocol)
 
 # --- firmware (host-run) -----------------------------------------------------------------------------
-skinwbc_gtest(test_firmware firmware unit/firmware/fixed_test.cpp unit/firmware/skin_app_test.cpp
+skinwbc_gtest(test_firmware firmware unit/firmware/fixed_test.cpp unit/firmware/skin_app_test.cpp unit/firmware/loop_test.cpp
               unit/firmware/ft_app_test.cpp unit/firmware/stm32_drivers_test.cpp unit/firmware/bootloader_test.cpp)
 target_link_libraries(test_firmware PRIVATE skinwbc_firmware)
 target_include_directories(test_firmware PRIVATE ${PROJECT_SOURCE_DIR}/boards/stm32l4 ${PROJECT_SOURCE_DIR}/host/io/include)
@@ -65,12 +66,15 @@ skinwbc_gtest(test_controller_on_mujoco scenarios unit/scenarios/controller_on_m
 target_link_libraries(test_controller_on_mujoco PRIVATE skinwbc_sim skinwbc_control skinwbc_estimation skinwbc_rt)
 target_include_directories(test_controller_on_mujoco PRIVATE ${PROJECT_SOURCE_DIR}/host/apps/controller)
 target_compile_definitions(test_controller_on_mujoco PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots" SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil")
-skinwbc_gtest(test_scenario_file scenarios unit/scenarios/scenario_file_test.cpp)
+skinwbc_gtest(test_scenario_file scenarios unit/scenarios/scenario_file_test.cpp unit/scenarios/scenario_baseline_test.cpp)
 target_link_libraries(test_scenario_file PRIVATE skinwbc_sim)
 target_compile_definitions(test_scenario_file PRIVATE SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios" SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil")
 # skinwbc-sim is skinwbc-motor-sim as the plant simulator: MuJoCo unless told otherwise.
 add_test(NAME sim_is_the_mujoco_plant COMMAND $<TARGET_FILE_DIR:skinwbc-motor-sim>/skinwbc-sim --help)
 set_tests_properties(sim_is_the_mujoco_plant PROPERTIES LABELS scenarios PASS_REGULAR_EXPRESSION "The plant simulator.*--plant TEXT:\\{ours,mujoco\\}=mujoco")
+# Every asserted bound of every scenario file within the rule of its committed baseline (3x, or 4 sigma).
+add_test(NAME scenario_bounds_hold_baselines COMMAND skinwbc-scenario --check-bounds)
+set_tests_properties(scenario_bounds_hold_baselines PROPERTIES LABELS scenarios)
 # Every scenario file in direct mode, its metrics' bounds asserted by skinwbc-scenario (exit 1).
 file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/host/sim/scenarios/*.yaml)
 foreach(f ${scenario_files})
@@ -93,7 +97,7 @@ target_compile_definitions(test_controller_loop PRIVATE SKINWBC_HIL_DIR="${CMAKE
 # Every shipped controller configuration passes --check (the model, the boards, the taxel files).
 foreach(c controller-bench controller-ft-bench controller-full controller-demo controller-wall-push controller-forearm-force-parallel)
   add_test(NAME config_check_${c} COMMAND skinwbc-controller ${CMAKE_CURRENT_SOURCE_DIR}/hil/${c}.yaml --check)
-  set_tests_properties(config_check_${c} PROPERTIES LABELS runtime PASS_REGULAR_EXPRESSION ": ok \\(")
+  set_tests_properties(config_check_${c} PROPERTIES LABELS runtime)  # its exit status: 0 only when the config is ok
 endforeach()
 skinwbc_gtest(test_config runtime unit/runtime/config_test.cpp unit/runtime/safety_test.cpp unit/runtime/sensor_hub_test.cpp)
 target_link_libraries(test_config PRIVATE skinwbc_rt)

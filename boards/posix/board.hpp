@@ -1,10 +1,13 @@
 // The posix board's HAL pieces: clock, NV file, watchdog, identity flags.
 #pragma once
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <cstdint>
 #include <ctime>
 #include <string>
 
+#include "skinwbc/proto/sync_cycle.hpp"
 #include "socketcan.hpp"
 
 namespace skinwbc::posix {
@@ -56,6 +59,17 @@ struct NoWatchdog {
 // BootEnter on a posix board: exec the bootloader that started us (SKINWBC_BOOTLOADER and its
 // arguments), telling it to stay. Without one, BootEnter is ignored.
 void enter_bootloader();
+
+// Lock step, for the HIL tests' oracle: the SYNC cycles this board answered in the window
+// SKINWBC_SYNC_DIGEST=FROM:TO, printed when it stops (the host prints the cycles it filed them under).
+struct AnsweredSyncs {
+  proto::SyncDigest digest = proto::SyncDigest::window(std::getenv("SKINWBC_SYNC_DIGEST"));
+  void print(const char* board) const {
+    if (digest.from != digest.to)
+      std::fprintf(stderr, "%s: sync digest [%u, %u): %llu samples, sum %llu\n", board, digest.from, digest.to,
+                   static_cast<unsigned long long>(digest.count), static_cast<unsigned long long>(digest.sum));
+  }
+};
 
 // SIGINT/SIGTERM end the loop.
 inline volatile std::sig_atomic_t g_stop = 0;

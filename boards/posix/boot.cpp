@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -24,9 +25,33 @@ constexpr std::uint32_t kSlot = 8u << 20;  // 8 MiB per slot: a posix board app
 constexpr fw::FlashLayout kPosixLayout{{0, kSlot}, kSlot, {2 * kSlot, 2 * kSlot + 4096}, 4096};
 constexpr std::uint32_t kFlashSize = 2 * kSlot + 8192;
 
+// A power cut for the tests (SKINWBC_POWER_CUT=KIND:N): the process dies (_exit) inside a flash
+// operation, leaving what a cut leaves: erase:N, N bytes of the slot's erase done; program:N, the
+// image programmed up to byte N, the page that crosses it torn (programmed in part); verify:N,
+// BootEnd's CRC read to byte N; commit:N, the new metadata record erased and N of its bytes
+// programmed. N counts within the one transfer.
+struct PowerCut {
+  enum class Kind { none, erase, program, verify, commit } kind = Kind::none;
+  std::uint64_t at = 0;
+  static PowerCut from_env() {
+    PowerCut c;
+    const char* e = std::getenv("SKINWBC_POWER_CUT");
+    if (!e || !*e) return c;
+    const std::string s(e);
+    const auto colon = s.find(':');
+    const std::string k = s.substr(0, colon);
+    c.kind = k == "erase" ? Kind::erase : k == "program" ? Kind::program : k == "verify" ? Kind::verify : k == "commit" ? Kind::commit : Kind::none;
+    char* end = nullptr;
+    c.at = colon == std::string::npos ? 0 : std::strtoull(s.c_str() + colon + 1, &end, 10);
+    if (c.kind == Kind::none || colon == std::string::npos || !end || *end) throw std::runtime_error("SKINWBC_POWER_CUT='" + s + "': expected erase|program|verify|commit:BYTES");
+    return c;
+  }
+};
+
 class FileFlash {
  public:
-  explicit FileFlash(const std::string& path) {
+  enum class Phase { transfer, verify, commit };  // which bootloader command is running (for PowerCut)
+  explicit FileFlash(const std::string& path) : cut_(PowerCut::from_env()) {
     fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0) throw std::runtime_error(path + ": cannot open flash file: " + std::strerror(errno));
     struct stat st {};
@@ -37,20 +62,50 @@ class FileFlash {
         if (pwrite(fd_, ff.data(), std::min<std::size_t>(ff.size(), static_cast<std::size_t>(kFlashSize - o)), o) < 0)
           throw std::runtime_error(path + ": cannot initialise the flash file");
     }
+    if (cut_.kind != PowerCut::Kind::none) std::fprintf(stderr, "bootloader: a power cut is armed (%s)\n", std::getenv("SKINWBC_POWER_CUT"));
   }
   ~FileFlash() { close(fd_); }
-  bool read(std::uint32_t off, std::uint8_t* b, std::uint32_t n) const { return pread(fd_, b, n, off) == static_cast<ssize_t>(n); }
+  void set_phase(Phase p) { phase_ = p; }
+  bool read(std::uint32_t off, std::uint8_t* b, std::uint32_t n) {
+    if (phase_ == Phase::verify && cut_.kind == PowerCut::Kind::verify && done_ + n > cut_.at)
+      power_cut("verify", cut_.at, off + static_cast<std::uint32_t>(cut_.at - done_), 0, n);
+    if (phase_ == Phase::verify) done_ += n;
+    return pread(fd_, b, n, off) == static_cast<ssize_t>(n);
+  }
   bool erase(std::uint32_t off, std::uint32_t n) {
     std::vector<std::uint8_t> ff(n, 0xFF);
+    if (phase_ == Phase::transfer && cut_.kind == PowerCut::Kind::erase && done_ + n > cut_.at) {
+      const auto part = static_cast<std::uint32_t>(cut_.at - done_);
+      pwrite(fd_, ff.data(), part, off);
+      power_cut("erase", cut_.at, off, part, n);
+    }
+    if (phase_ == Phase::transfer && cut_.kind == PowerCut::Kind::erase) done_ += n;
     return pwrite(fd_, ff.data(), n, off) == static_cast<ssize_t>(n);
   }
   bool program(std::uint32_t off, const std::uint8_t* b, std::uint32_t n) {
+    const bool counted = (phase_ == Phase::transfer && cut_.kind == PowerCut::Kind::program) || (phase_ == Phase::commit && cut_.kind == PowerCut::Kind::commit);
+    if (counted && done_ + n > cut_.at) {  // a torn page: its first bytes only
+      const auto part = static_cast<std::uint32_t>(cut_.at - done_);
+      pwrite(fd_, b, part, off);
+      power_cut(phase_ == Phase::commit ? "commit" : "program", cut_.at, off, part, n);
+    }
+    if (counted) done_ += n;
     // fdatasync: a power cut (kill -9) must not lose what the bootloader already acked
     return pwrite(fd_, b, n, off) == static_cast<ssize_t>(n) && fdatasync(fd_) == 0;
   }
 
  private:
+  [[noreturn]] void power_cut(const char* what, std::uint64_t at, std::uint32_t off, std::uint32_t part, std::uint32_t n) {
+    fdatasync(fd_);
+    std::fprintf(stderr, "bootloader: power cut: %s at byte %llu (flash offset 0x%x: %u of the %u bytes of that operation done)\n", what,
+                 static_cast<unsigned long long>(at), off, part, n);
+    std::fflush(stderr);
+    _exit(137);
+  }
   int fd_ = -1;
+  PowerCut cut_;
+  Phase phase_ = Phase::transfer;
+  std::uint64_t done_ = 0;  // bytes of the armed kind so far
 };
 
 proto::BoardType parse_type(const std::string& s) {
@@ -139,7 +194,14 @@ int main(int argc, char** argv) {
           if (proto::id_class(f.id) == proto::MsgClass::bootloader && proto::id_source(f.id) == proto::kHostAddress &&
               (proto::id_low(f.id) == address || proto::id_low(f.id) == proto::kBroadcastAddress))
             stay = true;
-          if (bl.on_frame(f, out) == fw::BootAction::reboot) {
+          // The command's phase, for a test's power cut: BootEnd verifies, BootCommit writes the record.
+          const auto boot = proto::id_class(f.id) == proto::MsgClass::bootloader && f.len > 0 ? f.data[0] : 0;
+          flash.set_phase(boot == proto::BootEnd::info.disc_value    ? FileFlash::Phase::verify
+                          : boot == proto::BootCommit::info.disc_value ? FileFlash::Phase::commit
+                                                                       : FileFlash::Phase::transfer);
+          const fw::BootAction act = bl.on_frame(f, out);
+          flash.set_phase(FileFlash::Phase::transfer);
+          if (act == fw::BootAction::reboot) {
             drain();
             std::fprintf(stderr, "bootloader: reboot\n");
             stay = false;

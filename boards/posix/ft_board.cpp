@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(cli, argc, argv);
   try {
     posix::SocketCan can(o.can);
+    if (!fw::accept_host_frames(can)) std::fprintf(stderr, "%s: warning: acceptance filters refused; every frame is read\n", argv[0]);
     // Lock-step waits on the bus (wakes on SYNC); free-running sleeps on the absolute clock: in UML
     // a relative poll timeout loses ~20 % of 1 ms periods, clock_nanosleep(TIMER_ABSTIME) none.
     posix::Clock clock(o.lock_step ? &can : nullptr);
@@ -37,11 +38,13 @@ int main(int argc, char** argv) {
     app.common().enter_bootloader = posix::enter_bootloader;
     posix::install_stop_handlers();
     const std::uint32_t end_us = o.seconds > 0 ? static_cast<std::uint32_t>(o.seconds * 1e6) : 0;
+    posix::AnsweredSyncs answered;
     fw::LoopOptions lo;
     lo.lock_step = o.lock_step;
     const auto st = fw::run_loop(
         app, can, clock, wd, lo,
         [&](fw::FtApp& a, fw::FtApp::Out& out, std::uint32_t now) {
+          if (o.lock_step) answered.digest.add(now / 1000);
           const auto raw = stim.strain_raw(now / 1000);
           // Lock step: now is SYNC cycle x 1 ms, and the physics read are that of the cycle before.
           const bool sim = shm && (o.lock_step ? shm->read_for_sync(a.address(), now / 1000, sr) : shm->read(a.address(), sr));
@@ -54,6 +57,7 @@ int main(int argc, char** argv) {
         [&] { return posix::g_stop || (end_us && clock.now_us() >= end_us); });
     std::fprintf(stderr, "ft board: stopped: %u samples, %u frames sent, %u SYNCs, %u TX retries\n", st.samples, st.tx, st.syncs,
                  st.tx_retries);
+    answered.print("ft board");
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-ft-board: %s\n", e.what());

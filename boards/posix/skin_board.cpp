@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(cli, argc, argv);
   try {
     posix::SocketCan can(o.can);
+    if (!fw::accept_host_frames(can)) std::fprintf(stderr, "%s: warning: acceptance filters refused; every frame is read\n", argv[0]);
     // Lock-step waits on the bus (wakes on SYNC); free-running sleeps on the absolute clock: in UML
     // a relative poll timeout loses ~20 % of 1 ms periods, clock_nanosleep(TIMER_ABSTIME) none.
     posix::Clock clock(o.lock_step ? &can : nullptr);
@@ -57,11 +58,13 @@ int main(int argc, char** argv) {
       read(0);
       app.add_baseline_sample(r);
     }
+    posix::AnsweredSyncs answered;
     fw::LoopOptions lo;
     lo.lock_step = o.lock_step;
     const auto st = fw::run_loop(
         app, can, clock, wd, lo,
         [&](fw::SkinApp& a, fw::SkinApp::Out& out, std::uint32_t now) {
+          if (o.lock_step) answered.digest.add(now / 1000);
           read(now / 1000);
           a.process(r, out);
         },
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {
         [&] { return posix::g_stop || (end_us && clock.now_us() >= end_us); });
     std::fprintf(stderr, "skin board: stopped: %u samples, %u frames sent, %u SYNCs, %u TX retries\n", st.samples, st.tx, st.syncs,
                  st.tx_retries);
+    answered.print("skin board");
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-skin-board: %s\n", e.what());

@@ -16,6 +16,7 @@ using namespace skinwbc::stm32;
   static SysTickClock clock;
   SysTickClock::start();
   can.init();
+  fw::accept_host_frames(can);
   adc.init();
   wd.start();
   fw::FtConfig cfg;

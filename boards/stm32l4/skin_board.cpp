@@ -21,6 +21,7 @@ fw::SkinApp::Readings g_readings;
   static SysTickClock clock;
   SysTickClock::start();
   can.init();
+  fw::accept_host_frames(can);
   i2c.init();
   wd.start();
   fw::SkinConfig cfg;

@@ -50,9 +50,15 @@ if(LINUX_UML)
   add_test(NAME hil_flash_parallel COMMAND ${bench} --start ${boot4} --start ${boot5} --start ${boot6} -- ${s}/scenario-flash-parallel.sh)
   # The host controller over CAN with the simulated motor boards (lock step, the controller the SYNC master).
   # 200 ms: a true lock step runs at the plant's pace (tens of ms a cycle in a loaded UML guest)
+  # The boards' watchdog as the configs' safety.motor_watchdog_ms: 200 ms (*-bench.yaml), 500 ms (the others).
   set(motor "motor=${B}/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 200 --arms-forward")
-  set(controller "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-bench.yaml")
-  add_test(NAME hil_controller_holds_and_watchdog COMMAND ${bench} --start ${motor} --start ${controller} -- ${s}/scenario-controller.sh)
+  set(motor500 "motor=${B}/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --arms-forward")
+  # The watchdog measured on the bus: the simulator the SYNC master, so SYNCs (and the boards'
+  # faulted frames) go on once the controller is killed.
+  set(controller "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-bench.yaml --mode follow")
+  add_test(NAME hil_controller_holds_and_watchdog
+           COMMAND ${bench} --start "${motor} --sync-master --sync-timeout-ms 20" --start ${controller}
+                   -- ${s}/scenario-controller.sh ${s}/controller-bench.yaml)
   add_test(NAME hil_controller_ft_safe_mode
            COMMAND ${bench} --start ${motor} --start "${ft} --lock-step"
                    --start "controller=${B}/host/apps/controller/skinwbc-controller ${s}/controller-ft-bench.yaml"
@@ -64,10 +70,10 @@ if(LINUX_UML)
   set(skin_dds "skin=${B}/boards/posix/skinwbc-skin-board --address 2 --serial 100 --triangles 0x0003 --stimulus ${s}/controller-dds-skin")
   set(ft_dds "ft=${B}/boards/posix/skinwbc-ft-board --address 5 --serial 200 --stimulus ${s}/controller-dds-ft")
   add_test(NAME hil_controller_dds_lock_step
-           COMMAND ${bench} --start ${motor} --start "${ft_dds}.txt --lock-step" --start "${skin_dds}.txt --lock-step"
+           COMMAND ${bench} --start ${motor500} --start "${ft_dds}.txt --lock-step" --start "${skin_dds}.txt --lock-step"
                    --start "controller=${full}" -- ${s}/scenario-controller-dds.sh)
   add_test(NAME hil_controller_dds_free_running
-           COMMAND ${bench} --start "${motor} --free-run-hz 1000" --start "${ft_dds}-free.txt" --start "${skin_dds}-free.txt"
+           COMMAND ${bench} --start "${motor500} --free-run-hz 1000" --start "${ft_dds}-free.txt" --start "${skin_dds}-free.txt"
                    --start "controller=${full} --mode periodic --rate-hz 100" -- ${s}/scenario-controller-dds.sh)
   # MuJoCo as the robot (skinwbc-motor-sim --plant mujoco), its skin and F/T physics through the
   # posix boards' own firmware: a bar pressed into the forearm.
@@ -77,6 +83,13 @@ if(LINUX_UML)
   add_test(NAME hil_sim_forearm_press
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 220 --start "${mujoco_motor} --arms-forward --motor-cutoff-hz 0 --scene forearm-press"
                    --start ${sensor_ft} --start ${sensor_skin} --start "controller=${full}" -- ${s}/scenario-sim-forearm-press.sh)
+  # The lock step's pairing through board stalls: the skin and F/T boards stopped in turn while the
+  # controller runs; the SYNCs each answered must be those the controller filed their samples under.
+  add_test(NAME hil_controller_sync_stalls
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skinwbc-bench --timeout 220 --start "${mujoco_motor} --arms-forward --motor-cutoff-hz 0 --scene forearm-press"
+                   --start ${sensor_ft} --start ${sensor_skin} --start "controller=${full}" -- ${s}/scenario-sync-stalls.sh)
+  set_tests_properties(hil_controller_sync_stalls PROPERTIES LABELS "runtime;hil" TIMEOUT 300 RUN_SERIAL TRUE
+                       ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_SYNC_DIGEST=200:1300")
   # Scenario forearm-force over vcan, from its file (host/sim/scenarios/forearm-force.yaml: the
   # bench's processes, the script, the bounds and tolerances): feedforward with the skin and with
   # the end-effector assumed (the skin run first), the skin board reset mid-run (a fault; the F/T
@@ -102,8 +115,49 @@ if(LINUX_UML)
   set_tests_properties(hil_sim_forearm_press hil_scenario_calibrate_skin hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
                        hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy
                        hil_scenario_wall_push_sim_master hil_scenario_switch_support PROPERTIES
-                       LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE
-                       ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_RESULTS=${PROJECT_BINARY_DIR}/../results")
+                       LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")
+  # Each keeps its run (build/host/tests/hil/kept/TEST): its hil-metrics.json are what
+  # `skinwbc-scenario NAME --update-baseline --mode hil --results ...` takes, over repeated runs.
+  set(kept ${CMAKE_CURRENT_BINARY_DIR}/kept)
+  foreach(t hil_sim_forearm_press hil_scenario_calibrate_skin hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
+            hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy
+            hil_scenario_wall_push_sim_master hil_scenario_switch_support)
+    set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "SKINWBC_KEEP_RUN=${kept}/${t}")
+  endforeach()
+  # The self-test of the checks: one run of each scenario script is kept (SKINWBC_KEEP_RUN), and its
+  # scoring run again on it without the bench (SKINWBC_RESCORE): as it is, it must pass; with the
+  # scorers broken (SKINWBC_BREAK_SCORER: empty, past), it must fail (WILL_FAIL).
+  foreach(k "forearm_force;hil_scenario_forearm_force_skin;forearm-force.yaml;skin;scenario-forearm-force.sh skin 3 feedforward"
+            "wall_push;hil_scenario_wall_push;wall-push.yaml;nominal;scenario-wall-push.sh 9"
+            "switch_support;hil_scenario_switch_support;switch-support-mujoco.yaml;nominal;scenario-switch-support.sh 12"
+            "calibrate_skin;hil_scenario_calibrate_skin;calibrate-skin.yaml;hil_rate;scenario-calibrate-skin.sh 20"
+            "sim_forearm_press;hil_sim_forearm_press;;;scenario-sim-forearm-press.sh")
+    list(GET k 0 name)
+    list(GET k 1 source)
+    list(GET k 2 file)
+    list(GET k 3 run)
+    list(GET k 4 script)
+    separate_arguments(script)
+    list(GET script 0 script0)
+    list(REMOVE_AT script 0)
+    set_property(TEST ${source} APPEND PROPERTY FIXTURES_SETUP kept_${name})
+    set(env "SKINWBC_BIN=${B};SKINWBC_RESCORE=${kept}/${source};SKINWBC_HIL_RUN=${run}")
+    if(file)
+      set(env "${env};SKINWBC_SCENARIO=${scn}/${file}")
+    endif()
+    foreach(brk pass empty past)
+      set(t hil_checks_fail_on_${name}_${brk})
+      if(brk STREQUAL pass)
+        set(t hil_checks_pass_on_${name})
+      endif()
+      add_test(NAME ${t} COMMAND ${s}/${script0} ${script})
+      set_tests_properties(${t} PROPERTIES LABELS "scenarios;hil" TIMEOUT 120 FIXTURES_REQUIRED kept_${name} ENVIRONMENT "${env}")
+      if(NOT brk STREQUAL pass)
+        set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "SKINWBC_BREAK_SCORER=${brk}")
+        set_tests_properties(${t} PROPERTIES WILL_FAIL TRUE)
+      endif()
+    endforeach()
+  endforeach()
   set_tests_properties(hil_scenario_forearm_force_no_skin PROPERTIES DEPENDS hil_scenario_forearm_force_skin)
   set_tests_properties(hil_scenario_wall_push hil_scenario_wall_push_lossy hil_scenario_wall_push_sim_master hil_scenario_forearm_force_parallel
                        hil_scenario_switch_support PROPERTIES TIMEOUT 450)

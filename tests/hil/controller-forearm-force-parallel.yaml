@@ -36,6 +36,7 @@ control:
     skin: r_forearm
     ft: r_arm
 safety:
+  motor_watchdog_ms: 500   # the motor boards zero their torques when commands stop this long (longer than a cycle may wait)
   stale_ft_ms: 1000     # wall time: in UML lock step a busy guest stalls a cycle for up to ~1 s
   stale_board_ms: 1000
   safe_mode: gravity_damping

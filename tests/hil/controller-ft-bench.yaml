@@ -7,6 +7,7 @@ rt:
   priority: 0
   lock_memory: false
   mode: sync
+  sync_timeout_ms: 100  # UML: the lock step waits for the boards this long at most
 buses:
   - interface: vcan0
     boards:
@@ -28,6 +29,7 @@ control:
     - {name: r_hand, type: frame, frame: r_hand, priority: 2, axes: [x, y, z], kp: 100, kd: 20}
     - {name: l_hand, type: frame, frame: l_hand, priority: 1, axes: [x, y, z], kp: 100, kd: 20}
 safety:
+  motor_watchdog_ms: 200   # the motor boards zero their torques when commands stop this long (longer than a cycle may wait)
   stale_ft_ms: 200      # wall time in UML's lock step (3 ms on a real robot)
   stale_board_ms: 200   # wall time; UML runs the lock step at ~100 Hz, with pauses
   safe_mode: gravity_damping

@@ -33,6 +33,7 @@ control:
     - {name: r_hand, type: frame, frame: r_hand, priority: 2, axes: [x, y, z], kp: 100, kd: 20}
     - {name: l_hand, type: frame, frame: l_hand, priority: 1, axes: [x, y, z], kp: 100, kd: 20}
 safety:
+  motor_watchdog_ms: 500   # the motor boards zero their torques when commands stop this long (longer than a cycle may wait)
   stale_ft_ms: 500      # wall time: a DDS tool starting in UML (one CPU) stalls it (3 ms on a real robot)
   stale_board_ms: 500   # wall time; UML runs the lock step at ~50-100 Hz, with pauses
   safe_mode: gravity_damping

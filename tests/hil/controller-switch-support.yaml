@@ -52,6 +52,7 @@ control:
     - {at_s: 6.0, contact: r_sole, engage_s: 2.0}
     - {at_s: 9.0, task: com_xy, offset: [0, 0], filter_s: 1.5}
 safety:
+  motor_watchdog_ms: 500   # the motor boards zero their torques when commands stop this long (longer than a cycle may wait)
   stale_board_ms: 1000
   safe_mode: stand
   torque_limit: 100

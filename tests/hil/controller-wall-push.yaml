@@ -50,6 +50,7 @@ control:
     - {at_s: 3.0, task: com_xy, offset: [0, -0.03], filter_s: 1.5}
     - {at_s: 6.0, task: com_xy, offset: [0, 0], filter_s: 1.5}
 safety:
+  motor_watchdog_ms: 500   # the motor boards zero their torques when commands stop this long (longer than a cycle may wait)
   stale_board_ms: 1000
   safe_mode: stand   # the floating controller on, its references frozen (gravity_damping lets a humanoid fall)
   torque_limit: 100

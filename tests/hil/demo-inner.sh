@@ -52,8 +52,7 @@ awk -F, -v e="$end" 'NR == 1 || $1 <= e' "$L/truth.csv" > "$out/wall-push-demo-t
 $B/host/sim/skinwbc-scenario score-wall-push --truth "$out/wall-push-demo-truth.csv@$cycle" --out "$out" > "$L/hil.txt" 2>/dev/null || exit 1
 mkdir -p "$L/direct"
 $B/host/sim/skinwbc-scenario wall-push --only equality --duration "$seconds" --out "$L/direct" > "$L/direct.txt" 2>/dev/null || exit 1
-source "$here/scenario-common.sh"  # json_num
-dnum() { printf '%.4f' "$(json_num "$L/direct/wall-push-mujoco.json" "$1")"; }
+dnum() { printf '%.4f' "$(grep -o "\"$1\": [-0-9.e]*" "$L/direct/wall-push-mujoco.json" | head -n 1 | awk '{print $2}')"; }
 num() { grep -o "$2 [-0-9.]*" "$1" | head -n 1 | awk '{print $NF}'; }
 printf '%-34s %16s %16s %12s\n' "wall-push, $seconds s" "force RMSE (N)" "COM RMSE (mm)" "final (N)"
 printf '%-34s %16s %16s %12s\n' "over vcan (boards, lock step)" "$(num "$L/hil.txt" 'force RMSE')" "$(num "$L/hil.txt" 'COM RMSE')" "$(num "$L/hil.txt" 'final force')"

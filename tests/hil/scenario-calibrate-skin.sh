@@ -4,58 +4,87 @@
 # boards' own firmware (baselines and compensation, 6x6 calibration) onto vcan0, where
 # skinwbc-skin-record records the dataset; skinwbc-calibrate then calibrates it. The same pokes go
 # through direct mode's sensor model (poke-sim --direct) and are calibrated too.
+# Both boards are stopped (SIGSTOP) for 1.5 s while poking, the F/T board then the skin board, as a
+# UML stall would: poke-sim waits for them, and every sample is still filed under the SYNC it
+# answers (the boards' and the recorder's sync digests agree, SKINWBC_SYNC_DIGEST).
 # Run as `skinwbc-scenario calibrate-skin --mode hil` (host/sim/scenarios/calibrate-skin.yaml: the
-# boards, the bounds and the tolerance asserted here).
+# boards, and the hil metrics with their bounds from our baselines).
 # Usage (inside the bench, the skin board 2 and the F/T board 5 started in lock step on the sensor
 # channel): scenario-calibrate-skin.sh [POKES_PER_MINUTE]. Writes $SKINWBC_RESULTS/calibrate-skin-hil.json if set.
-set -uo pipefail
-: "${SKINWBC_BENCH_LOGS:?}" "${SKINWBC_BIN:?}"
-source "$(dirname "$0")/scenario-common.sh"
-ppm=${1:-20}
+source "$(dirname "$0")/lib.sh"
+: "${SKINWBC_BIN:?}"
+L=${SKINWBC_RESCORE:-${SKINWBC_BENCH_LOGS:?}}
+ppm=${1:-20} run=${SKINWBC_HIL_RUN:-hil_rate}
 B=$SKINWBC_BIN/host
 SCN=${SKINWBC_SCENARIO:-calibrate-skin}  # the scenario file
-sget() { "$B/sim/skinwbc-scenario" "$SCN" --get "$1" || { echo "scenario-calibrate-skin.sh: $SCN has no $1" >&2; exit 2; }; }
-mu=$(sget max.hil_rate.mean_error_mm_unconstrained) mm=$(sget max.hil_rate.mean_error_mm_mesh) tol=$(sget hil.tolerance.mean_error_mm)
-tu=$(sget thesis.hil_rate.mean_error_mm_unconstrained) tm=$(sget thesis.hil_rate.mean_error_mm_mesh)
-"$B/apps/skin_record/skinwbc-skin-record" --can vcan0 -o "$L/pokes-hil.txt" --idle-s 3 --full-scale 100 100 100 10 10 10 > "$L/record.log" 2>&1 &
-rec=$!
-for _ in $(seq 50); do grep -q recording "$L/record.log" && break; sleep 0.1; done
-# A UML stall, made: the F/T board stopped for 1.5 s, 5 s into the pokes. poke-sim waits for its
-# answer (a late one would be labelled with the next SYNC, and the skin sample left unpaired).
-( for _ in $(seq 600); do grep -q poking "$L/poke.log" 2>/dev/null && break; sleep 0.1; done
-  sleep 5; pkill -STOP -f 'skinwbc-ft-board --address 5' && sleep 1.5 && pkill -CONT -f 'skinwbc-ft-board --address 5' &&
-    echo "scenario-calibrate-skin.sh: the F/T board stopped for 1.5 s" ) &
-stall=$!
-"$B/apps/poke_sim/skinwbc-poke-sim" --can vcan0 --pokes-per-minute "$ppm" --ft-full-scale 100 100 100 10 10 10 --direct "$L/pokes-direct.txt" \
-  --reference "$L/true.taxels" --mesh "$L/mesh.txt" 2>&1 | tee "$L/poke.log"
-check "poke-sim played every event" "[ ${PIPESTATUS[0]} -eq 0 ]"
-wait "$stall"
-check "the F/T board was stopped for 1.5 s while poking" "[ $? -eq 0 ]"
-wait "$rec"
-check "the recorder stopped by itself" "[ $? -eq 0 ]"
-tail -n 1 "$L/record.log"
-played=$(grep -o 'played [0-9]* events' "$L/poke.log" | awk '{print $2}')
-read -r events unpaired lost_skin lost_ft lost_sync <<< "$(sed -n 's/.*wrote \([0-9]*\) events.* \([0-9]*\) without their F\/T sample, \([0-9]*\) skin and \([0-9]*\) F\/T samples and \([0-9]*\) SYNCs lost/\1 \2 \3 \4 \5/p' "$L/record.log")"
-check "nothing lost (skin ${lost_skin:-?}, F/T ${lost_ft:-?}, SYNC ${lost_sync:-?}), none unpaired after the warm-up (${unpaired:-?})" "[ '${lost_skin:-1}' = 0 ] && [ '${lost_ft:-1}' = 0 ] && [ '${lost_sync:-1}' = 0 ] && [ '${unpaired:-9}' -le 1 ]"
-# Every played event is one skin sample, plus the warm-up's and the tail's rest samples.
-check "an event recorded for each played (${events:-0} recorded, ${played:-?} played)" "[ '${events:-0}' -ge '${played:-1}' ] && [ '${events:-0}' -le \$(( ${played:-0} + 10 )) ]"
+tu=$("$B/sim/skinwbc-scenario" "$SCN" --get thesis.hil_rate.mean_error_mm_unconstrained)
+tm=$("$B/sim/skinwbc-scenario" "$SCN" --get thesis.hil_rate.mean_error_mm_mesh)
+if ! rescoring; then
+  "$B/apps/skin_record/skinwbc-skin-record" --can vcan0 -o "$L/pokes-hil.txt" --json "$L/record.json" --idle-s 3 \
+    --full-scale 100 100 100 10 10 10 > "$L/record.log" 2>&1 &
+  rec=$!
+  wait_for 5 grep -q recording "$L/record.log"
+  # The stalls, at chosen moments: 5 s into the pokes the F/T board, 10 s in the skin board.
+  stall() {  # BOARD: SIGSTOP for 1.5 s
+    kill -STOP "$(cat "$L/$1.pid")"
+    sleep 1.5
+    kill -CONT "$(cat "$L/$1.pid")"
+    echo "scenario-calibrate-skin.sh: the $1 board stopped for 1.5 s"
+  }
+  ( wait_for 60 grep -q poking "$L/poke.log" && sleep 5 && stall ft && sleep 3.5 && stall skin ) &
+  stalls=$!
+  "$B/apps/poke_sim/skinwbc-poke-sim" --can vcan0 --pokes-per-minute "$ppm" --ft-full-scale 100 100 100 10 10 10 --direct "$L/pokes-direct.txt" \
+    --reference "$L/true.taxels" --mesh "$L/mesh.txt" --json "$L/poke.json" > "$L/poke.log" 2>&1 || { tail -n 20 "$L/poke.log"; echo "FAIL poke-sim"; exit 1; }
+  tail -n 1 "$L/poke.log"
+  check "both boards were stopped for 1.5 s while poking" wait "$stalls"
+  check "the recorder stopped by itself" wait "$rec"
+  tail -n 2 "$L/record.log"
+  # The boards stop now, and print the SYNCs they answered.
+  for b in skin ft; do kill -TERM "$(cat "$L/$b.pid")"; done
+  check "the boards stopped" wait_for 10 grep -q 'ft board: sync digest' "$L/ft.log"
+  wait_for 10 grep -q 'skin board: sync digest' "$L/skin.log"
+  played=$(json_num "$L/poke.json" events)
+  late=$(json_num "$L/poke.json" late)
+  unanswered=$(json_num "$L/poke.json" unanswered)
+  events=$(json_num "$L/record.json" events)
+  check "poke-sim waited out both stalls: no answer late, none unanswered while poking ($late, $unanswered)" eq $((late + unanswered)) 0
+  for k in unpaired_after_first skin_lost ft_lost syncs_lost; do
+    v=$(json_num "$L/record.json" $k)
+    check "the recording: $k 0 ($v)" eq "$v" 0
+  done
+  # Every played event is one skin sample, plus the warm-up's and the tail's rest samples.
+  check "an event recorded for each played ($events recorded, $played played)" within "$events" $((played + 5)) 5
+  # The oracle: the SYNCs each board answered against those the recorder filed its samples under.
+  for b in skin ft; do
+    bn=$(field "$b board digest count" ".*$b board: sync digest .*: \([0-9]*\) samples.*" "$L/$b.log")
+    bs=$(field "$b board digest sum" ".*$b board: sync digest .*, sum \([0-9]*\).*" "$L/$b.log")
+    rn=$(json_num "$L/record.json" ${b}_digest_count)
+    rs=$(json_num "$L/record.json" ${b}_digest_sum)
+    check "every $b sample filed under its own SYNC (board: $bn samples, sum $bs; recorder: $rn, $rs)" same "$bn $bs" "$rn $rs"
+    check "the $b digest covers samples ($bn)" lt 0 "$bn"
+  done
+  keep_run
+fi
 C=$B/estimation/apps/skinwbc-calibrate
-"$C" "$L/pokes-hil.txt" --mesh "$L/mesh.txt" -o "$L/taxels-hil.txt" --reference "$L/true.taxels" --json "$L/hil.json" | tee "$L/hil.txt"
+"$C" "$L/pokes-hil.txt" --mesh "$L/mesh.txt" -o "$L/taxels-hil.txt" --reference "$L/true.taxels" --json "$L/hil.json" > "$L/hil.txt"
 "$C" "$L/pokes-direct.txt" --mesh "$L/mesh.txt" -o "$L/taxels-direct.txt" --reference "$L/true.taxels" --json "$L/direct.json" > "$L/direct.txt"
-hu=$(json_num "$L/hil.json" mean_error_mm_unconstrained) hm=$(json_num "$L/hil.json" mean_error_mm_mesh)
-du=$(json_num "$L/direct.json" mean_error_mm_unconstrained) dm=$(json_num "$L/direct.json" mean_error_mm_mesh)
-hd=$(grep -o '"dataset": [0-9]*' "$L/hil.json" | wc -l)
+{ printf '{"%s": {' "$run"; grep -o '"mean_error_mm_[a-z]*": [-0-9.eE+]*' "$L/hil.json" | head -n 2 | paste -sd, | tr -d '\n'; printf '}}\n'; } > "$L/hil-metrics.json"
+score_file "$L/hil-metrics.json"
+hu=$(json_num "$L/hil-metrics.json" mean_error_mm_unconstrained)
+hm=$(json_num "$L/hil-metrics.json" mean_error_mm_mesh)
+du=$(json_num "$L/direct.json" mean_error_mm_unconstrained)
+dm=$(json_num "$L/direct.json" mean_error_mm_mesh)
+hd=$(grep -c '"dataset": [0-9]*' "$L/hil.json") || hd=0
 echo "calibrate-skin, all datasets, mean taxel error (mm)   unconstrained   mesh"
 printf '%-52s %13.2f %6.2f\n' "hil (boards, CAN, skinwbc-skin-record)" "$hu" "$hm" "direct (the same pokes, direct mode's model)" "$du" "$dm" "thesis (Fig. 2.9)" "$tu" "$tm"
-check "the recording holds the 7 poses ($hd datasets)" "[ '$hd' -eq 7 ]"
-check "hil within the file's bounds, 2x the thesis's (unconstrained $hu <= $mu mm, mesh $hm <= $mm mm)" "awk -v u='$hu' -v m='$hm' -v a='$mu' -v b='$mm' 'BEGIN { exit !(u <= a && m <= b) }'"
-# Agreement with direct mode on the same pokes: the boards' 8 bits, their compensation and the
-# skin model's noise differ from direct mode's model (docs/scenarios.md).
-check "hil agrees with direct mode (within $tol mm: $hu vs $du, $hm vs $dm)" "awk -v a='$hu' -v b='$du' -v c='$hm' -v d='$dm' -v t='$tol' 'BEGIN { x = a - b; y = c - d; exit !(x <= t && x >= -t && y <= t && y >= -t) }'"
-if [ -n "${SKINWBC_RESULTS:-}" ]; then
+check "the recording holds the 7 poses ($hd datasets)" eq "$hd" 7
+check_hil "$run" "$L/hil-metrics.json"
+if [ -n "${SKINWBC_RESULTS:-}" ] && [ "$fail" -eq 0 ] && ! rescoring; then
   mkdir -p "$SKINWBC_RESULTS"
-  printf '{"hil": {"mean_error_mm_unconstrained": %s, "mean_error_mm_mesh": %s}, "direct": {"mean_error_mm_unconstrained": %s, "mean_error_mm_mesh": %s}, "thesis": {"mean_error_mm_unconstrained": %s, "mean_error_mm_mesh": %s}, "pokes_per_minute": %s, "events": %s}\n' \
-    "$hu" "$hm" "$du" "$dm" "$tu" "$tm" "$ppm" "${events:-0}" > "$SKINWBC_RESULTS/calibrate-skin-hil.json" && echo "wrote $SKINWBC_RESULTS/calibrate-skin-hil.json"
-  cp "$L/hil.json" "$SKINWBC_RESULTS/calibrate-skin-hil-table.json"
+  printf '{"hil": {"mean_error_mm_unconstrained": %s, "mean_error_mm_mesh": %s}, "direct": {"mean_error_mm_unconstrained": %s, "mean_error_mm_mesh": %s}, "thesis": {"mean_error_mm_unconstrained": %s, "mean_error_mm_mesh": %s}, "pokes_per_minute": %s}\n' \
+    "$hu" "$hm" "$du" "$dm" "$tu" "$tm" "$ppm" > "$L/summary.json"
+  provenance "$L/summary.json" "$SKINWBC_RESULTS/calibrate-skin-hil.json"
+  provenance "$L/hil.json" "$SKINWBC_RESULTS/calibrate-skin-hil-table.json"
+  echo "wrote $SKINWBC_RESULTS/calibrate-skin-hil.json"
 fi
-exit $fail
+finish

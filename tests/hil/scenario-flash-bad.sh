@@ -1,23 +1,25 @@
 #!/usr/bin/env bash
-# HIL flash: bad images are refused and the board keeps running its version.
-set -uo pipefail
+# HIL flash: bad images are refused, each with its exit status and reason, and the board keeps
+# running its version.
 source "$(dirname "$0")/flash-common.sh"
 script_image 1.0.0 2000 "$L/good.bin"
-$flash "$L/good.bin" --board 4 -q >/dev/null
-check "the board runs 1.0.0" "wait_version 4 1.0.0"
+$flash "$L/good.bin" --board 4 -q > /dev/null
+check "the board runs 1.0.0" wait_version 4 1.0.0
 script_image 2.0.0 2000 "$L/new.bin"
-cp "$L/new.bin" "$L/flip.bin"; printf '\x55' | dd of="$L/flip.bin" bs=1 seek=500 conv=notrunc 2>/dev/null
-$flash "$L/flip.bin" --board 4 -q 2>"$L/err"; rc=$?
-check "a bit flip is refused (exit 3)" "[ $rc -eq 3 ] && grep -q 'payload CRC mismatch' $L/err"
+cp "$L/new.bin" "$L/flip.bin"
+printf '\x55' | dd of="$L/flip.bin" bs=1 seek=500 conv=notrunc 2> /dev/null
+refused() {  # refused IMAGE EXIT REGEX: flashing IMAGE exits EXIT with REGEX in its output
+  local rc=0
+  $flash "$1" --board 4 -q > "$L/out" 2>&1 || rc=$?
+  [ "$rc" -eq "$2" ] && grep -Eq "$3" "$L/out" || { echo "exit $rc: $(tail -n 2 "$L/out")"; return 1; }
+}
+check "a bit flip is refused (exit 3)" refused "$L/flip.bin" 3 'payload CRC mismatch'
 head -c 1000 "$L/new.bin" > "$L/short.bin"
-$flash "$L/short.bin" --board 4 -q 2>"$L/err"; rc=$?
-check "a truncated image is refused (exit 3)" "[ $rc -eq 3 ] && grep -q truncated $L/err"
-$image --type ft --version 2.0.0 --posix "$L/s-2.0.0.sh" -o "$L/ft.bin" >/dev/null
-$flash "$L/ft.bin" --board 4 -q 2>"$L/err"; rc=$?
-check "an image for another board type is refused (exit 5)" "[ $rc -eq 5 ] && grep -q 'is a skin board, the image is for ft' $L/err"
+check "a truncated image is refused (exit 3)" refused "$L/short.bin" 3 truncated
+$image --type ft --version 2.0.0 --posix "$L/s-2.0.0.sh" -o "$L/ft.bin" > /dev/null
+check "an image for another board type is refused (exit 5)" refused "$L/ft.bin" 5 'is a skin board, the image is for ft'
 head -c $((9 << 20)) /dev/zero > "$L/huge"
-$image --type skin --version 2.0.0 --posix "$L/huge" -o "$L/huge.bin" >/dev/null
-$flash "$L/huge.bin" --board 4 -q >"$L/out" 2>&1; rc=$?
-check "an oversize image is refused by the board (exit 6)" "[ $rc -eq 6 ] && grep -q 'too large' $L/out"
-check "the board still runs 1.0.0" "wait_version 4 1.0.0"
+$image --type skin --version 2.0.0 --posix "$L/huge" -o "$L/huge.bin" > /dev/null
+check "an oversize image is refused by the board (exit 6)" refused "$L/huge.bin" 6 'too large'
+check "the board still runs 1.0.0" wait_version 4 1.0.0
 finish

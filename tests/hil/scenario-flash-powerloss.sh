@@ -1,27 +1,47 @@
 #!/usr/bin/env bash
-# HIL flash: the board process is killed at 20 random points while it is being flashed. After each
-# restart it boots a valid image (no brick), and a re-flash succeeds.
-set -uo pipefail
+# HIL flash: power cuts at chosen byte offsets of a transfer, spread over its erase, program,
+# verify and commit (SKINWBC_POWER_CUT in skinwbc-posix-boot: the board dies inside that operation,
+# leaving a part-erased slot, a torn page or a torn metadata record). Each cut must land inside the
+# transfer (the board says where), and after it the board boots the old image (no brick: the new
+# one is never committed whole), and a clean flash then succeeds. The offsets are drawn from a
+# seeded generator (SKINWBC_POWER_CUT_SEED, printed) between 0 and the image's size.
 source "$(dirname "$0")/flash-common.sh"
+seed=${SKINWBC_POWER_CUT_SEED:-20261217}
+need_int "the power cuts' seed" "$seed"
+echo "power cuts: seed $seed (SKINWBC_POWER_CUT_SEED)"
+RANDOM=$seed
 script_image 1.0.0 12000 "$L/a.bin"
 script_image 2.0.0 12000 "$L/b.bin"
-$flash "$L/a.bin" --board 4 -q >/dev/null
-check "starts on 1.0.0" "wait_version 4 1.0.0"
-bricks=0 reflash_fail=0
-for i in $(seq 20); do
-  pid=$(cat "$L/boot4.pid")
-  $flash "$L/b.bin" --board 4 -q --timeout-ms 1500 >/dev/null 2>&1 &
-  fl=$!
-  sleep "0.$((RANDOM % 15))"
-  kill -9 "$pid" 2>/dev/null  # power cut
-  wait $fl 2>/dev/null
-  $(boot_cmd 4) >>"$L/boot4.log" 2>&1 &   # power back
+size=$(stat -c %s "$L/b.bin")
+$flash "$L/a.bin" --board 4 -q > /dev/null
+check "starts on 1.0.0" wait_version 4 1.0.0
+cuts=()
+for _ in 1 2 3 4 5; do cuts+=("erase:$((RANDOM * size / 32768))"); done
+for _ in 1 2 3 4 5 6 7; do cuts+=("program:$((RANDOM * size / 32768))"); done
+for _ in 1 2 3 4; do cuts+=("verify:$((RANDOM * size / 32768))"); done
+for n in 0 4 8 12 15; do cuts+=("commit:$n"); done  # of the 16-byte metadata record
+restart() {  # restart [CUT]: the board's power back, armed with CUT if given
+  SKINWBC_POWER_CUT=${1:-} $(boot_cmd 4) >> "$L/boot4.log" 2>&1 &
   echo $! > "$L/boot4.pid"
-  v=""
-  for _ in $(seq 25); do v=$(version_of 4); [ -n "$v" ] && break; sleep 0.2; done
-  if [ "$v" != 1.0.0 ] && [ "$v" != 2.0.0 ]; then bricks=$((bricks + 1)); echo "cut $i: board runs '$v'"; fi
-  $flash "$L/a.bin" --board 4 -q >/dev/null 2>&1 || reflash_fail=$((reflash_fail + 1))
+}
+inside=0 old=0
+for cut in "${cuts[@]}"; do
+  kill -9 "$(cat "$L/boot4.pid")"
+  restart "$cut"
+  wait_version 4 1.0.0 || echo "cut $cut: the armed board did not come up on 1.0.0"
+  lines=$(wc -l < "$L/boot4.log")
+  if $flash "$L/b.bin" --board 4 -q --timeout-ms 1500 > /dev/null 2>&1; then echo "cut $cut: the flash completed"; fi
+  # The cut, as the board said it, and not the end of the run: inside this transfer.
+  said=$(tail -n +"$((lines + 1))" "$L/boot4.log" | grep 'power cut:' | head -n 1) || said=
+  echo "cut ${cut}: ${said:-no cut}"
+  [[ $said == *"power cut: ${cut%%:*} at byte ${cut#*:} "* ]] && inside=$((inside + 1))
+  wait_for 5 not kill -0 "$(cat "$L/boot4.pid")" 2> /dev/null
+  restart  # power back, unarmed
+  wait_version 4 1.0.0 && old=$((old + 1)) || echo "cut $cut: the board runs '$(version_of 4)' after it"
 done
-check "20 power cuts, 0 bricks" "[ $bricks -eq 0 ]"
-check "a re-flash succeeded after every cut" "[ $reflash_fail -eq 0 ] && wait_version 4 1.0.0"
+n=${#cuts[@]}
+check "$n cuts, each inside its transfer ($inside)" eq "$inside" "$n"
+check "after each, the board boots the old image ($old of $n)" eq "$old" "$n"
+check "a clean flash after them succeeds" $flash "$L/b.bin" --board 4 -q
+check "and runs the new image" wait_version 4 2.0.0
 finish

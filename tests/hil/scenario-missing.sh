@@ -1,20 +1,22 @@
 #!/usr/bin/env bash
-# HIL: a killed board is reported missing within 1 s.
-set -uo pipefail
+# HIL: a killed board is reported missing within 1 s, and the others are not.
+source "$(dirname "$0")/lib.sh"
 : "${SKINWBC_BIN:?}" "${SKINWBC_BENCH_LOGS:?}"
+L=$SKINWBC_BENCH_LOGS
 boards=$SKINWBC_BIN/host/apps/boards/skinwbc-boards
-$boards watch --expect 2,5 --seconds 3 > "$SKINWBC_BENCH_LOGS/watch.out" &
+$boards watch --expect 2,5 --seconds 4 > "$L/watch.out" &
 watch=$!
-sleep 1
+# Once the watch has seen both boards (its first report), not after a guessed sleep.
+check "the watch sees both boards" wait_for 10 grep -q 'watching' "$L/watch.out"
 t_kill=$(date +%s.%N)
-kill -9 "$(cat "$SKINWBC_BENCH_LOGS/ft.pid")"
-wait $watch
-cat "$SKINWBC_BENCH_LOGS/watch.out"
-line=$(grep 'board 5 MISSING' "$SKINWBC_BENCH_LOGS/watch.out" | head -n 1)
-[ -n "$line" ] || { echo "FAIL: board 5 never reported missing"; exit 1; }
-grep -q 'board 2 MISSING' "$SKINWBC_BENCH_LOGS/watch.out" && { echo "FAIL: board 2 reported missing"; exit 1; }
-t_seen=$(awk '{print $NF}' <<<"$line")  # wall-clock time of the report
+kill -9 "$(cat "$L/ft.pid")"
+wait $watch || echo "the watch exited $? (3: a board went missing)"
+cat "$L/watch.out"
+line=$(grep 'board 5 MISSING' "$L/watch.out" | head -n 1) || line=
+check "board 5 reported missing" test -n "$line"
+check "board 2 never reported missing" not grep -q 'board 2 MISSING' "$L/watch.out"
+t_seen=$(awk '{print $NF}' <<< "$line")  # wall-clock time of the report
+need_num "the report's time" "$t_seen"
 delay=$(awk -v s="$t_seen" -v k="$t_kill" 'BEGIN { printf "%.3f", s - k }')
-echo "reported missing $delay s after the kill"
-awk -v d="$delay" 'BEGIN { exit !(d > 0 && d < 1.0) }' || { echo "FAIL: not within 1 s"; exit 1; }
-echo "1 passed, 0 failed"
+check "reported missing $delay s after the kill (within 1 s)" within "$delay" 0.5 0.5
+finish

@@ -1,22 +1,31 @@
 #!/usr/bin/env bash
-# HIL: two benches at once, each with its own UML guest, vcan and boards.
-set -uo pipefail
+# HIL: two benches at once, each with its own UML guest, vcan and boards; neither sees the other's
+# board, and neither leaves its guest behind (this script's own guests only: another test's may run).
+source "$(dirname "$0")/lib.sh"
 : "${SKINWBC_BIN:?}"
 here=$(cd "$(dirname "$0")" && pwd)
 B=$SKINWBC_BIN
-run() {
-  "$here/skinwbc-bench" --timeout 90 --start "skin=$B/boards/posix/skinwbc-skin-board --address $1 --serial $1" \
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+run() {  # run ADDRESS: a bench with one skin board at ADDRESS, its guest's dir under $tmp
+  TMPDIR=$tmp/$1 "$here/skinwbc-bench" --timeout 90 --start "skin=$B/boards/posix/skinwbc-skin-board --address $1 --serial $1" \
     -- "$B/host/apps/boards/skinwbc-boards" discover --expect "$1"
 }
-run 3 > /tmp/bench-a.$$ 2>&1 & a=$!
-run 4 > /tmp/bench-b.$$ 2>&1 & b=$!
-wait $a; ra=$?; wait $b; rb=$?
-cat /tmp/bench-a.$$ /tmp/bench-b.$$
-ok=0
-[ $ra -eq 0 ] && grep -Eq '^3 +skin' /tmp/bench-a.$$ && ! grep -Eq '^4 +skin' /tmp/bench-a.$$ || ok=1
-[ $rb -eq 0 ] && grep -Eq '^4 +skin' /tmp/bench-b.$$ && ! grep -Eq '^3 +skin' /tmp/bench-b.$$ || ok=1
-rm -f /tmp/bench-a.$$ /tmp/bench-b.$$
-left=$(pgrep -f 'linux.uml.*skinwbc-uml' | wc -l)
-[ "$left" -eq 0 ] || { echo "FAIL: $left UML processes left behind"; ok=1; }
-[ $ok -eq 0 ] && echo "1 passed, 0 failed" || echo "0 passed, 1 failed"
-exit $ok
+mkdir -p "$tmp/3" "$tmp/4"
+run 3 > "$tmp/a.out" 2>&1 &
+a=$!
+run 4 > "$tmp/b.out" 2>&1 &
+b=$!
+ra=0 rb=0
+wait $a || ra=$?
+wait $b || rb=$?
+cat "$tmp/a.out" "$tmp/b.out"
+check "bench A passed ($ra)" eq "$ra" 0
+check "bench B passed ($rb)" eq "$rb" 0
+check "bench A found its board 3" grep -Eq '^3 +skin' "$tmp/a.out"
+check "and not B's" not grep -Eq '^4 +skin' "$tmp/a.out"
+check "bench B found its board 4" grep -Eq '^4 +skin' "$tmp/b.out"
+check "and not A's" not grep -Eq '^3 +skin' "$tmp/b.out"
+ours() { pgrep -f "linux.uml.*$tmp" | wc -l; }
+check "no UML process of these benches left behind ($(ours))" eq "$(ours)" 0
+finish

@@ -47,7 +47,13 @@ class FtApp {
   BoardCommon& common() { return common_; }
   std::uint8_t address() const { return cfg_.address; }
 
-  bool sample_due(std::uint32_t now_us) { return cfg_.mode != proto::TxMode::off && schedule_.due_at(now_us, cfg_.period_us); }
+  // True when a sample is due at now_us; in lock step (`sync_time`) a period whose SYNC was lost is skipped.
+  bool sample_due(std::uint32_t now_us, bool sync_time = false) {
+    return cfg_.mode != proto::TxMode::off && schedule_.due_at(now_us, cfg_.period_us, sync_time);
+  }
+
+  // Lock step: the next sample answers SYNC `cycle`, and its seq says so.
+  void answer_sync(std::uint32_t cycle) { seq_ = static_cast<std::uint8_t>(cycle); }
 
   // One sample of the 6 channels.
   void process(const Raw& raw, Out& out) {

@@ -80,23 +80,29 @@ class SkinApp {
   std::uint32_t period_us() const {
     return cfg_.mode == proto::TxMode::average_or_raw ? cfg_.average_period_100us * 100u : cfg_.taxel_period_ms * 1000u;
   }
-  // True when a sample is due at now_us (then read the front-end and call process()).
-  bool sample_due(std::uint32_t now_us) {
-    return baseline_ready() && cfg_.mode != proto::TxMode::off && schedule_.due_at(now_us, period_us());
+  // True when a sample is due at now_us (then read the front-end and call process()); in lock step
+  // (`sync_time`) a period whose SYNC was lost is skipped.
+  bool sample_due(std::uint32_t now_us, bool sync_time = false) {
+    return baseline_ready() && cfg_.mode != proto::TxMode::off && schedule_.due_at(now_us, period_us(), sync_time);
   }
 
-  // One sample of every enabled triangle: compensation, then the frames of the current mode.
+  // Lock step: the next sample answers SYNC `cycle`, and its seq says so.
+  void answer_sync(std::uint32_t cycle) { seq_ = static_cast<std::uint8_t>(cycle & 63u); }
+
+  // One sample of every enabled triangle: compensation, then the frames of the current mode; the
+  // last triangle's frame says the sample is complete.
   void process(const Readings& r, Out& out) {
     for (std::size_t t = 0; t < proto::kTrianglesPerBoard; ++t) {
       if (!(cfg_.enable_mask & (1u << t))) continue;
       proto::SkinTriangleSample s;
       s.triangle = static_cast<std::uint8_t>(t);
       s.seq = seq_;
+      s.last = (cfg_.enable_mask >> (t + 1)) == 0;
       compensate(t, r[t], s);
       if (cfg_.mode == proto::TxMode::average_or_raw) {
         std::uint32_t sum = 0;
         for (auto v : s.taxel) sum += v;
-        out.emit(proto::SkinTriangleAverage{s.triangle, s.seq, static_cast<std::uint8_t>(sum / 12u), s.out_of_range != 0, s.errors},
+        out.emit(proto::SkinTriangleAverage{s.triangle, s.seq, static_cast<std::uint8_t>(sum / 12u), s.out_of_range != 0, s.errors, s.last},
                  cfg_.address);
       } else {
         const auto p = proto::split(s);

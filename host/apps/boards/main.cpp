@@ -206,11 +206,14 @@ int main(int argc, char** argv) {
       for (int b : boards) last[b] = t0, missing[b] = false;
       proto::CanFrame rx;
       int rc = kOk;
+      std::set<int> heard;
       while (!g_stop && (seconds <= 0 || Clock::now() - t0 < std::chrono::duration<double>(seconds))) {
         if (bus.wait(20000))
           while (bus.receive(rx))
             if (const auto h = proto::decode<proto::Heartbeat>(rx); h && boards.count(h->src)) {
               last[h->src] = Clock::now();
+              if (heard.insert(h->src).second && heard.size() == boards.size())
+                std::printf("%8.3f watching: every board heard (%zu)\n", std::chrono::duration<double>(Clock::now() - t0).count(), heard.size());
               if (missing[h->src]) {
                 missing[h->src] = false;
                 std::printf("%8.3f board %d back\n", std::chrono::duration<double>(Clock::now() - t0).count(), h->src);

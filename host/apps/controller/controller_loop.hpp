@@ -170,6 +170,8 @@ class ControlLoop {
   std::uint32_t stale_mask() const { return sup_.stale_mask(); }
   std::uint64_t limited() const { return limited_; }
   std::uint64_t non_finite() const { return non_finite_; }
+  // FloatingTsid's QP steps that fell back to the equality law (infeasible, too large); none without it.
+  control::FloatingTsid::QpFallbacks qp_fallbacks() const { return ctl_.floating ? ctl_.floating->qp_fallbacks() : control::FloatingTsid::QpFallbacks{}; }
   const model::VectorX& tau() const { return tau_; }
   const Estimator& estimator() const { return *est_; }
 
@@ -223,6 +225,7 @@ class ControlLoop {
   // The last cycle's state, for the DDS side (no allocation).
   void fill(Snapshot& s) const {
     s.state = state_, s.stale_mask = sup_.stale_mask(), s.seq = seq_, s.limited = limited_, s.non_finite = non_finite_;
+    s.qp_fallbacks = qp_fallbacks();
     s.joints = nj_;
     for (int i = 0; i < nj_; ++i) {
       const auto k = static_cast<std::size_t>(i);
@@ -234,6 +237,7 @@ class ControlLoop {
       const auto& f = hub_.ft()[i];
       for (int j = 0; j < 6; ++j) s.ft[i].wrench[static_cast<std::size_t>(j)] = f.wrench[j];
       s.ft[i].samples = f.samples, s.ft[i].lost = f.lost, s.ft[i].saturated = f.saturated, s.ft[i].t_ns = f.t_ns;
+      s.ft[i].sync_cycle = f.sync.started() ? f.cycle : 0;
     }
     s.skin_count = 0;
     for (std::size_t p = 0; p < cfg_.skin.size(); ++p) {
@@ -242,6 +246,7 @@ class ControlLoop {
       for (std::size_t b = 0; b < sc.addresses.size(); ++b) {
         auto& o = s.skin[static_cast<std::size_t>(s.skin_count++)];
         o.bus = static_cast<std::uint8_t>(bus_index(sc.bus)), o.address = sc.addresses[b], o.t_ns = hs.board_t_ns[b];
+        o.sync_cycle = hs.board_sync[b].started() ? hs.board_sync[b].last() : 0;
         std::memcpy(o.taxels.data(), hs.taxels.data() + b * Snapshot::kTaxelsPerBoard, Snapshot::kTaxelsPerBoard);
       }
     }

@@ -71,6 +71,7 @@ void DdsSide::publish(const Snapshot& s) {
     w.saturated = f.saturated ? 0x3F : 0;
     w.seq = f.samples;
     w.lost = f.lost;
+    w.sync_cycle = f.sync_cycle;
     ft_.write(w);
   }
   for (int b = 0; b < s.skin_count; ++b) {
@@ -84,6 +85,7 @@ void DdsSide::publish(const Snapshot& s) {
       std::memcpy(triangles_[t].taxels, sb.taxels.data() + 12 * t, 12);
     }
     out.triangles = {16, 16, triangles_.data(), false};
+    out.sync_cycle = sb.sync_cycle;
     skin_.write(out);
   }
   {
@@ -119,6 +121,7 @@ void DdsSide::publish(const Snapshot& s) {
     dds::set_string(st.message, message_.c_str());
     st.stale_mask = s.stale_mask;
     st.limited = s.limited;
+    st.qp_fallbacks_infeasible = s.qp_fallbacks.infeasible, st.qp_fallbacks_too_large = s.qp_fallbacks.too_large;
     const auto nt = static_cast<std::uint32_t>(s.task_count);
     for (std::uint32_t k = 0; k < nt; ++k) {
       task_buf_[k] = msg::TaskStatus{};

@@ -34,7 +34,7 @@ struct Status {
   double t_s = 0, wakeup_median_us = 0, read_median_us = 0, compute_median_us = 0;
   rt::LoopState state = rt::LoopState::safe;
   std::uint32_t cycles = 0;
-  std::uint64_t limited = 0, non_finite = 0, sync_timeouts = 0;
+  std::uint64_t limited = 0, non_finite = 0, sync_timeouts = 0, late_samples = 0, missed_samples = 0, qp_fallbacks = 0;
 };
 }  // namespace
 
@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
     ro.priority = cfg.rt.priority, ro.cpu = cfg.rt.cpu, ro.lock_memory = cfg.rt.lock_memory;
     ro.period_ns = static_cast<std::int64_t>(1e9 / cfg.rt.rate_hz);
     for (const auto& w : rt::configure_current_thread(ro)) std::fprintf(stderr, "controller: warning: %s\n", w.c_str());
+    hub.set_sync_digest(proto::SyncDigest::window(std::getenv("SKINWBC_SYNC_DIGEST")));  // the HIL tests' oracle
     const bool follow = cfg.rt.mode == rt::LoopMode::follow;
     const bool lock_step = cfg.rt.mode == rt::LoopMode::sync || follow;
     rt::LoopStats stats;
@@ -129,9 +130,11 @@ int main(int argc, char** argv) {
       while (!done.load(std::memory_order_relaxed)) {
         print_changes();
         if (status.read(st))
-          std::printf("controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us read median %.1f us compute median %.1f us limited=%llu non-finite=%llu sync-timeouts=%llu\n",
+          std::printf("controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us read median %.1f us compute median %.1f us limited=%llu non-finite=%llu sync-timeouts=%llu late-samples=%llu missed-samples=%llu qp-fallbacks=%llu\n",
                       st.t_s, st.state == rt::LoopState::safe ? "SAFE" : "normal", st.cycles, st.wakeup_median_us, st.read_median_us,
-                      st.compute_median_us, static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite), static_cast<unsigned long long>(st.sync_timeouts));
+                      st.compute_median_us, static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite), static_cast<unsigned long long>(st.sync_timeouts),
+                      static_cast<unsigned long long>(st.late_samples), static_cast<unsigned long long>(st.missed_samples),
+                      static_cast<unsigned long long>(st.qp_fallbacks));
         if (dds_side) {
           dds_side->take_references([&](const rt::TaskReference& r) { return references.push(r); });
           if (dds_side->message() != last_message) {
@@ -157,8 +160,9 @@ int main(int argc, char** argv) {
     std::array<proto::CanFrame, 16> out;  // a bus's torque frames
     while (!g_stop && (seconds <= 0 || rt::now_ns() - t0 < static_cast<std::int64_t>(seconds * 1e9))) {
       // Read: in lock step, SYNC then every motor board's complete answer for this very cycle (a
-      // late answer to an earlier SYNC does not count) and every regular sensor's, or
-      // rt.sync_timeout_ms: each cycle then sees the same inputs however UML schedules the boards.
+      // late answer to an earlier SYNC does not count) and every due sensor's (its samples name
+      // their SYNC), or rt.sync_timeout_ms: each cycle then sees the same inputs however UML
+      // schedules the boards.
       std::int64_t woke;
       if (follow) {  // the master's next SYNC (its cycle number), frames before it taken in as they come
         bool synced = false;
@@ -166,7 +170,7 @@ int main(int argc, char** argv) {
           for (std::size_t b = 0; b < buses.size(); ++b) {
             if (!buses[b]->wait(buses.size() == 1 ? 100'000 : 200)) continue;
             while (buses[b]->receive(f))
-              if (const auto s = proto::decode<proto::Sync>(f)) cycle = s->msg.cycle, synced = true;
+              if (const auto s = proto::decode<proto::Sync>(f)) cycle = s->msg.cycle, synced = true, hub.on_sync(cycle);
               else hub.on_frame(static_cast<int>(b), f, sync_time());
           }
         if (!synced) break;
@@ -175,11 +179,12 @@ int main(int argc, char** argv) {
         woke = follow ? rt::now_ns() : clock.pace(stats);
         if (!follow) {
           ++cycle;
+          hub.on_sync(cycle);
           for (auto& b : buses) b->send(*proto::encode(proto::Sync{cycle}, proto::kHostAddress));
         }
         const std::int64_t deadline = woke + sync_timeout_ns;
         for (;;) {
-          if (hub.motors_complete(static_cast<std::uint8_t>(cycle)) && hub.sensors_answered(sync_time(), ro.period_ns)) break;
+          if (hub.motors_complete(static_cast<std::uint8_t>(cycle)) && hub.sensors_answered()) break;
           if (rt::now_ns() > deadline) {
             ++sync_timeouts;
             break;
@@ -229,13 +234,29 @@ int main(int argc, char** argv) {
       }
       if (rt::now_ns() - last_status > 1'000'000'000) {  // once a second
         status.write({(rt::now_ns() - t0) / 1e9, stats.wakeup.quantile_us(0.5), stats.read.quantile_us(0.5), stats.compute.quantile_us(0.5), loop.state(),
-                      cycle ? cycle : static_cast<std::uint32_t>(stats.cycles), loop.limited(), loop.non_finite(), sync_timeouts});
+                      cycle ? cycle : static_cast<std::uint32_t>(stats.cycles), loop.limited(), loop.non_finite(), sync_timeouts, hub.late_samples(),
+                      hub.missed_samples(), loop.qp_fallbacks().total()});
         last_status = rt::now_ns();
       }
     }
     done = true;
     side.join();
-    std::printf("controller: stopped after %u cycles\n", cycle ? cycle : static_cast<std::uint32_t>(stats.cycles));
+    std::printf("controller: stopped after %u cycles; QP fallbacks to the equality law: %llu infeasible, %llu too large\n",
+                cycle ? cycle : static_cast<std::uint32_t>(stats.cycles), static_cast<unsigned long long>(loop.qp_fallbacks().infeasible),
+                static_cast<unsigned long long>(loop.qp_fallbacks().too_large));
+    if (lock_step) {
+      std::printf("controller: lock step: %llu sync timeouts, sensor samples %llu late and %llu missed\n", static_cast<unsigned long long>(sync_timeouts),
+                  static_cast<unsigned long long>(hub.late_samples()), static_cast<unsigned long long>(hub.missed_samples()));
+      auto digest = [](const char* what, const std::string& name, int address, const proto::SyncCycle& c) {
+        if (c.digest.from != c.digest.to)
+          std::printf("controller: sync digest %s %s board %d [%u, %u): %llu samples, sum %llu (%llu late)\n", what, name.c_str(), address, c.digest.from,
+                      c.digest.to, static_cast<unsigned long long>(c.digest.count), static_cast<unsigned long long>(c.digest.sum),
+                      static_cast<unsigned long long>(c.late()));
+      };
+      for (std::size_t i = 0; i < cfg.ft_sensors.size(); ++i) digest("ft", cfg.ft_sensors[i].name, cfg.ft_sensors[i].address, hub.ft()[i].sync);
+      for (std::size_t p = 0; p < cfg.skin.size(); ++p)
+        for (std::size_t b = 0; b < cfg.skin[p].addresses.size(); ++b) digest("skin", cfg.skin[p].name, cfg.skin[p].addresses[b], hub.skin()[p].board_sync[b]);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-controller: %s\n", e.what());
     return 1;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 
+#include "skinwbc/control/floating_tsid.hpp"
 #include "skinwbc/rt/safety.hpp"
 
 namespace skinwbc::app {
@@ -13,6 +14,7 @@ struct Snapshot {
                        kTasks = 16;
   std::int64_t t_ns = 0;  // CLOCK_MONOTONIC
   std::uint64_t cycles = 0, overruns = 0, missed = 0, limited = 0, non_finite = 0;
+  control::FloatingTsid::QpFallbacks qp_fallbacks;  // the equality law in place of the QP, by reason
   rt::LoopState state = rt::LoopState::safe;
   std::uint32_t stale_mask = 0, seq = 0;
   std::array<double, 4> wakeup_us{}, read_us{}, compute_us{};  // min, median, p99, max
@@ -25,6 +27,7 @@ struct Snapshot {
     std::uint32_t samples = 0, lost = 0;
     bool saturated = false;
     std::int64_t t_ns = 0;
+    std::uint32_t sync_cycle = 0;  // lock step: the SYNC the sample answers
   };
   int ft_count = 0;
   std::array<Ft, kFt> ft{};
@@ -32,6 +35,7 @@ struct Snapshot {
   struct SkinBoard {
     std::uint8_t bus = 0, address = 0;
     std::int64_t t_ns = 0;
+    std::uint32_t sync_cycle = 0;  // lock step: the SYNC its last sample answers
     std::array<std::uint8_t, kTaxelsPerBoard> taxels{};
   };
   int skin_count = 0;

@@ -148,9 +148,9 @@ int main(int argc, char** argv) {
         ft_line[w.sensor] = std::string(w.sensor) + ": f " + vec3(w.wrench.force) + " N  m " + vec3(w.wrench.torque) + " N m  seq " +
                             std::to_string(w.seq) + " lost " + std::to_string(w.lost) + (w.saturated ? "  SATURATED" : "");
         if (rec.on())
-          std::fprintf(rec.file("ft", "t,sensor,board,fx,fy,fz,mx,my,mz,seq,lost,saturated"), "%.6f,%s,%u,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%u,%u,%u\n",
+          std::fprintf(rec.file("ft", "t,sensor,board,fx,fy,fz,mx,my,mz,seq,lost,saturated,sync_cycle"), "%.6f,%s,%u,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%u,%u,%u,%u\n",
                        stamp_s(w.header), w.sensor, w.board, w.wrench.force.x, w.wrench.force.y, w.wrench.force.z, w.wrench.torque.x,
-                       w.wrench.torque.y, w.wrench.torque.z, w.seq, w.lost, w.saturated);
+                       w.wrench.torque.y, w.wrench.torque.z, w.seq, w.lost, w.saturated, w.sync_cycle);
       }, 64);
       skin.take_each([&](const msg::SkinSample& s) {
         ++n["skin"].total;

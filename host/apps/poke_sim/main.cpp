@@ -4,9 +4,8 @@
 // posix boards' sensor channel (raw capacitance counts through sim::SkinModel, raw strain counts of
 // the true sensor wrench through sim::FtModel) and the arm's joint positions sent as the motor
 // boards'. The lock step's clock: SYNC k, the physics and joints of cycle k (the boards read them on
-// SYNC k + 1), then every regular board's answer to SYNC k (rt::SensorHub): while the boards
-// start, at most --timeout-ms; then the F/T board's strictly (a late one, labelled with SYNC k + 1,
-// would leave a skin sample without its F/T sample), at most --stall-s.
+// SYNC k + 1), then the answer to SYNC k of every board due to answer it (rt::SensorHub: samples
+// name their SYNC), at most --stall-s.
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
@@ -28,10 +27,10 @@ volatile std::sig_atomic_t g_stop = 0;
 int main(int argc, char** argv) {
   CLI::App app{"The skin calibration rig on the bench: pokes the forearm in the 7 poses of Table 2.1 through the posix boards, as the SYNC master."};
   std::string can = "vcan0", sensors = simshm::kDefaultName, urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
-  std::string direct_out, reference, mesh_out;
+  std::string direct_out, reference, mesh_out, json;
   std::vector<int> motors = {6, 7, 8, 9, 10, 11, 12, 13};
   int skin_addr = 2, ft_addr = 5, hold = 20;
-  double timeout_ms = 400, stall_s = 10, warmup_s = 30, ft_noise = 0.3, rate_hz = 250;
+  double stall_s = 10, warmup_s = 30, ft_noise = 0.3, rate_hz = 250;
   std::vector<double> full_scale = {100, 100, 100, 10, 10, 10};
   estimation::PokeSimulatorOptions po;
   po.pokes_per_minute = 6, po.rest_samples = 10;
@@ -50,14 +49,13 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--ft-full-scale", full_scale, "the F/T board's Q15 full scale: Fx Fy Fz (N) Tx Ty Tz (N m); the recorder's --full-scale")
       ->expected(6)->capture_default_str();
-  app.add_option("--timeout-ms", timeout_ms, "while the boards start: wait for their answers to a SYNC at most this long; then: an answer later is counted late")
-      ->capture_default_str()->check(CLI::Range(1.0, 10000.0));
-  app.add_option("--stall-s", stall_s, "once both boards answer: wait for the F/T board's answer to every SYNC at most this long (a UML stall); 3 such in a row end the run")
+  app.add_option("--stall-s", stall_s, "wait for the answer of every board due to answer a SYNC at most this long (a UML stall); 3 such in a row end the run")
       ->capture_default_str()->check(CLI::Range(0.01, 600.0));
   app.add_option("--warmup-s", warmup_s, "wait for the boards' first answers at most this long")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--direct", direct_out, "also write the same pokes through direct mode's sensor model (a poke dataset)");
   app.add_option("--reference", reference, "also write the true taxel positions (taxel file)");
   app.add_option("--mesh", mesh_out, "also write the patch's surface mesh");
+  app.add_option("--json", json, "also write the run's counts (events, cycles, late, missed and unanswered while poking) as JSON");
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });
@@ -101,9 +99,8 @@ int main(int argc, char** argv) {
 
     constexpr std::int64_t P = 1'000'000;  // a cycle's stamp
     std::uint32_t k = 0;
-    std::uint64_t late = 0, skin_missed = 0, ft_missed = 0;
+    std::uint64_t stalled = 0;
     int stalls_in_a_row = 0;
-    bool strict = false;  // once both boards answer: the F/T board's answer before the next SYNC (a late one would pair with the wrong cycle)
     simshm::Reading r;
     std::vector<std::uint16_t> raw;
     std::vector<std::pair<sim::Vector3, double>> contacts;
@@ -124,6 +121,7 @@ int main(int argc, char** argv) {
     auto cycle = [&](const estimation::PokeTruth& t) {
       if (rate_hz > 0) clock.pace(ls);
       ++k;
+      hub.on_sync(k);
       bus.send(*proto::encode(proto::Sync{k}, proto::kHostAddress));
       write_physics(t);
       std::array<proto::CanFrame, 16> out;
@@ -143,35 +141,24 @@ int main(int argc, char** argv) {
         out[static_cast<std::size_t>(no++)] = *proto::encode(p, static_cast<std::uint8_t>(motors[b]));
       }
       bus.send_batch(out.data(), no);
-      // The F/T board answers every SYNC: once it does, its answer is waited for (at most --stall-s);
-      // the skin board's next answer is a guess from its spacing (SensorHub), so at most --timeout-ms.
-      const std::int64_t sent = rt::now_ns(), late_at = sent + static_cast<std::int64_t>(timeout_ms * 1e6);
-      const std::int64_t stall_at = sent + static_cast<std::int64_t>(stall_s * 1e9);
-      const auto ft_answered = [&] { return hub.ft()[0].t_ns == k * P; };
+      // Every board due to answer SYNC k (its samples name their SYNC: rt::SensorHub), or --stall-s.
+      const std::int64_t stall_at = rt::now_ns() + static_cast<std::int64_t>(stall_s * 1e9);
       bool answered = true;
-      while (!g_stop) {
-        const bool sensors = hub.sensors_answered(k * P, P);
-        if (sensors && (!strict || ft_answered())) break;
+      while (!g_stop && !hub.sensors_answered()) {
         const std::int64_t now = rt::now_ns();
-        if (now > late_at && (!strict || ft_answered())) {
-          skin_missed += strict;  // the skin's answer, expected, did not come
-          break;
-        }
         if (now > stall_at) {
-          ++ft_missed, answered = false;
+          ++stalled, answered = false;
           break;
         }
-        const std::int64_t until = now > late_at ? stall_at : late_at;
-        if (bus.wait(static_cast<int>(std::min<std::int64_t>((until - now) / 1000 + 1, 100'000))))
+        if (bus.wait(static_cast<int>(std::min<std::int64_t>((stall_at - now) / 1000 + 1, 100'000))))
           while (bus.receive(f)) hub.on_frame(0, f, k * P);
       }
       while (bus.receive(f)) hub.on_frame(0, f, k * P);
-      if (strict && rt::now_ns() > late_at) ++late;
       stalls_in_a_row = answered ? 0 : stalls_in_a_row + 1;
-      if (strict && stalls_in_a_row >= 3) {
+      if (stalls_in_a_row >= 3) {
         char why[160];
-        std::snprintf(why, sizeof why, "SYNC %u: no answer from the F/T board %d to %d SYNCs in a row, %.1f s each (has it stopped?)", k, ft_addr,
-                      stalls_in_a_row, stall_s);
+        std::snprintf(why, sizeof why, "SYNC %u: no answer from the %s to %d SYNCs in a row, %.1f s each (has it stopped?)", k,
+                      hub.ft()[0].sync.due(k) ? "F/T board" : "skin board", stalls_in_a_row, stall_s);
         throw std::runtime_error(why);
       }
     };
@@ -194,21 +181,28 @@ int main(int argc, char** argv) {
       }
     }
     std::fprintf(stderr, "poke-sim: both boards answer (after %u cycles); poking\n", k);
-    strict = true;
+    const std::uint64_t late0 = hub.late_samples(), missed0 = hub.missed_samples(), stalled0 = stalled;  // the warm-up's: before the boards' periods are known
     std::int64_t last_status = rt::now_ns();
     for (std::size_t i = 0; i < truth.size() && !g_stop; ++i) {
       for (int c = 0; c < hold && !g_stop; ++c) cycle(truth[i]);
       if (rt::now_ns() - last_status > 2'000'000'000) {
-        std::fprintf(stderr, "poke-sim: event %zu/%zu (pose %d/%d), cycle %u, %llu SYNCs answered late\n", i + 1, truth.size(),
-                     truth[i].dataset + 1, direct.datasets(), k, static_cast<unsigned long long>(late));
+        std::fprintf(stderr, "poke-sim: event %zu/%zu (pose %d/%d), cycle %u, %llu samples late\n", i + 1, truth.size(),
+                     truth[i].dataset + 1, direct.datasets(), k, static_cast<unsigned long long>(hub.late_samples() - late0));
         last_status = rt::now_ns();
       }
     }
     for (int c = 0; c < 2 * hold && !g_stop; ++c) cycle(truth.back().pokes.empty() ? truth.back() : rest);  // the last sample out
-    std::printf("poke-sim: played %zu events in %u cycles (%.1f s of wall time), %llu SYNCs answered late (after %.0f ms), %llu F/T answers "
-                "missing (%.0f s), %llu skin answers expected and missing\n", truth.size(), k, (rt::now_ns() - t0) / 1e9,
-                static_cast<unsigned long long>(late), timeout_ms, static_cast<unsigned long long>(ft_missed), stall_s,
-                static_cast<unsigned long long>(skin_missed));
+    std::printf("poke-sim: played %zu events in %u cycles (%.1f s of wall time); while poking: samples late %llu, missed %llu; SYNCs not answered within %.1f s: %llu\n",
+                truth.size(), k, (rt::now_ns() - t0) / 1e9, static_cast<unsigned long long>(hub.late_samples() - late0),
+                static_cast<unsigned long long>(hub.missed_samples() - missed0), stall_s, static_cast<unsigned long long>(stalled - stalled0));
+    if (!json.empty()) {
+      std::FILE* j = std::fopen(json.c_str(), "w");
+      if (!j) throw std::runtime_error("cannot write " + json);
+      std::fprintf(j, "{\"events\": %zu, \"cycles\": %u, \"late\": %llu, \"missed\": %llu, \"unanswered\": %llu}\n", truth.size(), k,
+                   static_cast<unsigned long long>(hub.late_samples() - late0), static_cast<unsigned long long>(hub.missed_samples() - missed0),
+                   static_cast<unsigned long long>(stalled - stalled0));
+      std::fclose(j);
+    }
     return g_stop ? 1 : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-poke-sim: %s\n", e.what());

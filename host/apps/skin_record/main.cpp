@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 
 #include "poke_recorder.hpp"
 #include "skinwbc/io/can_bus.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"};
   int skin = 2, ft = 5, taxels = 84;
   double idle_s = 0;
+  std::string json;
   estimation::PokeDataset header;
   app::PokeRecorderOptions o;
   std::vector<double> full_scale(o.full_scale.begin(), o.full_scale.end());
@@ -39,6 +41,7 @@ int main(int argc, char** argv) {
   app.add_option("--pose-change-deg", o.pose_change_deg, "a new dataset when a joint moves this much")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--sensor-frame", header.sensor_frame, "the F/T sensor's frame in the model")->capture_default_str();
   app.add_option("--skin-frame", header.skin_frame, "the skin patch's frame in the model")->capture_default_str();
+  app.add_option("--json", json, "also write the recording's counts (events, unpaired, lost, late, the sync digests) as JSON");
   app.add_option("--idle-s", idle_s, "stop after this long without a frame, once recording (0: only on a signal)")->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
@@ -58,6 +61,7 @@ int main(int argc, char** argv) {
     o.skin_address = static_cast<std::uint8_t>(skin), o.ft_address = static_cast<std::uint8_t>(ft);
     for (int i = 0; i < 6; ++i) o.full_scale[static_cast<std::size_t>(i)] = full_scale[static_cast<std::size_t>(i)];
     app::PokeRecorder rec(header, o);
+    rec.set_sync_digest(proto::SyncDigest::window(std::getenv("SKINWBC_SYNC_DIGEST")));
     io::CanBus bus(can);
     std::fprintf(stderr, "skin-record: recording on %s (skin %d, F/T %d, %zu motor boards)\n", can.c_str(), skin, ft, motors.size());
     proto::CanFrame f;
@@ -81,11 +85,25 @@ int main(int argc, char** argv) {
     if (s.syncs_lost || s.skin_lost || s.ft_lost)
       std::fprintf(stderr, "skinwbc-skin-record: frames were lost (the host did not keep up, or the bus drops them): check the events' pairing\n");
     std::printf("skin-record: wrote %zu events (%llu rest) in %d datasets to %s; %llu skin samples, %llu without their F/T sample, "
-                "%llu skin and %llu F/T samples and %llu SYNCs lost\n",
+                "%llu skin and %llu F/T samples and %llu SYNCs lost, %llu skin and %llu F/T samples late\n",
                 rec.dataset().events.size(), static_cast<unsigned long long>(s.rest), rec.dataset().datasets(), out.c_str(),
                 static_cast<unsigned long long>(s.skin_samples), static_cast<unsigned long long>(s.unpaired),
                 static_cast<unsigned long long>(s.skin_lost), static_cast<unsigned long long>(s.ft_lost),
-                static_cast<unsigned long long>(s.syncs_lost));
+                static_cast<unsigned long long>(s.syncs_lost), static_cast<unsigned long long>(s.skin_late), static_cast<unsigned long long>(s.ft_late));
+    if (!json.empty()) {
+      std::ofstream j(json);
+      j << "{\"events\": " << rec.dataset().events.size() << ", \"rest\": " << s.rest << ", \"datasets\": " << rec.dataset().datasets()
+        << ", \"skin_samples\": " << s.skin_samples << ", \"unpaired\": " << s.unpaired << ", \"unpaired_after_first\": " << s.unpaired_after_first
+        << ", \"skin_lost\": " << s.skin_lost << ", \"ft_lost\": " << s.ft_lost << ", \"syncs\": " << s.syncs << ", \"syncs_lost\": " << s.syncs_lost
+        << ", \"skin_late\": " << s.skin_late << ", \"ft_late\": " << s.ft_late << ", \"skin_digest_count\": " << rec.skin_digest().count
+        << ", \"skin_digest_sum\": " << rec.skin_digest().sum << ", \"ft_digest_count\": " << rec.ft_digest().count
+        << ", \"ft_digest_sum\": " << rec.ft_digest().sum << "}\n";
+      if (!j) throw std::runtime_error("cannot write " + json);
+    }
+    for (const auto* d : {&rec.skin_digest(), &rec.ft_digest()})
+      if (d->from != d->to)
+        std::printf("skin-record: sync digest %s [%u, %u): %llu samples, sum %llu\n", d == &rec.skin_digest() ? "skin" : "ft", d->from, d->to,
+                    static_cast<unsigned long long>(d->count), static_cast<unsigned long long>(d->sum));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-skin-record: %s\n", e.what());

@@ -27,6 +27,11 @@ struct Rig {
   Vector3 com0;
   std::array<Vector3, 2> sole0;
   FloatingResult res;
+  // The result; with the QP, its steps that fell back to the equality law (asserted zero).
+  FloatingResult done() {
+    if (o.inequalities) res.metrics["qp_fallbacks"] = static_cast<double>(tsid.qp_fallbacks().total());
+    return res;
+  }
   model::VectorX tau_prev;
   double sum_e2 = 0;
   int samples = 0;
@@ -137,7 +142,7 @@ FloatingResult run_balance(const model::Model& m, const FloatingOptions& o) {
     rig.record(t, c, rig.com_xy.p_r, 0, 0);
   }
   rig.res.metrics["com_rmse_mm"] = 1e3 * rms(rig.sum_e2, rig.samples);
-  return rig.res;
+  return rig.done();
 }
 
 // Test 2: COM xy held (priority 2), COM z a 12 cm, 6 s squat below it (priority 1), posture last.
@@ -161,7 +166,7 @@ FloatingResult run_squat(const model::Model& m, const FloatingOptions& o) {
   }
   rig.res.metrics["com_xy_rmse_mm"] = 1e3 * rms(exy, rig.samples);
   rig.res.metrics["com_z_rmse_mm"] = 1e3 * rms(ez, rig.samples);
-  return rig.res;
+  return rig.done();
 }
 
 // Test 3: the right hand on a wall at its right (normal +y, frictionless) pushes push_N along y by
@@ -203,7 +208,7 @@ FloatingResult run_wall_push(const model::Model& m, const FloatingOptions& o) {
   }
   rig.res.metrics["force_rmse_N"] = rms(ef, nf);
   rig.res.metrics["com_rmse_mm"] = 1e3 * rms(ec, rig.samples);
-  return rig.res;
+  return rig.done();
 }
 
 // Test 4: the COM moves over the left foot; the right foot is released (force-controlled from its
@@ -244,7 +249,7 @@ FloatingResult run_switch_support(const model::Model& m, const FloatingOptions& 
   rig.res.metrics["max_torque_jump_Nm"] = jump;
   rig.res.metrics["released_from_N"] = f_start;
   rig.res.metrics["engaged_to_N"] = f_end;
-  return rig.res;
+  return rig.done();
 }
 
 }  // namespace skinwbc::control

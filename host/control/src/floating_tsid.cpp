@@ -348,11 +348,9 @@ void FloatingTsid::distribute(const Indices& support, const DofVector& b, bool q
   sufficiency_ = sufficiency_table_[mask];
   qp_status_ = QpStatus::unused;
   if (qp) {
-    if (solve_qp(support, b, tau)) {
-      qp_status_ = QpStatus::optimal;
-      return;
-    }
-    qp_status_ = QpStatus::infeasible;  // the equality solution instead
+    qp_status_ = solve_qp(support, b, tau);
+    if (qp_status_ == QpStatus::optimal) return;
+    ++(qp_status_ == QpStatus::too_large ? qp_fallbacks_.too_large : qp_fallbacks_.infeasible);  // the equality law instead
   }
   if (sufficiency_.sufficient) {
     // Sufficiently constrained, {τ : V_2ᵀ (b - Sᵀ τ) = 0} = {b_j - J_c,jᵀ f : J_c,bᵀ f = b_b} and
@@ -400,7 +398,7 @@ void FloatingTsid::distribute(const Indices& support, const DofVector& b, bool q
 // min ||τ||² + ε ||λ||² over the corner forces λ, s.t. the base rows of the dynamics
 // J_c,bᵀ G λ = b_b, each corner in its inner friction pyramid (|λ·t| <= mu/√2 (-λ·n),
 // -λ·n >= min_normal), and |τ| <= the effort limits, with τ = b_j - J_c,jᵀ G λ.
-bool FloatingTsid::solve_qp(const Indices& support, const DofVector& b, model::VectorX& tau) {
+FloatingTsid::QpStatus FloatingTsid::solve_qp(const Indices& support, const DofVector& b, model::VectorX& tau) {
   // The generator G: the contact's selected wrench rows from its corner forces.
   int nl = 0, k = 0, ncone = 0;
   for (int i : support) {
@@ -414,7 +412,7 @@ bool FloatingTsid::solve_qp(const Indices& support, const DofVector& b, model::V
   if (inequalities.torque_limits)
     for (int j = 1; j <= m_.nbodies(); ++j)
       if (m_.joints[static_cast<std::size_t>(j)].type != model::JointType::free_flyer && m_.joints[static_cast<std::size_t>(j)].effort_limit < 1e20) nlim += 2;
-  if (nl > 32 || ncone + nlim > 128) return false;
+  if (nl > 32 || ncone + nlim > 128) return QpStatus::too_large;
   using CornerCols = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxDofs, 32>;
   CornerCols JG = CornerCols::Zero(m_.nv, nl);  // J_cᵀ G: nv x nl
   Qp::ConMat cone = Qp::ConMat::Zero(ncone, nl);
@@ -472,7 +470,7 @@ bool FloatingTsid::solve_qp(const Indices& support, const DofVector& b, model::V
   Qp::Vec x(nl);
   const auto st = qp_->solve(H, g, Aeq, beq, Ain, bin, x);
   qp_iterations_ = qp_->iterations();
-  if (st != Qp::Status::optimal) return false;
+  if (st != Qp::Status::optimal) return QpStatus::infeasible;
   lambda_ = x;
   tau = b.tail(n_);
   tau.noalias() -= A * x;
@@ -507,7 +505,7 @@ bool FloatingTsid::solve_qp(const Indices& support, const DofVector& b, model::V
     c.force = f_all.segment(rr, c.dim());
     rr += c.dim();
   }
-  return true;
+  return QpStatus::optimal;
 }
 
 }  // namespace skinwbc::control

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <cstring>
@@ -457,6 +458,17 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
     if (s["torque_limit"]) c.safety.torque_limit = p.number(s["torque_limit"], "safety.torque_limit", 0.01, 1e4);
     if (s["torque_rate_limit"]) c.safety.torque_rate_limit = p.number(s["torque_rate_limit"], "safety.torque_rate_limit", 0.01, 1e7);
     if (s["motor_watchdog_ms"]) c.safety.motor_watchdog_ms = p.number(s["motor_watchdog_ms"], "safety.motor_watchdog_ms", 1, 10000);
+  }
+  // The motor boards zero their torques when commands stop for motor_watchdog_ms: a cycle that may
+  // wait longer (a lock step's SYNC timeout, or a period) would trip them in normal running.
+  const YAML::Node at = root["safety"] && root["safety"]["motor_watchdog_ms"] ? root["safety"]["motor_watchdog_ms"] : root;
+  const double cycle_ms = c.rt.mode == LoopMode::periodic ? 1000.0 / c.rt.rate_hz : c.rt.sync_timeout_ms;
+  if (cycle_ms >= c.safety.motor_watchdog_ms) {
+    char why[256];
+    std::snprintf(why, sizeof why, "%g ms: the motor boards would zero their torques while a cycle %s %g ms); give the boards' watchdog, longer than that",
+                  c.safety.motor_watchdog_ms, c.rt.mode == LoopMode::periodic ? "runs (the period," : "waits for their answers (rt.sync_timeout_ms,",
+                  cycle_ms);
+    p.fail(at, "safety.motor_watchdog_ms", why);
   }
   return c;
 }

@@ -26,6 +26,7 @@ SensorHub::SensorHub(const ControllerConfig& c) : routes_(c.buses.size() * 16) {
     Skin s;
     s.taxels.assign(c.skin[p].addresses.size() * proto::kTrianglesPerBoard * proto::kTaxelsPerTriangle, 0);
     s.board_t_ns.assign(c.skin[p].addresses.size(), kNever);
+    s.board_sync.assign(c.skin[p].addresses.size(), proto::SyncCycle(proto::kSkinSyncBits));
     skin_.push_back(std::move(s));
   }
   // Motor boards: by bus, then address, as the config lists them.
@@ -62,7 +63,7 @@ void SensorHub::on_frame(int bus, const proto::CanFrame& f, std::int64_t t_ns) {
       auto& ft = ft_[static_cast<std::size_t>(r.index)];
       const auto& fs = ft_scale_[static_cast<std::size_t>(r.index)];
       for (int i = 0; i < 6; ++i) ft.wrench[i] = s.q15[static_cast<std::size_t>(i)] / 32768.0 * fs[static_cast<std::size_t>(i)];
-      ft.prev_t_ns = ft.t_ns;
+      if (lock_step_) ft.cycle = ft.sync.on_sample(s.seq, newest_);
       ft.t_ns = t_ns;
       ft.samples = a.samples();
       ft.lost = a.lost();
@@ -75,12 +76,12 @@ void SensorHub::on_frame(int bus, const proto::CanFrame& f, std::int64_t t_ns) {
       auto& a = skin_asm_[flat];
       if (!a.push(d.msg, s)) return;
       auto& ss = skin_sample_[flat];
-      if (ss.count == 0 || s.seq != ss.seq) {  // a new sample: the one before is whole
-        if (ss.count) ss.last_count = ss.count;
-        ss.seq = s.seq, ss.count = 0;
-      }
-      if (++ss.count == ss.last_count) ss.prev_done_ns = ss.done_ns, ss.done_ns = t_ns;
       auto& patch = skin_[static_cast<std::size_t>(r.index)];
+      if (!ss.open || s.seq != ss.seq) {  // a new sample
+        ss.seq = s.seq, ss.open = true;
+        if (lock_step_) ss.cycle = patch.board_sync[static_cast<std::size_t>(r.slot)].on_sample(s.seq, newest_);
+      }
+      if (s.last) ss.open = false;
       const std::size_t base = (static_cast<std::size_t>(r.slot) * proto::kTrianglesPerBoard + s.triangle) * proto::kTaxelsPerTriangle;
       for (std::size_t k = 0; k < proto::kTaxelsPerTriangle; ++k) patch.taxels[base + k] = s.taxel[k];
       patch.board_t_ns[static_cast<std::size_t>(r.slot)] = t_ns;
@@ -115,15 +116,37 @@ bool SensorHub::motors_complete(std::uint8_t cycle) const {
   return true;
 }
 
-bool SensorHub::sensors_answered(std::int64_t stamp, std::int64_t period_ns) const {
+bool SensorHub::sensors_answered() const {
   for (const auto& ft : ft_)
-    if (ft.t_ns == stamp - period_ns && ft.prev_t_ns == stamp - 2 * period_ns) return false;
-  for (const auto& ss : skin_sample_) {
-    if (ss.prev_done_ns == kNever) continue;
-    const std::int64_t spacing = ss.done_ns - ss.prev_done_ns;
-    if (spacing > 0 && ss.done_ns + spacing == stamp) return false;
-  }
+    if (ft.sync.due(newest_)) return false;
+  for (std::size_t p = 0; p < skin_.size(); ++p)
+    for (std::size_t k = 0; k < skin_[p].board_sync.size(); ++k) {
+      const auto& ss = skin_sample_[static_cast<std::size_t>(skin_asm_base_[p]) + k];
+      if (skin_[p].board_sync[k].due(newest_) || (ss.open && ss.cycle == newest_)) return false;
+    }
   return true;
+}
+
+void SensorHub::set_sync_digest(const proto::SyncDigest& window) {
+  for (auto& ft : ft_) ft.sync.digest = window;
+  for (auto& s : skin_)
+    for (auto& b : s.board_sync) b.digest = window;
+}
+
+std::uint64_t SensorHub::late_samples() const {
+  std::uint64_t n = 0;
+  for (const auto& ft : ft_) n += ft.sync.late();
+  for (const auto& s : skin_)
+    for (const auto& b : s.board_sync) n += b.late();
+  return n;
+}
+
+std::uint64_t SensorHub::missed_samples() const {
+  std::uint64_t n = 0;
+  for (const auto& ft : ft_) n += ft.sync.missed();
+  for (const auto& s : skin_)
+    for (const auto& b : s.board_sync) n += b.missed();
+  return n;
 }
 
 }  // namespace skinwbc::rt

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -18,6 +19,7 @@
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/sim/floating_scenarios.hpp"
 #include "skinwbc/sim/forearm_force.hpp"
+#include "skinwbc/sim/scenario_baseline.hpp"
 #include "skinwbc/sim/scenario_file.hpp"
 #include "skinwbc/sim/scenario_run.hpp"
 #include "skinwbc/sim/svg_plot.hpp"
@@ -61,7 +63,9 @@ void write_forearm_force_files(const std::string& out, const DirectResult& r) {
 }
 
 // Over vcan: the bench's command from the file, run with the file in SKINWBC_SCENARIO (the
-// script reads its tolerances there) and SKINWBC_BIN this build, unless set.
+// script checks its hil.metrics there) and the run's name in SKINWBC_HIL_RUN, SKINWBC_BIN this
+// build, and the boards' and the host's sync digests from cycle 200 on (SKINWBC_SYNC_DIGEST, the
+// scripts' oracle for the pairing), unless set.
 int run_hil(const Scenario& sc, const std::string& run_name, bool dry_run) {
   if (sc.hil_runs.empty()) throw ScenarioError(sc.path + ": no hil section: this scenario runs in direct mode only");
   const ScenarioHilRun& run = run_name.empty() ? sc.hil_runs.front() : sc.hil_run(run_name);
@@ -78,12 +82,32 @@ int run_hil(const Scenario& sc, const std::string& run_name, bool dry_run) {
   const std::string abs = std::filesystem::absolute(sc.path).string();
   setenv("SKINWBC_SCENARIO", abs.c_str(), 1);
   setenv("SKINWBC_BIN", build.c_str(), 0);
+  setenv("SKINWBC_SYNC_DIGEST", "200:4294967295", 0);
+  setenv("SKINWBC_HIL_RUN", run.name.c_str(), 1);  // the script's run, for its hil.metrics
   std::vector<char*> argv;
   for (const auto& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   std::fflush(nullptr);
   execv(argv[0], argv.data());
   throw std::runtime_error(cmd[0] + ": cannot run the bench");
+}
+
+// The commit the baselines come from, and the day.
+std::string git_commit() {
+  std::string out;
+  if (std::FILE* p = popen(("git -C '" + std::string(SKINWBC_SCENARIOS_DIR) + "' rev-parse --short HEAD 2>/dev/null").c_str(), "r")) {
+    char b[64];
+    if (std::fgets(b, sizeof b, p)) out = b;
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+std::string today() {
+  const std::time_t t = std::time(nullptr);
+  char b[16];
+  std::strftime(b, sizeof b, "%Y-%m-%d", std::gmtime(&t));
+  return b;
 }
 
 }  // namespace
@@ -98,7 +122,15 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode, "direct (one process) or hil (over vcan, in the User-Mode Linux bench)")->capture_default_str()->check(CLI::IsMember({"direct", "hil"}));
   app.add_option("--run", hil_run, "hil: the file's hil run (default: its first)");
   app.add_flag("--dry-run", dry_run, "hil: print the bench's command, do not run it");
-  app.add_option("--get", get, "print the file's value at a dotted key (hil.tolerance.force_rmse_N), or a metric's thesis.RUN.METRIC or max.RUN.METRIC, and exit");
+  app.add_option("--get", get, "print the file's value at a dotted key (hil.motors.watchdog_ms), or a metric's thesis.RUN.METRIC or max.RUN.METRIC, and exit");
+  std::string check_hil;
+  std::vector<std::string> results;
+  bool update_baseline = false, check_bounds_only = false;
+  app.add_option("--check-hil", check_hil, "check the hil metrics of this hil run against --results (a hil script's scoring); exit 1 if one fails");
+  app.add_option("--results", results, "--check-hil: the run's results JSON; --update-baseline --mode hil: repeated runs' results JSON");
+  app.add_flag("--update-baseline", update_baseline,
+               "rewrite the file's baselines (baselines/NAME.yaml): direct, by running it; --mode hil, from --results of repeated runs");
+  app.add_flag("--check-bounds", check_bounds_only, "check that every bound of the scenario files given (or in --scenarios) keeps to its baseline; exit 1 if not");
   double duration = 0;
   std::vector<std::string> only, scores;
   std::string law = "parallel";
@@ -118,6 +150,22 @@ int main(int argc, char** argv) {
   app.add_option("--scenarios", scenarios, "the scenario files' directory")->capture_default_str()->check(CLI::ExistingDirectory);
   CLI11_PARSE(app, argc, argv);
   try {
+    if (check_bounds_only) {
+      std::vector<std::string> files = results;
+      if (files.empty())
+        for (const auto& e : std::filesystem::directory_iterator(scenarios))
+          if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+      std::sort(files.begin(), files.end());
+      int bad = 0, bounds = 0;
+      for (const auto& f : files) {
+        const Scenario s = load_scenario(f);
+        for (const auto* ms : {&s.metrics, &s.hil_metrics})
+          for (const auto& m : *ms) bounds += !std::isnan(m.max) + !std::isnan(m.min);
+        for (const auto& v : check_bounds(s, load_baselines(s))) std::printf("%s\n", v.c_str()), ++bad;
+      }
+      std::printf("%zu scenario files, %d bounds, %d looser than their baselines allow or without one\n", files.size(), bounds, bad);
+      return bad ? 1 : 0;
+    }
     if (list) {
       std::vector<std::string> files;
       for (const auto& e : std::filesystem::directory_iterator(scenarios))
@@ -265,6 +313,29 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (fixed_direction && mode == "direct") sc.options["fixed_direction"] = 1;  // as a hil run's law (control.force_law.direction: normal)
+    ScenarioBaselines base = load_baselines(sc);
+    if (!check_hil.empty()) {
+      sc.hil_run(check_hil);  // a known run
+      if (results.size() != 1) throw ScenarioError("--check-hil: one --results file");
+      std::vector<ScenarioMetric> specs;
+      for (const auto& m : sc.hil_metrics)
+        if (m.key.rfind(check_hil + ".", 0) == 0) specs.push_back(m);
+      if (specs.empty()) throw ScenarioError(file + ": hil run " + check_hil + " has no hil.metrics");
+      const auto checks = check_metrics(sc, specs, read_metrics_json(results[0]));
+      const int failed = print_checks(checks, base.hil);
+      std::printf("%s over vcan, run %s: %zu metrics, %d failed\n", sc.name.c_str(), check_hil.c_str(), checks.size(), failed);
+      return failed ? 1 : 0;
+    }
+    if (update_baseline && mode == "hil") {
+      std::vector<ScenarioMetrics> runs;
+      for (const auto& f : results) runs.push_back(read_metrics_json(f));
+      if (runs.empty()) throw ScenarioError("--update-baseline --mode hil: give the repeated runs' --results");
+      for (const auto& [k, b] : hil_baselines(sc, runs)) base.hil[k] = b;
+      base.commit = git_commit(), base.date = today();
+      write_baselines(sc, base);
+      std::printf("wrote %s (hil, from %zu results files)\n", baselines_path(sc).c_str(), runs.size());
+      return 0;
+    }
     if (mode == "hil") return run_hil(sc, hil_run, dry_run);
     DirectOptions o;
     o.robots_dir = robots;
@@ -297,16 +368,19 @@ int main(int argc, char** argv) {
     int failed = 0;
     const bool as_written = only.empty() && duration <= 0 && !fixed_direction;
     if (as_written) {
-      std::printf("%-56s %10s %10s  %s\n", "metric", "ours", "thesis", "asserted");
-      for (const auto& c : check_metrics(sc, r.metrics)) {
-        char th[32] = "-";
-        if (!std::isnan(c.spec->thesis)) std::snprintf(th, sizeof th, "%.4g", c.spec->thesis);
-        std::printf("%-56s %10.4g %10s  %s  %s\n", (c.spec->key + (c.spec->label.empty() ? "" : " (" + c.spec->label + ")")).c_str(), c.value, th,
-                    c.bound.c_str(), c.ok ? "ok" : "FAILED");
-        failed += !c.ok;
-      }
+      failed = print_checks(check_metrics(sc, r.metrics), base.direct);
       std::printf("%s: %zu metrics, %d failed\n", sc.name.c_str(), sc.metrics.size(), failed);
+      if (update_baseline) {
+        base.direct.clear();
+        for (const auto& m : sc.metrics)
+          for (const std::string& k : {m.key, m.below})
+            if (!k.empty()) base.direct[k].value = r.metrics.at(k.substr(0, k.find('.'))).at(k.substr(k.find('.') + 1));
+        base.commit = git_commit(), base.date = today();
+        write_baselines(sc, base);
+        std::printf("wrote %s\n", baselines_path(sc).c_str());
+      }
     } else {
+      if (update_baseline) throw ScenarioError("--update-baseline: run the file as written (no --only, --duration or --fixed-direction)");
       std::printf("(not the runs as the file has them: its bounds are not checked)\n");
     }
     if (!out.empty()) {

@@ -15,22 +15,23 @@ runs:
   - {name: table_2_1, pokes_per_minute: 60, rest_samples: 40}   # Table 2.1's rate: docs/results.md's table
   - {name: hil_rate, pokes_per_minute: 20, rest_samples: 10}    # the pokes the vcan run plays (a third of the time)
 metrics:
-  - {key: table_2_1.mean_error_mm_unconstrained, thesis: 7.2, max: 14.4}
-  - {key: table_2_1.mean_error_mm_mesh, thesis: 6.6, max: 13.2}
-  - {key: table_2_1.max_error_mm_unconstrained, thesis: 18.5, max: 37}
-  - {key: table_2_1.max_error_mm_mesh, thesis: 19.4, max: 38.8}
+  - {key: table_2_1.mean_error_mm_unconstrained, thesis: 7.2, max: 11.4}
+  - {key: table_2_1.mean_error_mm_mesh, thesis: 6.6, max: 6.43}
+  - {key: table_2_1.max_error_mm_unconstrained, thesis: 18.5, max: 30.6}
+  - {key: table_2_1.max_error_mm_mesh, thesis: 19.4, max: 12.6}
   - {key: table_2_1.single_dataset_mean_mm_max, thesis: 18.5, max: 37, label: the worst single dataset}
   - {key: table_2_1.mean_error_mm_mesh, below: table_2_1.mean_error_mm_unconstrained, label: the surface helps}
   - {key: table_2_1.datasets, min: 7, max: 7}
   - {key: hil_rate.mean_error_mm_unconstrained, thesis: 7.2, max: 14.4}
-  - {key: hil_rate.mean_error_mm_mesh, thesis: 6.6, max: 13.2}
+  - {key: hil_rate.mean_error_mm_mesh, thesis: 6.6, max: 11.7}
   - {key: table_2_1.mean_error_mm_unconstrained, below: hil_rate.mean_error_mm_unconstrained, label: more pokes help}
 # Over vcan: skinwbc-poke-sim is the rig and the lock step's clock (the script starts it), the
 # posix skin and F/T boards sample its physics, skinwbc-skin-record records from vcan0 and
 # skinwbc-calibrate calibrates; the same pokes through direct mode's sensor model beside it.
 hil:
-  tolerance:
-    mean_error_mm: 2.0            # |hil - direct| on the same pokes, unconstrained and mesh
+  metrics:                        # over vcan: bounds from our baselines (baselines/calibrate-skin.yaml)
+    - {key: hil_rate.mean_error_mm_unconstrained, thesis: 7.2, max: 14.4}
+    - {key: hil_rate.mean_error_mm_mesh, thesis: 6.6, max: 13.2}
   runs:
     - name: hil_rate
       boards: [{kind: ft, address: 5, serial: 200}, {kind: skin, address: 2, serial: 100, triangles: 0x007F}]

@@ -25,34 +25,38 @@ runs:
   - {name: no_skin, law: parallel, skin: false, scene: forearm-bar}
   - {name: skin_tripod, law: parallel, skin: true, scene: forearm-tripod}
   - {name: no_skin_tripod, law: parallel, skin: false, scene: forearm-tripod}
-# Within 2x of the thesis's figures, and the skin's value: lower errors with it than without.
+# Bounds within 3x of our baselines (baselines/forearm-force.yaml; the thesis's figures printed
+# beside them), and the skin's value: lower errors with it than without.
 metrics:
-  - {key: feedforward_skin.force_error_N, thesis: 1.7, max: 3.4}
+  - {key: feedforward_skin.force_error_N, thesis: 1.7, max: 0.0909}
   - {key: feedforward_no_skin.force_error_N, thesis: 4, max: 8}
   - {key: skin.force_error_N, thesis: 1.1, max: 2.2}
-  - {key: skin.position_error_cm, thesis: 1.5, max: 3.0}
+  - {key: skin.position_error_cm, thesis: 1.5, max: 1.93}
   - {key: no_skin.force_error_N, thesis: 1.4, max: 2.8}
-  - {key: no_skin.position_error_cm, thesis: 2.3, max: 4.6}
+  - {key: no_skin.position_error_cm, thesis: 2.3, max: 2.51}
   - {key: skin_tripod.force_error_N, thesis: 1.1, max: 2.2}
-  - {key: skin_tripod.position_error_cm, thesis: 1.5, max: 3.0}
+  - {key: skin_tripod.position_error_cm, thesis: 1.5, max: 2.11}
   - {key: no_skin_tripod.force_error_N, thesis: 1.4, max: 2.8}
-  - {key: no_skin_tripod.position_error_cm, thesis: 2.3, max: 4.6}
+  - {key: no_skin_tripod.position_error_cm, thesis: 2.3, max: 2.82}
   - {key: feedforward_skin.force_error_N, below: feedforward_no_skin.force_error_N, label: the skin's value}
   - {key: skin.force_error_N, below: no_skin.force_error_N, label: the skin's value}
   - {key: skin.position_error_cm, below: no_skin.position_error_cm, label: the skin's value}
   - {key: skin_tripod.force_error_N, below: no_skin_tripod.force_error_N, label: the skin's value}
   - {key: skin_tripod.position_error_cm, below: no_skin_tripod.position_error_cm, label: the skin's value}
   - {key: skin_tripod.localisation_error_mm, max: 15, label: the skin finds the contact}
-  - {key: feedforward_skin.localisation_error_mm, max: 10, label: the skin finds the contact}
+  - {key: feedforward_skin.localisation_error_mm, max: 3.08, label: the skin finds the contact}
 # Over vcan: MuJoCo's robot as the 8 motor boards (skinwbc-motor-sim --plant mujoco), its skin and
 # F/T physics through the posix boards' own firmware, skinwbc-controller in lock step. The script
 # scores the run from the simulator's truth and runs direct mode over the same time.
 hil:
-  tolerance:                      # |hil - direct| (docs/results.md: quantisation, skin physics, the lock step's start)
-    force_error_N: 0.5
-    position_error_cm: 0.5
-    parallel_position_error_cm: 0.5   # parallel (4.10): 1.70-1.72 cm over vcan against 1.78 direct (docs/results.md)
-    skin_reset_force_error_N: 0.5     # the fault: as the hil-direct tolerance, far below no_skin's 3.9 N (0.056-0.216 N seen; docs/scenarios.md)
+  metrics:                        # over vcan: bounds from our baselines (baselines/forearm-force.yaml)
+    - {key: skin.force_error_N, thesis: 1.7, max: 0.18}
+    - {key: skin.position_error_cm, max: 1.0}
+    - {key: no_skin.force_error_N, thesis: 4, max: 8}
+    - {key: no_skin.position_error_cm, max: 1.0}
+    - {key: skin_reset.force_error_N, max: 0.5, label: the skin board reset mid-run}
+    - {key: parallel.force_error_N, thesis: 1.1, max: 4}
+    - {key: parallel.position_error_cm, thesis: 1.5, max: 4}
   runs:
     - name: skin
       plant: --scene forearm-rope

@@ -11,4 +11,4 @@ runs:
   - {name: squat}
 metrics:
   - {key: squat.com_xy_rmse_mm, thesis: 0.03, max: 0.06}
-  - {key: squat.com_z_rmse_mm, thesis: 0.34, max: 0.68}
+  - {key: squat.com_z_rmse_mm, thesis: 0.34, max: 0.349}

@@ -16,17 +16,22 @@ runs:
   - {name: switch, qp: true}
 # MuJoCo's soft contact does not give the sole the force FloatingTsid asks as our spring-dampers do:
 # 2.1 N RMSE over the 100 N ramps, against the thesis's 0.01 N (docs/results.md). That bound is
-# MuJoCo's, not 2x the thesis; the COM's and the torque steps' are.
+# MuJoCo's; every bound is within 3x of our baseline (baselines/switch-support-mujoco.yaml).
 metrics:
-  - {key: switch.com_rmse_mm, thesis: 3, max: 6}
-  - {key: switch.force_rmse_N, thesis: 0.01, max: 4, label: "MuJoCo's soft contact, not 2x the thesis"}
-  - {key: switch.max_torque_jump_Nm, max: 1.0, label: no discontinuity at the switches}
+  - {key: switch.qp_fallbacks, max: 0, label: the QP solved every step}
+  - {key: switch.com_rmse_mm, thesis: 3, max: 0.0865}
+  - {key: switch.force_rmse_N, thesis: 0.01, max: 4, label: "MuJoCo's soft contact"}
+  - {key: switch.max_torque_jump_Nm, max: 0.108, label: no discontinuity at the switches}
   - {key: switch.released_from_N, max: -50, label: a support's share before the release}
   - {key: switch.engaged_to_N, max: -50, label: and after the engage}
 hil:
-  tolerance:
-    com_rmse_mm: 3.0              # |hil - direct|: leg odometry and the boards' quantisation (as wall-push)
-    released_N: 5                 # the right sole's force once released, at most
+  metrics:                        # over vcan: bounds from our baselines (baselines/switch-support-mujoco.yaml)
+    - {key: nominal.com_rmse_mm, thesis: 3, max: 9}
+    - {key: nominal.force_at_release_N, min: 30, label: a support's share before the release}
+    - {key: nominal.force_released_N, max: 6, label: "released, it carries almost nothing"}
+    - {key: nominal.force_engaged_N, min: 30, label: engaged again}
+    - {key: nominal.base_drop_mm, max: 50, label: the robot stands}
+    - {key: nominal.qp_fallbacks, max: 0, label: the QP solved every step}
   runs:
     - name: nominal
       plant: --scene stand --motor-cutoff-hz 0

@@ -12,6 +12,7 @@ floating: true
 runs:
   - {name: switch, qp: true}      # the equality split pulls on the unloading foot and tips the robot (docs/results.md)
 metrics:
+  - {key: switch.qp_fallbacks, max: 0, label: the QP solved every step}
   - {key: switch.force_rmse_N, thesis: 0.01, max: 0.02}
-  - {key: switch.com_rmse_mm, thesis: 3, max: 6}
-  - {key: switch.max_torque_jump_Nm, max: 1.0, label: no discontinuity at the switches}
+  - {key: switch.com_rmse_mm, thesis: 3, max: 0.101}
+  - {key: switch.max_torque_jump_Nm, max: 0.596, label: no discontinuity at the switches}

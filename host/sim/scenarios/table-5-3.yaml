@@ -13,21 +13,21 @@ runs:
   - {name: tsid, solver: tsid}
   - {name: uf, solver: uf}
   - {name: wbcf, solver: wbcf}
-# 2x the thesis's figures, and its findings: TSID and WBCF track T2 and T1 far better than UF, which
-# leaves the posture more room. UF's posture error is 2.2x the thesis's 6.2 deg, so that one is
-# asserted by the finding (below TSID's) and not by 2x (docs/results.md).
+# Bounds within 3x of our baselines (baselines/table-5-3.yaml; the thesis's figures printed beside
+# them), and its findings: TSID and WBCF track T2 and T1 far better than UF, which leaves the
+# posture more room (docs/results.md).
 metrics:
-  - {key: tsid.err_F_N, thesis: 0.46, max: 0.92}
-  - {key: tsid.err_T2_mm, thesis: 0.3, max: 0.6}
-  - {key: tsid.err_T1_mm, thesis: 0.7, max: 1.4}
+  - {key: tsid.err_F_N, thesis: 0.46, max: 0.00334}
+  - {key: tsid.err_T2_mm, thesis: 0.3, max: 0.152}
+  - {key: tsid.err_T1_mm, thesis: 0.7, max: 0.12}
   - {key: tsid.err_P_deg, thesis: 10.4, max: 20.8}
-  - {key: wbcf.err_F_N, thesis: 0.46, max: 0.92}
-  - {key: wbcf.err_T2_mm, thesis: 0.1, max: 0.2}
-  - {key: wbcf.err_T1_mm, thesis: 0.9, max: 1.8}
+  - {key: wbcf.err_F_N, thesis: 0.46, max: 0.0037}
+  - {key: wbcf.err_T2_mm, thesis: 0.1, max: 0.158}
+  - {key: wbcf.err_T1_mm, thesis: 0.9, max: 0.147}
   - {key: wbcf.err_P_deg, thesis: 10.4, max: 20.8}
-  - {key: uf.err_F_N, thesis: 0.46, max: 0.92}
-  - {key: uf.err_T2_mm, thesis: 139.7, max: 279.4}
-  - {key: uf.err_T1_mm, thesis: 145.2, max: 290.4}
+  - {key: uf.err_F_N, thesis: 0.46, max: 0.00287}
+  - {key: uf.err_T2_mm, thesis: 139.7, max: 1.32}
+  - {key: uf.err_T1_mm, thesis: 145.2, max: 63.6}
   - {key: tsid.err_T2_mm, below: uf.err_T2_mm, label: TSID beats UF}
   - {key: tsid.err_T1_mm, below: uf.err_T1_mm, label: TSID beats UF}
   - {key: uf.err_P_deg, thesis: 6.2, below: tsid.err_P_deg, label: UF leaves the posture more room}

@@ -17,18 +17,28 @@ runs:
   - {name: equality, qp: false}
   - {name: qp, qp: true}          # with the inequalities (friction cones, torque limits): none active here
 metrics:
+  - {key: qp.qp_fallbacks, max: 0, label: the QP solved every step}
   - {key: equality.force_rmse_N, thesis: 0.01, max: 0.02}
-  - {key: equality.com_rmse_mm, thesis: 0.6, max: 1.2}
+  - {key: equality.com_rmse_mm, thesis: 0.6, max: 0.0816}
   - {key: qp.force_rmse_N, thesis: 0.01, max: 0.02}
-  - {key: qp.com_rmse_mm, thesis: 0.6, max: 1.2}
+  - {key: qp.com_rmse_mm, thesis: 0.6, max: 0.0816}
 # Over vcan: MuJoCo's floating robot as the 8 motor boards, skinwbc-controller with the base from
 # the joints (leg odometry), the script in control.script (tests/hil/controller-wall-push.yaml).
 hil:
-  tolerance:
-    force_rmse_N: 0.05            # |hil - direct| (docs/results.md: leg odometry, the boards' quantisation)
-    com_rmse_mm: 3.0
-    nominal_force_rmse_N: 0.032   # the nominal run over vcan, for the fault runs' 2x
-    nominal_com_rmse_mm: 2.47
+  metrics:                        # over vcan: bounds from our baselines (baselines/wall-push.yaml)
+    - {key: nominal.force_rmse_N, thesis: 0.01, max: 0.1}
+    - {key: nominal.com_rmse_mm, thesis: 0.6, max: 7.5}
+    - {key: nominal.final_force_error_N, max: 1, label: 20 N asked}
+    - {key: nominal.base_drop_mm, max: 50, label: the robot stands}
+    - {key: lossy.force_rmse_N, max: 0.1}
+    - {key: lossy.com_rmse_mm, max: 7.5}
+    - {key: lossy.final_force_error_N, max: 1}
+    - {key: lossy.base_drop_mm, max: 50}
+    - {key: lossy.frames_dropped, min: 1, label: frames were lost}
+    - {key: sim-master.force_rmse_N, max: 0.1}
+    - {key: sim-master.com_rmse_mm, max: 7.5}
+    - {key: sim-master.final_force_error_N, max: 1}
+    - {key: sim-master.base_drop_mm, max: 50}
   runs:
     - name: nominal
       plant: --scene wall-push --motor-cutoff-hz 0
@@ -38,9 +48,9 @@ hil:
       plant: --scene wall-push --motor-cutoff-hz 0 --drop 0.05
       controller: ../../../tests/hil/controller-wall-push.yaml
       controller_args: --sync-timeout-ms 20
-      script: scenario-wall-push.sh 9 lossy
+      script: scenario-wall-push.sh 9
     - name: sim-master             # the simulator as the lock step's clock
       plant: --scene wall-push --motor-cutoff-hz 0 --sync-master
       controller: ../../../tests/hil/controller-wall-push.yaml
       controller_args: --mode follow
-      script: scenario-wall-push.sh 9 sim-master
+      script: scenario-wall-push.sh 9

@@ -177,6 +177,7 @@ control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::s
   }
   res.metrics["force_rmse_N"] = nf ? std::sqrt(ef / nf) : 0;
   res.metrics["com_rmse_mm"] = nc ? 1e3 * std::sqrt(ec / nc) : 0;
+  if (o.inequalities) res.metrics["qp_fallbacks"] = static_cast<double>(tsid.qp_fallbacks().total());
   return res;
 }
 
@@ -228,6 +229,7 @@ control::FloatingResult run_switch_support_mujoco(const model::Model& m, const s
   res.metrics["max_torque_jump_Nm"] = jump;
   res.metrics["released_from_N"] = f_start;
   res.metrics["engaged_to_N"] = f_end;
+  if (o.inequalities) res.metrics["qp_fallbacks"] = static_cast<double>(tsid.qp_fallbacks().total());
   return res;
 }
 

@@ -201,38 +201,44 @@ Scenario load_scenario(const std::string& path) {
       s.runs.push_back(r);
     }
 
-    auto check_key = [&](const YAML::Node& n, const std::string& where, const std::string& key) {
-      const auto dot = key.find('.');
-      if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) rd.fail(n, where, "'" + key + "': expected RUN.METRIC");
-      const std::string run = key.substr(0, dot);
-      if (std::none_of(s.runs.begin(), s.runs.end(), [&](const ScenarioRun& r) { return r.name == run; }))
-        rd.fail(n, where, "'" + key + "': no run named " + run);
-    };
-    const YAML::Node metrics = root["metrics"];
-    if (!metrics.IsSequence() || metrics.size() == 0) rd.fail(metrics, "metrics", "expected a list of metrics");
-    for (std::size_t i = 0; i < metrics.size(); ++i) {
-      const std::string where = "metrics[" + std::to_string(i) + "]";
-      const YAML::Node m = metrics[i];
-      rd.keys(m, where, {"key", "thesis", "max", "min", "below", "label"});
-      ScenarioMetric sm;
-      if (!m["key"]) rd.fail(m, where + ".key", "missing");
-      sm.key = rd.text(m["key"], where + ".key");
-      check_key(m["key"], where + ".key", sm.key);
-      if (m["label"]) sm.label = rd.text(m["label"], where + ".label");
-      if (m["thesis"]) sm.thesis = rd.number(m["thesis"], where + ".thesis");
-      if (m["max"]) sm.max = rd.number(m["max"], where + ".max");
-      if (m["min"]) sm.min = rd.number(m["min"], where + ".min");
-      if (m["below"]) {
-        sm.below = rd.text(m["below"], where + ".below");
-        check_key(m["below"], where + ".below", sm.below);
+    // A metric list: RUN.METRIC keys of `runs` (direct's or hil's), each asserting something.
+    auto read_metrics = [&](const YAML::Node& list, const std::string& where0, const std::vector<std::string>& run_names) {
+      auto check_key = [&](const YAML::Node& n, const std::string& where, const std::string& key) {
+        const auto dot = key.find('.');
+        if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) rd.fail(n, where, "'" + key + "': expected RUN.METRIC");
+        if (std::find(run_names.begin(), run_names.end(), key.substr(0, dot)) == run_names.end())
+          rd.fail(n, where, "'" + key + "': no run named " + key.substr(0, dot));
+      };
+      if (!list.IsSequence() || list.size() == 0) rd.fail(list, where0, "expected a list of metrics");
+      std::vector<ScenarioMetric> out;
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string where = where0 + "[" + std::to_string(i) + "]";
+        const YAML::Node m = list[i];
+        rd.keys(m, where, {"key", "thesis", "max", "min", "below", "label"});
+        ScenarioMetric sm;
+        if (!m["key"]) rd.fail(m, where + ".key", "missing");
+        sm.key = rd.text(m["key"], where + ".key");
+        check_key(m["key"], where + ".key", sm.key);
+        if (m["label"]) sm.label = rd.text(m["label"], where + ".label");
+        if (m["thesis"]) sm.thesis = rd.number(m["thesis"], where + ".thesis");
+        if (m["max"]) sm.max = rd.number(m["max"], where + ".max");
+        if (m["min"]) sm.min = rd.number(m["min"], where + ".min");
+        if (m["below"]) {
+          sm.below = rd.text(m["below"], where + ".below");
+          check_key(m["below"], where + ".below", sm.below);
+        }
+        if (std::isnan(sm.max) && std::isnan(sm.min) && sm.below.empty()) rd.fail(m, where, "asserts nothing: give max, min or below");
+        if (!std::isnan(sm.max) && !std::isnan(sm.min) && sm.min > sm.max) rd.fail(m, where, "min above max");
+        out.push_back(sm);
       }
-      if (std::isnan(sm.max) && std::isnan(sm.min) && sm.below.empty()) rd.fail(m, where, "asserts nothing: give max, min or below");
-      if (!std::isnan(sm.max) && !std::isnan(sm.min) && sm.min > sm.max) rd.fail(m, where, "min above max");
-      s.metrics.push_back(sm);
-    }
+      return out;
+    };
+    std::vector<std::string> run_names;
+    for (const auto& r : s.runs) run_names.push_back(r.name);
+    s.metrics = read_metrics(root["metrics"], "metrics", run_names);
 
     if (const YAML::Node hil = root["hil"]) {
-      rd.keys(hil, "hil", {"tolerance", "motors", "runs"});
+      rd.keys(hil, "hil", {"metrics", "motors", "runs"});
       if (const YAML::Node mo = hil["motors"]) {
         rd.keys(mo, "hil.motors", {"addresses", "watchdog_ms"});
         if (const YAML::Node a = mo["addresses"]) {
@@ -245,15 +251,6 @@ Scenario load_scenario(const std::string& path) {
         if (const YAML::Node w = mo["watchdog_ms"]) {
           s.hil_motor_watchdog_ms = rd.number(w, "hil.motors.watchdog_ms");
           if (s.hil_motor_watchdog_ms <= 0) rd.fail(w, "hil.motors.watchdog_ms", "must be > 0");
-        }
-      }
-      if (const YAML::Node tol = hil["tolerance"]) {
-        if (!tol.IsMap()) rd.fail(tol, "hil.tolerance", "expected a map of metric: tolerance");
-        for (const auto& kv : tol) {
-          const std::string k = kv.first.as<std::string>();
-          const double v = rd.number(kv.second, "hil.tolerance." + k);
-          if (v < 0) rd.fail(kv.second, "hil.tolerance." + k, "must be >= 0");
-          s.hil_tolerance[k] = v;
         }
       }
       const YAML::Node hr = hil["runs"];
@@ -308,6 +305,9 @@ Scenario load_scenario(const std::string& path) {
           rd.fail(hr[i]["name"], where + ".name", "run '" + r.name + "' twice");
         s.hil_runs.push_back(r);
       }
+      std::vector<std::string> hil_names;
+      for (const auto& r : s.hil_runs) hil_names.push_back(r.name);
+      if (hil["metrics"]) s.hil_metrics = read_metrics(hil["metrics"], "hil.metrics", hil_names);
     }
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
@@ -335,7 +335,9 @@ std::string scenario_value(const std::string& path, const std::string& dotted_ke
   return n.as<std::string>();
 }
 
-std::vector<MetricCheck> check_metrics(const Scenario& s, const ScenarioMetrics& r) {
+std::vector<MetricCheck> check_metrics(const Scenario& s, const ScenarioMetrics& r) { return check_metrics(s, s.metrics, r); }
+
+std::vector<MetricCheck> check_metrics(const Scenario& s, const std::vector<ScenarioMetric>& specs, const ScenarioMetrics& r) {
   auto value = [&](const std::string& key) {
     const auto dot = key.find('.');
     const auto run = r.find(key.substr(0, dot));
@@ -349,7 +351,7 @@ std::vector<MetricCheck> check_metrics(const Scenario& s, const ScenarioMetrics&
     return m->second;
   };
   std::vector<MetricCheck> out;
-  for (const auto& m : s.metrics) {
+  for (const auto& m : specs) {
     MetricCheck c;
     c.spec = &m;
     c.value = value(m.key);
@@ -376,24 +378,6 @@ std::vector<MetricCheck> check_metrics(const Scenario& s, const ScenarioMetrics&
     out.push_back(c);
   }
   return out;
-}
-
-std::string metrics_json(const ScenarioMetrics& r) {
-  std::string js = "{";
-  bool first_run = true;
-  for (const auto& [run, ms] : r) {
-    js += std::string(first_run ? "" : ", ") + "\"" + run + "\": {";
-    first_run = false;
-    bool first = true;
-    for (const auto& [k, v] : ms) {
-      char b[64];
-      std::snprintf(b, sizeof b, "%.6g", v);
-      js += std::string(first ? "" : ", ") + "\"" + k + "\": " + (std::isfinite(v) ? b : "null");
-      first = false;
-    }
-    js += "}";
-  }
-  return js + "}\n";
 }
 
 std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilRun& run, const std::string& build_dir, const std::string& hil_dir) {

@@ -196,6 +196,14 @@ std::string write_markdown() {
        "A decoder rejects, each with its own error: extended (29-bit) identifiers, remote frames, error frames, "
        "class 6, unknown type or opcode, wrong length, set reserved bits, out-of-range fields, addresses not "
        "allowed for the direction, and FD/classic mismatches.\n\n"
+       "## Lock step\n\n"
+       "The clock master sends Sync with a 32-bit cycle. Every board samples on it and names the cycle it answers: "
+       "motor boards in `cycle` (8 bits), F/T boards in `seq` (8 bits), skin boards in `seq` (6 bits). A sensor "
+       "board samples on the SYNCs of its period's grid; a period whose SYNC it lost is skipped, never caught up. "
+       "The host resolves a stamp to the whole cycle: the first cycle after the board's previous sample with those "
+       "bits (boards answer in order), so a late answer is filed under its own SYNC, never a newer one "
+       "(`SyncCycle` in `sync_cycle.hpp`). A skin sample is complete at the frame whose `last` bit is set. "
+       "Free-running, `seq` counts the board's samples. The DDS samples carry the cycle in `sync_cycle`.\n\n"
        "## Messages\n\n";
   summary(o, AllMessages{});
   o << "\n";

@@ -152,16 +152,27 @@ TEST(Bootloader, PowerCutsNeverBrick) {
   }
 }
 
+// The newest metadata record (naming slot 1, version 2) torn as a power cut leaves it: erased, then
+// only its first half programmed. The older record (slot 0, version 1) is valid and boots.
 TEST(Bootloader, TornMetadataWriteKeepsTheOldRecord) {
   RamFlash f;
   Bootloader<RamFlash> bl(f, kLayout, proto::BoardType::skin, 1, 4);
   ASSERT_EQ(flash(bl, make_image(1, 1000)), io::FlashSession::Step::done);
   ASSERT_EQ(flash(bl, make_image(2, 1000)), io::FlashSession::Step::done);
-  // Tear the newest metadata record (erased, never programmed): the older one names slot 0.
-  std::memset(f.mem.data() + kLayout.meta_offset[0], 0xFF, 16);
-  std::memset(f.mem.data() + kLayout.meta_offset[1], 0xFF, 16);
-  Bootloader<RamFlash> blank(f, kLayout, proto::BoardType::skin, 1, 4);
-  EXPECT_GE(blank.boot_slot(), 0);  // no metadata at all: still boots a valid slot
+  ASSERT_EQ(bl.boot_slot(), 1);
+  BootMeta rec[2];
+  for (int i = 0; i < 2; ++i) std::memcpy(&rec[i], f.mem.data() + kLayout.meta_offset[i], sizeof(BootMeta));
+  ASSERT_TRUE(rec[0].valid() && rec[1].valid());
+  const int newest = rec[1].seq > rec[0].seq ? 1 : 0;
+  ASSERT_EQ(rec[newest].active, 1);
+  ASSERT_EQ(rec[1 - newest].active, 0);
+  std::uint8_t* torn = f.mem.data() + kLayout.meta_offset[newest];
+  std::memset(torn + sizeof(BootMeta) / 2, 0xFF, sizeof(BootMeta) / 2);  // the second half never programmed
+  Bootloader<RamFlash> after(f, kLayout, proto::BoardType::skin, 1, 4);
+  EXPECT_EQ(after.boot_slot(), 0) << "the older record's slot";
+  EXPECT_EQ(after.state().active_slot, 0);
+  EXPECT_EQ(after.state().version_major, 1) << "and its version";
+  EXPECT_EQ(after.state().valid_slots, 3) << "both images are intact";
 }
 
 TEST(Bootloader, StaleAndDuplicatedAcksNeverCorruptTheImage) {

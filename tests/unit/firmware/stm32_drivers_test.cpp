@@ -97,8 +97,13 @@ TEST(Iwdg, StartSequence) {
   EXPECT_EQ(r.PR, 3u);
   EXPECT_EQ(r.RLR, 100u);
   EXPECT_EQ(r.KR, 0xAAAAu);  // last: reload
+  // A kick writes the reload key, and nothing else: clear KR, and a kick must write it again.
+  r.KR = 0;
+  const IwdgRegs before = r;
   w.kick();
   EXPECT_EQ(r.KR, 0xAAAAu);
+  EXPECT_EQ(r.PR, before.PR);
+  EXPECT_EQ(r.RLR, before.RLR);
 }
 
 TEST(FlashNv, ErasesPageProgramsAndLocks) {

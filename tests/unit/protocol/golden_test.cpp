@@ -77,6 +77,10 @@ void force_torque() {
   FtTorque t;
   t.value = {-1, 0, 32767}, t.seq = 43, t.saturated = 7;
   golden(t, 5, 15, 0x35B, {0xFF, 0xFF, 0x00, 0x00, 0xFF, 0x7F, 0x2B, 0x07});
+  // Lock step: the sample answering SYNC 0x00012345 carries its low byte, 0x45.
+  FtForce l;
+  l.value = {1, 2, 3}, l.seq = 0x00012345 & 0xFF;
+  golden(l, 5, 15, 0x35A, {0x01, 0x00, 0x02, 0x00, 0x03, 0x00, 0x45, 0x00});
   FtRawLo lo;
   lo.value = {100, -100, 0}, lo.seq = 1;
   golden(lo, 6, 15, 0x36C, {0x64, 0x00, 0x9C, 0xFF, 0x00, 0x00, 0x01, 0x00});
@@ -89,7 +93,10 @@ void skin() {
   golden(SkinTaxelsLo{3, 5, {1, 2, 3, 4, 5, 6, 7}}, 2, 15, 0x423, {0x05, 1, 2, 3, 4, 5, 6, 7});
   golden(SkinTaxelsHi{15, 63, {8, 9, 10, 11, 255}, 0xABC, 2}, 2, 15, 0x42F,
          {0x7F, 0x08, 0x09, 0x0A, 0x0B, 0xFF, 0xBC, 0x2A});
+  // The sample's last triangle (bit 62), answering SYNC 0x1234 in lock step (seq 0x34 & 63 = 0x34).
+  golden(SkinTaxelsHi{9, 0x1234 & 63, {1, 2, 3, 4, 5}, 0, 0, true}, 2, 15, 0x429, {0x74, 1, 2, 3, 4, 5, 0x00, 0x40});
   golden(SkinTriangleAverage{0, 1, 200, true, 1}, 1, 15, 0x410, {0x81, 0xC8, 0x03});
+  golden(SkinTriangleAverage{2, 5, 7, false, 0, true}, 1, 15, 0x412, {0x85, 0x07, 0x08});
 
   SkinTrianglesFd fd;
   fd.first = 4, fd.seq = 10, fd.count = 2;
@@ -97,8 +104,9 @@ void skin() {
   for (std::uint8_t i = 0; i < 12; ++i) fd.tri[0].taxel[i] = static_cast<std::uint8_t>(10 + i);
   fd.tri[1].triangle = 5, fd.tri[1].out_of_range = 0xFFF;
   fd.tri[1].taxel.fill(0xFF);
+  fd.last = true;
   golden(fd, 7, 15, 0x474,
-         {0xCA, 0x02,
+         {0xCA, 0x0A,
           // record 0: bytes 2..16
           0x14, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 0x01, 0x00,
           // record 1: bytes 17..31

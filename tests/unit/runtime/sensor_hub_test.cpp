@@ -106,58 +106,75 @@ TEST(SensorHub, LockStepWaitsForEveryMotorsCompleteSetOfTheCycle) {
   EXPECT_FALSE(hub.motors_complete(8));
 }
 
-// The lock step also waits for the sensors that answer every SYNC (an F/T board at 1 kHz) and
-// for a skin board's sample when its spacing says one is due; one that misses its turn, or runs
-// at another rate, is not waited for. Stamps are the cycles' times (period 1000 here).
-TEST(SensorHub, LockStepWaitsForTheRegularSensorsOfTheCycle) {
+// Lock step: every sample names the SYNC it answers (its seq: the cycle's low bits), so the read
+// stage waits for exactly the sensors due to answer the newest SYNC: an F/T board answering every
+// SYNC, a skin board every 20th, each from its second sample on; one that misses its turn is not
+// waited for until it answers again. A skin board's sample is whole at its last triangle.
+TEST(SensorHub, LockStepWaitsForTheSensorsDueToAnswerTheSync) {
   SensorHub hub(config());
-  constexpr std::int64_t P = 1000;
-  auto ft_sample = [&](std::uint8_t seq, std::int64_t stamp) {
+  auto ft_sample = [&](std::uint32_t cycle) {
     proto::FtForce f;
     proto::FtTorque t;
-    f.seq = t.seq = seq;
-    hub.on_frame(0, frame(f, 5), stamp);
-    hub.on_frame(0, frame(t, 5), stamp);
+    f.seq = t.seq = static_cast<std::uint8_t>(cycle);
+    hub.on_frame(0, frame(f, 5), 0);
+    hub.on_frame(0, frame(t, 5), 0);
   };
-  EXPECT_TRUE(hub.sensors_answered(1 * P, P));  // nothing has come: nothing to wait for
-  ft_sample(1, 1 * P);
-  EXPECT_TRUE(hub.sensors_answered(2 * P, P));  // one sample is not yet a rate
-  ft_sample(2, 2 * P);
-  EXPECT_FALSE(hub.sensors_answered(3 * P, P));  // answered cycles 1 and 2: its answer to 3 is awaited
-  ft_sample(3, 3 * P);
-  EXPECT_TRUE(hub.sensors_answered(3 * P, P));
-  EXPECT_FALSE(hub.sensors_answered(4 * P, P));
-  EXPECT_TRUE(hub.sensors_answered(5 * P, P));  // it missed cycle 4: not waited for at 5
-  ft_sample(4, 6 * P);
-  EXPECT_TRUE(hub.sensors_answered(7 * P, P));  // answered 6 only
-  // A skin board with two triangles, a sample every 20 cycles (stamped 10, 30, 50).
-  auto skin_sample = [&](std::uint8_t seq, std::int64_t stamp, int triangles) {
+  hub.on_sync(1);
+  EXPECT_TRUE(hub.sensors_answered());  // nothing has come: nothing to wait for
+  ft_sample(1);
+  hub.on_sync(2);
+  EXPECT_TRUE(hub.sensors_answered());  // one sample is not yet a period
+  ft_sample(2);
+  hub.on_sync(3);
+  EXPECT_FALSE(hub.sensors_answered());  // answered 1 and 2: its answer to 3 is awaited
+  ft_sample(3);
+  EXPECT_TRUE(hub.sensors_answered());
+  EXPECT_EQ(hub.ft()[0].cycle, 3u);
+  hub.on_sync(4);
+  EXPECT_FALSE(hub.sensors_answered());
+  hub.on_sync(5);
+  EXPECT_TRUE(hub.sensors_answered());  // it missed 4: not waited for at 5
+  ft_sample(4);                         // its answer to 4 comes now: late, and filed under 4
+  EXPECT_EQ(hub.ft()[0].cycle, 4u);
+  EXPECT_EQ(hub.ft()[0].sync.late(), 1u);
+  EXPECT_FALSE(hub.sensors_answered());  // and 5 is due again
+  ft_sample(5);
+  EXPECT_TRUE(hub.sensors_answered());
+  EXPECT_EQ(hub.late_samples(), 1u);
+  // A skin board with two triangles (the second its last), a sample every 20 cycles: 10, 30, 50.
+  auto skin_sample = [&](std::uint32_t cycle, int triangles) {
     for (int tr = 0; tr < triangles; ++tr) {
       proto::SkinTaxelsLo lo;
       proto::SkinTaxelsHi hi;
       lo.triangle = hi.triangle = static_cast<std::uint8_t>(tr);
-      lo.seq = hi.seq = seq;
-      hub.on_frame(0, frame(lo, 2), stamp);
-      hub.on_frame(0, frame(hi, 2), stamp);
+      lo.seq = hi.seq = static_cast<std::uint8_t>(cycle & 63u);
+      hi.last = tr == 1;
+      hub.on_frame(0, frame(lo, 2), 0);
+      hub.on_frame(0, frame(hi, 2), 0);
     }
   };
-  skin_sample(1, 10 * P, 2);
-  skin_sample(2, 30 * P, 2);  // whole once as many triangles came as of sample 1
-  EXPECT_TRUE(hub.sensors_answered(50 * P, P));  // one whole sample: no spacing yet
-  skin_sample(3, 50 * P, 2);  // spacing 20: the next is due at 70
-  EXPECT_TRUE(hub.sensors_answered(69 * P, P));
-  EXPECT_FALSE(hub.sensors_answered(70 * P, P));
-  skin_sample(4, 70 * P, 1);
-  EXPECT_FALSE(hub.sensors_answered(70 * P, P)) << "one of its two triangles is not the sample";
-  proto::SkinTaxelsLo lo;
-  proto::SkinTaxelsHi hi;
-  lo.triangle = hi.triangle = 1;
-  lo.seq = hi.seq = 4;
-  hub.on_frame(0, frame(lo, 2), 70 * P);
-  hub.on_frame(0, frame(hi, 2), 70 * P);
-  EXPECT_TRUE(hub.sensors_answered(70 * P, P));
-  EXPECT_FALSE(hub.sensors_answered(90 * P, P));
-  EXPECT_TRUE(hub.sensors_answered(91 * P, P));  // it missed 90: not waited for
+  auto sync = [&](std::uint32_t k) {  // the F/T answers every SYNC
+    hub.on_sync(k);
+    ft_sample(k);
+  };
+  sync(10), skin_sample(10, 2);
+  sync(30), skin_sample(30, 2);
+  sync(50);
+  EXPECT_FALSE(hub.sensors_answered());  // 10, 30: its answer to 50 is awaited
+  skin_sample(50, 1);
+  EXPECT_FALSE(hub.sensors_answered()) << "its last triangle has not come";
+  skin_sample(50, 2);
+  EXPECT_TRUE(hub.sensors_answered());
+  sync(69);
+  EXPECT_TRUE(hub.sensors_answered());
+  sync(70);
+  EXPECT_FALSE(hub.sensors_answered());
+  sync(71);
+  EXPECT_TRUE(hub.sensors_answered());  // it missed 70: not waited for
+  EXPECT_EQ(hub.skin()[0].board_sync[0].last(), 50u);
+  skin_sample(70, 2);  // its answer to 70, late: filed under 70, never 71
+  EXPECT_EQ(hub.skin()[0].board_sync[0].last(), 70u);
+  EXPECT_EQ(hub.skin()[0].board_sync[0].late(), 1u);
 }
 
 TEST(SensorHub, SkinTrianglesLandInTheirPatch) {

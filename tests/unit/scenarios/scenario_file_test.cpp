@@ -54,7 +54,9 @@ TEST(ScenarioFile, EveryShippedScenarioLoadsWithItsRunsAndBounds) {
   ASSERT_EQ(ff.hil_runs.size(), 4u);
   EXPECT_EQ(ff.hil_run("parallel").boards.size(), 2u);
   EXPECT_EQ(ff.hil_run("skin").boards[1].triangles, 0x007Fu);
-  EXPECT_DOUBLE_EQ(std::stod(scenario_value(ff.path, "hil.tolerance.force_error_N")), 0.5);
+  ASSERT_FALSE(ff.hil_metrics.empty());
+  for (const auto& m : ff.hil_metrics) EXPECT_NO_THROW(ff.hil_run(m.key.substr(0, m.key.find('.')))) << m.key;
+  EXPECT_THROW(scenario_value(ff.path, "hil.runs"), ScenarioError) << "not a single value";
 }
 
 TEST(ScenarioFile, BadFilesAreRefusedWithFileLineAndKey) {
@@ -98,12 +100,20 @@ TEST(ScenarioFile, BadFilesAreRefusedWithFileLineAndKey) {
 }
 
 TEST(ScenarioFile, MetricsFailWhenAResultBreaksTheirBound) {
-  const Scenario s = load_scenario(SKINWBC_SCENARIOS_DIR "/forearm-force.yaml");
+  const Scenario s = load_scenario(write_file("skinwbc-scenario-metrics.yaml", R"(name: t
+experiment: forearm-force
+robot: humanoid23.urdf
+runs:
+  - {name: skin, law: parallel, skin: true}
+  - {name: no_skin, law: parallel, skin: false}
+metrics:
+  - {key: skin.force_error_N, thesis: 1.1, max: 0.2}
+  - {key: skin.position_error_cm, min: 0.1, max: 2}
+  - {key: skin.force_error_N, below: no_skin.force_error_N, label: the skin's value}
+)"));
   ScenarioMetrics r;
-  for (const char* run : {"feedforward_skin", "feedforward_no_skin", "skin", "no_skin", "skin_tripod", "no_skin_tripod"})
-    r[run] = {{"force_error_N", 0.5}, {"position_error_cm", 0.5}, {"localisation_error_mm", 1}};
-  r["feedforward_no_skin"]["force_error_N"] = 4, r["no_skin"]["force_error_N"] = 1.4, r["no_skin"]["position_error_cm"] = 1;
-  r["no_skin_tripod"]["force_error_N"] = 1.4, r["no_skin_tripod"]["position_error_cm"] = 1;
+  r["skin"] = {{"force_error_N", 0.1}, {"position_error_cm", 0.5}};
+  r["no_skin"] = {{"force_error_N", 1.4}};
   auto failed = [&] {
     std::vector<std::string> f;
     for (const auto& c : check_metrics(s, r))
@@ -111,10 +121,12 @@ TEST(ScenarioFile, MetricsFailWhenAResultBreaksTheirBound) {
     return f;
   };
   EXPECT_TRUE(failed().empty());
-  r["skin"]["force_error_N"] = 2.3;  // above 2 x the thesis's 1.1 N, and above no_skin's: two failures
+  r["skin"]["force_error_N"] = 2.3;  // above its max, and above no_skin's: two failures
   EXPECT_EQ(failed(), (std::vector<std::string>{"skin.force_error_N", "skin.force_error_N<"}));
-  r["skin"]["force_error_N"] = std::nan("");
-  EXPECT_EQ(failed().size(), 2u);  // NaN is never within a bound
+  r["skin"]["force_error_N"] = 0.1, r["skin"]["position_error_cm"] = 0.05;  // below its min
+  EXPECT_EQ(failed(), (std::vector<std::string>{"skin.position_error_cm"}));
+  r["skin"]["position_error_cm"] = std::nan("");
+  EXPECT_EQ(failed().size(), 1u);  // NaN is never within a bound
   r["skin"].erase("force_error_N");
   EXPECT_THROW(check_metrics(s, r), ScenarioError);  // a metric the runs did not produce
   EXPECT_EQ(metrics_json({{"a", {{"x", 1.5}}}, {"b", {{"y", 2}}}}), "{\"a\": {\"x\": 1.5}, \"b\": {\"y\": 2}}\n");

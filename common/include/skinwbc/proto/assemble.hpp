@@ -14,6 +14,7 @@ struct SkinTriangleSample {
   std::array<std::uint8_t, kTaxelsPerTriangle> taxel{};
   std::uint16_t out_of_range = 0;
   std::uint8_t errors = 0;
+  bool last = false;  // the board's sample ends with this triangle
 };
 
 struct SkinFramePair {
@@ -29,6 +30,7 @@ constexpr SkinFramePair split(const SkinTriangleSample& s) {
   for (std::size_t i = 0; i < 5; ++i) p.hi.taxel[i] = s.taxel[7 + i];
   p.hi.out_of_range = s.out_of_range;
   p.hi.errors = s.errors;
+  p.hi.last = s.last;
   return p;
 }
 
@@ -74,6 +76,7 @@ class SkinAssembler {
     for (std::size_t i = 0; i < 5; ++i) out.taxel[7 + i] = s.hi.taxel[i];
     out.out_of_range = s.hi.out_of_range;
     out.errors = s.hi.errors;
+    out.last = s.hi.last;
     s.have_lo = s.have_hi = false;
     return true;
   }

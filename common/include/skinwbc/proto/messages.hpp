@@ -9,7 +9,7 @@
 
 namespace skinwbc::proto {
 
-inline constexpr std::uint8_t kProtocolVersion = 1;
+inline constexpr std::uint8_t kProtocolVersion = 2;  // 2: lock-step samples name their SYNC; skin samples mark their last triangle
 inline constexpr std::size_t kTaxelsPerTriangle = 12;
 inline constexpr std::size_t kTrianglesPerBoard = 16;
 inline constexpr std::size_t kJointsPerFrame = 3;  // joints per motor-board frame (and per board)
@@ -93,6 +93,11 @@ struct TorqueCommand {
 };
 
 // ---------------------------------------------------------------------------------------------------
+// Periodic sensor samples (F/T, skin) carry `seq`. Free-running it counts the board's samples; in
+// lock step it is the low bits of the SYNC cycle the sample answers (8 bits F/T, 6 bits skin), as
+// the motor boards' `cycle`, so the host pairs every sample with its own SYNC (SyncCycle).
+inline constexpr const char* kSeqDoc = "lock step: the answered SYNC cycle's low bits; free-running: sample counter";
+
 // Class 3: F/T boards -> host. Force and torque frames share `seq`, so the host pairs them.
 struct FtQ15Frame {
   std::array<std::int16_t, 3> value{};
@@ -105,7 +110,7 @@ struct FtQ15FrameT : FtQ15Frame {
                                     "every F/T period (1 kHz default)", S.doc};
   static constexpr auto schema() {
     return std::tuple{field(&FtQ15Frame::value, "value", 0, 16, INT16_MIN, INT16_MAX, S.value_doc, S.lsb, S.unit),
-                      field(&FtQ15Frame::seq, "seq", 48, 8, 0, 255, "sample counter, shared by the frames of one sample"),
+                      field(&FtQ15Frame::seq, "seq", 48, 8, 0, 255, "shared by the frames of one sample; lock step: the SYNC cycle's low byte, free-running: sample counter"),
                       field(&FtQ15Frame::saturated, "saturated", 56, 3, 0, 7, "bit i: channel i saturated, last good value held")};
   }
 };
@@ -135,7 +140,7 @@ struct SkinTaxelsLo {
                                     "Taxels 0-6 of one triangle (0 = untouched ... 255)."};
   static constexpr auto schema() {
     return std::tuple{field(&SkinTaxelsLo::triangle, "triangle", kIdNibble, 4, 0, 15, "triangle on the board (ID[3:0])"),
-                      field(&SkinTaxelsLo::seq, "seq", 0, 6, 0, 63, "sample counter, shared with SkinTaxelsHi"),
+                      field(&SkinTaxelsLo::seq, "seq", 0, 6, 0, 63, "shared with SkinTaxelsHi; lock step: the SYNC cycle's low 6 bits, free-running: sample counter"),
                       field(&SkinTaxelsLo::taxel, "taxel", 8, 8, 0, 255, "taxels 0-6")};
   }
 };
@@ -145,15 +150,17 @@ struct SkinTaxelsHi {
   std::array<std::uint8_t, 5> taxel{};
   std::uint16_t out_of_range = 0;  // bit i: taxel i's raw count outside the front-end range
   std::uint8_t errors = 0;         // kSkinNotConnected | kSkinNoAck
+  bool last = false;               // the sample's last triangle: the board's sample is complete
   static constexpr MessageInfo info{"SkinTaxelsHi", MsgClass::skin_periodic, kAnyLow, kSkinKindHi, 2, 6, 8, false,
                                     Direction::to_host, "taxel mode, right after SkinTaxelsLo",
                                     "Taxels 7-11, out-of-range mask and error bits of one triangle."};
   static constexpr auto schema() {
     return std::tuple{field(&SkinTaxelsHi::triangle, "triangle", kIdNibble, 4, 0, 15, "triangle on the board (ID[3:0])"),
-                      field(&SkinTaxelsHi::seq, "seq", 0, 6, 0, 63, "sample counter, shared with SkinTaxelsLo"),
+                      field(&SkinTaxelsHi::seq, "seq", 0, 6, 0, 63, "shared with SkinTaxelsLo"),
                       field(&SkinTaxelsHi::taxel, "taxel", 8, 8, 0, 255, "taxels 7-11"),
                       field(&SkinTaxelsHi::out_of_range, "out_of_range", 48, 12, 0, 4095, "bit i: taxel i out of range"),
-                      field(&SkinTaxelsHi::errors, "errors", 60, 2, 0, 3, "bit 0 not connected, bit 1 no ack")};
+                      field(&SkinTaxelsHi::errors, "errors", 60, 2, 0, 3, "bit 0 not connected, bit 1 no ack"),
+                      field(&SkinTaxelsHi::last, "last", 62, 1, 0, 1, "the sample's last triangle (the sample is complete)")};
   }
 };
 struct SkinTriangleAverage {
@@ -162,15 +169,17 @@ struct SkinTriangleAverage {
   std::uint8_t average = 0;
   bool out_of_range = false;
   std::uint8_t errors = 0;
+  bool last = false;
   static constexpr MessageInfo info{"SkinTriangleAverage", MsgClass::skin_periodic, kAnyLow, kSkinKindAverage, 2, 6, 3,
                                     false, Direction::to_host, "average mode, every period (~500 Hz default)",
                                     "Mean of a triangle's 12 taxels, for the fast mode."};
   static constexpr auto schema() {
     return std::tuple{field(&SkinTriangleAverage::triangle, "triangle", kIdNibble, 4, 0, 15, "triangle (ID[3:0])"),
-                      field(&SkinTriangleAverage::seq, "seq", 0, 6, 0, 63, "sample counter"),
+                      field(&SkinTriangleAverage::seq, "seq", 0, 6, 0, 63, kSeqDoc),
                       field(&SkinTriangleAverage::average, "average", 8, 8, 0, 255, "mean taxel value"),
                       field(&SkinTriangleAverage::out_of_range, "out_of_range", 16, 1, 0, 1, "any taxel out of range"),
-                      field(&SkinTriangleAverage::errors, "errors", 17, 2, 0, 3, "bit 0 not connected, bit 1 no ack")};
+                      field(&SkinTriangleAverage::errors, "errors", 17, 2, 0, 3, "bit 0 not connected, bit 1 no ack"),
+                      field(&SkinTriangleAverage::last, "last", 19, 1, 0, 1, "the sample's last triangle")};
   }
 };
 // CAN FD: up to 4 whole triangles per 64-byte frame; ID[3:0] = first triangle of the frame.
@@ -191,14 +200,16 @@ struct SkinTrianglesFd {
   std::uint8_t first = 0;
   std::uint8_t seq = 0;
   std::uint8_t count = 0;
+  bool last = false;  // holds the sample's last triangle
   std::array<SkinFdTriangle, kFdTrianglesPerFrame> tri{};
   static constexpr MessageInfo info{"SkinTrianglesFd", MsgClass::skin_periodic, kAnyLow, kSkinKindFd, 2, 6, 64, true,
                                     Direction::to_host, "taxel mode on CAN FD, every period",
                                     "Up to 4 whole triangles in one CAN FD frame; unused slots are zero."};
   static constexpr auto schema() {
     return std::tuple{field(&SkinTrianglesFd::first, "first", kIdNibble, 4, 0, 15, "first triangle (ID[3:0])"),
-                      field(&SkinTrianglesFd::seq, "seq", 0, 6, 0, 63, "sample counter"),
+                      field(&SkinTrianglesFd::seq, "seq", 0, 6, 0, 63, kSeqDoc),
                       field(&SkinTrianglesFd::count, "count", 8, 3, 1, 4, "triangles in this frame"),
+                      field(&SkinTrianglesFd::last, "last", 11, 1, 0, 1, "holds the sample's last triangle"),
                       field(&SkinTrianglesFd::tri, "tri", 16, 0, 0, 0, "triangle records, 15 bytes each")};
   }
   static constexpr bool validate(const SkinTrianglesFd& m) {

@@ -53,7 +53,8 @@ inline constexpr Member kSkinSample[] = {
     {"header", Type::structure, "Header"},
     {"bus", Type::octet, nullptr, 0, 0, 0, true},
     {"board", Type::octet, nullptr, 0, 0, 0, true, "CAN address"},
-    {"triangles", Type::structure, "SkinTriangle", 0, static_cast<std::uint16_t>(kTrianglesPerBoard)}};
+    {"triangles", Type::structure, "SkinTriangle", 0, static_cast<std::uint16_t>(kTrianglesPerBoard)},
+    {"sync_cycle", Type::uint32, nullptr, 0, 0, 0, false, "lock step: the SYNC cycle the sample answers; 0 free-running"}};
 inline constexpr Member kFtWrench[] = {
     {"header", Type::structure, "Header"},
     {"wrench", Type::structure, "Wrench", 0, 0, 0, false, "SI units, sensor frame"},
@@ -62,7 +63,8 @@ inline constexpr Member kFtWrench[] = {
     {"raw_q15", Type::int16, nullptr, static_cast<std::uint16_t>(kFtChannels), 0, 0, false, "as sent, Q15 of full scale"},
     {"saturated", Type::octet, nullptr, 0, 0, 0, false, "bit i: axis i"},
     {"seq", Type::uint32},
-    {"lost", Type::uint32, nullptr, 0, 0, 0, false, "samples lost so far"}};
+    {"lost", Type::uint32, nullptr, 0, 0, 0, false, "samples lost so far"},
+    {"sync_cycle", Type::uint32, nullptr, 0, 0, 0, false, "lock step: the SYNC cycle the sample answers; 0 free-running"}};
 inline constexpr Member kJointState[] = {
     {"header", Type::structure, "Header"},
     {"name", Type::string, nullptr, 0, kMaxJoints, kNameBound},
@@ -102,7 +104,9 @@ inline constexpr Member kControllerStatus[] = {
     {"stale_mask", Type::uint32, nullptr, 0, 0, 0, false, "bit per source: F/T sensors, then motor boards"},
     {"limited", Type::uint64, nullptr, 0, 0, 0, false, "torques clamped or rate limited so far"},
     {"accepted_references", Type::uint32},
-    {"tasks", Type::structure, "TaskStatus", 0, kMaxTasks}};
+    {"tasks", Type::structure, "TaskStatus", 0, kMaxTasks},
+    {"qp_fallbacks_infeasible", Type::uint64, nullptr, 0, 0, 0, false, "floating base: QP steps infeasible, the equality law used"},
+    {"qp_fallbacks_too_large", Type::uint64, nullptr, 0, 0, 0, false, "floating base: QP steps past the QP's size, the equality law used"}};
 inline constexpr Member kTaskReference[] = {
     {"header", Type::structure, "Header"},
     {"task", Type::string, nullptr, 0, 0, kNameBound, true},

@@ -21,9 +21,22 @@ struct LoopStats {
   std::uint32_t syncs = 0, samples = 0, tx = 0, tx_retries = 0, saves = 0;
 };
 
-// Runs until stop() is true (a real MCU passes a function that never is). `sample(app, out)`
-// reads the front-end and calls app.process(); `save(cfg)` writes NV.
-// `sample(app, out, now_us)` gets the app time (SYNC time in lock-step).
+// A sensor board hears the host only: SYNC, management commands and the bootloader's entry. A
+// board stalled in lock step then queues its SYNCs alone, and answers every one when it resumes.
+template <hal::CanPort Can>
+bool accept_host_frames(Can& can) {
+  using proto::MsgClass;
+  constexpr std::uint32_t kClassAndSource = 0x7F0;
+  bool ok = true;
+  std::size_t i = 0;
+  for (MsgClass c : {MsgClass::sync, MsgClass::board_mgmt, MsgClass::bootloader})
+    ok = can.set_filter(i++, {proto::make_id(c, proto::kHostAddress, 0), kClassAndSource}) && ok;
+  return ok;
+}
+
+// Runs until stop() is true (a real MCU passes a function that never is). `sample(app, out, now_us)`
+// reads the front-end and calls app.process(), at the app time (SYNC time in lock step, where the
+// sample is stamped with the SYNC it answers: app.answer_sync); `save(cfg)` writes NV.
 template <class App, hal::CanPort Can, hal::Clock Clk, hal::Watchdog Wd, class Sample, class Save, class Stop>
 LoopStats run_loop(App& app, Can& can, Clk& clock, Wd& wd, const LoopOptions& opt, Sample&& sample, Save&& save, Stop&& stop) {
   typename App::Out out;
@@ -40,11 +53,20 @@ LoopStats run_loop(App& app, Can& can, Clk& clock, Wd& wd, const LoopOptions& op
     }
   };
   // One step of app time `now`: sample when due, heartbeat, NV save.
-  auto step = [&](std::uint32_t now) {
-    for (std::uint32_t n = 0; n < kMaxCatchUp && app.sample_due(now); ++n) {
-      sample(app, out, now);
-      ++st.samples;
-      drain();
+  auto step = [&](std::uint32_t now, std::uint32_t sync_cycle) {
+    if (opt.lock_step) {  // one sample per SYNC on the schedule's grid, stamped with it
+      if (app.sample_due(now, true)) {
+        app.answer_sync(sync_cycle);
+        sample(app, out, now);
+        ++st.samples;
+        drain();
+      }
+    } else {
+      for (std::uint32_t n = 0; n < kMaxCatchUp && app.sample_due(now); ++n) {
+        sample(app, out, now);
+        ++st.samples;
+        drain();
+      }
     }
     app.tick(now, can.error_count(), out);
     if (app.common().save_requested) {
@@ -65,7 +87,7 @@ LoopStats run_loop(App& app, Can& can, Clk& clock, Wd& wd, const LoopOptions& op
       if (opt.lock_step && proto::id_class(f.id) == proto::MsgClass::sync) {
         if (const auto s = proto::decode<proto::Sync>(f)) {
           ++st.syncs;
-          step(s->msg.cycle * opt.sync_period_us);  // every SYNC is one step, however many queued up
+          step(s->msg.cycle * opt.sync_period_us, s->msg.cycle);  // every SYNC is one step, however many queued up
         }
         continue;
       }
@@ -78,7 +100,7 @@ LoopStats run_loop(App& app, Can& can, Clk& clock, Wd& wd, const LoopOptions& op
       }
       app.on_frame(f, out);
     }
-    if (!opt.lock_step) step(clock.now_us());
+    if (!opt.lock_step) step(clock.now_us(), 0);
     drain();
     if (!opt.lock_step || out.empty()) clock.wait_tick(opt.lock_step ? 100u : opt.tick_us);
   }

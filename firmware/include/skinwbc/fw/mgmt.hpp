@@ -82,10 +82,16 @@ void dispatch_commands(const proto::CanFrame& f, const BoardCommon& b, FrameQueu
 
 // Period bookkeeping: true once per elapsed period. A caller that woke late gets the missed
 // periods one call at a time (up to kMaxCatchUp); further behind, the schedule restarts from now.
+// In lock step (`skip_late`) time is the SYNC count: a period whose SYNC was lost is skipped, and
+// the schedule keeps its phase, so every sample answers a SYNC on its grid.
 inline constexpr std::uint32_t kMaxCatchUp = 64;
-inline bool due(std::uint32_t& next_us, std::uint32_t now_us, std::uint32_t period_us) {
+inline bool due(std::uint32_t& next_us, std::uint32_t now_us, std::uint32_t period_us, bool skip_late = false) {
   const std::int32_t late = static_cast<std::int32_t>(now_us - next_us);
   if (late < 0) return false;
+  if (skip_late) {
+    next_us += (static_cast<std::uint32_t>(late) / period_us + 1) * period_us;
+    return static_cast<std::uint32_t>(late) % period_us == 0;  // on the grid
+  }
   next_us = static_cast<std::uint32_t>(late) >= kMaxCatchUp * period_us ? now_us + period_us : next_us + period_us;
   return true;
 }
@@ -95,9 +101,9 @@ inline bool due(std::uint32_t& next_us, std::uint32_t now_us, std::uint32_t peri
 struct Schedule {
   std::uint32_t next_us = 0;
   bool started = false;
-  bool due_at(std::uint32_t now_us, std::uint32_t period_us) {
+  bool due_at(std::uint32_t now_us, std::uint32_t period_us, bool skip_late = false) {
     if (!started) next_us = now_us, started = true;
-    return due(next_us, now_us, period_us);
+    return due(next_us, now_us, period_us, skip_late);
   }
   void restart() { started = false; }
 };

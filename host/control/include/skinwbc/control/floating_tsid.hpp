@@ -87,7 +87,12 @@ class FloatingTsid {
     bool torque_limits = true;         // |τ_i| <= the model's effort limits
     double regularization = 1e-4;      // weight of ||λ||² beside ||τ||²
   } inequalities;
-  enum class QpStatus { unused, optimal, infeasible };
+  // The QP's outcome; on infeasible or too_large the step used the equality law instead (a fallback).
+  enum class QpStatus { unused, optimal, infeasible, too_large };
+  struct QpFallbacks {
+    std::uint64_t infeasible = 0, too_large = 0;  // steps that fell back to the equality law, by reason
+    std::uint64_t total() const { return infeasible + too_large; }
+  };
 
   // One control step at (q, v); dt advances the switching ramps. Returns τ* (n).
   const model::VectorX& compute(const model::VectorX& q, const model::VectorX& v, double dt);
@@ -95,6 +100,7 @@ class FloatingTsid {
   const DofVector& qdd() const { return qdd_; }
   const SufficiencyReport& sufficiency() const { return sufficiency_; }  // of the last step's support set
   QpStatus qp_status() const { return qp_status_; }
+  const QpFallbacks& qp_fallbacks() const { return qp_fallbacks_; }
   int qp_iterations() const { return qp_iterations_; }
   // The forces at the corners of the support contacts from the last QP (3 per corner, robot on
   // environment, world axes), in contact order.
@@ -125,7 +131,7 @@ class FloatingTsid {
   // τ from b = M q̈* + h - J_fᵀ f* for the support rows `support` (indices of contacts); fills
   // each support's force. With `qp`, by the inequality QP.
   void distribute(const Indices& support, const DofVector& b, bool qp, model::VectorX& tau);
-  bool solve_qp(const Indices& support, const DofVector& b, model::VectorX& tau);
+  QpStatus solve_qp(const Indices& support, const DofVector& b, model::VectorX& tau);
 
   const model::Model& m_;
   model::Data d_;
@@ -147,6 +153,7 @@ class FloatingTsid {
   using Qp = QpSolver<32, 128>;  // 8 corners x 3 forces; 6 + 40 + 46 constraints
   std::unique_ptr<Qp> qp_;       // made on the first QP step
   QpStatus qp_status_ = QpStatus::unused;
+  QpFallbacks qp_fallbacks_;
   int qp_iterations_ = 0;
 };
 

@@ -111,7 +111,7 @@ struct RtConfig {
   LoopMode mode = LoopMode::periodic;
   // Lock step: how long a cycle waits for every motor board's answer to its SYNC (a slow plant,
   // e.g. MuJoCo in UML, takes tens of ms); past it the cycle runs on what it has.
-  double sync_timeout_ms = 100;
+  double sync_timeout_ms = 20;  // below safety.motor_watchdog_ms (a config error otherwise)
 };
 struct DdsConfig {
   bool enabled = true;

@@ -3,6 +3,7 @@
 // come from the motor boards in address order, 3 joints a board, in the model's joint order; F/T
 // samples are paired (FtAssembler) and scaled by their full scale; skin taxels land in each patch's
 // activation vector (board by board in the configured order, 16 triangles x 12 taxels each).
+// In lock step (on_sync), every sensor sample is filed under the SYNC it names (proto::SyncCycle).
 // Nothing allocates after construction.
 #pragma once
 #include <Eigen/Core>
@@ -12,12 +13,11 @@
 
 #include "skinwbc/proto/assemble.hpp"
 #include "skinwbc/proto/can_frame.hpp"
+#include "skinwbc/proto/sync_cycle.hpp"
 #include "skinwbc/rt/config.hpp"
 #include "skinwbc/rt/periodic.hpp"
 
 namespace skinwbc::rt {
-
-
 
 class SensorHub {
  public:
@@ -25,12 +25,16 @@ class SensorHub {
 
   // One frame received on bus `bus` (index into the config's buses) at t_ns.
   void on_frame(int bus, const proto::CanFrame& f, std::int64_t t_ns);
+  // Lock step: SYNC `cycle` went out (or came in); the sensors' samples name the SYNC they answer.
+  void on_sync(std::uint32_t cycle) { newest_ = cycle, lock_step_ = true; }
 
   struct Ft {
     Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();  // [f; m], N and N m, sensor frame
-    std::int64_t t_ns = kNever, prev_t_ns = kNever;  // the last sample's time, and the one before's
+    std::int64_t t_ns = kNever;  // the last sample's time
     std::uint32_t samples = 0, lost = 0;
     bool saturated = false;
+    std::uint32_t cycle = 0;  // lock step: the SYNC the last sample answers
+    proto::SyncCycle sync{proto::kFtSyncBits};
   };
   struct Motor {
     std::int64_t t_ns = kNever;  // last joint-position frame
@@ -42,16 +46,21 @@ class SensorHub {
   };
   // Every motor board's set for SYNC cycle `cycle` has arrived (the lock step's read is done).
   bool motors_complete(std::uint8_t cycle) const;
-  // Lock step, at the cycle stamped `stamp` (frames are stamped with their cycle's time): every
-  // sensor that answers SYNCs regularly has answered this one. Regular: an F/T sensor that sent a
-  // sample on each of the two cycles before; a skin board whose next sample, at the spacing of its
-  // last two, is due now. One that missed its turn is not waited for until it is regular again.
-  // With motors_complete, the read stage of a deterministic lock step.
-  bool sensors_answered(std::int64_t stamp, std::int64_t period_ns) const;
+  // Lock step: every sensor due to answer the newest SYNC has (a skin board: its whole sample).
+  // Due: the next sample, at the spacing in cycles of its last two; one that missed its turn is
+  // not waited for until it answers again. With motors_complete, the read stage of a
+  // deterministic lock step.
+  bool sensors_answered() const;
   struct Skin {
     std::vector<std::uint8_t> taxels;     // the patch's activations
     std::vector<std::int64_t> board_t_ns;  // per configured board: last complete triangle
+    std::vector<proto::SyncCycle> board_sync;  // per configured board, lock step: its samples' SYNCs
   };
+  // The HIL tests' oracle: every sensor counts the cycles it files samples under in this window.
+  void set_sync_digest(const proto::SyncDigest& window);
+  // Lock step: samples that came after the next SYNC, and due ones that never came, of every sensor.
+  std::uint64_t late_samples() const;
+  std::uint64_t missed_samples() const;
   const std::vector<Ft>& ft() const { return ft_; }
   const std::vector<Motor>& motors() const { return motor_; }
   const std::vector<Skin>& skin() const { return skin_; }
@@ -83,12 +92,14 @@ class SensorHub {
   std::vector<Skin> skin_;
   std::vector<proto::SkinAssembler> skin_asm_;  // per (patch, board slot), flattened
   std::vector<int> skin_asm_base_;
-  struct SkinSample {  // per (patch, board slot), flattened: a sample is complete when as many
-    std::uint8_t seq = 0;  // triangles of its seq came as of the sample before
-    int count = 0, last_count = 0;
-    std::int64_t done_ns = kNever, prev_done_ns = kNever;
+  struct SkinSample {  // per (patch, board slot), flattened: the sample whose triangles are coming
+    std::uint8_t seq = 0;
+    std::uint32_t cycle = 0;
+    bool open = false;  // until its last triangle
   };
   std::vector<SkinSample> skin_sample_;
+  std::uint32_t newest_ = 0;
+  bool lock_step_ = false;
   Eigen::VectorXd q_, v_, tau_;
   std::uint64_t frames_ = 0, ignored_ = 0;
 };

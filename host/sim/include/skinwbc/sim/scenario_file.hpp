@@ -1,7 +1,7 @@
 // A scenario as one data file (host/sim/scenarios/NAME.yaml): the experiment and its plant, the
 // model and scene, the runs with their references and duration, the metrics with the thesis's
 // figures and the bounds asserted, and how it runs over vcan (the bench's processes, the script,
-// the tolerances against direct mode). `skinwbc-scenario FILE` runs it in direct mode,
+// hil runs' metrics and bounds). `skinwbc-scenario FILE` runs it in direct mode,
 // `skinwbc-scenario FILE --mode hil` on the bench (docs/scenarios.md).
 #pragma once
 #include <limits>
@@ -58,7 +58,7 @@ struct Scenario {
   std::map<std::string, double> references, options;
   std::vector<ScenarioRun> runs;
   std::vector<ScenarioMetric> metrics;
-  std::map<std::string, double> hil_tolerance;  // |hil - direct| per metric name
+  std::vector<ScenarioMetric> hil_metrics;  // HILRUN.METRIC: what the hil scripts assert (skinwbc-scenario --check-hil)
   // hil.motors: the simulated motor boards' CAN addresses (3 joints each, in the model's joint
   // order) and their torque watchdog; by default the humanoid's 8 boards at 6..13, 500 ms.
   std::vector<int> hil_motor_addresses = {6, 7, 8, 9, 10, 11, 12, 13};
@@ -86,6 +86,7 @@ struct MetricCheck {
 // Every metric of the file against the results; throws ScenarioError if a run or metric is
 // missing from them (a typo in the file must not pass silently).
 std::vector<MetricCheck> check_metrics(const Scenario& s, const ScenarioMetrics& r);
+std::vector<MetricCheck> check_metrics(const Scenario& s, const std::vector<ScenarioMetric>& specs, const ScenarioMetrics& r);
 std::string metrics_json(const ScenarioMetrics& r);
 
 // The bench's command line for a hil run (skinwbc-bench and its arguments): the simulator as
