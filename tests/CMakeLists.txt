@@ -2,6 +2,15 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Every ctest test carries a LABELS area (see DEVELOPERS.md).
+# A group of tests that cannot be built here is a warning; under CI=true it stops the configuration,
+# so that a CI run never passes with tests silently dropped.
+function(skinwbc_tests_dropped why)
+  if("$ENV{CI}" STREQUAL "true")
+    message(FATAL_ERROR "CI=true: ${why}")
+  else()
+    message(WARNING "${why}")
+  endif()
+endfunction()
 function(skinwbc_gtest name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
@@ -149,7 +158,7 @@ if(SKINWBC_FUZZ AND CLANGXX)
     set_tests_properties(${t} PROPERTIES LABELS "${area};fuzz" TIMEOUT 120)
   endforeach()
 elseif(SKINWBC_FUZZ)
-  message(WARNING "clang++ not found: fuzz targets are not built (toolchain/install-deps installs clang)")
+  skinwbc_tests_dropped("clang++ not found: fuzz targets are not built (toolchain/install-deps installs clang)")
 endif()
 
 # --- firmware cross builds, and on-target programs under QEMU checked against the host build -----------
@@ -197,7 +206,15 @@ if(SKINWBC_CROSS_CHECKS AND ARM_GXX AND QEMU_ARM)
   endforeach()
   set_tests_properties(qemu_protocol_vectors_match_host PROPERTIES LABELS "qemu;protocol")
 elseif(SKINWBC_CROSS_CHECKS)
-  message(WARNING "arm-none-eabi-g++ or qemu-system-arm missing: firmware cross builds and QEMU tests are skipped")
+  skinwbc_tests_dropped("arm-none-eabi-g++ or qemu-system-arm missing: firmware cross builds and QEMU tests are skipped")
 endif()
 add_subdirectory(bench)
 add_subdirectory(hil)
+
+# The floor: at least this many tests are registered (ctest -N), so that a group dropped some other
+# way (a glob that matches nothing, a discovery that finds no gtest) fails too. Raise it with the suite.
+set(SKINWBC_TEST_FLOOR 300)
+add_test(NAME test_count_floor
+         COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DDIR=${PROJECT_BINARY_DIR} -DFLOOR=${SKINWBC_TEST_FLOOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_count.cmake)
+set_tests_properties(test_count_floor PROPERTIES LABELS runtime)

@@ -171,5 +171,5 @@ if(LINUX_UML)
                        PROPERTIES LABELS hil TIMEOUT 200 RUN_SERIAL TRUE
                        ENVIRONMENT "SKINWBC_BIN=${B};SKINWBC_POWEROFF=$<TARGET_FILE:skinwbc-uml-poweroff>")
 else()
-  message(WARNING "linux.uml not found: HIL tests are skipped (toolchain/install-deps installs user-mode-linux)")
+  skinwbc_tests_dropped("linux.uml not found: HIL tests are skipped (toolchain/install-deps installs user-mode-linux)")
 endif()

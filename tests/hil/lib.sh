@@ -104,7 +104,8 @@ check_hil() {
 # Rescoring a kept run (the self-test of the checks runs a script's scoring on a run kept by
 # SKINWBC_KEEP_RUN, without the bench): rescoring is true then, and L is that run's directory.
 rescoring() { [ -n "${SKINWBC_RESCORE:-}" ]; }
-# keep_run: after the run, its directory is copied to SKINWBC_KEEP_RUN (if set) for rescoring.
+# keep_run: the run's directory, scored, is copied to SKINWBC_KEEP_RUN (if set) for rescoring and
+# for the baselines (its hil-metrics.json); finish calls it.
 keep_run() {
   if [ -n "${SKINWBC_KEEP_RUN:-}" ] && ! rescoring; then
     rm -rf "$SKINWBC_KEEP_RUN"
@@ -135,6 +136,7 @@ lines_at_least() { [ "$(grep -cE "$2" "$3" 2> /dev/null)" -ge "$1" ]; }
 
 # finish: the script's status, 1 when any check failed.
 finish() {
+  [ -n "${L:-}" ] && keep_run
   [ "$fail" -eq 0 ] && echo "all checks passed" || echo "some checks FAILED"
   exit "$fail"
 }

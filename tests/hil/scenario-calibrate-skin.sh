@@ -63,7 +63,6 @@ if ! rescoring; then
     check "every $b sample filed under its own SYNC (board: $bn samples, sum $bs; recorder: $rn, $rs)" same "$bn $bs" "$rn $rs"
     check "the $b digest covers samples ($bn)" lt 0 "$bn"
   done
-  keep_run
 fi
 C=$B/estimation/apps/skinwbc-calibrate
 "$C" "$L/pokes-hil.txt" --mesh "$L/mesh.txt" -o "$L/taxels-hil.txt" --reference "$L/true.taxels" --json "$L/hil.json" > "$L/hil.txt"

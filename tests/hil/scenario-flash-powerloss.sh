@@ -3,8 +3,9 @@
 # verify and commit (SKINWBC_POWER_CUT in skinwbc-posix-boot: the board dies inside that operation,
 # leaving a part-erased slot, a torn page or a torn metadata record). Each cut must land inside the
 # transfer (the board says where), and after it the board boots the old image (no brick: the new
-# one is never committed whole), and a clean flash then succeeds. The offsets are drawn from a
-# seeded generator (SKINWBC_POWER_CUT_SEED, printed) between 0 and the image's size.
+# one is never committed whole), and a clean flash then succeeds. The offsets are spread over each
+# operation, one in each of its equal parts, where in it drawn from a seeded generator
+# (SKINWBC_POWER_CUT_SEED, printed).
 source "$(dirname "$0")/flash-common.sh"
 seed=${SKINWBC_POWER_CUT_SEED:-20261217}
 need_int "the power cuts' seed" "$seed"
@@ -16,10 +17,15 @@ size=$(stat -c %s "$L/b.bin")
 $flash "$L/a.bin" --board 4 -q > /dev/null
 check "starts on 1.0.0" wait_version 4 1.0.0
 cuts=()
-for _ in 1 2 3 4 5; do cuts+=("erase:$((RANDOM * size / 32768))"); done
-for _ in 1 2 3 4 5 6 7; do cuts+=("program:$((RANDOM * size / 32768))"); done
-for _ in 1 2 3 4; do cuts+=("verify:$((RANDOM * size / 32768))"); done
-for n in 0 4 8 12 15; do cuts+=("commit:$n"); done  # of the 16-byte metadata record
+spread() {  # spread KIND N BYTES: N cuts of KIND, the i-th in the i-th N-th of BYTES
+  local i
+  for ((i = 0; i < $2; ++i)); do cuts+=("$1:$(((i * $3 + RANDOM * $3 / 32768) / $2))"); done
+}
+spread erase 5 "$size"
+spread program 7 "$size"
+spread verify 4 "$size"
+spread commit 5 16  # of the 16-byte metadata record
+echo "the cuts: ${cuts[*]}"
 restart() {  # restart [CUT]: the board's power back, armed with CUT if given
   SKINWBC_POWER_CUT=${1:-} $(boot_cmd 4) >> "$L/boot4.log" 2>&1 &
   echo $! > "$L/boot4.pid"
@@ -30,14 +36,19 @@ for cut in "${cuts[@]}"; do
   restart "$cut"
   wait_version 4 1.0.0 || echo "cut $cut: the armed board did not come up on 1.0.0"
   lines=$(wc -l < "$L/boot4.log")
-  if $flash "$L/b.bin" --board 4 -q --timeout-ms 1500 > /dev/null 2>&1; then echo "cut $cut: the flash completed"; fi
-  # The cut, as the board said it, and not the end of the run: inside this transfer.
-  said=$(tail -n +"$((lines + 1))" "$L/boot4.log" | grep 'power cut:' | head -n 1) || said=
-  echo "cut ${cut}: ${said:-no cut}"
-  [[ $said == *"power cut: ${cut%%:*} at byte ${cut#*:} "* ]] && inside=$((inside + 1))
-  wait_for 5 not kill -0 "$(cat "$L/boot4.pid")" 2> /dev/null
+  $flash "$L/b.bin" --board 4 -q --timeout-ms 1500 > /dev/null 2>&1 &
+  fl=$!
+  # The cut, as the board says it, and not the end of the run: inside this transfer.
+  said() { tail -n +"$((lines + 1))" "$L/boot4.log" | grep 'power cut:' | head -n 1; }
+  cut_said() { [ -n "$(said)" ]; }
+  wait_for 30 cut_said || echo "cut $cut: the board said no cut in 30 s"
+  kill "$fl" 2> /dev/null || echo "cut $cut: the flash had ended"
+  if wait "$fl" 2> /dev/null; then echo "cut $cut: the flash completed"; fi
+  s=$(said)
+  echo "cut ${cut}: ${s:-no cut}"
+  [[ $s == *"power cut: ${cut%%:*} at byte ${cut#*:} "* ]] && inside=$((inside + 1))
   restart  # power back, unarmed
-  wait_version 4 1.0.0 && old=$((old + 1)) || echo "cut $cut: the board runs '$(version_of 4)' after it"
+  if wait_version 4 1.0.0; then old=$((old + 1)); else echo "cut $cut: the board runs '$(version_of 4)' after it"; fi
 done
 n=${#cuts[@]}
 check "$n cuts, each inside its transfer ($inside)" eq "$inside" "$n"

@@ -38,7 +38,6 @@ else
   }
   simulate_until "$end"
   [ "$fault" = skin-reset ] && wait_for 5 grep -q 'skin board' "$L/skin2.log"
-  keep_run
 fi
 grep -E 'controller: (state|force law)' "$L/controller.log"
 tail -n 2 "$L/motor.log"
@@ -52,10 +51,13 @@ hj=$L/results/forearm-force-hil.json
 score_file "$L/hil-metrics.json"
 hf=$(json_num "$L/hil-metrics.json" force_error_N)
 hp=$(json_num "$L/hil-metrics.json" position_error_cm)
-"$S" "$SCN" "${extra[@]}" --duration "$seconds" --only "$direct_run" --out "$L/direct" > "$L/direct.txt"
-dj=$L/direct/$("$S" "$SCN" --get results).json
-df=$(metric "$dj" "$direct_run" force_error_N)
-dp=$(metric "$dj" "$direct_run" position_error_cm)
+df=- dp=-  # direct mode over the same time, beside (not asserted; not rerun when rescoring)
+if ! rescoring; then
+  "$S" "$SCN" "${extra[@]}" --duration "$seconds" --only "$direct_run" --out "$L/direct" > "$L/direct.txt"
+  dj=$L/direct/$("$S" "$SCN" --get results).json
+  df=$(metric "$dj" "$direct_run" force_error_N)
+  dp=$(metric "$dj" "$direct_run" position_error_cm)
+fi
 echo "forearm-force $run ($mode, $law) over ${seconds} s: hil force error ${hf} N, position error ${hp} cm; direct ${df} N, ${dp} cm"
 check_hil "$run" "$L/hil-metrics.json"
 if [ "$fault" = skin-reset ]; then

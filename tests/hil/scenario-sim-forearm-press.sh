@@ -25,7 +25,6 @@ if ! rescoring; then
   check "MuJoCo's bar presses the forearm" wait_for 30 pressed
   "$M/skinwbc-monitor" --seconds 8 --interval 4 --plain --csv "$L/csv" > "$L/monitor.log" 2>&1
   tail -n 12 "$L/monitor.log"
-  keep_run
 fi
 # The truth while pressed: the mean contact point (r_forearm frame) and force norm.
 # (no process substitution: the guest has no /dev/fd)

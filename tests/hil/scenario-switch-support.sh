@@ -20,7 +20,6 @@ else
   simulate_until "$end"
   kill -TERM "$(cat "$L/controller.pid")"  # its last words: the QP's fallbacks
   wait_for 10 grep -q 'QP fallbacks' "$L/controller.log"
-  keep_run
 fi
 grep -E 'controller: (state|script|stopped)' "$L/controller.log"
 tail -n 1 "$L/motor.log"
@@ -38,8 +37,11 @@ score_file "$L/hil-metrics.json"
 hc=$(json_num "$L/hil-metrics.json" com_rmse_mm)
 f0=$(json_num "$L/hil-metrics.json" force_at_release_N)
 fe=$(json_num "$L/hil-metrics.json" force_engaged_N)
-"$S" "$SCN" --duration "$seconds" --out "$L/direct" > "$L/direct.txt"
-dc=$(metric "$L/direct/$("$S" "$SCN" --get results).json" switch com_rmse_mm)
+dc=-  # direct mode over the same time, beside (not asserted; not rerun when rescoring)
+if ! rescoring; then
+  "$S" "$SCN" --duration "$seconds" --out "$L/direct" > "$L/direct.txt"
+  dc=$(metric "$L/direct/$("$S" "$SCN" --get results).json" switch com_rmse_mm)
+fi
 echo "switch-support over ${seconds} s: hil COM RMSE ${hc} mm (direct ${dc} mm, the true base there), the right sole ${f0} N at the release, ${fe} N engaged"
 check_hil "$run" "$L/hil-metrics.json"
 check "engaged again, the right sole carries its share again ($fe N > half of $f0 N)" lt "$(awk -v f="$f0" 'BEGIN { print f / 2 }')" "$fe"

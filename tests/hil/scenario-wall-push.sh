@@ -20,7 +20,6 @@ if rescoring; then
 else
   started script "$seconds"
   simulate_until "$end"
-  keep_run
 fi
 grep -E 'controller: (state|script)' "$L/controller.log"
 grep 'sync-timeouts' "$L/controller.log" | tail -n 1
@@ -46,10 +45,13 @@ ff=$(json_num "$hj" final_force_N)
 score_file "$L/hil-metrics.json"
 hf=$(json_num "$L/hil-metrics.json" force_rmse_N)
 hc=$(json_num "$L/hil-metrics.json" com_rmse_mm)
-"$S" "$SCN" --only equality --duration "$seconds" --out "$L/direct" > "$L/direct.txt"
-dj=$L/direct/$("$S" "$SCN" --get results).json
-df=$(metric "$dj" equality force_rmse_N)
-dc=$(metric "$dj" equality com_rmse_mm)
+df=- dc=-  # direct mode over the same time, beside (not asserted; not rerun when rescoring)
+if ! rescoring; then
+  "$S" "$SCN" --only equality --duration "$seconds" --out "$L/direct" > "$L/direct.txt"
+  dj=$L/direct/$("$S" "$SCN" --get results).json
+  df=$(metric "$dj" equality force_rmse_N)
+  dc=$(metric "$dj" equality com_rmse_mm)
+fi
 echo "wall-push ($run) over ${seconds} s: hil force RMSE ${hf} N, COM RMSE ${hc} mm; direct ${df} N, ${dc} mm (leg odometry here, the true base there)"
 check_hil "$run" "$L/hil-metrics.json"
 if [ "$run" = sim-master ]; then

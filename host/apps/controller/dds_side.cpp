@@ -122,6 +122,7 @@ void DdsSide::publish(const Snapshot& s) {
     st.stale_mask = s.stale_mask;
     st.limited = s.limited;
     st.qp_fallbacks_infeasible = s.qp_fallbacks.infeasible, st.qp_fallbacks_too_large = s.qp_fallbacks.too_large;
+    st.timing = s.timing;
     const auto nt = static_cast<std::uint32_t>(s.task_count);
     for (std::uint32_t k = 0; k < nt; ++k) {
       task_buf_[k] = msg::TaskStatus{};

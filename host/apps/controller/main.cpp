@@ -88,6 +88,9 @@ int main(int argc, char** argv) {
     ro.priority = cfg.rt.priority, ro.cpu = cfg.rt.cpu, ro.lock_memory = cfg.rt.lock_memory;
     ro.period_ns = static_cast<std::int64_t>(1e9 / cfg.rt.rate_hz);
     for (const auto& w : rt::configure_current_thread(ro)) std::fprintf(stderr, "controller: warning: %s\n", w.c_str());
+    const rt::ThreadRt got = rt::current_thread_rt();  // read back from the kernel
+    std::fprintf(stderr, "controller: real-time thread: %s, memory locked %ld kB\n",
+                 got.fifo ? ("SCHED_FIFO priority " + std::to_string(got.priority)).c_str() : "normal scheduling", got.locked_kb);
     hub.set_sync_digest(proto::SyncDigest::window(std::getenv("SKINWBC_SYNC_DIGEST")));  // the HIL tests' oracle
     const bool follow = cfg.rt.mode == rt::LoopMode::follow;
     const bool lock_step = cfg.rt.mode == rt::LoopMode::sync || follow;
@@ -219,7 +222,7 @@ int main(int argc, char** argv) {
           if (loop.bus_of(i) == static_cast<int>(b)) out[static_cast<std::size_t>(n++)] = loop.frames()[i];
         if (n) buses[b]->send_batch(out.data(), n);
       }
-      clock.done(stats, woke, read_done);
+      clock.done(stats, woke, read_done, !lock_step);  // lock step: no period to overrun (the master paces)
       if (dds_side && read_done - last_snapshot >= snapshot_ns) {
         last_snapshot = read_done;
         if (read_done - last_quantiles > 100'000'000) {  // 10 Hz: a pass over the histograms
@@ -230,6 +233,7 @@ int main(int argc, char** argv) {
         loop.fill(s);
         s.t_ns = stamp, s.cycles = stats.cycles, s.overruns = stats.overruns, s.missed = stats.missed;
         s.wakeup_us = wake_q, s.read_us = read_q, s.compute_us = compute_q;
+        s.timing = follow ? 2 : lock_step ? 1 : 0;
         snapshots->publish();
       }
       if (rt::now_ns() - last_status > 1'000'000'000) {  // once a second

@@ -245,6 +245,7 @@ int main(int argc, char** argv) {
             for (auto& t : targets)
               if (t.addr == r->src) {
                 t.new_version = std::to_string(r->msg.fw_major) + "." + std::to_string(r->msg.fw_minor) + "." + std::to_string(r->msg.fw_patch);
+                t.ping = r->msg;  // the app's answer: its type too (a blank board's bootloader did not say)
                 waiting.erase(r->src);
               }
         });
@@ -255,7 +256,9 @@ int main(int argc, char** argv) {
     std::printf("%-6s %-8s %-10s %8s %8s %9s %8s  %s\n", "board", "type", "version", "KiB", "seconds", "KiB/s", "rewinds", "result");
     for (const auto& t : targets) {
       const double s = t.session ? std::chrono::duration<double>(t.end - t.start).count() : 0;
-      std::printf("%-6d %-8s %-10s %8.1f %8.2f %9.1f %8u  %s\n", t.addr, type_name(static_cast<std::uint8_t>(t.ping.board_type)),
+      // A board flashed in its bootloader and not back (--no-reboot): the image's type, which its bootloader checked.
+      const auto type = t.ping.board_type != proto::BoardType::unknown ? static_cast<std::uint8_t>(t.ping.board_type) : t.session ? hdr.board_type : 0;
+      std::printf("%-6d %-8s %-10s %8.1f %8.2f %9.1f %8u  %s\n", t.addr, type_name(type),
                   t.new_version.empty() ? "-" : t.new_version.c_str(), image.size() / 1024.0, s, s > 0 ? image.size() / 1024.0 / s : 0,
                   t.session ? t.session->rewinds() : 0, t.result.empty() ? "ok" : t.result.c_str());
     }

@@ -189,16 +189,24 @@ int main(int argc, char** argv) {
       status.take_each([&](const msg::ControllerStatus& s) {
         ++n["controller_status"].total;
         cycles = std::max<unsigned long long>(cycles, s.cycles);
-        char b[512];
+        char b[640], head[160], wake[128] = "";
+        // Periodic: the wake-up and the period's overruns. Lock step has no period: its read is the
+        // wait for the boards' answers to the SYNC, and only the compute is the controller's.
+        if (s.timing == 0) {
+          std::snprintf(head, sizeof head, "overruns %u  missed %u", s.overruns, s.missed_cycles);
+          std::snprintf(wake, sizeof wake, "    wake-up  us  min %8.1f  median %8.1f  p99 %8.1f  max %8.1f\n", s.wake_latency_us[0],
+                        s.wake_latency_us[1], s.wake_latency_us[2], s.wake_latency_us[3]);
+        } else {
+          std::snprintf(head, sizeof head, "lock step (%s)", s.timing == 1 ? "the SYNC master" : "following the SYNC master");
+        }
         std::snprintf(b, sizeof b,
-                      "controller %s  cycles %llu  overruns %u  missed %u  stale mask 0x%x  limited %llu\n"
-                      "    wake-up  us  min %8.1f  median %8.1f  p99 %8.1f  max %8.1f\n"
-                      "    read     us  min %8.1f  median %8.1f  p99 %8.1f  max %8.1f\n"
+                      "controller %s  cycles %llu  %s  stale mask 0x%x  limited %llu  QP fallbacks %llu\n%s"
+                      "    %s us  min %8.1f  median %8.1f  p99 %8.1f  max %8.1f\n"
                       "    compute  us  min %8.1f  median %8.1f  p99 %8.1f  max %8.1f\n"
                       "    references accepted %u rejected %u  last: %s\n",
-                      s.mode == 1 ? "normal" : s.mode == 2 ? "SAFE" : "idle", static_cast<unsigned long long>(s.cycles), s.overruns,
-                      s.missed_cycles, s.stale_mask, static_cast<unsigned long long>(s.limited), s.wake_latency_us[0], s.wake_latency_us[1],
-                      s.wake_latency_us[2], s.wake_latency_us[3], s.read_us[0], s.read_us[1], s.read_us[2], s.read_us[3], s.compute_us[0],
+                      s.mode == 1 ? "normal" : s.mode == 2 ? "SAFE" : "idle", static_cast<unsigned long long>(s.cycles), head, s.stale_mask,
+                      static_cast<unsigned long long>(s.limited), static_cast<unsigned long long>(s.qp_fallbacks_infeasible + s.qp_fallbacks_too_large),
+                      wake, s.timing == 0 ? "read    " : "boards  ", s.read_us[0], s.read_us[1], s.read_us[2], s.read_us[3], s.compute_us[0],
                       s.compute_us[1], s.compute_us[2], s.compute_us[3], s.accepted_references, s.rejected_references,
                       s.message[0] ? s.message : "-");
         status_lines = b;

@@ -6,6 +6,8 @@
 #include <sys/prctl.h>
 
 #include <cerrno>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace skinwbc::rt {
@@ -30,6 +32,20 @@ std::vector<std::string> configure_current_thread(const RtOptions& o) {
       warnings.push_back("cannot pin to CPU " + std::to_string(o.cpu) + " (" + std::strerror(rc) + ")");
   }
   return warnings;
+}
+
+ThreadRt current_thread_rt() {
+  ThreadRt r;
+  int policy = 0;
+  sched_param p{};
+  if (pthread_getschedparam(pthread_self(), &policy, &p) == 0) r.fifo = policy == SCHED_FIFO, r.priority = p.sched_priority;
+  if (std::FILE* f = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    while (std::fgets(line, sizeof line, f))
+      if (std::strncmp(line, "VmLck:", 6) == 0) r.locked_kb = std::strtol(line + 6, nullptr, 10);
+    std::fclose(f);
+  }
+  return r;
 }
 
 }  // namespace skinwbc::rt

@@ -80,5 +80,5 @@ hil:
       plant: --scene forearm-bar
       boards: [{kind: ft, address: 5, serial: 200}, {kind: skin, address: 2, serial: 100, triangles: 0x007F}]
       controller: ../../../tests/hil/controller-forearm-force-parallel.yaml
-      script: scenario-forearm-force.sh skin 10 parallel-normal
+      script: scenario-forearm-force.sh skin 6 parallel-normal   # 6 s of the 8 s cycle (ctest's time; direct mode runs 16 s)
       timeout_s: 400

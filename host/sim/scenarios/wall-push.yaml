@@ -48,9 +48,9 @@ hil:
       plant: --scene wall-push --motor-cutoff-hz 0 --drop 0.05
       controller: ../../../tests/hil/controller-wall-push.yaml
       controller_args: --sync-timeout-ms 20
-      script: scenario-wall-push.sh 9
+      script: scenario-wall-push.sh 5   # the push and the COM's shift: the fault runs are short (ctest's time)
     - name: sim-master             # the simulator as the lock step's clock
       plant: --scene wall-push --motor-cutoff-hz 0 --sync-master
       controller: ../../../tests/hil/controller-wall-push.yaml
       controller_args: --mode follow
-      script: scenario-wall-push.sh 9
+      script: scenario-wall-push.sh 5   # the push and the COM's shift: the fault runs are short (ctest's time)

@@ -210,7 +210,10 @@ std::string write_markdown() {
   all_sections(o, AllMessages{});
   o << "## DDS topics\n\nModule `" << idl::kModule << "::" << idl::kSubModule
     << "`, generated IDL `skinwbc.idl`, compiled by Cyclone DDS `idlc` (C).\n\n"
-       "| type | topic | ROS 2 match |\n|---|---|---|\n";
+       "The field layouts follow ROS 2's messages where noted, but the topic and type names are ours "
+       "(`skinwbc/...`, `skinwbc::msg::X`), not rmw_cyclonedds' (`rt/...`, `pkg::msg::dds_::X_`): a ROS 2 node "
+       "does not discover them yet.\n\n"
+       "| type | topic | ROS 2 layout |\n|---|---|---|\n";
   for (const auto& s : idl::kStructs)
     o << "| " << s.name << " | " << (s.topic ? std::string("`") + s.topic + "`" : std::string("(nested)")) << " | "
       << s.ros2 << " |\n";

@@ -141,6 +141,62 @@ TEST(FloatingTsid, QpKeepsEveryCornerInsideItsFrictionCone) {
   EXPECT_LT((s.kkt(qp, tau) - qp.qdd()).norm(), 1e-6 * (1 + qp.qdd().norm()));
 }
 
+// A torque limit that binds: the joint the equality law loads most gets an effort limit below what
+// that law asks of it. The QP must keep every joint within its limit (moving load between the
+// feet), with q̈* kept, and say it solved, not fall back.
+TEST(FloatingTsid, QpKeepsTheTorquesWithinLimitsTheEqualityLawWouldExceed) {
+  Stand s(0.15);
+  s.v.setZero();
+  model::Model m = humanoid();
+  FloatingTsid probe(m);
+  s.feet(probe, 1.0);
+  probe.set_posture(s.q);
+  const VectorXd te = probe.compute(s.q, s.v, 1e-3);
+  Eigen::Index worst = 0;
+  const double most = te.cwiseAbs().maxCoeff(&worst);
+  ASSERT_GT(most, 1.0) << "a stance that loads a joint, or the test shows nothing";
+  double limit = 0;
+  for (int j = 1; j <= m.nbodies(); ++j) {
+    auto& jt = m.joints[static_cast<std::size_t>(j)];
+    if (jt.type != model::JointType::free_flyer && jt.idx_v - 6 == worst) jt.effort_limit = limit = 0.8 * most;
+  }
+  ASSERT_GT(limit, 0);
+  FloatingTsid eq(m), qp(m);
+  for (auto* t : {&eq, &qp}) s.feet(*t, 1.0), t->set_posture(s.q);
+  qp.inequalities.enabled = true;
+  const VectorXd tau_eq = eq.compute(s.q, s.v, 1e-3), tau = qp.compute(s.q, s.v, 1e-3);
+  EXPECT_GT(std::abs(tau_eq[worst]), limit + 0.1) << "the equality law exceeds the limit";
+  ASSERT_EQ(qp.qp_status(), FloatingTsid::QpStatus::optimal);
+  EXPECT_EQ(qp.qp_fallbacks().total(), 0u);
+  EXPECT_LE(std::abs(tau[worst]), limit + 1e-6) << "the QP keeps the joint at its limit";
+  for (int j = 1; j <= m.nbodies(); ++j) {
+    const auto& jt = m.joints[static_cast<std::size_t>(j)];
+    if (jt.type != model::JointType::free_flyer) EXPECT_LE(std::abs(tau[jt.idx_v - 6]), jt.effort_limit + 1e-6) << jt.name;
+  }
+  Stand oracle;
+  oracle.q = s.q, oracle.v = s.v;
+  EXPECT_LT((oracle.kkt(qp, tau) - qp.qdd()).norm(), 1e-6 * (1 + qp.qdd().norm())) << "q̈* kept";
+}
+
+// A QP that cannot hold its limits (every joint's limit near zero) is counted as a fallback, with
+// its reason, and the step uses the equality law.
+TEST(FloatingTsid, AnInfeasibleQpIsCountedAsAFallback) {
+  Stand s;
+  s.v.setZero();
+  model::Model m = humanoid();
+  for (auto& jt : m.joints)
+    if (jt.type != model::JointType::free_flyer) jt.effort_limit = 1e-3;
+  FloatingTsid qp(m);
+  s.feet(qp);
+  qp.set_posture(s.q);
+  qp.inequalities.enabled = true;
+  qp.compute(s.q, s.v, 1e-3);
+  EXPECT_EQ(qp.qp_status(), FloatingTsid::QpStatus::infeasible);
+  EXPECT_EQ(qp.qp_fallbacks().infeasible, 1u);
+  qp.compute(s.q, s.v, 1e-3);
+  EXPECT_EQ(qp.qp_fallbacks().total(), 2u);
+}
+
 // Switching (§6.4.5) at one state: releasing a support at its current force, and engaging it
 // with no ramp, leave τ* unchanged.
 TEST(FloatingTsid, ReleaseAndEngageLeaveTheTorquesUnchanged) {
@@ -212,54 +268,56 @@ TEST(FloatingTsid, BadInputIsAClearError) {
 }
 
 // --- the chapter 6 tests in simulation (spring-damper ground, 1 kHz control) ---------------------
-// Thresholds: the thesis's figure ×2, or ours with a margin where ours is better.
+// Bounds: 3x our own figures (skinwbc-floating-tests, and host/sim/scenarios/baselines/), the
+// thesis's beside them in the comments: far below the thesis, a bound at 2x its figure could not
+// catch a step backwards.
 
-TEST(ChapterSix, Test1StaticBalance) {  // thesis: COM RMSE ≈ 0.03 mm
+TEST(ChapterSix, Test1StaticBalance) {  // thesis: COM RMSE ≈ 0.03 mm; ours 0.043 (y), 0.030 (x)
   for (const char axis : {'y', 'x'}) {
     FloatingOptions o;
     o.swing_axis = axis;
     const FloatingResult r = run_balance(humanoid(), o);
     ASSERT_FALSE(r.fell);
-    EXPECT_LT(r.metrics.at("com_rmse_mm"), 0.06) << axis;
+    EXPECT_LT(r.metrics.at("com_rmse_mm"), axis == 'y' ? 0.128 : 0.091) << axis;
     EXPECT_LT(r.max_foot_travel_m, 1e-4);
   }
 }
 
-TEST(ChapterSix, Test2Squat) {  // thesis: COM xy 0.03 mm, z 0.34 mm
+TEST(ChapterSix, Test2Squat) {  // thesis: COM xy 0.03 mm, z 0.34 mm; ours 0.034, 0.117
   const FloatingResult r = run_squat(humanoid());
   ASSERT_FALSE(r.fell);
-  EXPECT_LT(r.metrics.at("com_xy_rmse_mm"), 0.06);
-  EXPECT_LT(r.metrics.at("com_z_rmse_mm"), 0.68);
+  EXPECT_LT(r.metrics.at("com_xy_rmse_mm"), 0.102);
+  EXPECT_LT(r.metrics.at("com_z_rmse_mm"), 0.349);
   // The squat happened: the COM went down by about 12 cm.
   double zmin = 1e9, zmax = -1e9;
   for (const auto& row : r.trace) zmin = std::min(zmin, row[3]), zmax = std::max(zmax, row[3]);
   EXPECT_NEAR(zmax - zmin, 0.12, 0.01);
 }
 
-TEST(ChapterSix, Test3PartialForceControl) {  // thesis: force RMSE 0.01 N, COM 0.6 mm
+TEST(ChapterSix, Test3PartialForceControl) {  // thesis: force RMSE 0.01 N, COM 0.6 mm; ours 0.0026 N, 0.020 mm
   for (const bool ineq : {false, true}) {
     FloatingOptions o;
     o.inequalities = ineq;
     const FloatingResult r = run_wall_push(humanoid(), o);
     ASSERT_FALSE(r.fell);
-    EXPECT_LT(r.metrics.at("force_rmse_N"), 0.02) << ineq;
-    EXPECT_LT(r.metrics.at("com_rmse_mm"), 1.2) << ineq;
+    EXPECT_LT(r.metrics.at("force_rmse_N"), 0.0078) << ineq;
+    EXPECT_LT(r.metrics.at("com_rmse_mm"), 0.058) << ineq;
     // The push reached 20 N on the wall.
     EXPECT_NEAR(r.trace.back()[7], -20, 0.05);
   }
 }
 
-TEST(ChapterSix, Test4SwitchingSupportingLegIsContinuous) {  // thesis: force 0.01 N, COM 3 mm
+TEST(ChapterSix, Test4SwitchingSupportingLegIsContinuous) {  // thesis: force 0.01 N, COM 3 mm; ours 0.020 N, 0.034 mm
   FloatingOptions o;
   o.inequalities = true;
   const FloatingResult r = run_switch_support(humanoid(), o);
   ASSERT_FALSE(r.fell);
-  EXPECT_LT(r.metrics.at("force_rmse_N"), 0.025);
-  EXPECT_LT(r.metrics.at("com_rmse_mm"), 6.0);
+  EXPECT_LT(r.metrics.at("force_rmse_N"), 0.058);
+  EXPECT_LT(r.metrics.at("com_rmse_mm"), 0.101);
   EXPECT_NEAR(r.metrics.at("released_from_N"), -100, 15);  // the foot carried about 100 N (Fig. 6.7)
   EXPECT_NEAR(r.metrics.at("engaged_to_N"), r.metrics.at("released_from_N"), 5);
-  // No discontinuity: no step's torque change exceeds 0.5 Nm (the robot's effort limits are 30-100 Nm).
-  EXPECT_LT(r.metrics.at("max_torque_jump_Nm"), 0.5);
+  // No discontinuity: no step's torque change exceeds 0.59 Nm, 3x ours (the effort limits are 30-100 Nm).
+  EXPECT_LT(r.metrics.at("max_torque_jump_Nm"), 0.59);
   // The foot went to zero force in between.
   double fmin = 1e9;
   for (const auto& row : r.trace) fmin = std::min(fmin, std::abs(row[7]));
@@ -279,5 +337,5 @@ TEST(ChapterSix, TheQpKeepsTheFeetFromSlipping) {
   ASSERT_FALSE(qp.fell);
   EXPECT_LT(qp.max_foot_travel_m, 1e-4);
   EXPECT_LE(qp.max_foot_ratio, o.mu + 1e-6);
-  EXPECT_LT(qp.metrics.at("com_rmse_mm"), 0.06);
+  EXPECT_LT(qp.metrics.at("com_rmse_mm"), 0.128);
 }

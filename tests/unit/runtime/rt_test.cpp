@@ -1,6 +1,8 @@
 // The real-time primitives: the SPSC queue and the latest-value exchange across two threads, the
 // histograms against a sorted oracle, the periodic clock's accounting; none allocates.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "../count_allocations.hpp"
 
@@ -146,9 +148,46 @@ TEST(PeriodicClock, PaceNeverRunsFasterThanThePeriodAndDoesNotSleepWhenLate) {
   const std::int64_t until = now_ns() + 5'000'000;  // a 5 ms cycle
   while (now_ns() < until) {
   }
+  const std::size_t waits = s.wakeup.count();
   const std::int64_t called = now_ns(), woke = clock.pace(s);
-  EXPECT_LT(woke - called, 1'000'000);  // at once, not at the next period boundary
+  EXPECT_EQ(s.wakeup.count(), waits) << "late: it must not wait for a period boundary";
+  EXPECT_GE(woke, called);
   EXPECT_GE(clock.pace(s) - woke, 1'000'000);  // and the next a period after it
+}
+
+// SCHED_FIFO and mlockall, read back from the kernel, in a child process (the test's own memory
+// stays unlocked): what the call did not warn about is in effect; what it warned about is reported.
+TEST(RtThread, PermittedSettingsAreInEffect) {
+  int pipefd[2];
+  ASSERT_EQ(pipe(pipefd), 0);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    RtOptions o;
+    o.priority = 10, o.lock_memory = true;
+    const auto warnings = configure_current_thread(o);
+    const ThreadRt rt = current_thread_rt();
+    bool fifo_warned = false, lock_warned = false;
+    for (const auto& w : warnings) fifo_warned |= w.find("SCHED_FIFO") != std::string::npos, lock_warned |= w.find("mlockall") != std::string::npos;
+    char b[256];
+    const int n = std::snprintf(b, sizeof b, "%d %d %d %d %ld", fifo_warned, lock_warned, rt.fifo, rt.priority, rt.locked_kb);
+    if (write(pipefd[1], b, static_cast<std::size_t>(n)) != n) _exit(2);
+    _exit(0);
+  }
+  close(pipefd[1]);
+  char b[256] = {};
+  ASSERT_GT(read(pipefd[0], b, sizeof b - 1), 0);
+  close(pipefd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  int fifo_warned = 0, lock_warned = 0, fifo = 0, prio = 0;
+  long locked = -1;
+  ASSERT_EQ(std::sscanf(b, "%d %d %d %d %ld", &fifo_warned, &lock_warned, &fifo, &prio, &locked), 5) << b;
+  if (fifo_warned) std::printf("  SCHED_FIFO not permitted here: reported, not verified\n");
+  else EXPECT_TRUE(fifo && prio == 10) << "no warning, so SCHED_FIFO 10 must be in effect (policy FIFO " << fifo << ", priority " << prio << ")";
+  if (lock_warned) std::printf("  mlockall not permitted here: reported, not verified\n");
+  else EXPECT_GT(locked, 0) << "no warning, so memory must be locked (VmLck " << locked << " kB)";
+  std::printf("  here: SCHED_FIFO %s (priority %d), VmLck %ld kB\n", fifo ? "on" : "off", prio, locked);
 }
 
 TEST(RtThread, UnpermittedSettingsGiveWarningsNotFailures) {

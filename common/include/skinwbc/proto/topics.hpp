@@ -106,7 +106,9 @@ inline constexpr Member kControllerStatus[] = {
     {"accepted_references", Type::uint32},
     {"tasks", Type::structure, "TaskStatus", 0, kMaxTasks},
     {"qp_fallbacks_infeasible", Type::uint64, nullptr, 0, 0, 0, false, "floating base: QP steps infeasible, the equality law used"},
-    {"qp_fallbacks_too_large", Type::uint64, nullptr, 0, 0, 0, false, "floating base: QP steps past the QP's size, the equality law used"}};
+    {"qp_fallbacks_too_large", Type::uint64, nullptr, 0, 0, 0, false, "floating base: QP steps past the QP's size, the equality law used"},
+    {"timing", Type::octet, nullptr, 0, 0, 0, false,
+     "0 periodic (wake-up, overruns of the period); 1 lock step, SYNC master; 2 lock step, following (no period: read is the wait for the boards)"}};
 inline constexpr Member kTaskReference[] = {
     {"header", Type::structure, "Header"},
     {"task", Type::string, nullptr, 0, 0, kNameBound, true},
@@ -123,17 +125,17 @@ constexpr std::size_t count_of(const Member (&)[N]) { return N; }
 
 #define SKINWBC_IDL(Name, Table, Topic, Ros, Doc) Struct{Name, Table, count_of(Table), Topic, Ros, Doc}
 inline constexpr Struct kStructs[] = {
-    SKINWBC_IDL("Time", kTime, nullptr, "builtin_interfaces/Time: identical", "Seconds and nanoseconds."),
-    SKINWBC_IDL("Header", kHeader, nullptr, "std_msgs/Header: identical but frame_id is bounded", "Stamp and frame."),
-    SKINWBC_IDL("Vector3", kVector3, nullptr, "geometry_msgs/Vector3: identical", ""),
-    SKINWBC_IDL("Wrench", kWrench, nullptr, "geometry_msgs/Wrench: identical", ""),
+    SKINWBC_IDL("Time", kTime, nullptr, "builtin_interfaces/Time: the same fields; not the same type name, so ROS 2 cannot read it yet", "Seconds and nanoseconds."),
+    SKINWBC_IDL("Header", kHeader, nullptr, "std_msgs/Header: the same fields, frame_id bounded; another type name", "Stamp and frame."),
+    SKINWBC_IDL("Vector3", kVector3, nullptr, "geometry_msgs/Vector3: the same fields; another type name", ""),
+    SKINWBC_IDL("Wrench", kWrench, nullptr, "geometry_msgs/Wrench: the same fields; another type name", ""),
     SKINWBC_IDL("SkinTriangle", kSkinTriangle, nullptr, "none", "One triangle module: 12 taxels."),
     SKINWBC_IDL("SkinSample", kSkinSample, "skinwbc/skin", "none", "All triangles of one skin board, one period."),
     SKINWBC_IDL("FtWrench", kFtWrench, "skinwbc/ft",
-                "geometry_msgs/WrenchStamped: the first two members are identical; raw, saturation and loss appended",
+                "geometry_msgs/WrenchStamped: its two members first, raw, saturation, loss and the SYNC appended; another type name",
                 "One F/T sensor sample."),
     SKINWBC_IDL("JointState", kJointState, "skinwbc/joint_state",
-                "sensor_msgs/JointState: identical but sequences are bounded", "Measured joint state."),
+                "sensor_msgs/JointState: the same fields, sequences bounded; another type name", "Measured joint state."),
     SKINWBC_IDL("TorqueCommand", kTorqueCommand, "skinwbc/torque_command",
                 "none (names and effort follow sensor_msgs/JointState)", "Joint torques sent to the motor boards."),
     SKINWBC_IDL("Contact", kContact, nullptr, "none", "One estimated contact."),

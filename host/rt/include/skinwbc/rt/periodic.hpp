@@ -24,6 +24,14 @@ struct RtOptions {
 
 // Applies the options to the calling thread. Returns one warning per thing not permitted.
 std::vector<std::string> configure_current_thread(const RtOptions& o);
+// What the calling thread has, read back from the kernel: its scheduler and priority
+// (sched_getscheduler) and the process's locked memory (VmLck in /proc/self/status).
+struct ThreadRt {
+  bool fifo = false;
+  int priority = 0;
+  long locked_kb = -1;  // -1: unknown
+};
+ThreadRt current_thread_rt();
 
 inline std::int64_t now_ns() {
   timespec t{};
@@ -59,12 +67,12 @@ class PeriodicClock {
     return now;
   }
   // Records the compute time of a cycle that woke at `woke` and began computing at `start` (after
-  // its read); an overrun is a cycle longer than the period.
-  void done(LoopStats& s, std::int64_t woke, std::int64_t start = -1) {
+  // its read); an overrun is a cycle longer than the period (with `deadline`: lock step has none).
+  void done(LoopStats& s, std::int64_t woke, std::int64_t start = -1, bool deadline = true) {
     const std::int64_t t = now_ns();
     s.compute.add(t - (start < 0 ? woke : start));
     ++s.cycles;
-    if (t - woke > period_) ++s.overruns;
+    if (deadline && t - woke > period_) ++s.overruns;
   }
   std::int64_t period_ns() const { return period_; }
 
