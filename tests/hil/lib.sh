@@ -7,6 +7,15 @@
 set -euo pipefail
 fail=0
 script_command="$(basename "$0")${*:+ $*}"  # the sourcing script's command line, for provenance
+# Rescoring (below) works on a copy of the kept run: the kept run is never changed, so the
+# self-tests that rescore it may run side by side, and its hil-metrics.json stay as measured.
+if [ -n "${SKINWBC_RESCORE:-}" ]; then
+  [ -d "$SKINWBC_RESCORE" ] || { echo "FAIL SKINWBC_RESCORE: no kept run at $SKINWBC_RESCORE" >&2; exit 1; }
+  rescore_copy=$(mktemp -d "${TMPDIR:-/tmp}/skinwbc-rescore.XXXXXX")
+  trap 'rm -rf "$rescore_copy"' EXIT
+  cp -r "$SKINWBC_RESCORE/." "$rescore_copy"
+  SKINWBC_RESCORE=$rescore_copy
+fi
 
 # need_num NAME VALUE: VALUE is a number, or the test fails here, naming NAME.
 need_num() {

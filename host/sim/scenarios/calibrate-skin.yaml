@@ -31,7 +31,7 @@ metrics:
 hil:
   metrics:                        # over vcan: bounds from our baselines (baselines/calibrate-skin.yaml)
     - {key: hil_rate.mean_error_mm_unconstrained, thesis: 7.2, max: 14.4}
-    - {key: hil_rate.mean_error_mm_mesh, thesis: 6.6, max: 13.2}
+    - {key: hil_rate.mean_error_mm_mesh, thesis: 6.6, max: 13}
   runs:
     - name: hil_rate
       boards: [{kind: ft, address: 5, serial: 200}, {kind: skin, address: 2, serial: 100, triangles: 0x007F}]

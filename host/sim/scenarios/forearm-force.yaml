@@ -50,11 +50,10 @@ metrics:
 # scores the run from the simulator's truth and runs direct mode over the same time.
 hil:
   metrics:                        # over vcan: bounds from our baselines (baselines/forearm-force.yaml)
+    # (feedforward runs have no position task: their position error is not asserted)
     - {key: skin.force_error_N, thesis: 1.7, max: 0.18}
-    - {key: skin.position_error_cm, max: 1.0}
     - {key: no_skin.force_error_N, thesis: 4, max: 8}
-    - {key: no_skin.position_error_cm, max: 1.0}
-    - {key: skin_reset.force_error_N, max: 0.5, label: the skin board reset mid-run}
+    - {key: skin_reset.force_error_N, max: 0.48, label: the skin board reset mid-run}
     - {key: parallel.force_error_N, thesis: 1.1, max: 4}
     - {key: parallel.position_error_cm, thesis: 1.5, max: 4}
   runs:

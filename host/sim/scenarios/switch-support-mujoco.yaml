@@ -26,11 +26,11 @@ metrics:
   - {key: switch.engaged_to_N, max: -50, label: and after the engage}
 hil:
   metrics:                        # over vcan: bounds from our baselines (baselines/switch-support-mujoco.yaml)
-    - {key: nominal.com_rmse_mm, thesis: 3, max: 9}
-    - {key: nominal.force_at_release_N, min: 30, label: a support's share before the release}
-    - {key: nominal.force_released_N, max: 6, label: "released, it carries almost nothing"}
-    - {key: nominal.force_engaged_N, min: 30, label: engaged again}
-    - {key: nominal.base_drop_mm, max: 50, label: the robot stands}
+    - {key: nominal.com_rmse_mm, thesis: 3, max: 8.5}
+    - {key: nominal.force_at_release_N, min: 33, label: a support's share before the release}
+    - {key: nominal.force_released_N, max: 5.6, label: "released, it carries almost nothing"}
+    - {key: nominal.force_engaged_N, min: 33, label: engaged again}
+    - {key: nominal.base_drop_mm, max: 16, label: the robot stands}
     - {key: nominal.qp_fallbacks, max: 0, label: the QP solved every step}
   runs:
     - name: nominal

@@ -26,19 +26,20 @@ metrics:
 # the joints (leg odometry), the script in control.script (tests/hil/controller-wall-push.yaml).
 hil:
   metrics:                        # over vcan: bounds from our baselines (baselines/wall-push.yaml)
-    - {key: nominal.force_rmse_N, thesis: 0.01, max: 0.1}
-    - {key: nominal.com_rmse_mm, thesis: 0.6, max: 7.5}
-    - {key: nominal.final_force_error_N, max: 1, label: 20 N asked}
-    - {key: nominal.base_drop_mm, max: 50, label: the robot stands}
+    - {key: nominal.force_rmse_N, thesis: 0.01, max: 0.094}
+    - {key: nominal.com_rmse_mm, thesis: 0.6, max: 7.4}
+    - {key: nominal.final_force_error_N, max: 0.065, label: 20 N asked}
+    - {key: nominal.base_drop_mm, max: 4.1, label: the robot stands}
     - {key: lossy.force_rmse_N, max: 0.1}
-    - {key: lossy.com_rmse_mm, max: 7.5}
-    - {key: lossy.final_force_error_N, max: 1}
-    - {key: lossy.base_drop_mm, max: 50}
-    - {key: lossy.frames_dropped, min: 1, label: frames were lost}
-    - {key: sim-master.force_rmse_N, max: 0.1}
-    - {key: sim-master.com_rmse_mm, max: 7.5}
-    - {key: sim-master.final_force_error_N, max: 1}
-    - {key: sim-master.base_drop_mm, max: 50}
+    - {key: lossy.com_rmse_mm, max: 7}
+    - {key: lossy.final_force_error_N, max: 0.082}
+    - {key: lossy.base_drop_mm, max: 4.5}
+    - {key: lossy.frames_dropped, min: 720, label: frames were lost}
+    - {key: sim-master.force_rmse_N, max: 0.099}
+    - {key: sim-master.com_rmse_mm, max: 7.3}
+    # sim-master's final force error (one instant: 0.0076 N in each of 4 runs, but 0.002-0.039 N over 5
+    # lossy runs, where the loss perturbs the run) is not asserted; its force RMSE is.
+    - {key: sim-master.base_drop_mm, max: 3.8}
   runs:
     - name: nominal
       plant: --scene wall-push --motor-cutoff-hz 0

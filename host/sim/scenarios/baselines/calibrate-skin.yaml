@@ -2,8 +2,8 @@
 # (and --mode hil --results ... for the runs over vcan). Every bound in ../calibrate-skin.yaml stays within 3x of its
 # baseline, or within the runs' mean + 4 sigma (ctest scenario_bounds_hold_baselines).
 # Commit a change to this file on purpose, and say why.
-commit: 835dd45
-date: 2026-12-17
+commit: 81bc70a
+date: 2026-12-20
 direct:
   hil_rate.mean_error_mm_mesh: 3.9231
   hil_rate.mean_error_mm_unconstrained: 7.36083
@@ -13,3 +13,6 @@ direct:
   table_2_1.mean_error_mm_mesh: 2.14344
   table_2_1.mean_error_mm_unconstrained: 3.81611
   table_2_1.single_dataset_mean_mm_max: 15.6145
+hil:
+  hil_rate.mean_error_mm_mesh: {mean: 4.3397, sigma: 0.0572708, runs: 10}
+  hil_rate.mean_error_mm_unconstrained: {mean: 8.22945, sigma: 0.309448, runs: 10}
