@@ -32,9 +32,9 @@ hil:
     - {key: nominal.base_drop_mm, max: 4.1, label: the robot stands}
     - {key: lossy.force_rmse_N, max: 0.1}
     - {key: lossy.com_rmse_mm, max: 7}
-    - {key: lossy.final_force_error_N, max: 0.082}
-    - {key: lossy.base_drop_mm, max: 4.5}
-    - {key: lossy.frames_dropped, min: 720, label: frames were lost}
+    - {key: lossy.final_force_error_N, max: 0.075}
+    - {key: lossy.base_drop_mm, max: 5.2}                 # 1.49-1.52 mm in five runs, 3.04 mm in a fresh-clone CI run
+    - {key: lossy.frames_dropped, min: 730, label: frames were lost}
     - {key: sim-master.force_rmse_N, max: 0.099}
     - {key: sim-master.com_rmse_mm, max: 7.3}
     # sim-master's final force error (one instant: 0.0076 N in each of 4 runs, but 0.002-0.039 N over 5
