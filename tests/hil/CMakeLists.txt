@@ -69,11 +69,13 @@ if(LINUX_UML)
   set(full "${B}/host/apps/controller/skinwbc-controller ${s}/controller-full.yaml")
   set(skin_dds "skin=${B}/boards/posix/skinwbc-skin-board --address 2 --serial 100 --triangles 0x0003 --stimulus ${s}/controller-dds-skin")
   set(ft_dds "ft=${B}/boards/posix/skinwbc-ft-board --address 5 --serial 200 --stimulus ${s}/controller-dds-ft")
+  # --timeout 300: a monitored span of 1300 cycles at UML's 35-100 Hz, then five DDS tool starts
+  # (2-3 s each on an idle host, 15-20 s seen on a loaded one; a 150 s budget ran out once).
   add_test(NAME hil_controller_dds_lock_step
-           COMMAND ${bench} --start ${motor500} --start "${ft_dds}.txt --lock-step" --start "${skin_dds}.txt --lock-step"
+           COMMAND ${bench} --timeout 300 --start ${motor500} --start "${ft_dds}.txt --lock-step" --start "${skin_dds}.txt --lock-step"
                    --start "controller=${full}" -- ${s}/scenario-controller-dds.sh)
   add_test(NAME hil_controller_dds_free_running
-           COMMAND ${bench} --start "${motor500} --free-run-hz 1000" --start "${ft_dds}-free.txt" --start "${skin_dds}-free.txt"
+           COMMAND ${bench} --timeout 300 --start "${motor500} --free-run-hz 1000" --start "${ft_dds}-free.txt" --start "${skin_dds}-free.txt"
                    --start "controller=${full} --mode periodic --rate-hz 100" -- ${s}/scenario-controller-dds.sh)
   # MuJoCo as the robot (skinwbc-motor-sim --plant mujoco), its skin and F/T physics through the
   # posix boards' own firmware: a bar pressed into the forearm.
@@ -161,8 +163,9 @@ if(LINUX_UML)
   set_tests_properties(hil_scenario_forearm_force_no_skin PROPERTIES DEPENDS hil_scenario_forearm_force_skin)
   set_tests_properties(hil_scenario_wall_push hil_scenario_wall_push_lossy hil_scenario_wall_push_sim_master hil_scenario_forearm_force_parallel
                        hil_scenario_switch_support PROPERTIES TIMEOUT 450)
-  set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode hil_controller_dds_lock_step
-                       hil_controller_dds_free_running PROPERTIES LABELS "runtime;hil" TIMEOUT 200
+  set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode PROPERTIES LABELS "runtime;hil" TIMEOUT 200
+                       RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")
+  set_tests_properties(hil_controller_dds_lock_step hil_controller_dds_free_running PROPERTIES LABELS "runtime;hil" TIMEOUT 360
                        RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")
   set_tests_properties(hil_flash_upgrade hil_flash_bad_images hil_flash_power_loss hil_flash_lossy_bus hil_flash_parallel
                        PROPERTIES LABELS "flash;hil" TIMEOUT 450 RUN_SERIAL TRUE

@@ -45,8 +45,14 @@ else
   echo "info the robot's max joint deviation since control began: ${dev:-?} deg"
 fi
 
-# ref ARGS...: skinwbc-reference's output in $out, its exit status in $rc.
-ref() { rc=0; out=$("$M/skinwbc-reference" "$@" 2>&1) || rc=$?; echo "$out"; }
+# ref ARGS...: skinwbc-reference's output in $out, its exit status in $rc. Each call starts a DDS
+# participant in a guest whose one CPU the lock step keeps busy: 2-3 s a call here, 15-20 s seen
+# when the host was loaded; the bench's --timeout (tests/hil/CMakeLists.txt) leaves room for that.
+ref() {
+  local t0=$EPOCHREALTIME
+  rc=0; out=$("$M/skinwbc-reference" "$@" 2>&1) || rc=$?; echo "$out"
+  awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { printf "info skinwbc-reference took %.1f s\n", b - a }'
+}
 has() { grep -q "$1" <<< "$2"; }
 ref r_hand --position nan 0 0
 check "a non-finite reference is rejected (exit $rc)" eq "$rc" 2
