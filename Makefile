@@ -51,11 +51,14 @@ hil: build
 	@ctest --preset host -L hil
 
 FUZZ_SECONDS ?= 300
+# TARGET:SEEDS (tests/fuzz/SEEDS); make test runs each for SKINWBC_FUZZ_SECONDS.
+FUZZ_TARGETS := fuzz_can_dispatch:seeds fuzz_skin_assembler:seeds fuzz_ft_assembler:seeds fuzz_config:seeds_config \
+                fuzz_skin_files:seeds_skin_files fuzz_urdf:seeds_urdf fuzz_scenario:seeds_scenario fuzz_image:seeds_image
 fuzz: build
-	@for t in fuzz_can_dispatch fuzz_skin_assembler fuzz_ft_assembler; do \
+	@for ts in $(FUZZ_TARGETS); do t=$${ts%%:*}; s=$${ts#*:}; \
 	  echo "== $$t ($(FUZZ_SECONDS) s)"; \
-	  $(HOST)/tests/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
-	    $(HOST)/tests/fuzz/corpus/$$t tests/fuzz/seeds || exit 1; done
+	  $(HOST)/tests/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -print_final_stats=1 \
+	    $(HOST)/tests/fuzz/corpus/$$t tests/fuzz/$$s || exit 1; done
 
 # Every run writes into an empty directory; a failed run or check fails make results.
 results: build

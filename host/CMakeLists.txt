@@ -1,5 +1,9 @@
 find_package(CycloneDDS REQUIRED)
 find_package(CLI11 REQUIRED)
+# The tools' shared command-line rules (skinwbc/cli.hpp).
+add_library(skinwbc_cli INTERFACE)
+target_include_directories(skinwbc_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli/include)
+target_link_libraries(skinwbc_cli INTERFACE CLI11::CLI11)
 
 add_subdirectory(tools/protogen)
 add_subdirectory(tools/mjcf_twin)

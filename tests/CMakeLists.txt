@@ -43,10 +43,11 @@ skinwbc_strict(test_firmware)
 
 # --- estimation -------------------------------------------------------------------------------------
 skinwbc_gtest(test_estimation estimation unit/estimation/geometry_test.cpp unit/estimation/calibration_test.cpp
-              unit/estimation/contacts_test.cpp unit/estimation/wrench_test.cpp)
+              unit/estimation/contacts_test.cpp unit/estimation/wrench_test.cpp unit/estimation/input_test.cpp)
 target_link_libraries(test_estimation PRIVATE skinwbc_estimation)
 target_include_directories(test_estimation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/dynamics)
-target_compile_definitions(test_estimation PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+target_compile_definitions(test_estimation PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots"
+                           SKINWBC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 skinwbc_gtest(test_poke_recorder estimation unit/estimation/poke_recorder_test.cpp)
 target_link_libraries(test_poke_recorder PRIVATE skinwbc_estimation skinwbc_common)
 target_include_directories(test_poke_recorder PRIVATE ${PROJECT_SOURCE_DIR}/host/apps/skin_record)
@@ -133,6 +134,14 @@ set_tests_properties(consumer_configure PROPERTIES LABELS protocol FIXTURES_REQU
 set_tests_properties(consumer_build PROPERTIES LABELS protocol FIXTURES_REQUIRED consumer_cfg FIXTURES_SETUP consumer_bin)
 set_tests_properties(consumer_run PROPERTIES LABELS protocol FIXTURES_REQUIRED consumer_bin)
 
+# --- bad inputs: every tool on the corpus in tests/inputs (cases.txt), under a time and an
+# address-space limit: a named error or the right result, never a signal, a hang or garbage.
+set(corpus_path "$<TARGET_FILE_DIR:skinwbc-calibrate>:$<TARGET_FILE_DIR:skinwbc-skin-dataset>:$<TARGET_FILE_DIR:skinwbc-controller>:$<TARGET_FILE_DIR:skinwbc-scenario>:$<TARGET_FILE_DIR:skinwbc-image>:$<TARGET_FILE_DIR:skinwbc-flash>")
+add_test(NAME bad_inputs_corpus
+         COMMAND ${CMAKE_COMMAND} -E env "PATH=${corpus_path}:$ENV{PATH}"
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/inputs/run-corpus.sh ${CMAKE_CURRENT_SOURCE_DIR}/inputs/cases.txt)
+set_tests_properties(bad_inputs_corpus PROPERTIES LABELS "fuzz;estimation" TIMEOUT 600)
+
 # --- fuzz: clang + libFuzzer, built as an external project ------------------------------------------
 find_program(CLANGXX clang++)
 if(SKINWBC_FUZZ AND CLANGXX)
@@ -144,12 +153,24 @@ if(SKINWBC_FUZZ AND CLANGXX)
     INSTALL_COMMAND ""
     BUILD_ALWAYS ON)
   set(SKINWBC_FUZZ_SECONDS 7 CACHE STRING "Seconds per fuzz target in make test")
-  foreach(t fuzz_can_dispatch fuzz_skin_assembler fuzz_ft_assembler fuzz_config)
+  foreach(t fuzz_can_dispatch fuzz_skin_assembler fuzz_ft_assembler fuzz_config fuzz_skin_files fuzz_urdf fuzz_scenario fuzz_image)
     set(area protocol)
     set(seeds "")
     if(t STREQUAL "fuzz_config")
       set(area runtime)
       set(seeds _config)
+    elseif(t STREQUAL "fuzz_skin_files")
+      set(area estimation)
+      set(seeds _skin_files)
+    elseif(t STREQUAL "fuzz_urdf")
+      set(area dynamics)
+      set(seeds _urdf)
+    elseif(t STREQUAL "fuzz_scenario")
+      set(area scenarios)
+      set(seeds _scenario)
+    elseif(t STREQUAL "fuzz_image")
+      set(area flash)
+      set(seeds _image)
     endif()
     file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz/corpus/${t})
     add_test(NAME ${t}
@@ -213,7 +234,7 @@ add_subdirectory(hil)
 
 # The floor: at least this many tests are registered (ctest -N), so that a group dropped some other
 # way (a glob that matches nothing, a discovery that finds no gtest) fails too. Raise it with the suite.
-set(SKINWBC_TEST_FLOOR 300)
+set(SKINWBC_TEST_FLOOR 325)
 add_test(NAME test_count_floor
          COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DDIR=${PROJECT_BINARY_DIR} -DFLOOR=${SKINWBC_TEST_FLOOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_count.cmake)

@@ -9,12 +9,12 @@ install(TARGETS skinwbc_control EXPORT skinwbcTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 add_executable(skinwbc-table-5-3 apps/table53.cpp)
-target_link_libraries(skinwbc-table-5-3 PRIVATE skinwbc_control CLI11::CLI11)
+target_link_libraries(skinwbc-table-5-3 PRIVATE skinwbc_control skinwbc_cli)
 target_compile_definitions(skinwbc-table-5-3 PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 install(TARGETS skinwbc-table-5-3)
 
 add_executable(skinwbc-floating-tests apps/floating.cpp)
-target_link_libraries(skinwbc-floating-tests PRIVATE skinwbc_control CLI11::CLI11)
+target_link_libraries(skinwbc-floating-tests PRIVATE skinwbc_control skinwbc_cli)
 target_compile_definitions(skinwbc-floating-tests PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 target_include_directories(skinwbc-floating-tests PRIVATE ${PROJECT_SOURCE_DIR}/host/sim/include)  # svg_plot.hpp
 install(TARGETS skinwbc-floating-tests)

@@ -8,7 +8,7 @@ target_link_libraries(skinwbc_sim PUBLIC skinwbc_model skinwbc_control skinwbc_e
 target_compile_options(skinwbc_sim PRIVATE -Wall -Wextra -Werror -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)
 
 add_executable(skinwbc-scenario apps/scenario.cpp)
-target_link_libraries(skinwbc-scenario PRIVATE skinwbc_sim skinwbc_control skinwbc_model CLI11::CLI11)
+target_link_libraries(skinwbc-scenario PRIVATE skinwbc_sim skinwbc_control skinwbc_model skinwbc_cli)
 target_compile_definitions(skinwbc-scenario PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots"
                            SKINWBC_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios" SKINWBC_HIL_DIR="${PROJECT_SOURCE_DIR}/tests/hil"
                            SKINWBC_BUILD_DIR="${PROJECT_BINARY_DIR}")

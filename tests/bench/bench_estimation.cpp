@@ -65,7 +65,7 @@ void BM_Calibration1500Taxels(benchmark::State& st) {
   o.pokes_per_minute = 400;  // ~ as many events per taxel as the forearm's 60
   const PokeDataset d = simulate_pokes(m, patch, o);
   CalibrationReport rep;
-  for (auto _ : st) benchmark::DoNotOptimize(rep = run_calibration(m, d, patch.mesh, &patch.taxels));
+  for (auto _ : st) benchmark::DoNotOptimize(rep = run_calibration(m, d, patch.mesh, &patch.taxels, &patch.taxels));  // the design as the layout
   st.counters["taxels"] = static_cast<double>(patch.taxels.size());
   st.counters["events"] = static_cast<double>(d.events.size());
   st.counters["mesh_triangles"] = static_cast<double>(patch.mesh.size());

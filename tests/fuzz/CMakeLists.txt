@@ -18,3 +18,28 @@ target_include_directories(fuzz_config PRIVATE ${SKINWBC_ROOT}/host/rt/include)
 target_compile_options(fuzz_config PRIVATE ${flags})
 target_link_options(fuzz_config PRIVATE ${flags})
 target_link_libraries(fuzz_config PRIVATE yaml-cpp)
+
+# The skin's text formats and the URDF loader: our model and estimation sources, with urdfdom.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+set(model_src ${SKINWBC_ROOT}/host/model/src/model.cpp ${SKINWBC_ROOT}/host/model/src/algorithms.cpp ${SKINWBC_ROOT}/host/model/src/urdf.cpp)
+add_executable(fuzz_skin_files fuzz_skin_files.cpp ${model_src} ${SKINWBC_ROOT}/host/estimation/src/poke_dataset.cpp
+               ${SKINWBC_ROOT}/host/estimation/src/skin_geometry.cpp)
+add_executable(fuzz_urdf fuzz_urdf.cpp ${model_src})
+foreach(t fuzz_skin_files fuzz_urdf)
+  target_include_directories(${t} PRIVATE ${SKINWBC_ROOT}/host/model/include ${SKINWBC_ROOT}/host/estimation/include ${urdfdom_INCLUDE_DIRS})
+  target_compile_options(${t} PRIVATE ${flags})
+  target_link_options(${t} PRIVATE ${flags})
+  target_link_libraries(${t} PRIVATE Eigen3::Eigen ${urdfdom_LIBRARIES})
+endforeach()
+
+# Scenario files (yaml-cpp) and firmware images / Intel HEX (header-only io).
+add_executable(fuzz_scenario fuzz_scenario.cpp ${SKINWBC_ROOT}/host/sim/src/scenario_file.cpp)
+target_include_directories(fuzz_scenario PRIVATE ${SKINWBC_ROOT}/host/sim/include)
+target_link_libraries(fuzz_scenario PRIVATE yaml-cpp)
+add_executable(fuzz_image fuzz_image.cpp)
+target_include_directories(fuzz_image PRIVATE ${SKINWBC_ROOT}/host/io/include ${SKINWBC_ROOT}/common/include)
+foreach(t fuzz_scenario fuzz_image)
+  target_compile_options(${t} PRIVATE ${flags})
+  target_link_options(${t} PRIVATE ${flags})
+endforeach()

@@ -7,8 +7,9 @@ out=${2:?usage: skin-calibration.sh BUILD_DIR OUT_DIR}
 script_command="skinwbc-skin-dataset, then skinwbc-calibrate --json"
 d=$(fresh)
 "$bin/skinwbc-skin-dataset" -o "$d/forearm-pokes.txt" --reference "$d/forearm-taxels-true.txt" --mesh "$d/forearm-mesh.txt"
+# The design as §2.4's layout: the generated patch's own positions.
 "$bin/skinwbc-calibrate" "$d/forearm-pokes.txt" --reference "$d/forearm-taxels-true.txt" --mesh "$d/forearm-mesh.txt" \
-  -o "$d/forearm-taxels.txt" --json "$d/skin-calibration.json" --csv "$d/skin-calibration.csv" --svg "$d/skin-calibration.svg"
+  --layout "$d/forearm-taxels-true.txt" -o "$d/forearm-taxels.txt" --json "$d/skin-calibration.json" --csv "$d/skin-calibration.csv" --svg "$d/skin-calibration.svg"
 stamp "$d/skin-calibration.json"
 mkdir -p "$out"
 cp "$d"/* "$out/"

@@ -1,6 +1,6 @@
 // skinwbc-boards: finds the sensor boards on a bus, gets and sets their parameters, saves them to
 // NV, and reports boards that go missing.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 #include <signal.h>
 
 #include <chrono>
@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
   watch->add_option("--expect", expect, "addresses to watch, e.g. 2,5")->required();
   watch->add_option("--seconds", seconds, "stop after this long (0: until Ctrl-C)");
   watch->add_option("--missing-after-ms", missing_ms, "no heartbeat for this long means missing")->capture_default_str();
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
 
   try {

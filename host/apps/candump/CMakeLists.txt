@@ -1,3 +1,3 @@
 add_executable(skinwbc-candump main.cpp)
-target_link_libraries(skinwbc-candump PRIVATE skinwbc_io CLI11::CLI11)
+target_link_libraries(skinwbc-candump PRIVATE skinwbc_io skinwbc_cli)
 install(TARGETS skinwbc-candump)

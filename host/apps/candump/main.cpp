@@ -1,6 +1,6 @@
 // skinwbc-candump: decoded skinwbc traffic from a SocketCAN interface or a candump log, with filters
 // and bus load per class (frame bit lengths with stuffing, at 1 Mbit/s by default).
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 #include <signal.h>
 
 #include <array>
@@ -103,10 +103,11 @@ int main(int argc, char** argv) {
   app.add_flag("--stats", stats, "print the bus load per class at the end");
   app.add_option("--stats-every", stats_every, "also print the bus load every N seconds (live)");
   app.add_flag("-q,--quiet", quiet, "do not print frames");
-  app.add_option("--seconds", seconds, "stop after this many seconds (interface)")->check(CLI::NonNegativeNumber);
-  app.add_option("--count", count, "stop after this many frames")->check(CLI::NonNegativeNumber);
+  app.add_option("--seconds", seconds, "stop after this many seconds (interface)")->check(skinwbc::cli::non_negative);
+  app.add_option("--count", count, "stop after this many frames")->check(skinwbc::cli::non_negative);
   app.add_option("--throttle-ms", throttle_ms, "print each message type at most once per this many ms (a readable live view)");
-  app.add_option("--bitrate", bitrate, "nominal bit rate for the load")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--bitrate", bitrate, "nominal bit rate for the load")->check(skinwbc::cli::positive)->capture_default_str();
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
 
   Load load, window;

@@ -7,7 +7,9 @@
 // everything is published on DDS from a side thread (docs/runtime.md). A contact force is controlled by
 // control.force_law (§4.3.2). Stale inputs switch to the configured safe mode within the cycle; it resumes by itself when
 // they return.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
+#include <Eigen/Cholesky>
+#include "skinwbc/model/algorithms.hpp"
 #include <atomic>
 #include <csignal>
 #include <thread>
@@ -45,7 +47,7 @@ int main(int argc, char** argv) {
   double seconds = 0;
   app.add_option("config", path, "the controller's YAML configuration")->required();
   app.add_flag("--check", check, "validate the configuration and the model, then exit");
-  app.add_option("--seconds", seconds, "stop after this long (0: until SIGINT/SIGTERM)")->check(CLI::NonNegativeNumber);
+  app.add_option("--seconds", seconds, "stop after this long (0: until SIGINT/SIGTERM)")->check(skinwbc::cli::non_negative);
   std::string mode;
   double rate_hz = 0;
   app.add_option("--mode", mode, "override rt.mode: periodic, sync (lock step, the SYNC master) or follow (lock step on the simulator's SYNC)")
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
   app.add_option("--rate-hz", rate_hz, "override rt.rate_hz")->check(CLI::Range(1.0, 10000.0));
   double sync_timeout_ms = 0;
   app.add_option("--sync-timeout-ms", sync_timeout_ms, "override rt.sync_timeout_ms (lock step)")->check(CLI::Range(0.1, 10000.0));
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });
@@ -64,6 +67,11 @@ int main(int argc, char** argv) {
     model::UrdfOptions uo;
     uo.floating_base = cfg.floating_base;
     const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
+    {  // every link physical (the URDF loader) is not enough: a chain may still carry no inertia
+      model::Data d(m);
+      if (Eigen::LLT<Eigen::MatrixXd>(model::crba(m, d, m.neutral())).info() != Eigen::Success)
+        throw model::ModelError(cfg.urdf + ": the mass matrix at the neutral posture is not positive definite (a joint that moves no inertia?)");
+    }
     for (const auto& f : cfg.ft_sensors) m.frame_id(f.frame);
     for (const auto& s : cfg.skin) m.frame_id(s.frame);
     app::ControlLoop loop(cfg, m);
@@ -261,8 +269,9 @@ int main(int argc, char** argv) {
       for (std::size_t p = 0; p < cfg.skin.size(); ++p)
         for (std::size_t b = 0; b < cfg.skin[p].addresses.size(); ++b) digest("skin", cfg.skin[p].name, cfg.skin[p].addresses[b], hub.skin()[p].board_sync[b]);
     }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "skinwbc-controller: %s\n", e.what());
+  } catch (const std::exception& e) {  // every error names the configuration
+    const std::string what = e.what();
+    std::fprintf(stderr, "skinwbc-controller: %s%s\n", what.find(path) == std::string::npos ? (path + ": ").c_str() : "", what.c_str());
     return 1;
   }
   return 0;

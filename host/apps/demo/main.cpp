@@ -1,7 +1,7 @@
 // skinwbc-demo: the end-to-end path that exists today. Simulated skin and F/T boards encode their
 // samples as CAN frames; the host side decodes them, pairs multi-frame samples and publishes them
 // on DDS (loopback); a subscriber process prints what arrives.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
       "(loopback) -> a subscriber. The vcan HIL bench and the controller come later."};
   int seconds = 5;
   app.add_option("-s,--seconds", seconds, "how long to stream")->check(CLI::Range(1, 600));
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
 
   std::printf("skinwbc demo: a skin board (addr %d, 1 triangle pressed) and an F/T board (addr %d, force ramp),\n"

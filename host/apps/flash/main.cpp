@@ -1,7 +1,7 @@
 // skinwbc-flash: flashes one board, a list, or every board of a type over CAN, from a .bin or .hex
 // image (or any payload wrapped on the fly). Progress, verify, summary; clear errors and a non-zero
 // exit status for a wrong board type, an image too large, a timeout, a CRC mismatch, a missing board.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 #include <unistd.h>
 
 #include <chrono>
@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   app.add_flag("--rollback", rollback, "make the other valid slot active and reboot (no image)");
   app.add_flag("-q,--quiet", quiet, "no progress bar");
   app.add_option("--timeout-ms", timeout_ms, "how long a board may stay silent")->check(CLI::Range(100, 60000));
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   if (boards.empty() && type_filter.empty()) {
     std::fprintf(stderr, "skinwbc-flash: say which boards: --board N (repeatable) or --type skin|ft\n");
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
         unsigned ma = 0, mi = 0, pa = 0;
         if (std::sscanf(wrap_version.c_str(), "%u.%u.%u", &ma, &mi, &pa) != 3) throw std::runtime_error("--wrap-version must be MAJOR.MINOR.PATCH");
         bytes = io::wrap_image(bytes, wrap_type == "ft" ? proto::BoardType::ft : proto::BoardType::skin, static_cast<std::uint8_t>(ma),
-                               static_cast<std::uint8_t>(mi), static_cast<std::uint8_t>(pa), 0xFF, proto::kImageFlagPosix, "wrapped");
+                               static_cast<std::uint8_t>(mi), static_cast<std::uint8_t>(pa), 0xFF, proto::kImageFlagPosix, "wrapped", file);
       }
       const std::string why = io::check_image(bytes, &hdr);
       if (!why.empty()) {

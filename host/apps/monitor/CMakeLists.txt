@@ -1,5 +1,5 @@
 add_executable(skinwbc-monitor main.cpp)
-target_link_libraries(skinwbc-monitor PRIVATE skinwbc_io CLI11::CLI11)
+target_link_libraries(skinwbc-monitor PRIVATE skinwbc_io skinwbc_cli)
 add_executable(skinwbc-reference reference.cpp)
-target_link_libraries(skinwbc-reference PRIVATE skinwbc_io CLI11::CLI11)
+target_link_libraries(skinwbc-reference PRIVATE skinwbc_io skinwbc_cli)
 install(TARGETS skinwbc-monitor skinwbc-reference)

@@ -1,6 +1,6 @@
 // skinwbc-monitor: a DDS subscriber to every skinwbc topic. Prints a one-screen status (rates,
 // loop statistics, F/T, skin, contacts, task errors) and can record each topic to CSV.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 #include <unistd.h>
 
 #include <algorithm>
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   bool expect_all = false, plain = false;
   unsigned long long until_cycles = 0;
   app.add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232))->capture_default_str();
-  app.add_option("--seconds", seconds, "stop after this long (0: until Ctrl-C)")->check(CLI::NonNegativeNumber);
+  app.add_option("--seconds", seconds, "stop after this long (0: until Ctrl-C)")->check(skinwbc::cli::non_negative);
   app.add_option("--interval", interval, "seconds between screen updates")->check(CLI::Range(0.05, 60.0))->capture_default_str();
   app.add_option("--csv", csv, "record every topic to DIR/TOPIC.csv");
   app.add_flag("--plain", plain, "print each update below the last (no screen clearing; the default when not a terminal)");
@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
                  "stop once the controller reports this many cycles (lock step: board time); with --seconds as the bound, "
                  "exit 1 if it is not reached");
   app.add_flag("--expect-all", expect_all, "exit 1 unless every published topic was seen (for tests)");
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGINT, [](int) { g_stop = 1; });
   std::signal(SIGTERM, [](int) { g_stop = 1; });

@@ -1,6 +1,6 @@
 // skinwbc-reference: sends one task reference to the controller over DDS and reports its verdict,
 // read from the controller status (accepted, or rejected and why).
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -32,7 +32,9 @@ int main(int argc, char** argv) {
   app.add_flag("--enable", enable, "enable the task");
   app.add_flag("--disable", disable, "disable the task");
   app.add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232))->capture_default_str();
-  app.add_option("--timeout", timeout, "seconds to wait for the controller")->check(CLI::Range(0.1, 600.0))->capture_default_str();
+  app.add_option("--timeout", timeout, "seconds to wait for the controller")->check(CLI::Range(0.1, 600.0))->check(skinwbc::cli::finite)->capture_default_str();
+  // No skinwbc::cli::require_finite here: a non-finite set point goes to the controller, whose own
+  // check rejects it (exit 2, "not finite"; hil_controller_dds_*).
   CLI11_PARSE(app, argc, argv);
   if (enable && disable) {
     std::fprintf(stderr, "skinwbc-reference: --enable or --disable, not both\n");

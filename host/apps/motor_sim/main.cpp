@@ -8,7 +8,7 @@
 // In lock step, time is the SYNC count: after a lost SYNC the plant steps twice. With
 // --sync-master the simulator is the clock (the controller follows: rt.mode follow). --drop loses
 // received frames at random (the fault scenarios).
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 #include <csignal>
 #include <filesystem>
 #include <memory>
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   app.add_option("--can", can)->capture_default_str();
   app.add_option("--urdf", urdf)->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--addresses", addresses, "motor board addresses, 3 joints each in model order")->required()->delimiter(',')->check(CLI::Range(1, 14));
-  app.add_option("--watchdog-ms", watchdog_ms, "zero a board's torque when its commands stop this long")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--watchdog-ms", watchdog_ms, "zero a board's torque when its commands stop this long")->capture_default_str()->check(skinwbc::cli::positive);
   app.add_option("--free-run-hz", free_hz, "send states at this rate instead of on SYNC (0: lock step)")->capture_default_str();
   app.add_option("--q0", q0, "initial joint positions (rad), model order")->delimiter(',');
   bool arms_forward = false;
@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
   app.add_option("--sync-timeout-ms", master_timeout_ms, "--sync-master: how long a cycle waits for the commands")->capture_default_str()->check(CLI::Range(1.0, 10000.0));
   double drop = 0;
   app.add_option("--drop", drop, "lose this fraction of received frames at random (torque commands and SYNCs)")->capture_default_str()->check(CLI::Range(0.0, 0.5));
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });

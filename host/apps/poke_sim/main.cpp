@@ -6,7 +6,7 @@
 // boards'. The lock step's clock: SYNC k, the physics and joints of cycle k (the boards read them on
 // SYNC k + 1), then the answer to SYNC k of every board due to answer it (rt::SensorHub: samples
 // name their SYNC), at most --stall-s.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 #include <csignal>
 #include <cstdio>
 
@@ -41,21 +41,22 @@ int main(int argc, char** argv) {
   app.add_option("--motors", motors, "the motor boards' addresses, 3 joints each in the model's order")->capture_default_str()->check(CLI::Range(0, 15));
   app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--seed", po.seed, "the pokes' random draws")->capture_default_str();
-  app.add_option("--pokes-per-minute", po.pokes_per_minute, "per pose, times its Table 2.1 duration")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--pokes-per-minute", po.pokes_per_minute, "per pose, times its Table 2.1 duration")->capture_default_str()->check(skinwbc::cli::positive);
   app.add_option("--rest-samples", po.rest_samples, "rest samples per pose, for the tare")->capture_default_str()->check(CLI::Range(1, 10000));
   app.add_option("--hold-cycles", hold, "SYNC cycles each poke (or rest sample) is held: the skin board's period, 20 at 50 Hz")->capture_default_str()->check(CLI::Range(1, 10000));
-  app.add_option("--ft-noise", ft_noise, "F/T noise, N (std; the torques' is 1/20 of it in N m, as direct mode's)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--ft-noise", ft_noise, "F/T noise, N (std; the torques' is 1/20 of it in N m, as direct mode's)")->capture_default_str()->check(skinwbc::cli::non_negative);
   app.add_option("--rate-hz", rate_hz, "at most this many cycles a second (0: as fast as the boards answer); a recorder in UML takes about 5 k frames/s")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(skinwbc::cli::non_negative);
   app.add_option("--ft-full-scale", full_scale, "the F/T board's Q15 full scale: Fx Fy Fz (N) Tx Ty Tz (N m); the recorder's --full-scale")
       ->expected(6)->capture_default_str();
   app.add_option("--stall-s", stall_s, "wait for the answer of every board due to answer a SYNC at most this long (a UML stall); 3 such in a row end the run")
       ->capture_default_str()->check(CLI::Range(0.01, 600.0));
-  app.add_option("--warmup-s", warmup_s, "wait for the boards' first answers at most this long")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--warmup-s", warmup_s, "wait for the boards' first answers at most this long")->capture_default_str()->check(skinwbc::cli::positive);
   app.add_option("--direct", direct_out, "also write the same pokes through direct mode's sensor model (a poke dataset)");
   app.add_option("--reference", reference, "also write the true taxel positions (taxel file)");
   app.add_option("--mesh", mesh_out, "also write the patch's surface mesh");
   app.add_option("--json", json, "also write the run's counts (events, cycles, late, missed and unanswered while poking) as JSON");
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });

@@ -2,7 +2,7 @@
 // (SCHED_FIFO and mlockall when permitted) whose cycle is one TSID step on Table 5.3's tasks;
 // prints the wake-up latency and compute-time statistics (min, median, p99, max), overruns and
 // missed cycles.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 #include <cstdio>
 
 #include "skinwbc/control/experiments.hpp"
@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   app.add_option("--priority", o.priority, "SCHED_FIFO priority (0: none)")->capture_default_str()->check(CLI::Range(0, 99));
   app.add_option("--cpu", o.cpu, "pin to this CPU (-1: no)")->capture_default_str();
   app.add_option("--urdf", urdf)->capture_default_str()->check(CLI::ExistingFile);
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   try {
     const model::Model m = model::model_from_urdf_file(urdf);

@@ -1,7 +1,7 @@
 // skinwbc-skin-record: records a poke dataset (§2.3) from a CAN bus for skinwbc-calibrate: the
 // skin board's samples, the F/T board's and the arm's joints (PokeRecorder). Stops on SIGINT /
 // SIGTERM or after --idle-s without a frame, then writes the dataset.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -38,11 +38,12 @@ int main(int argc, char** argv) {
   app.add_option("--taxels", taxels, "taxels of the patch (triangle-major, 12 a triangle)")->capture_default_str()->check(CLI::Range(1, 192));
   app.add_option("--threshold", o.threshold, "a taxel is active at or above this")->capture_default_str()->check(CLI::Range(1, 255));
   app.add_option("--full-scale", full_scale, "the F/T board's full scale: Fx Fy Fz (N) Tx Ty Tz (N m)")->expected(6)->capture_default_str();
-  app.add_option("--pose-change-deg", o.pose_change_deg, "a new dataset when a joint moves this much")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--pose-change-deg", o.pose_change_deg, "a new dataset when a joint moves this much")->capture_default_str()->check(skinwbc::cli::positive);
   app.add_option("--sensor-frame", header.sensor_frame, "the F/T sensor's frame in the model")->capture_default_str();
   app.add_option("--skin-frame", header.skin_frame, "the skin patch's frame in the model")->capture_default_str();
   app.add_option("--json", json, "also write the recording's counts (events, unpaired, lost, late, the sync digests) as JSON");
-  app.add_option("--idle-s", idle_s, "stop after this long without a frame, once recording (0: only on a signal)")->check(CLI::NonNegativeNumber);
+  app.add_option("--idle-s", idle_s, "stop after this long without a frame, once recording (0: only on a signal)")->check(skinwbc::cli::non_negative);
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });

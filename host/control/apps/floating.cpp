@@ -3,7 +3,7 @@
 // OUT/NAME.json and OUT/NAME.csv (the COM and force traces every 10 ms), and plots in the style of
 // Fig. 6.2-6.7: OUT/NAME-com.svg (the COM against its reference) and, where a force is controlled,
 // OUT/NAME-force.svg.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 
 #include "skinwbc/control/percentile.hpp"
 #include <algorithm>
@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   app.add_option("--test", tests, "which tests")->capture_default_str()->check(CLI::IsMember({"balance", "squat", "wall-push", "switch-support"}));
   app.add_option("--out", out, "directory for NAME.json and NAME.csv")->check(CLI::ExistingDirectory);
   app.add_option("--urdf", urdf)->capture_default_str()->check(CLI::ExistingFile);
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   try {
     model::UrdfOptions uo;

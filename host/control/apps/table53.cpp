@@ -1,6 +1,6 @@
 // skinwbc-table-5-3: Table 5.3 (TSID, UF, WBCF on the same tasks, one run each) and the Fig. 5.4
 // soft-force sweep, on the 23-DoF humanoid with its base fixed; JSON and CSV out.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 
 #include "skinwbc/control/percentile.hpp"
 #include <algorithm>
@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   app.add_option("--fig54", fig54, "write the Fig. 5.4 sweep (CSV)");
   app.add_option("--duration", o.duration, "seconds per controller")->capture_default_str()->check(CLI::Range(0.1, 600.0));
   app.add_option("--urdf", urdf)->capture_default_str()->check(CLI::ExistingFile);
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   try {
     const model::Model m = model::model_from_urdf_file(urdf);

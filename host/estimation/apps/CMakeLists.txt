@@ -1,7 +1,7 @@
 foreach(tool calibrate skin_dataset)
   string(REPLACE "_" "-" exe skinwbc-${tool})
   add_executable(${exe} ${tool}.cpp)
-  target_link_libraries(${exe} PRIVATE skinwbc_estimation CLI11::CLI11)
+  target_link_libraries(${exe} PRIVATE skinwbc_estimation skinwbc_cli)
   target_compile_definitions(${exe} PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
   install(TARGETS ${exe})
 endforeach()

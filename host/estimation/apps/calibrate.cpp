@@ -1,6 +1,7 @@
 // skinwbc-calibrate: skin spatial calibration (ch. 2) of a poke dataset: taxel file out; with a
 // reference, the error table of Fig. 2.6 / 2.9 (per dataset and cumulative).
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -12,9 +13,16 @@ using namespace skinwbc;
 using namespace skinwbc::estimation;
 
 namespace {
+// A method that did not run (no mesh, no layout) or located no taxel has no figure: null.
+std::string mm(const ErrorStats& s, double v) {
+  if (!s.run || s.n == 0) return "null";
+  std::ostringstream o;
+  o << 1e3 * v;
+  return o.str();
+}
 void json_stats(std::ostream& o, const char* name, const ErrorStats& s) {
-  o << "\"" << name << "\": {\"mean_mm\": " << 1e3 * s.mean << ", \"std_mm\": " << 1e3 * s.std << ", \"max_mm\": " << 1e3 * s.max
-    << ", \"taxels\": " << s.n << ", \"missing\": " << s.missing << "}";
+  o << "\"" << name << "\": {\"run\": " << (s.run ? "true" : "false") << ", \"mean_mm\": " << mm(s, s.mean) << ", \"std_mm\": " << mm(s, s.std)
+    << ", \"max_mm\": " << mm(s, s.max) << ", \"taxels\": " << s.n << ", \"missing\": " << s.missing << "}";
 }
 // Fig. 2.6 / 2.9 as SVG: per dataset (left) and cumulative (right) mean error with a std whisker,
 // blue unconstrained, red mesh-constrained.
@@ -58,12 +66,14 @@ void write_svg(const std::string& path, const CalibrationReport& rep) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Skin spatial calibration (thesis ch. 2): taxel positions from poking events, F/T wrenches and joint angles."};
-  std::string dataset, out, reference, mesh_path, json, csv, urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
+  std::string dataset, out, reference, layout_path, mesh_path, json, csv, urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
   bool use_mesh_output = true, generated_mesh = false;
   CalibrationOptions o;
   app.add_option("dataset", dataset, "poke dataset (skinwbc-skin-dataset)")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", out, "taxel file to write (mesh-constrained estimates, or unconstrained without a mesh)");
   app.add_option("--reference", reference, "true taxel file: print the error table")->check(CLI::ExistingFile);
+  app.add_option("--layout", layout_path, "nominal taxel file (the design): §2.4's neighbours and their distances, for the neighbour-constrained method")
+      ->check(CLI::ExistingFile);
   app.add_option("--mesh", mesh_path, "surface mesh (9 numbers a triangle) for (2.9)")->check(CLI::ExistingFile);
   app.add_flag("--forearm-mesh", generated_mesh, "use the generated forearm patch's mesh");
   app.add_flag("!--unconstrained-output", use_mesh_output, "write the unconstrained estimates");
@@ -72,11 +82,12 @@ int main(int argc, char** argv) {
   std::string svg;
   app.add_option("--svg", svg, "plot the error table (Fig. 2.6 / 2.9) as SVG");
   app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
-  app.add_option("--max-active", o.max_active, "drop events with more active taxels")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--axis-offset-max", o.axis_offset_max, "(2.3) filter: drop events with |f.m|/|f|^2 above this (m)")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--smoothness", o.smoothness_weight, "(2.4) smooth-surface penalty weight")->capture_default_str()->check(CLI::NonNegativeNumber);
-  app.add_option("--spacing", o.spacing_weight, "(2.4) 4-6 mm neighbour-spacing penalty weight")->capture_default_str()->check(CLI::NonNegativeNumber);
-  app.add_option("--candidates", o.candidate_triangles, "triangles tried per taxel in (2.9)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--max-active", o.max_active, "drop events with more active taxels")->capture_default_str()->check(skinwbc::cli::positive);
+  app.add_option("--axis-offset-max", o.axis_offset_max, "(2.3) filter: drop events with |f.m|/|f|^2 above this (m)")->capture_default_str()->check(skinwbc::cli::positive);
+  app.add_option("--smoothness", o.smoothness_weight, "(2.4) smooth-surface penalty weight")->capture_default_str()->check(skinwbc::cli::non_negative);
+  app.add_option("--spacing", o.spacing_weight, "(2.4) neighbour-spacing penalty weight (layout distance +-20 %)")->capture_default_str()->check(skinwbc::cli::non_negative);
+  app.add_option("--candidates", o.candidate_triangles, "triangles tried per taxel in (2.9)")->capture_default_str()->check(skinwbc::cli::positive);
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   try {
     const model::Model m = model::model_from_urdf_file(urdf);
@@ -85,13 +96,31 @@ int main(int argc, char** argv) {
     std::vector<MeshTriangle> mesh;
     if (!mesh_path.empty()) mesh = read_mesh_file(mesh_path);
     else if (generated_mesh) mesh = make_forearm_patch().mesh;
-    std::vector<Taxel> ref;
-    if (!reference.empty()) ref = read_taxel_file(reference);
-    const CalibrationReport rep = run_calibration(m, d, mesh, reference.empty() ? nullptr : &ref, o, [](int k, int n) {
-      if (k < n) std::fprintf(stderr, "  dataset %d/%d\n", k + 1, n);
-    });
+    std::vector<std::string> warnings;
+    std::vector<Taxel> ref, layout;
+    if (!reference.empty()) ref = read_taxel_file(reference, &warnings);
+    if (!layout_path.empty()) layout = read_taxel_file(layout_path, &warnings);
+    for (const auto& [path, taxels] : {std::pair{reference, &ref}, std::pair{layout_path, &layout}})
+      if (!path.empty() && taxels->size() != static_cast<std::size_t>(d.ntaxels))
+        throw EstimationError(path + ": " + std::to_string(taxels->size()) + " taxels, the dataset " + dataset + " " + std::to_string(d.ntaxels));
+    CalibrationReport rep;
+    try {
+      rep = run_calibration(m, d, mesh, reference.empty() ? nullptr : &ref, layout_path.empty() ? nullptr : &layout, o, [](int k, int n) {
+        if (k < n) std::fprintf(stderr, "  dataset %d/%d\n", k + 1, n);
+      });
+    } catch (const std::exception& e) {  // the dataset's content (a frame or joint the model lacks, no rest samples)
+      throw EstimationError(dataset + ": " + e.what());
+    }
+    warnings.insert(warnings.end(), rep.warnings.begin(), rep.warnings.end());
+    for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    if (rep.rows.empty()) throw EstimationError(dataset + ": no dataset calibrated");
     if (!out.empty()) {
-      write_taxel_file(out, estimated_taxels(use_mesh_output && !mesh.empty() ? rep.mesh : rep.unconstrained, mesh));
+      const auto& est = use_mesh_output && !mesh.empty() ? rep.mesh : rep.unconstrained;
+      const auto located = std::count_if(est.begin(), est.end(), [](const TaxelEstimate& e) { return e.valid; });
+      if (located == 0) throw EstimationError(dataset + ": no taxel could be located (too few usable events); " + out + " not written");
+      write_taxel_file(out, estimated_taxels(est, mesh));
+      if (located < static_cast<long>(est.size()))
+        std::fprintf(stderr, "warning: %ld of %zu taxels not located: zero lines in %s\n", static_cast<long>(est.size()) - located, est.size(), out.c_str());
       std::fprintf(stderr, "wrote %s\n", out.c_str());
     }
     if (!reference.empty()) {
@@ -99,7 +128,9 @@ int main(int argc, char** argv) {
                   "mesh mean/std/max", "cumul. unconstrained", "cumul. mesh");
       auto cell = [](const ErrorStats& s) {
         char b[64];
-        std::snprintf(b, sizeof b, "%5.1f %5.1f %5.1f mm (%d)", 1e3 * s.mean, 1e3 * s.std, 1e3 * s.max, s.n);
+        if (!s.run) return std::string("not run");
+        if (s.n == 0) std::snprintf(b, sizeof b, "no estimate (%d missing)", s.missing);
+        else std::snprintf(b, sizeof b, "%5.1f %5.1f %5.1f mm (%d)", 1e3 * s.mean, 1e3 * s.std, 1e3 * s.max, s.n);
         return std::string(b);
       };
       for (const auto& r : rep.rows)
@@ -112,12 +143,11 @@ int main(int argc, char** argv) {
     if (!json.empty() && !reference.empty()) {
       std::ofstream js(json);
       const auto& last = rep.rows.back();
-      js << "{\n  \"mean_error_mm_unconstrained\": " << 1e3 * last.cumulative_unconstrained.mean
-         << ",\n  \"mean_error_mm_mesh\": " << 1e3 * last.cumulative_mesh.mean
-         << ",\n  \"max_error_mm_unconstrained\": " << 1e3 * last.cumulative_unconstrained.max
-         << ",\n  \"max_error_mm_mesh\": " << 1e3 * last.cumulative_mesh.max
-         << ",\n  \"std_error_mm_unconstrained\": " << 1e3 * last.cumulative_unconstrained.std
-         << ",\n  \"std_error_mm_mesh\": " << 1e3 * last.cumulative_mesh.std << ",\n  \"taxels\": " << d.ntaxels << ",\n  ";
+      const auto &cu = last.cumulative_unconstrained, &cm = last.cumulative_mesh;
+      js << "{\n  \"mean_error_mm_unconstrained\": " << mm(cu, cu.mean) << ",\n  \"mean_error_mm_mesh\": " << mm(cm, cm.mean)
+         << ",\n  \"max_error_mm_unconstrained\": " << mm(cu, cu.max) << ",\n  \"max_error_mm_mesh\": " << mm(cm, cm.max)
+         << ",\n  \"std_error_mm_unconstrained\": " << mm(cu, cu.std) << ",\n  \"std_error_mm_mesh\": " << mm(cm, cm.std)
+         << ",\n  \"taxels\": " << d.ntaxels << ",\n  ";
       json_stats(js, "pooled_unconstrained", rep.pooled_unconstrained_error);
       js << ",\n  ";
       json_stats(js, "pooled_mesh", rep.pooled_mesh_error);
@@ -147,9 +177,11 @@ int main(int argc, char** argv) {
       for (const auto& r : rep.rows) {
         cs << r.dataset + 1 << ',' << r.events_used << ',' << r.events_dropped;
         for (const ErrorStats* s : {&r.unconstrained, &r.mesh, &r.cumulative_unconstrained, &r.cumulative_mesh})
-          cs << ',' << 1e3 * s->mean << ',' << 1e3 * s->std << ',' << 1e3 * s->max;
+          if (s->run && s->n > 0) cs << ',' << 1e3 * s->mean << ',' << 1e3 * s->std << ',' << 1e3 * s->max;
+          else cs << ",,,";  // not run, or no estimate
         cs << '\n';
       }
+      if (!cs) throw EstimationError(csv + ": write failed");
     }
     if (!svg.empty() && !reference.empty()) write_svg(svg, rep);
     if ((!json.empty() || !csv.empty() || !svg.empty()) && reference.empty()) std::fprintf(stderr, "note: --json, --csv and --svg need --reference\n");

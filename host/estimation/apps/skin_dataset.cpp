@@ -1,6 +1,7 @@
-// skinwbc-skin-dataset: simulates poking the generated forearm skin patch in the 7 arm poses of
-// Table 2.1 (§2.3) and writes the recording, the true taxel file and the patch's mesh.
-#include <CLI/CLI.hpp>
+// skinwbc-skin-dataset: simulates poking a skin patch (the generated forearm, or a taxel file and
+// its cover's mesh) in the 7 arm poses of Table 2.1 (§2.3) and writes the recording, the true
+// taxel file and the patch's mesh.
+#include "skinwbc/cli.hpp"
 #include <cstdio>
 #include <fstream>
 
@@ -11,21 +12,35 @@ using namespace skinwbc;
 
 int main(int argc, char** argv) {
   CLI::App app{"Simulate poking the forearm skin (7 poses of Table 2.1) and write the dataset for skinwbc-calibrate."};
-  std::string out, reference, mesh_out, urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
+  std::string out, reference, mesh_out, taxels_in, cover_in, frame = "r_forearm", urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
   estimation::PokeSimulatorOptions o;
   app.add_option("-o,--output", out, "the poke dataset to write")->required();
   app.add_option("--reference", reference, "also write the true taxel positions (taxel file)");
   app.add_option("--mesh", mesh_out, "also write the patch's surface mesh (one triangle a line: 9 numbers)");
+  app.add_option("--taxels", taxels_in, "the patch: a taxel file (ours or iCub's) instead of the generated forearm")->check(CLI::ExistingFile);
+  app.add_option("--cover", cover_in, "the patch's cover: a mesh file (without it, each taxel's tangent plane)")->check(CLI::ExistingFile)->needs("--taxels");
+  app.add_option("--frame", frame, "the model frame of --taxels' coordinates")->capture_default_str()->needs("--taxels");
   app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--seed", o.seed)->capture_default_str();
-  app.add_option("--pokes-per-minute", o.pokes_per_minute, "per pose, times its Table 2.1 duration")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--force-noise", o.force_noise, "F/T force noise, N (std)")->capture_default_str()->check(CLI::NonNegativeNumber);
-  app.add_option("--torque-noise", o.torque_noise, "F/T torque noise, N m (std)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--pokes-per-minute", o.pokes_per_minute, "per pose, times its Table 2.1 duration")->capture_default_str()->check(skinwbc::cli::positive);
+  app.add_option("--force-noise", o.force_noise, "F/T force noise, N (std)")->capture_default_str()->check(skinwbc::cli::non_negative);
+  app.add_option("--torque-noise", o.torque_noise, "F/T torque noise, N m (std)")->capture_default_str()->check(skinwbc::cli::non_negative);
   app.add_option("--double-contacts", o.double_contact_rate, "share of events with a second poke")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   try {
     const model::Model m = model::model_from_urdf_file(urdf);
-    const estimation::SkinPatch patch = estimation::make_forearm_patch();
+    estimation::SkinPatch patch;
+    if (taxels_in.empty()) {
+      patch = estimation::make_forearm_patch();
+    } else {
+      std::vector<std::string> warnings;
+      patch.name = patch.frame = frame;
+      patch.taxels = estimation::read_taxel_file(taxels_in, &warnings);
+      if (!cover_in.empty()) patch.mesh = estimation::read_mesh_file(cover_in);
+      for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+      m.frame_id(frame);  // throws for a frame the model lacks
+    }
     std::fprintf(stderr, "simulating %zu poses on %zu taxels ...\n", estimation::kTable21Poses.size(), patch.taxels.size());
     const estimation::PokeDataset d = estimation::simulate_pokes(m, patch, o);
     estimation::write_dataset_file(out, d);

@@ -1,6 +1,7 @@
 #include "skinwbc/estimation/skin_calibration.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -49,9 +50,13 @@ DatasetCalibration SkinCalibrator::calibrate(const PokeDataset& d, int dataset) 
   r.dataset = dataset;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m_.nv);
   FtCompensator ft(m_, sensor_);
-  // The tare: this pose's rest samples.
+  // The tare: this pose's rest samples. Without them the offset is unknown (errors x 6 if zero).
+  int rest = 0;
   for (const auto& e : d.events)
-    if (e.dataset == dataset && e.taxels.empty()) ft.add_tare_sample(e.wrench, ft.model_wrench(data_, event_configuration(m_, d, e), zero, zero));
+    if (e.dataset == dataset && e.taxels.empty())
+      ft.add_tare_sample(e.wrench, ft.model_wrench(data_, event_configuration(m_, d, e), zero, zero)), ++rest;
+  if (rest == 0)
+    throw EstimationError("dataset " + std::to_string(dataset + 1) + " has no rest samples (events without an active taxel): its F/T offset cannot be tared");
   ft.finish_tare();
   r.offset = ft.offset();
   std::vector<TaxelNormalEquations> ne(static_cast<std::size_t>(d.ntaxels));
@@ -123,72 +128,122 @@ std::vector<TaxelEstimate> SkinCalibrator::pooled_mesh() const {
   return out;
 }
 
-std::vector<TaxelEstimate> SkinCalibrator::neighbour_constrained(double smoothness, double spacing) const {
-  std::vector<TaxelEstimate> out = pooled_unconstrained();
-  // The module's lattice: neighbour pairs (one pitch apart) and lines of three (i, j, k).
-  const auto L = module_layout();
-  std::vector<std::pair<int, int>> pairs;
-  std::vector<std::array<int, 3>> lines;
-  for (int i = 0; i < kTaxelsPerModule; ++i)
-    for (int k = 0; k < kTaxelsPerModule; ++k) {
-      const double d = (L[static_cast<std::size_t>(i)] - L[static_cast<std::size_t>(k)]).norm();
-      if (i < k && std::abs(d - kTaxelPitch) < 1e-9) pairs.push_back({i, k});
-      if (i < k && std::abs(d - 2 * kTaxelPitch) < 1e-9)
-        for (int j = 0; j < kTaxelsPerModule; ++j)
-          if ((L[static_cast<std::size_t>(j)] - (L[static_cast<std::size_t>(i)] + L[static_cast<std::size_t>(k)]) / 2).norm() < 1e-9) lines.push_back({i, j, k});
-    }
-  constexpr int n = 3 * kTaxelsPerModule;
-  const int modules = static_cast<int>(pooled_.size()) / kTaxelsPerModule;
-  for (int mod = 0; mod < modules; ++mod) {
-    const int base = mod * kTaxelsPerModule;
-    bool all = true;
-    double scale = 0;
-    for (int i = 0; i < kTaxelsPerModule; ++i) {
-      all = all && out[static_cast<std::size_t>(base + i)].valid;
-      scale += pooled_[static_cast<std::size_t>(base + i)].H.trace() / (3 * kTaxelsPerModule);
-    }
-    if (!all) continue;  // a module with an unlocated taxel keeps the pooled solution
-    Eigen::Matrix<double, n, 1> x;
-    for (int i = 0; i < kTaxelsPerModule; ++i) x.segment<3>(3 * i) = out[static_cast<std::size_t>(base + i)].p;
-    for (int it = 0; it < 20; ++it) {
-      Eigen::Matrix<double, n, n> H = Eigen::Matrix<double, n, n>::Zero();
-      Eigen::Matrix<double, n, 1> g = Eigen::Matrix<double, n, 1>::Zero();  // -gradient / 2
-      for (int i = 0; i < kTaxelsPerModule; ++i) {
-        const auto& ne = pooled_[static_cast<std::size_t>(base + i)];
-        H.block<3, 3>(3 * i, 3 * i) += ne.H;
-        g.segment<3>(3 * i) += ne.g - ne.H * x.segment<3>(3 * i);
-      }
-      // Smoothness: |p_i - 2 p_j + p_k|^2, linear.
-      const double ws = smoothness * scale;
-      for (const auto& l : lines) {
-        const double c[3] = {1, -2, 1};
-        Vector3 r = Vector3::Zero();
-        for (int a = 0; a < 3; ++a) r += c[a] * x.segment<3>(3 * l[static_cast<std::size_t>(a)]);
-        for (int a = 0; a < 3; ++a) {
-          g.segment<3>(3 * l[static_cast<std::size_t>(a)]) -= ws * c[a] * r;
-          for (int b = 0; b < 3; ++b) H.block<3, 3>(3 * l[static_cast<std::size_t>(a)], 3 * l[static_cast<std::size_t>(b)]) += ws * c[a] * c[b] * Matrix3::Identity();
-        }
-      }
-      // Spacing: neighbours 4-6 mm apart, a hinge on |p_i - p_k| (Gauss-Newton on the distance).
-      const double wd = spacing * scale;
-      for (const auto& [i, k] : pairs) {
-        const Vector3 d = x.segment<3>(3 * i) - x.segment<3>(3 * k);
-        const double len = d.norm();
-        const double viol = len < 0.004 ? len - 0.004 : len > 0.006 ? len - 0.006 : 0.0;
-        if (viol == 0 || len < 1e-9) continue;
-        const Vector3 u = d / len;
-        const Matrix3 uu = u * u.transpose();
-        g.segment<3>(3 * i) -= wd * viol * u, g.segment<3>(3 * k) += wd * viol * u;
-        H.block<3, 3>(3 * i, 3 * i) += wd * uu, H.block<3, 3>(3 * k, 3 * k) += wd * uu;
-        H.block<3, 3>(3 * i, 3 * k) -= wd * uu, H.block<3, 3>(3 * k, 3 * i) -= wd * uu;
-      }
-      const Eigen::Matrix<double, n, 1> step = H.ldlt().solve(g);
-      if (!step.allFinite()) break;
-      x += step;
-      if (step.norm() < 1e-8) break;
-    }
-    for (int i = 0; i < kTaxelsPerModule; ++i) out[static_cast<std::size_t>(base + i)].p = x.segment<3>(3 * i);
+NeighbourGraph neighbours_from_layout(const std::vector<Taxel>& layout) {
+  NeighbourGraph g;
+  const int n = static_cast<int>(layout.size());
+  auto present = [&](int i) { return !(layout[static_cast<std::size_t>(i)].p.isZero(0) && layout[static_cast<std::size_t>(i)].n.isZero(0)); };
+  auto P = [&](int i) -> const Vector3& { return layout[static_cast<std::size_t>(i)].p; };
+  // The layout's spacing: the median distance to the nearest distinct taxel. Taxels at one point
+  // (iCub's files give some a module's centre) are no pair.
+  std::vector<double> nearest;
+  for (int i = 0; i < n; ++i) {
+    if (!present(i)) continue;
+    double best = 1e300;
+    for (int k = 0; k < n; ++k)
+      if (k != i && present(k))
+        if (const double d = (P(i) - P(k)).norm(); d > 1e-6) best = std::min(best, d);
+    if (best < 1e300) nearest.push_back(best);
   }
+  if (nearest.empty()) return g;
+  std::nth_element(nearest.begin(), nearest.begin() + static_cast<long>(nearest.size() / 2), nearest.end());
+  g.spacing = nearest[nearest.size() / 2];
+  std::vector<std::vector<int>> adj(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    for (int k = i + 1; k < n && present(i); ++k)
+      if (present(k))
+        if (const double d = (P(i) - P(k)).norm(); d > 0.2 * g.spacing && d < 1.5 * g.spacing) {
+          g.pairs.push_back({i, k, d});
+          adj[static_cast<std::size_t>(i)].push_back(k), adj[static_cast<std::size_t>(k)].push_back(i);
+        }
+  // Lines of three: j between two of its neighbours i and k, near their midpoint.
+  for (int j = 0; j < n; ++j) {
+    const auto& a = adj[static_cast<std::size_t>(j)];
+    for (std::size_t x = 0; x < a.size(); ++x)
+      for (std::size_t y = x + 1; y < a.size(); ++y)
+        if ((P(a[x]) + P(a[y]) - 2 * P(j)).norm() < 0.3 * g.spacing) g.lines.push_back({std::min(a[x], a[y]), j, std::max(a[x], a[y])});
+  }
+  return g;
+}
+
+std::vector<TaxelEstimate> SkinCalibrator::neighbour_constrained(const NeighbourGraph& graph, double smoothness, double spacing) const {
+  std::vector<TaxelEstimate> out = pooled_unconstrained();
+  // The unknowns: every located taxel in a pair or a line whose taxels are all located.
+  const int nt = static_cast<int>(out.size());
+  auto ok = [&](int i) { return i >= 0 && i < nt && out[static_cast<std::size_t>(i)].valid; };
+  std::vector<int> var(static_cast<std::size_t>(nt), -1);
+  int nv = 0;
+  std::vector<NeighbourGraph::Pair> pairs;
+  std::vector<std::array<int, 3>> lines;
+  for (const auto& p : graph.pairs)
+    if (ok(p.i) && ok(p.k)) pairs.push_back(p);
+  for (const auto& l : graph.lines)
+    if (ok(l[0]) && ok(l[1]) && ok(l[2])) lines.push_back(l);
+  auto use = [&](int i) {
+    if (var[static_cast<std::size_t>(i)] < 0) var[static_cast<std::size_t>(i)] = nv++;
+  };
+  for (const auto& p : pairs) use(p.i), use(p.k);
+  for (const auto& l : lines) use(l[0]), use(l[1]), use(l[2]);
+  if (nv == 0) return out;
+  // A taxel's data weight: its pooled H's mean eigenvalue; a penalty's, its taxels' mean.
+  auto weight = [&](int i) { return pooled_[static_cast<std::size_t>(i)].H.trace() / 3; };
+  Eigen::VectorXd x(3 * nv);
+  for (int i = 0; i < nt; ++i)
+    if (const int v = var[static_cast<std::size_t>(i)]; v >= 0) x.segment<3>(3 * v) = out[static_cast<std::size_t>(i)].p;
+  using Triplet = Eigen::Triplet<double>;
+  std::vector<Triplet> trip;
+  auto add_block = [&](int a, int b, const Matrix3& B) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        if (B(r, c) != 0) trip.emplace_back(3 * a + r, 3 * b + c, B(r, c));
+  };
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  for (int it = 0; it < 20; ++it) {
+    trip.clear();
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(3 * nv);  // -gradient / 2
+    for (int i = 0; i < nt; ++i) {
+      const int v = var[static_cast<std::size_t>(i)];
+      if (v < 0) continue;
+      const auto& ne = pooled_[static_cast<std::size_t>(i)];
+      add_block(v, v, ne.H);
+      g.segment<3>(3 * v) += ne.g - ne.H * x.segment<3>(3 * v);
+    }
+    // Smoothness: |p_i - 2 p_j + p_k|^2, linear.
+    for (const auto& l : lines) {
+      const double ws = smoothness * (weight(l[0]) + weight(l[1]) + weight(l[2])) / 3;
+      const double c[3] = {1, -2, 1};
+      Vector3 r = Vector3::Zero();
+      for (int a = 0; a < 3; ++a) r += c[a] * x.segment<3>(3 * var[static_cast<std::size_t>(l[static_cast<std::size_t>(a)])]);
+      for (int a = 0; a < 3; ++a) {
+        const int va = var[static_cast<std::size_t>(l[static_cast<std::size_t>(a)])];
+        g.segment<3>(3 * va) -= ws * c[a] * r;
+        for (int b = 0; b < 3; ++b) add_block(va, var[static_cast<std::size_t>(l[static_cast<std::size_t>(b)])], ws * c[a] * c[b] * Matrix3::Identity());
+      }
+    }
+    // Spacing: each pair within +-20 % of its layout distance, a hinge on |p_i - p_k|
+    // (Gauss-Newton on the distance).
+    for (const auto& p : pairs) {
+      const int vi = var[static_cast<std::size_t>(p.i)], vk = var[static_cast<std::size_t>(p.k)];
+      const Vector3 d = x.segment<3>(3 * vi) - x.segment<3>(3 * vk);
+      const double len = d.norm(), lo = 0.8 * p.distance, hi = 1.2 * p.distance;
+      const double viol = len < lo ? len - lo : len > hi ? len - hi : 0.0;
+      if (viol == 0 || len < 1e-9) continue;
+      const double wd = spacing * (weight(p.i) + weight(p.k)) / 2;
+      const Vector3 u = d / len;
+      const Matrix3 uu = wd * u * u.transpose();
+      g.segment<3>(3 * vi) -= wd * viol * u, g.segment<3>(3 * vk) += wd * viol * u;
+      add_block(vi, vi, uu), add_block(vk, vk, uu), add_block(vi, vk, -uu), add_block(vk, vi, -uu);
+    }
+    Eigen::SparseMatrix<double> H(3 * nv, 3 * nv);
+    H.setFromTriplets(trip.begin(), trip.end());
+    ldlt.compute(H);
+    if (ldlt.info() != Eigen::Success) break;
+    const Eigen::VectorXd step = ldlt.solve(g);
+    if (!step.allFinite()) break;
+    x += step;
+    if (step.norm() < 1e-8) break;
+  }
+  for (int i = 0; i < nt; ++i)
+    if (const int v = var[static_cast<std::size_t>(i)]; v >= 0) out[static_cast<std::size_t>(i)].p = x.segment<3>(3 * v);
   return out;
 }
 
@@ -208,6 +263,7 @@ void SkinCalibrator::accumulate(const DatasetCalibration& r) {
 
 ErrorStats position_errors(const std::vector<TaxelEstimate>& est, const std::vector<Taxel>& reference) {
   ErrorStats s;
+  s.run = true;
   std::vector<double> e;
   for (std::size_t j = 0; j < est.size() && j < reference.size(); ++j) {
     if (est[j].valid) e.push_back((est[j].p - reference[j].p).norm());
@@ -223,11 +279,18 @@ ErrorStats position_errors(const std::vector<TaxelEstimate>& est, const std::vec
 }
 
 CalibrationReport run_calibration(const model::Model& m, const PokeDataset& d, const std::vector<MeshTriangle>& mesh,
-                                  const std::vector<Taxel>* reference, const CalibrationOptions& o,
+                                  const std::vector<Taxel>* reference, const std::vector<Taxel>* layout, const CalibrationOptions& o,
                                   const std::function<void(int, int)>& progress) {
   if (d.events.empty()) throw EstimationError("the dataset has no poking events: nothing to calibrate (was the skin or the F/T sensor recorded?)");
   if (reference && reference->size() != static_cast<std::size_t>(d.ntaxels))
     throw EstimationError("the reference has " + std::to_string(reference->size()) + " taxels, the dataset " + std::to_string(d.ntaxels));
+  if (std::none_of(d.events.begin(), d.events.end(), [](const PokeEvent& e) { return !e.taxels.empty(); }))
+    throw EstimationError("every event is a rest sample (no active taxel): nothing to calibrate");
+  if (layout && layout->size() != static_cast<std::size_t>(d.ntaxels))
+    throw EstimationError("the layout has " + std::to_string(layout->size()) + " taxels, the dataset " + std::to_string(d.ntaxels));
+  for (const auto& e : d.events)
+    for (const auto& [id, v] : e.taxels)
+      if (id >= d.ntaxels) throw EstimationError("an event names taxel " + std::to_string(id) + " of " + std::to_string(d.ntaxels));
   SkinCalibrator cal(m, d, mesh, o);
   CalibrationReport rep;
   const int n = d.datasets();
@@ -241,9 +304,8 @@ CalibrationReport run_calibration(const model::Model& m, const PokeDataset& d, c
     row.events_dropped = r.events_dropped;
     if (reference) {
       row.unconstrained = position_errors(r.unconstrained, *reference);
-      row.mesh = position_errors(r.mesh, *reference);
       row.cumulative_unconstrained = position_errors(cal.averaged_unconstrained(), *reference);
-      row.cumulative_mesh = position_errors(cal.averaged_mesh(), *reference);
+      if (!mesh.empty()) row.mesh = position_errors(r.mesh, *reference), row.cumulative_mesh = position_errors(cal.averaged_mesh(), *reference);
     }
     rep.rows.push_back(row);
   }
@@ -252,11 +314,23 @@ CalibrationReport run_calibration(const model::Model& m, const PokeDataset& d, c
   rep.mesh = cal.averaged_mesh();
   rep.pooled_unconstrained = cal.pooled_unconstrained();
   rep.pooled_mesh = cal.pooled_mesh();
-  rep.neighbour_constrained = cal.neighbour_constrained(o.smoothness_weight, o.spacing_weight);
+  if (layout) rep.neighbour_constrained = cal.neighbour_constrained(neighbours_from_layout(*layout), o.smoothness_weight, o.spacing_weight);
   if (reference) {
     rep.pooled_unconstrained_error = position_errors(rep.pooled_unconstrained, *reference);
-    rep.pooled_mesh_error = position_errors(rep.pooled_mesh, *reference);
-    rep.neighbour_constrained_error = position_errors(rep.neighbour_constrained, *reference);
+    if (!mesh.empty()) rep.pooled_mesh_error = position_errors(rep.pooled_mesh, *reference);
+    if (layout) rep.neighbour_constrained_error = position_errors(rep.neighbour_constrained, *reference);
+  }
+  // A mesh in another frame than the skin's leaves the force-axis estimates far from it.
+  if (!mesh.empty()) {
+    std::vector<double> off;
+    for (const auto& e : rep.pooled_unconstrained)
+      if (e.valid) off.push_back((project_to_mesh(mesh, e.p) - e.p).norm());
+    if (!off.empty()) {
+      std::nth_element(off.begin(), off.begin() + static_cast<long>(off.size() / 2), off.end());
+      if (const double med = off[off.size() / 2]; med > kMeshFarWarning)
+        rep.warnings.push_back("the taxels' force-axis estimates lie a median " + std::to_string(static_cast<int>(std::lround(1e3 * med))) +
+                               " mm off the mesh: is the mesh in the skin frame '" + d.skin_frame + "'?");
+    }
   }
   return rep;
 }

@@ -4,40 +4,73 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <cstdio>
 
 namespace skinwbc::estimation {
 
-std::vector<Taxel> parse_taxels(std::istream& in, const std::string& origin) {
+namespace {
+// A text line without its comment and a CR of a CRLF file.
+void clean_line(std::string& line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+}
+std::string at(const std::string& origin, int no) { return origin + ":" + std::to_string(no) + ": "; }
+}  // namespace
+
+std::vector<Taxel> parse_taxels(std::istream& in, const std::string& origin, std::vector<std::string>* warnings) {
   std::vector<Taxel> out;
   std::string line;
+  int rescaled = 0;
+  double shortest = 1, longest = 1;
+  bool icub_header = false;
   for (int no = 1; std::getline(in, line); ++no) {
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
+    clean_line(line);
     std::istringstream ls(line);
+    std::string first;
+    if (!(ls >> first)) continue;  // blank
+    // iCub's positions files (skinGui/skinManager): "name", "spatial_sampling" and "taxel2Repr"
+    // lines, then the taxels after "[calibration]".
+    if (out.empty() && !icub_header && (first == "name" || first == "spatial_sampling" || first == "taxel2Repr")) continue;
+    if (first == "[calibration]") {
+      if (!out.empty() || icub_header) throw EstimationError(at(origin, no) + "'[calibration]' after the taxels");
+      icub_header = true;
+      continue;
+    }
+    ls.str(line);
+    ls.clear();
     double x[6];
     int k = 0;
     while (k < 6 && ls >> x[k]) ++k;
     std::string rest;
-    if (k == 0 && !(ls.clear(), ls >> rest)) continue;  // blank
     ls.clear();
-    if (k != 6 || (ls >> rest)) throw EstimationError(origin + ":" + std::to_string(no) + ": expected 'x y z nx ny nz', got '" + line + "'");
+    if (k != 6 || (ls >> rest)) throw EstimationError(at(origin, no) + "expected 'x y z nx ny nz', got '" + line + "'");
     Taxel t{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}};
-    if (!t.p.allFinite() || !t.n.allFinite()) throw EstimationError(origin + ":" + std::to_string(no) + ": not a finite number");
+    if (!t.p.allFinite() || !t.n.allFinite()) throw EstimationError(at(origin, no) + "not a finite number");
+    if (std::abs(t.p.maxCoeff()) > 10 || std::abs(t.p.minCoeff()) > 10) throw EstimationError(at(origin, no) + "a position more than 10 m from the link: not metres?");
+    if (out.size() >= static_cast<std::size_t>(kMaxTaxels)) throw EstimationError(at(origin, no) + "more than " + std::to_string(kMaxTaxels) + " taxels");
     if (t.p.isZero(0) && t.n.isZero(0)) {  // iCub's convention: a line of zeros is no taxel
       out.push_back(t);
       continue;
     }
-    if (std::abs(t.n.norm() - 1.0) > 0.01) throw EstimationError(origin + ":" + std::to_string(no) + ": the normal is not unit length");
-    t.n.normalize();
+    const double len = t.n.norm();
+    if (len < 0.1) throw EstimationError(at(origin, no) + "the normal has length " + std::to_string(len) + ": no direction");
+    if (std::abs(len - 1.0) > 0.01) ++rescaled, shortest = std::min(shortest, len), longest = std::max(longest, len);
+    t.n /= len;
     out.push_back(t);
+  }
+  if (out.empty()) throw EstimationError(origin + ": no taxels (an empty taxel file)");
+  if (rescaled && warnings) {
+    char b[160];
+    std::snprintf(b, sizeof b, "%s: %d normals are not unit length (%.2f to %.2f): normalised", origin.c_str(), rescaled, shortest, longest);
+    warnings->push_back(b);
   }
   return out;
 }
 
-std::vector<Taxel> read_taxel_file(const std::string& path) {
+std::vector<Taxel> read_taxel_file(const std::string& path, std::vector<std::string>* warnings) {
   std::ifstream in(path);
   if (!in) throw EstimationError(path + ": cannot open the taxel file");
-  return parse_taxels(in, path);
+  return parse_taxels(in, path, warnings);
 }
 
 void write_taxels(std::ostream& out, const std::vector<Taxel>& taxels) {
@@ -57,18 +90,25 @@ std::vector<MeshTriangle> parse_mesh(std::istream& in, const std::string& origin
   std::vector<MeshTriangle> mesh;
   std::string line;
   for (int no = 1; std::getline(in, line); ++no) {
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    clean_line(line);
     std::istringstream ls(line);
     std::string first;
     if (!(ls >> first)) continue;
     ls.seekg(0);
     MeshTriangle t;
     for (auto& v : t.v)
-      if (!(ls >> v.x() >> v.y() >> v.z()) || !v.allFinite()) throw EstimationError(origin + ":" + std::to_string(no) + ": expected 9 finite numbers");
+      if (!(ls >> v.x() >> v.y() >> v.z()) || !v.allFinite()) throw EstimationError(at(origin, no) + "expected 9 finite numbers");
     std::string extra;
-    if (ls >> extra) throw EstimationError(origin + ":" + std::to_string(no) + ": more than 9 numbers");
+    if (ls >> extra) throw EstimationError(at(origin, no) + "more than 9 numbers");
+    for (const auto& v : t.v)
+      if (v.cwiseAbs().maxCoeff() > 10) throw EstimationError(at(origin, no) + "a vertex more than 10 m from the link: not metres?");
+    const double area = 0.5 * (t.v[1] - t.v[0]).cross(t.v[2] - t.v[0]).norm();
+    if (!(area > 1e-12)) throw EstimationError(at(origin, no) + "the triangle has no area");
+    if (mesh.size() >= static_cast<std::size_t>(kMaxMeshTriangles))
+      throw EstimationError(at(origin, no) + "more than " + std::to_string(kMaxMeshTriangles) + " triangles");
     mesh.push_back(t);
   }
+  if (mesh.empty()) throw EstimationError(origin + ": no triangles (an empty mesh)");
   return mesh;
 }
 

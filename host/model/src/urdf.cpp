@@ -46,6 +46,16 @@ Inertia to_inertia(const urdf::Inertial& in, const std::string& where) {
   if (in.mass < 0) throw ModelError(where + ": negative mass");
   Matrix3 I;
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  // A physical rigid body: principal moments a, b, c >= 0 with a + b >= c (a body's mass lies
+  // within its extent), whether the link moves, is welded to another or floats. MuJoCo refuses
+  // the same.
+  const Vector3 e = Eigen::SelfAdjointEigenSolver<Matrix3>(I).eigenvalues();  // ascending
+  const double tol = 1e-9 * std::max(1.0, e[2]);
+  if (e[0] < -tol) throw ModelError(where + ": inertia not positive semi-definite (principal moment " + std::to_string(e[0]) + ")");
+  if (e[0] + e[1] < e[2] - tol)
+    throw ModelError(where + ": inertia breaks the triangle inequality (principal moments " + std::to_string(e[0]) + " + " + std::to_string(e[1]) +
+                     " < " + std::to_string(e[2]) + "): no rigid body has it");
+  if (in.mass == 0 && e[2] > 0) throw ModelError(where + ": rotational inertia without mass");
   const SE3 o = to_se3(in.origin);
   return {in.mass, o.p, o.R * I * o.R.transpose()};
 }
@@ -161,7 +171,7 @@ Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, con
     if (root->inertial) world_inertia = to_inertia(*root->inertial, where0 + "link '" + root->name + "'");
     visit(root, {0, SE3::identity()});
   }
-  if (m.nbodies() == 0) throw ModelError(where0 + "the robot has no moving joint");
+  if (m.nbodies() <= 0) throw ModelError(where0 + "the robot has no moving joint");  // -1: no body added at all
   m.inertias[0] = world_inertia;
   m.finalize();
   return m;

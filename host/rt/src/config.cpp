@@ -27,8 +27,10 @@ class Parser {
   void keys(const YAML::Node& n, const std::string& where, std::initializer_list<const char*> known,
             std::initializer_list<const char*> required = {}) const {
     if (!n.IsMap()) fail(n, where, "expected a map");
+    std::set<std::string> seen;
     for (const auto& kv : n) {
       const std::string k = kv.first.as<std::string>();
+      if (!seen.insert(k).second) fail(kv.first, where.empty() ? k : where + "." + k, "given twice (YAML would keep only one)");
       bool ok = false;
       for (const char* c : known) ok = ok || k == c;
       if (!ok) fail(kv.first, where.empty() ? k : where + "." + k, "unknown key");

@@ -4,7 +4,7 @@
 // checks the file's bounds (exit 1 if one fails) and writes OUT/RESULTS.json (forearm-force: .csv
 // and Fig. 4.4-4.6 plots too). `score-forearm-force` and `score-wall-push` score a hil run from
 // the simulator's truth CSV the same way.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 #include <unistd.h>
 
 #include <algorithm>
@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
                "forearm-force and score-forearm-force, parallel: f_d along the contact normal, not along the measured force (direct: its bounds are then not checked)");
   bool list = false;
   app.add_flag("--list", list, "list the scenario files in --scenarios and exit");
-  app.add_option("--duration", duration, "direct: seconds per run, in place of the file's (its bounds are then not checked)")->check(CLI::NonNegativeNumber);
+  app.add_option("--duration", duration, "direct: seconds per run, in place of the file's (its bounds are then not checked)")->check(skinwbc::cli::non_negative);
   std::string truth;
   app.add_option("--truth", truth, "score-wall-push, score-switch-support: TRUTH_CSV@CYCLE (the cycle the controller's script started)");
   app.add_option("--only", only, "direct: only these runs of the file (its bounds are then not checked)")->delimiter(',');
@@ -148,6 +148,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "direct: the directory for RESULTS.json (and .csv)")->check(CLI::ExistingDirectory);
   app.add_option("--robots", robots, "the robots' URDF and MJCF directory")->capture_default_str()->check(CLI::ExistingDirectory);
   app.add_option("--scenarios", scenarios, "the scenario files' directory")->capture_default_str()->check(CLI::ExistingDirectory);
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   try {
     if (check_bounds_only) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -50,8 +51,10 @@ class Reader {
   }
   void keys(const YAML::Node& n, const std::string& where, const std::set<std::string>& known) const {
     if (!n.IsMap()) fail(n, where, "expected a map");
+    std::set<std::string> seen;
     for (const auto& kv : n) {
       const std::string k = kv.first.as<std::string>();
+      if (!seen.insert(k).second) fail(kv.first, where.empty() ? k : where + "." + k, "given twice (YAML would keep only one)");
       if (!known.count(k)) fail(kv.first, where.empty() ? k : where + "." + k, "unknown key");
     }
   }
@@ -136,18 +139,27 @@ const ScenarioHilRun& Scenario::hil_run(const std::string& run) const {
 }
 
 Scenario load_scenario(const std::string& path) {
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  if (!f) throw ScenarioError(path + ": cannot read");
+  const auto size = f.tellg();
+  if (size < 0 || size > kMaxScenarioBytes) throw ScenarioError(path + ": " + std::to_string(static_cast<long long>(size)) + " bytes: not a scenario file");
+  f.seekg(0);
+  std::string text(static_cast<std::size_t>(size), '\0');
+  if (!f.read(text.data(), size)) throw ScenarioError(path + ": cannot read");
+  return parse_scenario(text, path);
+}
+
+Scenario parse_scenario(const std::string& yaml, const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ScenarioError(path + ": cannot read");
+    root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   const Reader rd(path);
   if (!root || !root.IsMap()) throw ScenarioError(path + ": not a scenario (expected a map of keys)");
   rd.keys(root, "", {"name", "section", "summary", "experiment", "plant", "robot", "floating", "results", "duration_s", "references", "options",
-                     "runs", "metrics", "hil"});
+                     "skin", "runs", "metrics", "hil"});
   Scenario s;
   s.path = path;
   const std::string dir = std::filesystem::path(path).parent_path().string();
@@ -173,6 +185,18 @@ Scenario load_scenario(const std::string& path) {
     if (root["duration_s"]) {
       s.duration_s = rd.number(root["duration_s"], "duration_s");
       if (s.duration_s < 0 || s.duration_s > 600) rd.fail(root["duration_s"], "duration_s", "must be in [0, 600] s");
+    }
+    if (const YAML::Node skin = root["skin"]) {  // calibrate-skin: the patch as files, in place of the generated forearm
+      if (s.experiment != "calibrate-skin") rd.fail(skin, "skin", "only calibrate-skin takes a skin patch");
+      rd.keys(skin, "skin", {"taxels", "cover", "frame"});
+      if (!skin["taxels"]) rd.fail(skin, "skin.taxels", "missing");
+      for (const char* k : {"taxels", "cover"})
+        if (skin[k]) {
+          std::string& f = std::string(k) == "taxels" ? s.skin_taxels : s.skin_cover;
+          f = resolve(rd.text(skin[k], std::string("skin.") + k), dir);
+          if (!std::filesystem::is_regular_file(f)) rd.fail(skin[k], std::string("skin.") + k, f + ": no such file");
+        }
+      if (skin["frame"]) s.skin_frame = rd.text(skin["frame"], "skin.frame");
     }
     s.references = rd.numbers(root["references"], "references", e->references);
     s.options = rd.numbers(root["options"], "options", e->options);

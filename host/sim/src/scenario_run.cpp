@@ -1,6 +1,7 @@
 #include "skinwbc/sim/scenario_run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "skinwbc/control/experiments.hpp"
@@ -17,6 +18,39 @@
 namespace skinwbc::sim {
 namespace {
 
+// A run's setting as a number in [lo, hi], or a ScenarioError naming the file, run and key.
+double number_setting(const Scenario& s, const ScenarioRun& r, const std::string& key, double fallback, double lo, double hi) {
+  const std::string text = r.setting(key, "");
+  if (text.empty()) return fallback;
+  std::size_t used = 0;
+  double v = std::nan("");
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::logic_error&) {
+    used = 0;
+  }
+  if (used != text.size() || !(v >= lo && v <= hi))
+    throw ScenarioError(s.path + ": run " + r.name + ": " + key + " '" + text + "' is not a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+// A run's setting that names one of `choices`.
+std::string choice_setting(const Scenario& s, const ScenarioRun& r, const std::string& key, const std::string& fallback,
+                           std::initializer_list<const char*> choices) {
+  const std::string text = r.setting(key, fallback);
+  std::string all;
+  for (const char* c : choices) {
+    if (text == c) return text;
+    all += (all.empty() ? "" : ", ") + std::string(c);
+  }
+  throw ScenarioError(s.path + ": run " + r.name + ": " + key + " '" + text + "' is not one of " + all);
+}
+// A run's yes/no setting: "true" or "false", nothing else.
+bool flag_setting(const Scenario& s, const ScenarioRun& r, const std::string& key, bool fallback) {
+  const std::string text = r.setting(key, fallback ? "true" : "false");
+  if (text != "true" && text != "false") throw ScenarioError(s.path + ": run " + r.name + ": " + key + " '" + text + "' is not true or false");
+  return text == "true";
+}
+
 std::string twin_of(const Scenario& s) {
   const auto dot = s.robot.rfind('.');
   return s.robot.substr(0, dot) + (s.floating ? "_floating" : "") + ".xml";
@@ -24,8 +58,8 @@ std::string twin_of(const Scenario& s) {
 
 control::FloatingOptions floating_options(const Scenario& s, const ScenarioRun& r, double duration) {
   control::FloatingOptions o;
-  o.inequalities = r.setting("qp", "false") == "true";
-  o.swing_axis = r.setting("axis", "y")[0];
+  o.inequalities = flag_setting(s, r, "qp", false);
+  o.swing_axis = choice_setting(s, r, "axis", "y", {"x", "y", "z"})[0];
   o.com_kp = s.option("com_kp", o.com_kp), o.com_kd = s.option("com_kd", o.com_kd);
   o.posture_kp = s.option("posture_kp", o.posture_kp), o.posture_kd = s.option("posture_kd", o.posture_kd);
   o.mu = s.option("mu", o.mu), o.leg_splay = s.option("leg_splay", o.leg_splay);
@@ -36,7 +70,7 @@ control::FloatingOptions floating_options(const Scenario& s, const ScenarioRun& 
 
 }  // namespace
 
-DirectResult run_direct(const Scenario& s, const DirectOptions& o) {
+static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
   for (const auto& k : o.only)
     if (std::none_of(s.runs.begin(), s.runs.end(), [&](const ScenarioRun& r) { return r.name == k; })) {
       std::string known;
@@ -55,9 +89,9 @@ DirectResult run_direct(const Scenario& s, const DirectOptions& o) {
     auto& mt = out.metrics[run.name];
     if (s.experiment == "forearm-force") {
       ForearmForceOptions fo;
-      const bool parallel = run.setting("law", "feedforward") == "parallel";
+      const bool parallel = choice_setting(s, run, "law", "feedforward", {"feedforward", "parallel"}) == "parallel";
       fo.mode = parallel ? ForearmForceOptions::Mode::parallel : ForearmForceOptions::Mode::feedforward;
-      fo.use_skin = run.setting("skin", "true") == "true";
+      fo.use_skin = flag_setting(s, run, "skin", true);
       const std::string scene = run.setting("scene", parallel ? "forearm-bar" : "forearm-rope");
       fo.object = scene == "forearm-bar"      ? ForearmForceOptions::Object::bar
                   : scene == "forearm-tripod" ? ForearmForceOptions::Object::tripod
@@ -81,28 +115,38 @@ DirectResult run_direct(const Scenario& s, const DirectOptions& o) {
     } else if (s.experiment == "calibrate-skin") {
       // §2.3: the pokes of Table 2.1's 7 poses, then (a)-(e) over every dataset.
       estimation::PokeSimulatorOptions po;
-      po.pokes_per_minute = std::stod(run.setting("pokes_per_minute", "60"));
-      po.rest_samples = std::stoi(run.setting("rest_samples", "40"));
+      po.pokes_per_minute = number_setting(s, run, "pokes_per_minute", 60, 1, estimation::kMaxPokesPerMinute);
+      po.rest_samples = static_cast<int>(number_setting(s, run, "rest_samples", 40, 1, 10000));
       po.seed = static_cast<std::uint32_t>(s.option("seed", po.seed));
       po.force_noise = s.option("force_noise", po.force_noise), po.torque_noise = s.option("torque_noise", po.torque_noise);
       po.double_contact_rate = s.option("double_contacts", po.double_contact_rate);
-      const estimation::SkinPatch patch = estimation::make_forearm_patch();
+      estimation::SkinPatch patch;
+      if (s.skin_taxels.empty()) {
+        patch = estimation::make_forearm_patch();
+      } else {
+        patch.name = patch.frame = s.skin_frame;
+        std::vector<std::string> warnings;
+        patch.taxels = estimation::read_taxel_file(s.skin_taxels, &warnings);
+        if (!s.skin_cover.empty()) patch.mesh = estimation::read_mesh_file(s.skin_cover);
+        for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+      }
       const estimation::PokeDataset d = estimation::simulate_pokes(m, patch, po);
       const estimation::CalibrationReport rep = estimation::run_calibration(m, d, patch.mesh, &patch.taxels);
       if (rep.rows.empty()) throw ScenarioError(s.name + " " + run.name + ": no dataset calibrated");
       double lo = 1e9, hi = 0;
       for (const auto& row : rep.rows) lo = std::min(lo, row.unconstrained.mean), hi = std::max(hi, row.unconstrained.mean);
       const auto& last = rep.rows.back();
-      mt = {{"mean_error_mm_unconstrained", 1e3 * last.cumulative_unconstrained.mean}, {"mean_error_mm_mesh", 1e3 * last.cumulative_mesh.mean},
-            {"max_error_mm_unconstrained", 1e3 * last.cumulative_unconstrained.max},  {"max_error_mm_mesh", 1e3 * last.cumulative_mesh.max},
+      mt = {{"mean_error_mm_unconstrained", 1e3 * last.cumulative_unconstrained.mean}, {"max_error_mm_unconstrained", 1e3 * last.cumulative_unconstrained.max},
             {"single_dataset_mean_mm_min", 1e3 * lo},                                 {"single_dataset_mean_mm_max", 1e3 * hi},
             {"datasets", static_cast<double>(rep.rows.size())},                       {"events", static_cast<double>(d.events.size())}};
+      if (last.cumulative_mesh.run)  // no cover mesh: the mesh method did not run, and has no figure
+        mt["mean_error_mm_mesh"] = 1e3 * last.cumulative_mesh.mean, mt["max_error_mm_mesh"] = 1e3 * last.cumulative_mesh.max;
       out.thesis = "thesis (Fig. 2.6, 2.9): all datasets 7.2 mm unconstrained, 6.6 mm mesh (max 18.5, 19.4); single datasets 8.1-18.5 mm";
     } else if (s.experiment == "table-5-3") {
       control::Tsid tsid;
       control::UnifiedFramework uf;
       control::Wbcf wbcf;
-      const std::string solver = run.setting("solver", "tsid");
+      const std::string solver = choice_setting(s, run, "solver", "tsid", {"tsid", "uf", "wbcf"});
       control::TaskSolver& ts = solver == "uf" ? static_cast<control::TaskSolver&>(uf) : solver == "wbcf" ? static_cast<control::TaskSolver&>(wbcf) : tsid;
       control::Table53Options to;
       if (duration > 0) to.duration = duration;
@@ -130,6 +174,15 @@ DirectResult run_direct(const Scenario& s, const DirectOptions& o) {
     }
   }
   return out;
+}
+
+DirectResult run_direct(const Scenario& s, const DirectOptions& o) {
+  try {
+    return run_direct_runs(s, o);
+  } catch (const std::exception& e) {  // every error names the scenario file
+    if (std::string(e.what()).rfind(s.path, 0) == 0) throw;
+    throw ScenarioError(s.path + ": " + e.what());
+  }
 }
 
 }  // namespace skinwbc::sim

@@ -1,3 +1,3 @@
 add_executable(skinwbc-image main.cpp)
-target_link_libraries(skinwbc-image PRIVATE skinwbc_io CLI11::CLI11)
+target_link_libraries(skinwbc-image PRIVATE skinwbc_io skinwbc_cli)
 install(TARGETS skinwbc-image)

@@ -1,6 +1,6 @@
 // skinwbc-image: wraps a firmware payload (an MCU .bin, or a posix board executable) into a skinwbc
 // image with a header, or prints the header of an image.
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   std::string in, out, type = "skin", version = "1.0.0", build_id;
   int hw = 0xFF;
   bool posix = false, info = false;
-  app.add_option("input", in, "payload (or image with --info)")->required()->check(CLI::ExistingFile);
+  app.add_option("input", in, "payload (or image with --info: a .bin, or a .hex of one)")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", out, "image to write");
   app.add_option("--type", type, "skin or ft")->check(CLI::IsMember({"skin", "ft"}));
   app.add_option("--version", version, "MAJOR.MINOR.PATCH")->capture_default_str();
@@ -22,10 +22,12 @@ int main(int argc, char** argv) {
   app.add_option("--build-id", build_id, "up to 16 characters (e.g. a git hash)");
   app.add_flag("--posix", posix, "the payload is a posix board executable");
   app.add_flag("--info", info, "print the header of an image and check it");
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   try {
     if (info) {
-      const auto img = io::read_file(in);
+      auto img = io::read_file(in);
+      if (in.size() > 4 && in.substr(in.size() - 4) == ".hex") img = io::parse_intel_hex(std::string(img.begin(), img.end()), in);
       proto::ImageHeader h;
       const std::string why = io::check_image(img, &h);
       if (!why.empty()) {
@@ -43,7 +45,7 @@ int main(int argc, char** argv) {
       throw std::runtime_error("--version must be MAJOR.MINOR.PATCH, each 0-255");
     const auto img = io::wrap_image(io::read_file(in), type == "ft" ? proto::BoardType::ft : proto::BoardType::skin,
                                     static_cast<std::uint8_t>(ma), static_cast<std::uint8_t>(mi), static_cast<std::uint8_t>(pa),
-                                    static_cast<std::uint8_t>(hw), posix ? proto::kImageFlagPosix : 0, build_id);
+                                    static_cast<std::uint8_t>(hw), posix ? proto::kImageFlagPosix : 0, build_id, in);
     std::ofstream f(out, std::ios::binary);
     f.write(reinterpret_cast<const char*>(img.data()), static_cast<std::streamsize>(img.size()));
     if (!f) throw std::runtime_error(out + ": cannot write");

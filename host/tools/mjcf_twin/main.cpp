@@ -1,6 +1,6 @@
 // skinwbc-mjcf-twin: writes the MJCF twin of a URDF robot, as MuJoCo compiles it. With --floating
 // the robot gets a free joint at its root (MuJoCo's "world" link + floating joint convention).
-#include <CLI/CLI.hpp>
+#include "skinwbc/cli.hpp"
 #include <mujoco/mujoco.h>
 #include <unistd.h>
 
@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string>
 
 int main(int argc, char** argv) {
   CLI::App app{"Writes the MJCF twin of a URDF robot (MuJoCo compiles the URDF, then saves MJCF)."};
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   app.add_option("mjcf", out, "output MJCF")->required();
   app.add_flag("--floating", floating, "put the robot on a free joint");
   app.add_option("--root", root, "root link for --floating (default: the URDF's first link)");
+  skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
 
   std::ifstream f(in);
@@ -49,10 +51,19 @@ int main(int argc, char** argv) {
   }
   close(fd);
   char err[1000] = "";
+  // MuJoCo may warn and go on with a default (a zeroed origin, say): a twin built on a warning is
+  // not the robot, so a warning refuses it as an error does.
+  static std::string warned;
+  mju_user_warning = [](const char* msg) { warned += (warned.empty() ? "" : "; ") + std::string(msg); };
   mjModel* m = mj_loadXML(tmpl, nullptr, err, sizeof err);
   std::remove(tmpl);
   if (!m) {
     std::cerr << "skinwbc-mjcf-twin: MuJoCo refused " << in << ": " << err << "\n";
+    return 1;
+  }
+  if (err[0] || !warned.empty()) {
+    std::cerr << "skinwbc-mjcf-twin: MuJoCo warned about " << in << ": " << (err[0] ? err : warned.c_str()) << "; no twin written\n";
+    mj_deleteModel(m);
     return 1;
   }
   const int ok = mj_saveLastXML(out.c_str(), m, err, sizeof err);

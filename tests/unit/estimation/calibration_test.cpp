@@ -2,6 +2,7 @@
 // closed form, (2.9) against brute force, and the error of (a)-(e) on fixed-seed datasets.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <random>
 
 #include "robots.hpp"
@@ -159,7 +160,7 @@ TEST(SkinCalibration, IcubLikeNoiseMeetsFigure29) {
   const auto& m = humanoid();
   const SkinPatch patch = make_forearm_patch();
   const PokeDataset d = simulate_pokes(m, patch, o);
-  const auto rep = run_calibration(m, d, patch.mesh, &patch.taxels);
+  const auto rep = run_calibration(m, d, patch.mesh, &patch.taxels, &patch.taxels);  // the design as the layout
   const auto& last = rep.rows.back();
   EXPECT_EQ(last.cumulative_unconstrained.missing, 0);
   EXPECT_LT(last.cumulative_unconstrained.mean, 0.0072);
@@ -195,4 +196,146 @@ TEST(SkinCalibration, TareRecoversTheOffset) {
   for (const auto& e : d.events)
     if (e.dataset == 0 && e.taxels.empty())
       EXPECT_LT((e.wrench - ft.model_wrench(data, event_configuration(m, d, e), zero, zero) - r0.offset).norm(), 1e-3);
+}
+
+TEST(SkinCalibration, ADatasetWithoutRestSamplesIsAnErrorNotAZeroTare) {
+  const auto& m = humanoid();
+  const SkinPatch patch = make_forearm_patch();
+  PokeSimulatorOptions o;
+  o.pokes_per_minute = 5;
+  PokeDataset d = simulate_pokes(m, patch, o);
+  std::erase_if(d.events, [](const PokeEvent& e) { return e.dataset == 2 && e.taxels.empty(); });
+  try {
+    run_calibration(m, d, patch.mesh, &patch.taxels);
+    ADD_FAILURE() << "no error";
+  } catch (const EstimationError& e) {
+    EXPECT_NE(std::string(e.what()).find("dataset 3 has no rest samples"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SkinCalibration, MethodsThatDidNotRunAreReportedNotRun) {
+  const auto& m = humanoid();
+  const SkinPatch patch = make_forearm_patch();
+  PokeSimulatorOptions o;
+  o.pokes_per_minute = 10;
+  const PokeDataset d = simulate_pokes(m, patch, o);
+  const auto rep = run_calibration(m, d, {}, &patch.taxels);  // no mesh, no layout
+  ASSERT_FALSE(rep.rows.empty());
+  EXPECT_TRUE(rep.rows.back().cumulative_unconstrained.run);
+  EXPECT_GT(rep.rows.back().cumulative_unconstrained.n, 0);
+  EXPECT_FALSE(rep.rows.back().cumulative_mesh.run);
+  EXPECT_FALSE(rep.pooled_mesh_error.run);
+  EXPECT_FALSE(rep.neighbour_constrained_error.run);
+  EXPECT_TRUE(rep.neighbour_constrained.empty());
+}
+
+TEST(SkinCalibration, AMeshInAnotherFrameIsWarnedAbout) {
+  const auto& m = humanoid();
+  const SkinPatch patch = make_forearm_patch();
+  PokeSimulatorOptions o;
+  o.pokes_per_minute = 10;
+  const PokeDataset d = simulate_pokes(m, patch, o);
+  EXPECT_TRUE(run_calibration(m, d, patch.mesh, &patch.taxels).warnings.empty());
+  std::vector<MeshTriangle> moved = patch.mesh;
+  for (auto& t : moved)
+    for (auto& v : t.v) v += Vector3(0.040, 0, 0);  // 40 mm off the surface (the patch faces +x)
+  const auto rep = run_calibration(m, d, moved, &patch.taxels);
+  ASSERT_EQ(rep.warnings.size(), 1u);
+  EXPECT_NE(rep.warnings[0].find("off the mesh: is the mesh in the skin frame 'r_forearm'?"), std::string::npos) << rep.warnings[0];
+}
+
+TEST(NeighbourGraph, FindsEveryModulesLatticePairFromTheGeometryAlone) {
+  const SkinPatch patch = make_forearm_patch();
+  const NeighbourGraph g = neighbours_from_layout(patch.taxels);
+  EXPECT_NEAR(g.spacing, 0.0048, 0.0008);  // the nearest pairs: edge taxels of neighbouring modules, 4.8 mm
+  // The oracle: the module's own lattice (module_layout), one pitch apart.
+  const auto L = module_layout();
+  int expected = 0, found = 0;
+  for (int mod = 0; mod < patch.modules(); ++mod)
+    for (int i = 0; i < kTaxelsPerModule; ++i)
+      for (int k = i + 1; k < kTaxelsPerModule; ++k)
+        if (std::abs((L[static_cast<std::size_t>(i)] - L[static_cast<std::size_t>(k)]).norm() - kTaxelPitch) < 1e-9) {
+          ++expected;
+          for (const auto& p : g.pairs) found += p.i == mod * kTaxelsPerModule + i && p.k == mod * kTaxelsPerModule + k;
+        }
+  EXPECT_EQ(found, expected);
+  EXPECT_GT(expected, 0);
+  EXPECT_FALSE(g.lines.empty());
+}
+
+TEST(NeighbourConstrained, RenumberingTheTaxelsRenumbersTheEstimates) {
+  const auto& m = humanoid();
+  const SkinPatch patch = make_forearm_patch();
+  PokeSimulatorOptions o;
+  o.pokes_per_minute = 20;
+  const PokeDataset d = simulate_pokes(m, patch, o);
+  const int n = d.ntaxels;
+  std::vector<int> perm(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) perm[static_cast<std::size_t>(i)] = (37 * i + 11) % n;  // 37 is prime to 84
+  PokeDataset dp = d;
+  for (auto& e : dp.events)
+    for (auto& [id, v] : e.taxels) id = static_cast<std::uint16_t>(perm[id]);
+  std::vector<Taxel> layout_p(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) layout_p[static_cast<std::size_t>(perm[static_cast<std::size_t>(i)])] = patch.taxels[static_cast<std::size_t>(i)];
+  const auto a = run_calibration(m, d, {}, nullptr, &patch.taxels), b = run_calibration(m, dp, {}, nullptr, &layout_p);
+  ASSERT_EQ(a.neighbour_constrained.size(), b.neighbour_constrained.size());
+  double moved = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto &x = a.neighbour_constrained[static_cast<std::size_t>(i)], &y = b.neighbour_constrained[static_cast<std::size_t>(perm[static_cast<std::size_t>(i)])];
+    ASSERT_EQ(x.valid, y.valid);
+    EXPECT_LT((x.p - y.p).norm(), 1e-7) << "taxel " << i;
+    moved += (x.p - a.pooled_unconstrained[static_cast<std::size_t>(i)].p).norm();
+  }
+  EXPECT_GT(moved / n, 1e-4);  // the constraint did something
+}
+
+// iCub's real forearm (tests/data/icub): its 23 modules' geometry, not our generated one. The
+// neighbours come from a nominal layout, here the true positions with each module moved by about
+// 1.5 mm and turned by about 2 degrees (a design that knows the modules, not their placement).
+TEST(NeighbourConstrained, OnIcubsRealForearmGeometryIsNoWorseThanWithout) {
+  const auto& m = humanoid();
+  std::vector<std::string> warnings;
+  SkinPatch patch;
+  patch.frame = "r_forearm";
+  patch.taxels = read_taxel_file(SKINWBC_TEST_DATA "/icub/right_forearm_mesh.txt", &warnings);
+  ASSERT_EQ(patch.taxels.size(), 384u);
+  ASSERT_EQ(warnings.size(), 1u);  // its normals are 0.61-1.0 long
+  // Our humanoid's forearm frame is not iCub's DH frame: put the patch where our forearm is (a
+  // rigid move keeps the geometry), centred on the link's -z axis at the cylinder's radius.
+  Vector3 centre = Vector3::Zero();
+  int present = 0;
+  for (const auto& t : patch.taxels)
+    if (!t.n.isZero(0)) centre += t.p, ++present;
+  centre /= present;
+  for (auto& t : patch.taxels)
+    if (!t.n.isZero(0)) t.p += Vector3(0.032, 0, -0.10) - centre;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> N(0, 1);
+  std::vector<Taxel> layout = patch.taxels;
+  for (std::size_t mod = 0; mod * kTaxelsPerModule < layout.size(); ++mod) {
+    const Vector3 shift = 0.0015 / std::sqrt(3.0) * Vector3(N(rng), N(rng), N(rng));
+    const Matrix3 R = Eigen::AngleAxisd(2.0 * M_PI / 180 * N(rng), Vector3(N(rng), N(rng), N(rng)).normalized()).toRotationMatrix();
+    Vector3 c = Vector3::Zero();
+    int k = 0;
+    for (std::size_t i = mod * kTaxelsPerModule; i < (mod + 1) * kTaxelsPerModule; ++i)
+      if (!layout[i].n.isZero(0)) c += layout[i].p, ++k;
+    if (k == 0) continue;
+    c /= k;
+    for (std::size_t i = mod * kTaxelsPerModule; i < (mod + 1) * kTaxelsPerModule; ++i)
+      if (!layout[i].n.isZero(0)) layout[i].p = c + shift + R * (layout[i].p - c);
+  }
+  const NeighbourGraph g = neighbours_from_layout(layout);
+  std::printf("  iCub forearm layout: spacing %.1f mm, %zu pairs, %zu lines\n", 1e3 * g.spacing, g.pairs.size(), g.lines.size());
+  PokeSimulatorOptions o;
+  o.seed = 5;
+  o.pokes_per_minute = 150;  // ~ the generated forearm's events per taxel (276 taxels against 84)
+  const PokeDataset d = simulate_pokes(m, patch, o);
+  const auto rep = run_calibration(m, d, {}, &patch.taxels, &layout);
+  const auto &without = rep.pooled_unconstrained_error, &with = rep.neighbour_constrained_error;
+  std::printf("  iCub forearm, all events in one solve: unconstrained %.2f mm (max %.1f), neighbour-constrained %.2f mm (max %.1f); "
+              "the issue saw 4.6 and 7.0 with index neighbours\n",
+              1e3 * without.mean, 1e3 * without.max, 1e3 * with.mean, 1e3 * with.max);
+  EXPECT_EQ(with.n, without.n);
+  EXPECT_GT(with.n, 250);
+  EXPECT_LE(with.mean, without.mean);
 }

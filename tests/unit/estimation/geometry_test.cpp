@@ -34,7 +34,7 @@ TEST(TaxelFile, BadLinesNameTheLine) {
   EXPECT_NE(error_of("0 0 0 0 0 1\n0 0 0 0 1\n").find("f.txt:2: expected"), std::string::npos);
   EXPECT_NE(error_of("0 0 0 0 0 1 7\n").find("f.txt:1"), std::string::npos);
   EXPECT_NE(error_of("0 0 x 0 0 1\n").find("f.txt:1"), std::string::npos);
-  EXPECT_NE(error_of("0 0 0 0 0 2\n").find("not unit length"), std::string::npos);
+  EXPECT_EQ(error_of("0 0 0 0 0 2\n"), "no error");  // normalised, with a warning (input_test.cpp)
   EXPECT_NE(error_of("nan 0 0 0 0 1\n").find("f.txt:1"), std::string::npos);
 }
 

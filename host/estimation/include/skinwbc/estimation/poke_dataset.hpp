@@ -30,7 +30,10 @@ struct PokeDataset {
 };
 
 // Text format, one event a line (docs/estimation.md). Malformed input throws EstimationError
-// naming the line.
+// naming the line: a count out of its bounds, dataset ids with a gap, a taxel twice in an event, a
+// last line without its newline (a truncated file). CRLF ends are allowed.
+inline constexpr int kMaxDatasets = 1000, kMaxDatasetJoints = 64;
+inline constexpr std::size_t kMaxDatasetEvents = 10000000;
 void write_dataset(std::ostream& out, const PokeDataset& d);
 PokeDataset read_dataset(std::istream& in, const std::string& origin);
 void write_dataset_file(const std::string& path, const PokeDataset& d);
@@ -64,6 +67,11 @@ struct PokeSimulatorOptions {
   double encoder_noise_deg = 0.1;     // recorded joint angles
   double double_contact_rate = 0.08;  // a second simultaneous poke, >= 25 mm away
 };
+
+// Throws EstimationError naming the first option outside its sane range (a NaN, a negative noise,
+// more than kMaxPokesPerMinute pokes a minute: 7800 in Table 2.1's longest pose).
+inline constexpr double kMaxPokesPerMinute = 600;
+void check_options(const PokeSimulatorOptions& o);
 
 // The truth behind one simulated event: the arm's true joints (PokeDataset::joints order), the
 // pokes on the patch (skin frame: point on the cover, force on the robot, contact moment) and the

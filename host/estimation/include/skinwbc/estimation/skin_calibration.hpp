@@ -6,7 +6,9 @@
 //   (d) constrained to the surface mesh, (2.9), on the triangles nearest the force axes;
 //   (e) averaged over datasets, weighted by the summed weights (§2.3.2).
 #pragma once
+#include <array>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "skinwbc/estimation/ft_compensation.hpp"
@@ -57,6 +59,21 @@ struct TaxelNormalEquations {
 // stationary point, else the best of the three edges).
 Vector3 minimise_on_triangle(const TaxelNormalEquations& ne, const MeshTriangle& t);
 
+// §2.4's neighbours, from the geometry of a nominal layout (a taxel file: the design, or an earlier
+// calibration), never from taxel numbers: pairs nearer than 1.5 x the layout's spacing (the median
+// distance to a taxel's nearest distinct neighbour), and lines of three (j within 0.3 x the spacing
+// of the midpoint of two of its neighbours).
+struct NeighbourGraph {
+  struct Pair {
+    int i, k;
+    double distance;  // in the layout, m
+  };
+  double spacing = 0;
+  std::vector<Pair> pairs;
+  std::vector<std::array<int, 3>> lines;
+};
+NeighbourGraph neighbours_from_layout(const std::vector<Taxel>& layout);
+
 class SkinCalibrator {
  public:
   SkinCalibrator(const model::Model& m, const PokeDataset& meta, const std::vector<MeshTriangle>& mesh, CalibrationOptions o = {});
@@ -72,10 +89,11 @@ class SkinCalibrator {
   // solve over all events; unconstrained and (2.9).
   std::vector<TaxelEstimate> pooled_unconstrained() const;
   std::vector<TaxelEstimate> pooled_mesh() const;
-  // §2.4's future work on the pooled equations: neighbouring taxels of a module 4-6 mm apart and a
-  // smooth surface (second differences along the module's lattice lines small), as penalties,
-  // solved module by module by Gauss-Newton from the pooled unconstrained solution.
-  std::vector<TaxelEstimate> neighbour_constrained(double smoothness = 1.0, double spacing = 10.0) const;
+  // §2.4's future work on the pooled equations: neighbouring taxels at their layout distance
+  // (+-20 %) and a smooth surface (second differences along the layout's lines of three small), as
+  // penalties, solved together by Gauss-Newton from the pooled unconstrained solution. Taxels in
+  // no pair keep that solution.
+  std::vector<TaxelEstimate> neighbour_constrained(const NeighbourGraph& graph, double smoothness = 1.0, double spacing = 10.0) const;
 
  private:
   const model::Model& m_;
@@ -89,6 +107,7 @@ class SkinCalibrator {
 };
 
 struct ErrorStats {
+  bool run = false;  // the method ran (a mesh, a layout given) and was compared with a reference
   double mean = 0, std = 0, max = 0;
   int n = 0, missing = 0;
 };
@@ -106,10 +125,14 @@ struct CalibrationReport {
   std::vector<TaxelEstimate> unconstrained, mesh;  // the final averages, (e)
   std::vector<TaxelEstimate> pooled_unconstrained, pooled_mesh, neighbour_constrained;  // beyond the thesis
   ErrorStats pooled_unconstrained_error, pooled_mesh_error, neighbour_constrained_error;  // with a reference
+  std::vector<std::string> warnings;
 };
+// The mesh-constrained method runs with a mesh, the neighbour-constrained one with a layout; the
+// others' ErrorStats are not run. Warnings (a mesh far from the estimates) go in the report.
+inline constexpr double kMeshFarWarning = 0.020;  // m, the median distance of the estimates from the mesh
 CalibrationReport run_calibration(const model::Model& m, const PokeDataset& d, const std::vector<MeshTriangle>& mesh,
-                                  const std::vector<Taxel>* reference = nullptr, const CalibrationOptions& o = {},
-                                  const std::function<void(int dataset, int of)>& progress = {});
+                                  const std::vector<Taxel>* reference = nullptr, const std::vector<Taxel>* layout = nullptr,
+                                  const CalibrationOptions& o = {}, const std::function<void(int dataset, int of)>& progress = {});
 
 // Estimated taxels with normals for a taxel file: the normal of the nearest mesh triangle (outward
 // as the reference or, without one, away from the mesh's centre), or +z without a mesh.

@@ -47,17 +47,23 @@ Vector3 closest_point(const MeshTriangle& t, const Vector3& x);
 // The nearest point of the mesh to x, and that triangle's index.
 Vector3 project_to_mesh(const std::vector<MeshTriangle>& mesh, const Vector3& x, int* triangle = nullptr);
 
-// Taxel files. Blank lines and '#' comments are skipped; a line of six zeros is a taxel that is
-// not there (iCub's convention; its normal is zero); anything else that is not six finite numbers
-// with a unit normal (±1 %) throws EstimationError naming file and line.
-std::vector<Taxel> parse_taxels(std::istream& in, const std::string& origin);
-std::vector<Taxel> read_taxel_file(const std::string& path);
+// Taxel files: one line "x y z nx ny nz" a taxel; or iCub's positions files (skinGui/skinManager:
+// "name", "spatial_sampling" and "taxel2Repr" lines, "[calibration]", then the taxel lines). Blank
+// lines, '#' comments and CRLF ends are allowed; a line of six zeros is a taxel that is not there
+// (iCub's convention). A normal that is not unit length is normalised, with one warning for the
+// file; anything else that is not six finite numbers, an empty file, or more than kMaxTaxels
+// taxels throws EstimationError naming file and line.
+inline constexpr int kMaxTaxels = 65536;  // a dataset's taxel ids are 16 bits
+std::vector<Taxel> parse_taxels(std::istream& in, const std::string& origin, std::vector<std::string>* warnings = nullptr);
+std::vector<Taxel> read_taxel_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
 void write_taxels(std::ostream& out, const std::vector<Taxel>& taxels);
 void write_taxel_file(const std::string& path, const std::vector<Taxel>& taxels);
 
 // Mesh files (a skin patch's surface, the link's frame): one triangle a line, its three vertices'
-// nine numbers; blank lines and '#' comments are skipped; anything else throws EstimationError
-// naming file and line.
+// nine numbers; blank lines, '#' comments and CRLF ends are allowed; anything else (a triangle with
+// no area, no triangle at all, more than kMaxMeshTriangles) throws EstimationError naming file
+// and line.
+inline constexpr int kMaxMeshTriangles = 1000000;
 std::vector<MeshTriangle> parse_mesh(std::istream& in, const std::string& origin);
 std::vector<MeshTriangle> read_mesh_file(const std::string& path);
 void write_mesh(std::ostream& out, const std::vector<MeshTriangle>& mesh);

@@ -56,6 +56,8 @@ struct Scenario {
   std::string results;     // OUT/RESULTS.json (default scenario-NAME)
   double duration_s = 0;   // 0: the experiment's own length
   std::map<std::string, double> references, options;
+  // calibrate-skin's patch (skin.taxels, skin.cover, skin.frame): files, or the generated forearm.
+  std::string skin_taxels, skin_cover, skin_frame = "r_forearm";
   std::vector<ScenarioRun> runs;
   std::vector<ScenarioMetric> metrics;
   std::vector<ScenarioMetric> hil_metrics;  // HILRUN.METRIC: what the hil scripts assert (skinwbc-scenario --check-hil)
@@ -71,7 +73,10 @@ struct Scenario {
 
 // Throws ScenarioError naming the file, the line and the key: unknown keys, missing or
 // ill-typed fields, bounds on metrics no run can have, a hil run without a script.
+inline constexpr long long kMaxScenarioBytes = 1 << 20;
 Scenario load_scenario(const std::string& path);
+// The same from the file's text; `path` names it in errors and resolves its relative paths.
+Scenario parse_scenario(const std::string& yaml, const std::string& path);
 // The scalar at a dotted key (hil.tolerance.force_rmse_N), as written in the file.
 std::string scenario_value(const std::string& path, const std::string& dotted_key);
 

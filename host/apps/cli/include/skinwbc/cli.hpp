@@ -1,0 +1,51 @@
+// What every skinwbc tool's command line shares (CLI11).
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+namespace skinwbc::cli {
+
+// A number option's value must be finite: CLI11's Range, PositiveNumber and NonNegativeNumber let
+// NaN through (its comparisons are false).
+inline const CLI::Validator finite(
+    [](std::string& s) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(s.c_str(), &end);
+      if (end != s.c_str() && !std::isfinite(v)) return "'" + s + "' is not a finite number";
+      return {};
+    },
+    "");
+
+// Every floating-point option (CLI11's type name FLOAT) of the app and its subcommands gets
+// `finite`. Call it after the options are added, before CLI11_PARSE.
+inline void require_finite(CLI::App& app) {
+  for (CLI::Option* o : app.get_options())
+    if (o->get_type_name().rfind("FLOAT", 0) == 0) o->check(finite);  // "FLOAT", or "FLOAT:" and its validators
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_finite(*sub);
+}
+
+// CLI11's PositiveNumber and NonNegativeNumber, with a message a user can read (theirs prints the
+// largest double as the range's end).
+inline const CLI::Validator positive(
+    [](std::string& s) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(s.c_str(), &end);
+      if (end == s.c_str() || *end) return "'" + s + "' is not a number";
+      if (!std::isfinite(v)) return "'" + s + "' is not a finite number";
+      return v > 0 ? std::string() : "'" + s + "' must be positive";
+    },
+    "POSITIVE");
+inline const CLI::Validator non_negative(
+    [](std::string& s) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(s.c_str(), &end);
+      if (end == s.c_str() || *end) return "'" + s + "' is not a number";
+      if (!std::isfinite(v)) return "'" + s + "' is not a finite number";
+      return v >= 0 ? std::string() : "'" + s + "' must not be negative";
+    },
+    "NONNEGATIVE");
+
+}  // namespace skinwbc::cli

@@ -1,0 +1,2 @@
+robot: planar2
+links: [upper, lower]
