@@ -62,7 +62,28 @@ Inertia to_inertia(const urdf::Inertial& in, const std::string& where) {
 
 }  // namespace
 
+namespace {
+// The offset of the first byte that is not well-formed UTF-8 (or is NUL), or npos.
+std::size_t first_bad_utf8(const std::string& t) {
+  const auto* b = reinterpret_cast<const unsigned char*>(t.data());
+  for (std::size_t i = 0, n = t.size(); i < n;) {
+    const unsigned c = b[i];
+    const int len = c == 0 ? 0 : c < 0x80 ? 1 : (c >> 5) == 0x6 && c >= 0xC2 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E && c <= 0xF4 ? 4 : 0;
+    if (len == 0 || i + static_cast<std::size_t>(len) > n) return i;
+    for (int k = 1; k < len; ++k)
+      if ((b[i + static_cast<std::size_t>(k)] >> 6) != 0x2) return i;
+    i += static_cast<std::size_t>(len);
+  }
+  return std::string::npos;
+}
+
+}  // namespace
+
 Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, const std::string& origin) {
+  // TinyXML (under urdfdom) reads past the end of a text that ends inside a UTF-8 sequence: only
+  // well-formed UTF-8 without NUL bytes goes on to it.
+  if (const std::size_t at = first_bad_utf8(xml); at != std::string::npos)
+    throw ModelError(origin + ": not UTF-8 text (byte " + std::to_string(at) + ")");
   static std::mutex mu;  // console_bridge's handler is global
   urdf::ModelInterfaceSharedPtr urdf;
   std::string messages;

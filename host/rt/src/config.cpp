@@ -29,6 +29,7 @@ class Parser {
     if (!n.IsMap()) fail(n, where, "expected a map");
     std::set<std::string> seen;
     for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) fail(kv.first, where.empty() ? "(a key)" : where, "a key must be a plain name");
       const std::string k = kv.first.as<std::string>();
       if (!seen.insert(k).second) fail(kv.first, where.empty() ? k : where + "." + k, "given twice (YAML would keep only one)");
       bool ok = false;

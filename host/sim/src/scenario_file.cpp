@@ -53,6 +53,7 @@ class Reader {
     if (!n.IsMap()) fail(n, where, "expected a map");
     std::set<std::string> seen;
     for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) fail(kv.first, where.empty() ? "(a key)" : where, "a key must be a plain name");
       const std::string k = kv.first.as<std::string>();
       if (!seen.insert(k).second) fail(kv.first, where.empty() ? k : where + "." + k, "given twice (YAML would keep only one)");
       if (!known.count(k)) fail(kv.first, where.empty() ? k : where + "." + k, "unknown key");
@@ -158,12 +159,12 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
   }
   const Reader rd(path);
   if (!root || !root.IsMap()) throw ScenarioError(path + ": not a scenario (expected a map of keys)");
-  rd.keys(root, "", {"name", "section", "summary", "experiment", "plant", "robot", "floating", "results", "duration_s", "references", "options",
-                     "skin", "runs", "metrics", "hil"});
   Scenario s;
   s.path = path;
   const std::string dir = std::filesystem::path(path).parent_path().string();
   try {
+    rd.keys(root, "", {"name", "section", "summary", "experiment", "plant", "robot", "floating", "results", "duration_s", "references", "options",
+                       "skin", "runs", "metrics", "hil"});
     for (const char* k : {"name", "experiment", "robot", "runs", "metrics"})
       if (!root[k]) rd.fail(root, k, "missing");
     s.name = rd.text(root["name"], "name");

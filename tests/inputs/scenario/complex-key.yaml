@@ -1,0 +1,3 @@
+? {a: 1}
+: calibrate-skin
+name: x
