@@ -29,23 +29,19 @@ inline void require_finite(CLI::App& app) {
 
 // CLI11's PositiveNumber and NonNegativeNumber, with a message a user can read (theirs prints the
 // largest double as the range's end).
-inline const CLI::Validator positive(
-    [](std::string& s) -> std::string {
-      char* end = nullptr;
-      const double v = std::strtod(s.c_str(), &end);
-      if (end == s.c_str() || *end) return "'" + s + "' is not a number";
-      if (!std::isfinite(v)) return "'" + s + "' is not a finite number";
-      return v > 0 ? std::string() : "'" + s + "' must be positive";
-    },
-    "POSITIVE");
-inline const CLI::Validator non_negative(
-    [](std::string& s) -> std::string {
-      char* end = nullptr;
-      const double v = std::strtod(s.c_str(), &end);
-      if (end == s.c_str() || *end) return "'" + s + "' is not a number";
-      if (!std::isfinite(v)) return "'" + s + "' is not a finite number";
-      return v >= 0 ? std::string() : "'" + s + "' must not be negative";
-    },
-    "NONNEGATIVE");
+inline CLI::Validator sign_check(bool zero_allowed, const char* name) {
+  return CLI::Validator(
+      [zero_allowed](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (end == s.c_str() || *end) return "'" + s + "' is not a number";
+        if (!std::isfinite(v)) return "'" + s + "' is not a finite number";
+        if (zero_allowed ? v >= 0 : v > 0) return {};
+        return "'" + s + (zero_allowed ? "' must not be negative" : "' must be positive");
+      },
+      name);
+}
+inline const CLI::Validator positive = sign_check(false, "POSITIVE");
+inline const CLI::Validator non_negative = sign_check(true, "NONNEGATIVE");
 
 }  // namespace skinwbc::cli
