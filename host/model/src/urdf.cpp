@@ -60,9 +60,7 @@ Inertia to_inertia(const urdf::Inertial& in, const std::string& where) {
   return {in.mass, o.p, o.R * I * o.R.transpose()};
 }
 
-}  // namespace
 
-namespace {
 // The offset of the first byte that is not well-formed UTF-8 (or is NUL), or npos.
 std::size_t first_bad_utf8(const std::string& t) {
   const auto* b = reinterpret_cast<const unsigned char*>(t.data());
@@ -76,8 +74,8 @@ std::size_t first_bad_utf8(const std::string& t) {
   }
   return std::string::npos;
 }
-
 }  // namespace
+
 
 Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, const std::string& origin) {
   // TinyXML (under urdfdom) reads past the end of a text that ends inside a UTF-8 sequence: only

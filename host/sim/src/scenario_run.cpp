@@ -33,24 +33,6 @@ double number_setting(const Scenario& s, const ScenarioRun& r, const std::string
     throw ScenarioError(s.path + ": run " + r.name + ": " + key + " '" + text + "' is not a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v;
 }
-// A run's setting that names one of `choices`.
-std::string choice_setting(const Scenario& s, const ScenarioRun& r, const std::string& key, const std::string& fallback,
-                           std::initializer_list<const char*> choices) {
-  const std::string text = r.setting(key, fallback);
-  std::string all;
-  for (const char* c : choices) {
-    if (text == c) return text;
-    all += (all.empty() ? "" : ", ") + std::string(c);
-  }
-  throw ScenarioError(s.path + ": run " + r.name + ": " + key + " '" + text + "' is not one of " + all);
-}
-// A run's yes/no setting: "true" or "false", nothing else.
-bool flag_setting(const Scenario& s, const ScenarioRun& r, const std::string& key, bool fallback) {
-  const std::string text = r.setting(key, fallback ? "true" : "false");
-  if (text != "true" && text != "false") throw ScenarioError(s.path + ": run " + r.name + ": " + key + " '" + text + "' is not true or false");
-  return text == "true";
-}
-
 std::string twin_of(const Scenario& s) {
   const auto dot = s.robot.rfind('.');
   return s.robot.substr(0, dot) + (s.floating ? "_floating" : "") + ".xml";
@@ -58,8 +40,8 @@ std::string twin_of(const Scenario& s) {
 
 control::FloatingOptions floating_options(const Scenario& s, const ScenarioRun& r, double duration) {
   control::FloatingOptions o;
-  o.inequalities = flag_setting(s, r, "qp", false);
-  o.swing_axis = choice_setting(s, r, "axis", "y", {"x", "y", "z"})[0];
+  o.inequalities = r.setting("qp", "false") == "true";  // the loader checked every setting's value
+  o.swing_axis = r.setting("axis", "y")[0];
   o.com_kp = s.option("com_kp", o.com_kp), o.com_kd = s.option("com_kd", o.com_kd);
   o.posture_kp = s.option("posture_kp", o.posture_kp), o.posture_kd = s.option("posture_kd", o.posture_kd);
   o.mu = s.option("mu", o.mu), o.leg_splay = s.option("leg_splay", o.leg_splay);
@@ -89,9 +71,9 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
     auto& mt = out.metrics[run.name];
     if (s.experiment == "forearm-force") {
       ForearmForceOptions fo;
-      const bool parallel = choice_setting(s, run, "law", "feedforward", {"feedforward", "parallel"}) == "parallel";
+      const bool parallel = run.setting("law", "feedforward") == "parallel";
       fo.mode = parallel ? ForearmForceOptions::Mode::parallel : ForearmForceOptions::Mode::feedforward;
-      fo.use_skin = flag_setting(s, run, "skin", true);
+      fo.use_skin = run.setting("skin", "true") == "true";
       const std::string scene = run.setting("scene", parallel ? "forearm-bar" : "forearm-rope");
       fo.object = scene == "forearm-bar"      ? ForearmForceOptions::Object::bar
                   : scene == "forearm-tripod" ? ForearmForceOptions::Object::tripod
@@ -146,7 +128,7 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
       control::Tsid tsid;
       control::UnifiedFramework uf;
       control::Wbcf wbcf;
-      const std::string solver = choice_setting(s, run, "solver", "tsid", {"tsid", "uf", "wbcf"});
+      const std::string solver = run.setting("solver", "tsid");
       control::TaskSolver& ts = solver == "uf" ? static_cast<control::TaskSolver&>(uf) : solver == "wbcf" ? static_cast<control::TaskSolver&>(wbcf) : tsid;
       control::Table53Options to;
       if (duration > 0) to.duration = duration;
