@@ -136,7 +136,7 @@ set_tests_properties(consumer_run PROPERTIES LABELS protocol FIXTURES_REQUIRED c
 
 # --- bad inputs: every tool on the corpus in tests/inputs (cases.txt), under a time and an
 # address-space limit: a named error or the right result, never a signal, a hang or garbage.
-set(corpus_path "$<TARGET_FILE_DIR:skinwbc-calibrate>:$<TARGET_FILE_DIR:skinwbc-skin-dataset>:$<TARGET_FILE_DIR:skinwbc-controller>:$<TARGET_FILE_DIR:skinwbc-scenario>:$<TARGET_FILE_DIR:skinwbc-image>:$<TARGET_FILE_DIR:skinwbc-flash>")
+set(corpus_path "$<TARGET_FILE_DIR:skinwbc-calibrate>:$<TARGET_FILE_DIR:skinwbc-skin-dataset>:$<TARGET_FILE_DIR:skinwbc-controller>:$<TARGET_FILE_DIR:skinwbc-scenario>:$<TARGET_FILE_DIR:skinwbc-image>:$<TARGET_FILE_DIR:skinwbc-flash>:$<TARGET_FILE_DIR:skinwbc-poke-sim>:$<TARGET_FILE_DIR:skinwbc-mjcf-twin>")
 add_test(NAME bad_inputs_corpus
          COMMAND ${CMAKE_COMMAND} -E env "PATH=${corpus_path}:$ENV{PATH}"
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/inputs/run-corpus.sh ${CMAKE_CURRENT_SOURCE_DIR}/inputs/cases.txt)

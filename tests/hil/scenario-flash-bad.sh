@@ -20,6 +20,6 @@ $image --type ft --version 2.0.0 --posix "$L/s-2.0.0.sh" -o "$L/ft.bin" > /dev/n
 check "an image for another board type is refused (exit 5)" refused "$L/ft.bin" 5 'is a skin board, the image is for ft'
 head -c $((9 << 20)) /dev/zero > "$L/huge"
 $image --type skin --version 2.0.0 --posix "$L/huge" -o "$L/huge.bin" > /dev/null
-check "an oversize image is refused by the board (exit 6)" refused "$L/huge.bin" 6 'too large'
+check "an oversize image is refused by the board, which names its slot's size (exit 6)" refused "$L/huge.bin" 6 'too large for the slot: the image is [0-9]+ bytes, the slot holds 8388608'
 check "the board still runs 1.0.0" wait_version 4 1.0.0
 finish

@@ -117,7 +117,9 @@ class Bootloader {
       target_ = static_cast<std::uint8_t>(slot_valid(meta_.active) ? 1 - meta_.active : meta_.active);
       if (d.msg.size > layout_.slot_size || d.msg.size < sizeof(proto::ImageHeader)) {
         phase_ = BootPhase::failed;
-        return error<M>(out, d.msg.size > layout_.slot_size ? BootResult::too_large : BootResult::truncated, d.msg.size);
+        // too large: the detail is the slot's size, so the host can say by how much; nothing was erased.
+        return d.msg.size > layout_.slot_size ? error<M>(out, BootResult::too_large, layout_.slot_size)
+                                              : error<M>(out, BootResult::truncated, d.msg.size);
       }
       if (!flash_.erase(layout_.slot_offset[target_], d.msg.size)) return error<M>(out, BootResult::flash_error, 0);
       size_ = d.msg.size;

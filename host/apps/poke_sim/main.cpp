@@ -1,5 +1,5 @@
 // skinwbc-poke-sim: §2.3's calibration rig on the bench (scenario calibrate-skin). The arm held in
-// the 7 poses of Table 2.1, a tip poking the forearm's skin: the pokes of simulate_pokes (the same
+// the 7 poses of Table 2.1, a tip poking the forearm's skin (or --taxels' patch): the pokes of simulate_pokes (the same
 // random draws as direct mode's dataset), each held for --hold-cycles, their physics written to the
 // posix boards' sensor channel (raw capacitance counts through sim::SkinModel, raw strain counts of
 // the true sensor wrench through sim::FtModel) and the arm's joint positions sent as the motor
@@ -27,7 +27,7 @@ volatile std::sig_atomic_t g_stop = 0;
 int main(int argc, char** argv) {
   CLI::App app{"The skin calibration rig on the bench: pokes the forearm in the 7 poses of Table 2.1 through the posix boards, as the SYNC master."};
   std::string can = "vcan0", sensors = simshm::kDefaultName, urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
-  std::string direct_out, reference, mesh_out, json;
+  std::string direct_out, reference, mesh_out, json, taxels_in, cover_in, frame = "r_forearm";
   std::vector<int> motors = {6, 7, 8, 9, 10, 11, 12, 13};
   int skin_addr = 2, ft_addr = 5, hold = 20;
   double stall_s = 10, warmup_s = 30, ft_noise = 0.3, rate_hz = 250;
@@ -52,6 +52,10 @@ int main(int argc, char** argv) {
   app.add_option("--stall-s", stall_s, "wait for the answer of every board due to answer a SYNC at most this long (a UML stall); 3 such in a row end the run")
       ->capture_default_str()->check(CLI::Range(0.01, 600.0));
   app.add_option("--warmup-s", warmup_s, "wait for the boards' first answers at most this long")->capture_default_str()->check(skinwbc::cli::positive);
+  app.add_option("--taxels", taxels_in, "the patch: a taxel file (ours or iCub's) instead of the generated forearm; at most one skin board's taxels")
+      ->check(CLI::ExistingFile);
+  app.add_option("--cover", cover_in, "the patch's cover: a mesh file (without it, each taxel's tangent plane)")->check(CLI::ExistingFile)->needs("--taxels");
+  app.add_option("--frame", frame, "the model frame of --taxels' coordinates")->capture_default_str()->needs("--taxels");
   app.add_option("--direct", direct_out, "also write the same pokes through direct mode's sensor model (a poke dataset)");
   app.add_option("--reference", reference, "also write the true taxel positions (taxel file)");
   app.add_option("--mesh", mesh_out, "also write the patch's surface mesh");
@@ -66,7 +70,17 @@ int main(int argc, char** argv) {
       if (a == skin_addr || a == ft_addr) throw std::runtime_error("--motors: address " + std::to_string(a) + " is the skin or the F/T board's");
     if (skin_addr == ft_addr) throw std::runtime_error("--skin-board and --ft-board: the same address");
     if (m.nv > 3 * static_cast<int>(motors.size())) throw std::runtime_error("--motors: " + std::to_string(motors.size()) + " boards cannot report " + std::to_string(m.nv) + " joints");
-    const estimation::SkinPatch patch = estimation::make_forearm_patch();
+    estimation::SkinPatch patch = estimation::make_forearm_patch();
+    if (!taxels_in.empty()) {
+      std::vector<std::string> warnings;
+      patch = estimation::read_skin_patch(taxels_in, cover_in, frame, &warnings);
+      for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+      m.frame_id(frame);  // throws for a frame the model lacks
+      const std::size_t board = simshm::Reading{}.skin.size();  // one skin board's taxels
+      if (patch.taxels.size() > board)
+        throw std::runtime_error(taxels_in + ": " + std::to_string(patch.taxels.size()) + " taxels, but the rig pokes one skin board, which reads " +
+                                 std::to_string(board));
+    }
     std::vector<estimation::PokeTruth> truth;
     const estimation::PokeDataset direct = estimation::simulate_pokes(m, patch, po, &truth);
     if (!direct_out.empty()) estimation::write_dataset_file(direct_out, direct);

@@ -35,9 +35,7 @@ int main(int argc, char** argv) {
       patch = estimation::make_forearm_patch();
     } else {
       std::vector<std::string> warnings;
-      patch.name = patch.frame = frame;
-      patch.taxels = estimation::read_taxel_file(taxels_in, &warnings);
-      if (!cover_in.empty()) patch.mesh = estimation::read_mesh_file(cover_in);
+      patch = estimation::read_skin_patch(taxels_in, cover_in, frame, &warnings);
       for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       m.frame_id(frame);  // throws for a frame the model lacks
     }

@@ -182,6 +182,14 @@ Vector3 project_to_mesh(const std::vector<MeshTriangle>& mesh, const Vector3& x,
 
 SkinPatch make_forearm_patch() { return make_cylinder_patch({}); }
 
+SkinPatch read_skin_patch(const std::string& taxels, const std::string& cover, const std::string& frame, std::vector<std::string>* warnings) {
+  SkinPatch patch;
+  patch.name = patch.frame = frame;
+  patch.taxels = read_taxel_file(taxels, warnings);
+  if (!cover.empty()) patch.mesh = read_mesh_file(cover);
+  return patch;
+}
+
 SkinPatch make_cylinder_patch(const CylinderPatchSpec& spec) {
   const double R = spec.radius, h = kTaxelPitch, height = 2 * std::sqrt(3.0) * h;  // of the lattice triangle
   SkinPatch patch;

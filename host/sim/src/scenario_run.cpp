@@ -106,10 +106,8 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
       if (s.skin_taxels.empty()) {
         patch = estimation::make_forearm_patch();
       } else {
-        patch.name = patch.frame = s.skin_frame;
         std::vector<std::string> warnings;
-        patch.taxels = estimation::read_taxel_file(s.skin_taxels, &warnings);
-        if (!s.skin_cover.empty()) patch.mesh = estimation::read_mesh_file(s.skin_cover);
+        patch = estimation::read_skin_patch(s.skin_taxels, s.skin_cover, s.skin_frame, &warnings);
         for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       }
       const estimation::PokeDataset d = estimation::simulate_pokes(m, patch, po);

@@ -125,6 +125,28 @@ TEST(Bootloader, BadImagesAreRejectedAndTheOldOneStays) {
   EXPECT_EQ(bl.state().version_major, 1);
 }
 
+// An image larger than the slot is refused at BootBegin, before anything is erased, and the host
+// is told the slot's size (kLayout: 8192 bytes).
+TEST(Bootloader, OversizeImageIsRefusedBeforeAnyErase) {
+  RamFlash f;
+  Bootloader<RamFlash> bl(f, kLayout, proto::BoardType::skin, 1, 4);
+  ASSERT_EQ(flash(bl, make_image(1, 2000)), io::FlashSession::Step::done);
+  const auto before = f.mem;
+  const auto img = make_image(2, 9000);
+  io::FlashSession s(bl.address(), img, false);
+  Bootloader<RamFlash>::Out out;
+  for (std::uint64_t t = 0; t < 10000 && !s.finished(); t += 5)
+    for (const auto& fr : s.poll(t)) {
+      bl.on_frame(fr, out);
+      proto::CanFrame r;
+      while (out.pop(r)) s.receive(r);
+    }
+  ASSERT_EQ(s.step(), io::FlashSession::Step::failed);
+  EXPECT_EQ(s.error(), "board 4: image too large for the slot: the image is " + std::to_string(img.size()) + " bytes, the slot holds 8192");
+  EXPECT_TRUE(f.mem == before);  // not a byte erased or written
+  EXPECT_EQ(bl.boot_slot(), 0);
+}
+
 TEST(Bootloader, PowerCutsNeverBrick) {
   std::mt19937 rng(20);
   for (int cut = 0; cut < 20; ++cut) {

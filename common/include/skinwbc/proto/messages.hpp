@@ -543,7 +543,7 @@ struct BootError {
   std::uint8_t opcode = 0;
   BootResult result = BootResult::ok;
   std::uint32_t detail = 0;
-  SKINWBC_BOOT("BootError", 0xFF, to_host, 7, "A bootloader command failed; detail: offset, size or CRC as fits.");
+  SKINWBC_BOOT("BootError", 0xFF, to_host, 7, "A bootloader command failed; detail: offset, size or CRC as fits (too large: the slot's size).");
   static constexpr auto schema() {
     return std::tuple{field(&BootError::opcode, "opcode", 8, 8, 0, 63, "the command's opcode"),
                       field(&BootError::result, "result", 16, 8, 1, 10,

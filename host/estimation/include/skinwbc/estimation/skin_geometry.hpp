@@ -69,6 +69,11 @@ std::vector<MeshTriangle> read_mesh_file(const std::string& path);
 void write_mesh(std::ostream& out, const std::vector<MeshTriangle>& mesh);
 void write_mesh_file(const std::string& path, const std::vector<MeshTriangle>& mesh);
 
+// A patch from a taxel file and, if cover is not empty, its cover's mesh, both in the model frame
+// `frame` (the caller checks its model has it). The taxel reader's warnings are appended.
+SkinPatch read_skin_patch(const std::string& taxels, const std::string& cover, const std::string& frame,
+                          std::vector<std::string>* warnings = nullptr);
+
 // The 12-taxel layout of one triangle module in its own plane (metres, centroid at the origin):
 // a triangular lattice of pitch kTaxelPitch, four pitches a side, without its three corners.
 std::array<Eigen::Vector2d, kTaxelsPerModule> module_layout();

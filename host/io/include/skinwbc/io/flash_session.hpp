@@ -84,7 +84,10 @@ class FlashSession {
       } else if constexpr (std::is_same_v<M, proto::BootState>) {
         if (step_ == Step::commit) step_ = reboot_ ? Step::reboot : Step::done, waiting_ = false;
       } else if constexpr (std::is_same_v<M, proto::BootError>) {
-        fail("board " + std::to_string(addr_) + ": " + result_text(d.msg.result));
+        std::string why = result_text(d.msg.result);
+        if (d.msg.result == proto::BootResult::too_large)  // the detail is the slot's size
+          why += ": the image is " + std::to_string(image_.size()) + " bytes, the slot holds " + std::to_string(d.msg.detail);
+        fail("board " + std::to_string(addr_) + ": " + why);
       }
     });
   }
