@@ -15,6 +15,5 @@ target_link_libraries(bench_control PRIVATE skinwbc_control benchmark::benchmark
 target_compile_definitions(bench_control PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 
 add_executable(bench_runtime bench_runtime.cpp)
-target_link_libraries(bench_runtime PRIVATE skinwbc_control skinwbc_estimation skinwbc_rt benchmark::benchmark)
-target_include_directories(bench_runtime PRIVATE ${PROJECT_SOURCE_DIR}/host/apps/controller)
+target_link_libraries(bench_runtime PRIVATE skinwbc_runtime benchmark::benchmark)
 target_compile_definitions(bench_runtime PRIVATE SKINWBC_HIL_DIR="${PROJECT_SOURCE_DIR}/tests/hil")

@@ -6,6 +6,8 @@
 #include <benchmark/benchmark.h>
 
 #include "../unit/runtime/feed.hpp"
+#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/model/urdf.hpp"
 
 using namespace skinwbc;
 
@@ -13,9 +15,9 @@ namespace {
 struct Bench {
   rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-full.yaml");
   model::Model m = model::model_from_urdf_file(cfg.urdf);
-  app::ControlLoop loop{cfg, m};
+  runtime::ControlLoop loop{cfg, m};
   model::VectorX q = control::table53_posture(m);
-  std::unique_ptr<app::Snapshot> snap = std::make_unique<app::Snapshot>();
+  std::unique_ptr<runtime::Snapshot> snap = std::make_unique<runtime::Snapshot>();
   std::int64_t t = 0;
   std::uint32_t k = 0;
   model::Vector6 ft = model::Vector6::Zero();

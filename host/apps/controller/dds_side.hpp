@@ -10,12 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "snapshot.hpp"
+#include "skinwbc/runtime/snapshot.hpp"
 #include "skinwbc/io/dds.hpp"
 #include "skinwbc/model/model.hpp"
 #include "skinwbc/rt/config.hpp"
 
 namespace skinwbc::app {
+
+using runtime::Snapshot;
 
 class DdsSide {
  public:

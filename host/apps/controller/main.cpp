@@ -10,11 +10,12 @@
 #include "skinwbc/cli.hpp"
 #include <Eigen/Cholesky>
 #include "skinwbc/model/algorithms.hpp"
+#include "skinwbc/model/urdf.hpp"
 #include <atomic>
 #include <csignal>
 #include <thread>
 
-#include "controller_loop.hpp"
+#include "skinwbc/runtime/control_loop.hpp"
 #include "dds_side.hpp"
 #include "skinwbc/io/can_bus.hpp"
 #include "skinwbc/rt/spsc_queue.hpp"
@@ -74,7 +75,7 @@ int main(int argc, char** argv) {
     }
     for (const auto& f : cfg.ft_sensors) m.frame_id(f.frame);
     for (const auto& s : cfg.skin) m.frame_id(s.frame);
-    app::ControlLoop loop(cfg, m);
+    runtime::ControlLoop loop(cfg, m);
     rt::SensorHub& hub = loop.hub();
     if (check) {
       std::printf("%s: ok (%zu buses, %zu motor boards, %zu F/T sensors, %zu skin patches, %zu tasks, %d DoF%s)\n", path.c_str(), cfg.buses.size(),
@@ -119,7 +120,7 @@ int main(int argc, char** argv) {
     // loop's snapshots, validates references). The loop never waits for it.
     rt::SpscQueue<StateChange, 64> changes;
     rt::Latest<Status> status;
-    auto snapshots = std::make_unique<rt::Latest<app::Snapshot>>();
+    auto snapshots = std::make_unique<rt::Latest<runtime::Snapshot>>();
     rt::SpscQueue<rt::TaskReference, 64> references;
     std::unique_ptr<app::DdsSide> dds_side;
     if (cfg.dds.enabled) dds_side = std::make_unique<app::DdsSide>(cfg, m);
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
     std::thread side([&] {
       StateChange c;
       Status st;
-      auto snap = std::make_unique<app::Snapshot>();
+      auto snap = std::make_unique<runtime::Snapshot>();
       std::string last_message;
       auto print_changes = [&] {
         while (changes.pop(c))
@@ -237,7 +238,7 @@ int main(int argc, char** argv) {
           quantiles(stats.wakeup, wake_q), quantiles(stats.read, read_q), quantiles(stats.compute, compute_q);
           last_quantiles = read_done;
         }
-        app::Snapshot& s = snapshots->back();
+        runtime::Snapshot& s = snapshots->back();
         loop.fill(s);
         s.t_ns = stamp, s.cycles = stats.cycles, s.overruns = stats.overruns, s.missed = stats.missed;
         s.wakeup_us = wake_q, s.read_us = read_q, s.compute_us = compute_q;

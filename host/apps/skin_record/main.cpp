@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "poke_recorder.hpp"
+#include "skinwbc/estimation/poke_recorder.hpp"
 #include "skinwbc/io/can_bus.hpp"
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/rt/periodic.hpp"
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   double idle_s = 0;
   std::string json;
   estimation::PokeDataset header;
-  app::PokeRecorderOptions o;
+  estimation::PokeRecorderOptions o;
   std::vector<double> full_scale(o.full_scale.begin(), o.full_scale.end());
   app.add_option("--can", can, "the bus")->capture_default_str();
   app.add_option("-o,--output", out, "the poke dataset to write")->required();
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     for (int a : motors) o.motor_addresses.push_back(static_cast<std::uint8_t>(a));
     o.skin_address = static_cast<std::uint8_t>(skin), o.ft_address = static_cast<std::uint8_t>(ft);
     for (int i = 0; i < 6; ++i) o.full_scale[static_cast<std::size_t>(i)] = full_scale[static_cast<std::size_t>(i)];
-    app::PokeRecorder rec(header, o);
+    estimation::PokeRecorder rec(header, o);
     rec.set_sync_digest(proto::SyncDigest::window(std::getenv("SKINWBC_SYNC_DIGEST")));
     io::CanBus bus(can);
     std::fprintf(stderr, "skin-record: recording on %s (skin %d, F/T %d, %zu motor boards)\n", can.c_str(), skin, ft, motors.size());

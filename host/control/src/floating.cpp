@@ -77,11 +77,6 @@ namespace skinwbc::control {
 namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-MatrixXd pinv(const MatrixXd& A, double tol = 1e-10) {
-  Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(A);
-  cod.setThreshold(tol);
-  return cod.pseudoInverse();
-}
 // An orthonormal basis of J's null space (V_2 of its SVD).
 MatrixXd null_basis(const MatrixXd& J, int* rank = nullptr) {
   Eigen::JacobiSVD<MatrixXd> svd(J, Eigen::ComputeFullV);

@@ -27,18 +27,9 @@ using JointRows = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxDofs, kMaxConta
 using KktMatrix = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxKkt, kMaxKkt>;
 using KktVector = Eigen::Matrix<double, Dynamic, 1, 0, kMaxKkt, 1>;
 
-MatrixXd pinv(const MatrixXd& A) {
-  Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(A);
-  cod.setThreshold(1e-10);
-  return cod.pseudoInverse();
-}
 double quintic(double s) {
   s = std::clamp(s, 0.0, 1.0);
   return s * s * s * (10 - 15 * s + 6 * s * s);
-}
-model::Vector3 log3(const model::Matrix3& R) {
-  const Eigen::AngleAxisd aa(R);
-  return aa.angle() * aa.axis();
 }
 
 }  // namespace
@@ -270,7 +261,7 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
     const model::Matrix3 R = o.normalized().toRotationMatrix(), R_r = o_r.normalized().toRotationMatrix();
     DofVector e(nv);  // q_r ⊖ q, the base's in its frame (v's)
     e.head<3>() = R.transpose() * (q_r_.head<3>() - q.head<3>());
-    e.segment<3>(3) = log3(R.transpose() * R_r);
+    e.segment<3>(3) = model::log3(R.transpose() * R_r);
     e.tail(n_) = q_r_.tail(n_) - q.tail(n_);
     DofVector qdd0(nv);
     qdd0 = kp_ * e - kd_ * v;

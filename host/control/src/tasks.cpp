@@ -15,11 +15,18 @@ int select_axes(const std::array<bool, N>& axes, std::array<int, N>& rows, const
   if (n == 0) throw std::invalid_argument(name + ": no axis selected");
   return n;
 }
-Vector3 log3(const Matrix3& R) {
-  const Eigen::AngleAxisd aa(R);
-  return aa.angle() * aa.axis();
+// The masked axes [lo, lo + 3) of values into v.
+void set_masked(Vector3& v, const Vector6& values, const AxisMask& mask, int lo) {
+  for (int a = 0; a < 3; ++a)
+    if (mask[static_cast<std::size_t>(lo + a)]) v[a] = values[lo + a];
+}
+Vector6 stack(const Vector3& lin, const Vector3& ang) {
+  Vector6 r;
+  r << lin, ang;
+  return r;
 }
 }  // namespace
+using model::log3;
 
 FrameTask::FrameTask(std::string name, const model::Model& m, int frame, std::array<bool, 6> axes) : Task(std::move(name)), frame_(frame) {
   n_ = select_axes(axes, rows_, this->name());
@@ -50,6 +57,29 @@ void FrameTask::update(const model::Model& m, model::Data& d, const RobotState& 
     error[i] = e[r];
     xdd[i] = a[r] + kd * de[r] + kp * e[r];
   }
+}
+
+void FrameTask::set_reference(ReferenceField f, const Vector6& values, const AxisMask& mask) {
+  Vector3& lin = f == ReferenceField::position ? p_r : f == ReferenceField::velocity ? v_r : a_r;
+  set_masked(lin, values, mask, 0);
+  if (f != ReferenceField::position) {
+    set_masked(f == ReferenceField::velocity ? w_r : dw_r, values, mask, 3);
+  } else if (mask[3] || mask[4] || mask[5]) {
+    Vector3 w = Vector3::Zero();
+    set_masked(w, values, mask, 3);
+    R_r = model::exp3(w);
+  }
+}
+
+Vector6 FrameTask::reference(ReferenceField f) const {
+  if (f == ReferenceField::position) return stack(p_r, log3(R_r));
+  return f == ReferenceField::velocity ? stack(v_r, w_r) : stack(a_r, dw_r);
+}
+
+void FrameTask::hold_here(const model::Model& m, model::Data& d) {
+  const model::SE3 X = model::frame_placement(m, d, frame_);
+  set_reference(X.p);
+  R_r = X.R;
 }
 
 ComTask::ComTask(std::string name, const model::Model& m, std::array<bool, 3> axes) : Task(std::move(name)) {
@@ -89,6 +119,16 @@ void ComTask::update(const model::Model& m, model::Data& d, const RobotState& s)
   }
 }
 
+void ComTask::set_reference(ReferenceField f, const Vector6& values, const AxisMask& mask) {
+  set_masked(f == ReferenceField::position ? p_r : f == ReferenceField::velocity ? v_r : a_r, values, mask, 0);
+}
+
+Vector6 ComTask::reference(ReferenceField f) const {
+  return stack(f == ReferenceField::position ? p_r : f == ReferenceField::velocity ? v_r : a_r, Vector3::Zero());
+}
+
+void ComTask::hold_here(const model::Model& m, model::Data& d) { p_r = model::center_of_mass(m, d); }
+
 ForceTask::ForceTask(std::string name, const model::Model& m, int frame, Kind kind, std::array<bool, 3> axes)
     : Task(std::move(name)), frame_(frame), kind_(kind) {
   n_ = select_axes(axes, rows_, this->name());
@@ -97,6 +137,22 @@ ForceTask::ForceTask(std::string name, const model::Model& m, int frame, Kind ki
   xdd.resize(n_);
   error.resize(n_);
   Jc_.resize(3, m.nv);
+  kp = 50, kd = 25;  // §5.6.4
+}
+
+void ForceTask::set_reference(ReferenceField f, const Vector6& values, const AxisMask& mask) {
+  set_masked(f == ReferenceField::position ? f_d : f == ReferenceField::velocity ? df_d : ddf_d, values, mask, 0);
+}
+
+Vector6 ForceTask::reference(ReferenceField f) const {
+  return stack(f == ReferenceField::position ? f_d : f == ReferenceField::velocity ? df_d : ddf_d, Vector3::Zero());
+}
+
+void ForceTask::hold_here(const model::Model&, model::Data&) { f_d = f_measured, df_d.setZero(), ddf_d.setZero(); }
+
+void ForceTask::add_contact_torques(DofVector& tau) const {
+  if (kind_ == Kind::rigid) tau.noalias() += J.transpose() * desired_force();  // (5.21)
+  else tau.noalias() += Jc_.transpose() * f_measured;                          // (5.20): what the spring takes
 }
 
 TaskVector ForceTask::desired_force() const {
@@ -121,8 +177,7 @@ void ForceTask::update(const model::Model& m, model::Data& d, const RobotState& 
 }
 
 void TaskSet::add(Task& t, int priority) {
-  auto* ft = dynamic_cast<ForceTask*>(&t);
-  const bool rigid = ft && ft->kind() == ForceTask::Kind::rigid;
+  const bool rigid = t.rigid_contact();
   auto it = levels_.begin();
   while (it != levels_.end() && it->priority > priority) ++it;
   if (!levels_.empty() && levels_.front().rigid && it == levels_.begin() && it->priority != priority)
@@ -161,12 +216,8 @@ void TaskSet::update(const model::Model& m, model::Data& d, const RobotState& s)
 
 void TaskSet::add_contact_torques(DofVector& tau) const {
   for (const auto& L : levels_)
-    for (auto* t : L.tasks) {
-      auto* f = dynamic_cast<ForceTask*>(t);
-      if (!f || !f->enabled) continue;
-      if (f->kind() == ForceTask::Kind::rigid) tau.noalias() += f->J.transpose() * f->desired_force();  // (5.21)
-      else tau.noalias() += f->contact_jacobian().transpose() * f->f_measured;  // (5.20): what the spring takes
-    }
+    for (auto* t : L.tasks)
+      if (t->enabled) t->add_contact_torques(tau);
 }
 
 }  // namespace skinwbc::control

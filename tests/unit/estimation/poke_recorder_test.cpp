@@ -3,13 +3,13 @@
 // or above the threshold are the event's; a pose change starts a dataset; losses are counted.
 #include <gtest/gtest.h>
 
-#include "poke_recorder.hpp"
+#include "skinwbc/estimation/poke_recorder.hpp"
 
 using namespace skinwbc;
 
 namespace {
 struct Bus {
-  app::PokeRecorder rec;
+  estimation::PokeRecorder rec;
   void sync(std::uint32_t k) { rec.on_frame(*proto::encode(proto::Sync{k}, proto::kHostAddress)); }
   void ft(std::uint32_t cycle, double fx_fs) {  // the answer to SYNC `cycle`; fx as a share of the full scale
     proto::FtSample s;
@@ -40,14 +40,14 @@ struct Bus {
     }
   }
 };
-app::PokeRecorder recorder() {
+estimation::PokeRecorder recorder() {
   estimation::PokeDataset h;
   h.ntaxels = 24;
   h.joints = {"a", "b"};
-  app::PokeRecorderOptions o;
+  estimation::PokeRecorderOptions o;
   o.motor_addresses = {6, 7};
   o.joints = {0, 4};
-  return app::PokeRecorder(h, o);
+  return estimation::PokeRecorder(h, o);
 }
 }  // namespace
 
@@ -155,13 +155,13 @@ TEST(PokeRecorder, BadOptionsAreClearErrors) {
   estimation::PokeDataset h;
   h.ntaxels = 24;
   h.joints = {"a"};
-  app::PokeRecorderOptions o;
+  estimation::PokeRecorderOptions o;
   o.motor_addresses = {6};
   o.joints = {3};  // board 6 reports joints 0-2
-  EXPECT_THROW(app::PokeRecorder(h, o), std::invalid_argument);
+  EXPECT_THROW(estimation::PokeRecorder(h, o), std::invalid_argument);
   o.joints = {0, 1};
-  EXPECT_THROW(app::PokeRecorder(h, o), std::invalid_argument);
+  EXPECT_THROW(estimation::PokeRecorder(h, o), std::invalid_argument);
   o.joints = {0};
   h.ntaxels = 0;
-  EXPECT_THROW(app::PokeRecorder(h, o), std::invalid_argument);
+  EXPECT_THROW(estimation::PokeRecorder(h, o), std::invalid_argument);
 }

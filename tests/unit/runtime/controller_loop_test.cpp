@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "../count_allocations.hpp"
-#include "controller_loop.hpp"
+#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/model/urdf.hpp"
+#include "skinwbc/runtime/control_loop.hpp"
 #include "feed.hpp"
 #include "skinwbc/sim/floating_scenarios.hpp"
 
@@ -14,7 +16,7 @@ using namespace skinwbc::test;
 TEST(ControlLoop, NormalSafeAndBackWithoutAllocating) {
   const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-bench.yaml");
   const model::Model m = model::model_from_urdf_file(cfg.urdf);
-  app::ControlLoop loop(cfg, m);
+  runtime::ControlLoop loop(cfg, m);
   const model::VectorX q = control::table53_posture(m);
   constexpr std::int64_t ms = 1'000'000;
   std::int64_t t = 0;
@@ -69,9 +71,9 @@ TEST(ControlLoop, TheFtTareWaitsForTheRobotToStill) {
   constexpr std::int64_t ms = 1'000'000;
   const model::Vector6 moving = (model::Vector6() << 3.0, -1.0, 9.5, 0.2, 0.0, -0.1).finished();
   const model::Vector6 still = (model::Vector6() << 1.5, -2.0, 8.0, 0.1, 0.05, -0.2).finished();
-  using E = app::Estimator;
+  using E = runtime::Estimator;
   for (const bool stills : {true, false}) {
-    app::ControlLoop loop(cfg, m);
+    runtime::ControlLoop loop(cfg, m);
     std::int64_t t = 0;
     std::uint32_t k = 0;
     auto cycle = [&](const model::Vector6& ft, double v) {
@@ -104,7 +106,7 @@ TEST(ControlLoop, TheFtTareWaitsForTheRobotToStill) {
 TEST(ControlLoop, ContactWrenchFromSkinAndFtAndReferencesWithoutAllocating) {
   const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-full.yaml");
   const model::Model m = model::model_from_urdf_file(cfg.urdf);
-  app::ControlLoop loop(cfg, m);
+  runtime::ControlLoop loop(cfg, m);
   const model::VectorX q = control::table53_posture(m);
   constexpr std::int64_t ms = 1'000'000;
   const model::Vector6 raw0 = (model::Vector6() << 1.5, -2.0, 8.0, 0.1, 0.05, -0.2).finished();  // any resting reading
@@ -117,7 +119,7 @@ TEST(ControlLoop, ContactWrenchFromSkinAndFtAndReferencesWithoutAllocating) {
     for (int tri = 0; tri < 16; ++tri) feed_triangle(loop, 2, tri, tri == 0 ? skin_value : 0, static_cast<std::uint8_t>(k & 63), t);
     loop.step(t);
   };
-  for (int i = 0; i < app::Estimator::kSettleCycles + app::Estimator::kTareCycles + 5; ++i) cycle(raw0, 0);
+  for (int i = 0; i < runtime::Estimator::kSettleCycles + runtime::Estimator::kTareCycles + 5; ++i) cycle(raw0, 0);
   ASSERT_TRUE(loop.estimator().tared(0));
   EXPECT_EQ(loop.estimator().contacts().size(), 0u);
   EXPECT_LT(loop.estimator().external_wrench(0).norm(), 0.01);
@@ -154,7 +156,7 @@ TEST(ControlLoop, ContactWrenchFromSkinAndFtAndReferencesWithoutAllocating) {
   msg.position = target;
   ASSERT_FALSE(rt::references_from_message(cfg, msg, b));
   ASSERT_EQ(b.count, 1);
-  auto snap = std::make_unique<app::Snapshot>();
+  auto snap = std::make_unique<runtime::Snapshot>();
   const long before = g_allocs.load();
   EXPECT_TRUE(loop.apply(b.items[0]));
   for (int i = 0; i < 10000; ++i) {
@@ -190,7 +192,7 @@ TEST(ControlLoop, FloatingBaseWallPushScriptWithoutAllocating) {
   model::UrdfOptions uo;
   uo.floating_base = true;
   const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
-  app::ControlLoop loop(cfg, m);
+  runtime::ControlLoop loop(cfg, m);
   const model::VectorX qf = sim::wall_push_posture(m);
   const model::VectorX qj = qf.tail(m.nv - 6);
   constexpr std::int64_t ms = 1'000'000;

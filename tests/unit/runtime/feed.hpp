@@ -3,11 +3,11 @@
 #pragma once
 #include <cmath>
 
-#include "controller_loop.hpp"
+#include "skinwbc/runtime/control_loop.hpp"
 
 namespace skinwbc::test {
 // Joint-state frames of every motor board for cycle k, at q (every joint's velocity v_all, rad/s).
-inline void feed(app::ControlLoop& loop, const model::VectorX& q, std::uint32_t k, std::int64_t t, int skip_board = -1, double v_all = 0) {
+inline void feed(runtime::ControlLoop& loop, const model::VectorX& q, std::uint32_t k, std::int64_t t, int skip_board = -1, double v_all = 0) {
   auto& hub = loop.hub();
   for (int b = 0; b < static_cast<int>(hub.motors().size()); ++b) {
     if (b == skip_board) continue;
@@ -26,7 +26,7 @@ inline void feed(app::ControlLoop& loop, const model::VectorX& q, std::uint32_t 
   }
 }
 // One skin triangle of board `addr`, every taxel at `value`.
-inline void feed_triangle(app::ControlLoop& loop, std::uint8_t addr, int triangle, std::uint8_t value, std::uint8_t seq, std::int64_t t) {
+inline void feed_triangle(runtime::ControlLoop& loop, std::uint8_t addr, int triangle, std::uint8_t value, std::uint8_t seq, std::int64_t t) {
   proto::SkinTaxelsLo lo;
   proto::SkinTaxelsHi hi;
   lo.triangle = hi.triangle = static_cast<std::uint8_t>(triangle);
@@ -37,7 +37,7 @@ inline void feed_triangle(app::ControlLoop& loop, std::uint8_t addr, int triangl
   loop.hub().on_frame(0, *proto::encode(hi, addr), t);
 }
 // An F/T sample of board 5 in Q15 of the 100 N / 100 N m full scale.
-inline void feed_ft(app::ControlLoop& loop, const model::Vector6& w, std::uint8_t seq, std::int64_t t) {
+inline void feed_ft(runtime::ControlLoop& loop, const model::Vector6& w, std::uint8_t seq, std::int64_t t) {
   proto::FtForce f;
   proto::FtTorque m;
   for (int i = 0; i < 3; ++i) {

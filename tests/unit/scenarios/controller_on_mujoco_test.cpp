@@ -1,4 +1,4 @@
-// skinwbc-controller's cycle (app::ControlLoop) closed on MuJoCo without a bus: the joint states
+// skinwbc-controller's cycle (runtime::ControlLoop) closed on MuJoCo without a bus: the joint states
 // go in as the motor boards' frames (their quantisation), the torque frames come out decoded, as
 // skinwbc-motor-sim applies them. wall-push (tests/hil/controller-wall-push.yaml): the base comes
 // from the joints only, and the run must score as direct mode's (run_wall_push_mujoco) does.
@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "../count_allocations.hpp"
-#include "controller_loop.hpp"
+#include "skinwbc/runtime/control_loop.hpp"
 #include "skinwbc/control/floating_experiments.hpp"
 #include "skinwbc/control/trajectory.hpp"
 #include "skinwbc/model/urdf.hpp"
@@ -19,7 +19,7 @@ using namespace skinwbc;
 namespace {
 // The motor boards' frames of cycle k at the plant's state (joints only).
 // Every motor board's states for cycle k, but board `silent`'s (-1: none).
-void feed(app::ControlLoop& loop, const model::VectorX& q, const model::VectorX& v, int nq0, int nv0, int nj, std::uint32_t k, std::int64_t t, int silent = -1) {
+void feed(runtime::ControlLoop& loop, const model::VectorX& q, const model::VectorX& v, int nq0, int nv0, int nj, std::uint32_t k, std::int64_t t, int silent = -1) {
   auto& hub = loop.hub();
   for (int b = 0; b < static_cast<int>(hub.motors().size()); ++b) {
     if (b == silent) continue;
@@ -40,7 +40,7 @@ void feed(app::ControlLoop& loop, const model::VectorX& q, const model::VectorX&
   }
 }
 // The cycle's torque frames, decoded as skinwbc-motor-sim applies them (0.01 N m).
-void read_torques(const app::ControlLoop& loop, int nj, model::VectorX& tau) {
+void read_torques(const runtime::ControlLoop& loop, int nj, model::VectorX& tau) {
   for (std::size_t b = 0; b < loop.frames().size(); ++b) {
     const auto c = proto::decode<proto::TorqueCommand>(loop.frames()[b]);
     ASSERT_TRUE(c);
@@ -61,7 +61,7 @@ TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
   po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
   sim::MujocoPlant plant(sim::wall_push_scene(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", q0), m, po);
   plant.reset(q0, model::VectorX::Zero(m.nv));
-  app::ControlLoop loop(cfg, m);
+  runtime::ControlLoop loop(cfg, m);
   std::vector<sim::WallPushTruthRow> rows, est_rows;
   model::Data d(m);
   model::VectorX tau = model::VectorX::Zero(nj);
@@ -125,7 +125,7 @@ TEST(ControllerOnMujoco, SafeModeStandKeepsTheHumanoidUpWhereGravityDampingFalls
     po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
     sim::MujocoPlant plant(sim::wall_push_scene(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", q0), m, po);
     plant.reset(q0, model::VectorX::Zero(m.nv));
-    app::ControlLoop loop(cfg, m);
+    runtime::ControlLoop loop(cfg, m);
     model::Data d(m);
     model::VectorX tau = model::VectorX::Zero(nj);
     Outcome o;
@@ -179,7 +179,7 @@ struct SwitchSupportBench {
                            po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
                            return po;
                          }()};
-  app::ControlLoop loop{cfg, m};
+  runtime::ControlLoop loop{cfg, m};
   SwitchSupportBench() { plant.reset(q0, model::VectorX::Zero(m.nv)); }
   double right_force() const {
     double f = 0;
@@ -200,7 +200,7 @@ TEST(ControllerOnMujoco, TheScriptSwitchesTheSupportingLeg) {
   const int nj = b.nj;
   const model::VectorX& q0 = b.q0;
   sim::MujocoPlant& plant = b.plant;
-  app::ControlLoop& loop = b.loop;
+  runtime::ControlLoop& loop = b.loop;
   auto right_force = [&] { return b.right_force(); };
   model::Data d(m);
   model::VectorX tau = model::VectorX::Zero(nj);

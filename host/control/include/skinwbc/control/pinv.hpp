@@ -1,11 +1,20 @@
-// Pseudoinverses of an m x n matrix A (m <= 6) from the eigen-decomposition of A A^T, which is A's
-// SVD (sigma_k^2 = lambda_k, right singular vectors A^T v_k / sigma_k): fixed 6x6, no allocation.
+// Pseudoinverses: pinv(A) of any matrix (allocates: for set-up and the experiments), and Pinv for
+// an m x n task matrix A (m <= 6) from the eigen-decomposition of A A^T, which is A's SVD
+// (sigma_k^2 = lambda_k, right singular vectors A^T v_k / sigma_k): fixed 6x6, no allocation.
 #pragma once
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 
 #include "skinwbc/control/types.hpp"
 
 namespace skinwbc::control {
+
+// A^+ by a complete orthogonal decomposition; singular values below tol (relative) count as zero.
+inline Eigen::MatrixXd pinv(const Eigen::MatrixXd& A, double tol = 1e-10) {
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
+  cod.setThreshold(tol);
+  return cod.pseudoInverse();
+}
 
 class Pinv {
  public:

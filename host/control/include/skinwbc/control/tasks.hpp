@@ -16,15 +16,33 @@ struct RobotState {
   Eigen::Ref<const model::VectorX> q, v;
 };
 
+// The one reference interface of every task (tsid's TrajectorySample): a field's values on the
+// task's axes [x y z rx ry rz]; a COM task has x y z, a force task the force it exerts on x y z
+// (its position field) and that force's derivatives.
+enum class ReferenceField { position, velocity, acceleration };
+using AxisMask = std::array<bool, 6>;
+
 class Task {
  public:
   explicit Task(std::string name) : name_(std::move(name)) {}
   virtual ~Task() = default;
   // Fill J, drift, xdd for state (q, v); d holds forward_kinematics(q, v, 0).
   virtual void update(const model::Model& m, model::Data& d, const RobotState& s) = 0;
+  // Sets the masked axes of a reference field; the others keep their value. A rotational position
+  // is a rotation vector (world): any of rx ry rz masked sets the whole orientation, from the
+  // masked components (0 for the others).
+  virtual void set_reference(ReferenceField f, const Vector6& values, const AxisMask& mask) = 0;
+  virtual Vector6 reference(ReferenceField f) const = 0;  // a rotational position as a rotation vector
+  // The reference where the task is now (d after forward_kinematics(q)): the controller latches it
+  // on entering normal control.
+  virtual void hold_here(const model::Model& m, model::Data& d) = 0;
+  // A force task's (§5.5.3): a rigid contact ranks alone at the top; τ's contact terms.
+  virtual bool rigid_contact() const { return false; }
+  virtual void add_contact_torques(DofVector& /*tau*/) const {}
   const std::string& name() const { return name_; }
   int dim() const { return static_cast<int>(J.rows()); }
   bool enabled = true;
+  double kp = 10, kd = 5;  // PD gains (§5.6.2)
 
   TaskJacobian J;
   TaskVector drift, xdd;
@@ -40,11 +58,13 @@ class FrameTask : public Task {
  public:
   FrameTask(std::string name, const model::Model& m, int frame, std::array<bool, 6> axes = {true, true, true, false, false, false});
   void update(const model::Model& m, model::Data& d, const RobotState& s) override;
+  void set_reference(ReferenceField f, const Vector6& values, const AxisMask& mask) override;
+  Vector6 reference(ReferenceField f) const override;
+  void hold_here(const model::Model& m, model::Data& d) override;
   void set_reference(const Vector3& p, const Vector3& v = Vector3::Zero(), const Vector3& a = Vector3::Zero()) { p_r = p, v_r = v, a_r = a; }
   Vector3 p_r = Vector3::Zero(), v_r = Vector3::Zero(), a_r = Vector3::Zero();
   Matrix3 R_r = Matrix3::Identity();
   Vector3 w_r = Vector3::Zero(), dw_r = Vector3::Zero();
-  double kp = 10, kd = 5;  // §5.6.2
   int frame() const { return frame_; }
   Vector3 position = Vector3::Zero();  // after update
 
@@ -59,8 +79,10 @@ class ComTask : public Task {
  public:
   ComTask(std::string name, const model::Model& m, std::array<bool, 3> axes = {true, true, true});
   void update(const model::Model& m, model::Data& d, const RobotState& s) override;
+  void set_reference(ReferenceField f, const Vector6& values, const AxisMask& mask) override;  // x y z of the mask
+  Vector6 reference(ReferenceField f) const override;
+  void hold_here(const model::Model& m, model::Data& d) override;
   Vector3 p_r = Vector3::Zero(), v_r = Vector3::Zero(), a_r = Vector3::Zero();
-  double kp = 10, kd = 5;
 
  private:
   std::array<int, 3> rows_{};
@@ -92,11 +114,16 @@ class ForceTask : public Task {
   enum class Kind { rigid, soft };
   ForceTask(std::string name, const model::Model& m, int frame, Kind kind, std::array<bool, 3> axes = {true, true, true});
   void update(const model::Model& m, model::Data& d, const RobotState& s) override;
+  void set_reference(ReferenceField f, const Vector6& values, const AxisMask& mask) override;  // f_d, ḟ_d, f̈_d
+  Vector6 reference(ReferenceField f) const override;
+  void hold_here(const model::Model& m, model::Data& d) override;  // f_d = the measured force
+  bool rigid_contact() const override { return kind_ == Kind::rigid; }
+  void add_contact_torques(DofVector& tau) const override;
   Kind kind() const { return kind_; }
   int frame() const { return frame_; }
   Vector3 f_d = Vector3::Zero(), df_d = Vector3::Zero(), ddf_d = Vector3::Zero();  // desired force and derivatives
   Vector3 f_measured = Vector3::Zero();
-  double k_s = 1e3, kp = 50, kd = 25;  // §5.6.4
+  double k_s = 1e3;  // §5.6.4; kp 50, kd 25
   TaskVector desired_force() const;    // the selected rows of f_d
   // The full 3 x nv contact Jacobian after update (for τ += J^T f).
   const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs>& contact_jacobian() const { return Jc_; }

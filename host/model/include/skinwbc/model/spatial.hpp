@@ -17,6 +17,16 @@ inline Matrix3 skew(const Vector3& v) {
   return s;
 }
 
+// SO(3)'s log and exp: the rotation vector (angle times axis) of R, and back.
+inline Vector3 log3(const Matrix3& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+inline Matrix3 exp3(const Vector3& w) {
+  const double th = w.norm();
+  return th > 0 ? Eigen::AngleAxisd(th, w / th).toRotationMatrix() : Matrix3::Identity();
+}
+
 // Placement of a frame B in a frame A: x_A = R x_B + p.
 struct SE3 {
   Matrix3 R = Matrix3::Identity();

@@ -10,128 +10,16 @@
 
 #include <cstring>
 
-#include "estimator.hpp"
-#include "script.hpp"
-#include "snapshot.hpp"
-#include "skinwbc/control/contact_force_law.hpp"
-#include "skinwbc/control/floating_tsid.hpp"
-#include "skinwbc/estimation/anchored_base.hpp"
-#include "skinwbc/control/experiments.hpp"
-#include "skinwbc/control/solvers.hpp"
-#include "skinwbc/model/urdf.hpp"
+#include "skinwbc/runtime/controller.hpp"
+#include "skinwbc/runtime/estimator.hpp"
+#include "skinwbc/runtime/snapshot.hpp"
 #include "skinwbc/proto/codec.hpp"
 #include "skinwbc/rt/config.hpp"
 #include "skinwbc/rt/periodic.hpp"
 #include "skinwbc/rt/safety.hpp"
 #include "skinwbc/rt/sensor_hub.hpp"
 
-namespace skinwbc::app {
-
-struct Controller {
-  const rt::ControllerConfig& cfg;
-  const model::Model& m;
-  model::Data d{m};
-  std::vector<std::unique_ptr<control::Task>> owned;
-  control::TaskSet tasks;
-  control::PostureTask posture{m};
-  std::unique_ptr<control::TaskSolver> solver;
-  // control.force_law: in place of the task solver once the law's F/T sensor is tared (the task
-  // solver holds the posture until then).
-  std::unique_ptr<control::ContactForceLaw> law;
-  int law_ft = -1, law_skin_frame = -1;
-  // robot.floating_base: FloatingTsid (chapter 6) on control.floating's contacts, in place of the
-  // task solver, the base from the anchor (leg odometry).
-  std::unique_ptr<control::FloatingTsid> floating;
-  std::unique_ptr<estimation::AnchoredBase> base;
-  std::unique_ptr<Script> script;
-
-  Controller(const rt::ControllerConfig& c, const model::Model& model) : cfg(c), m(model) {
-    for (const auto& t : c.tasks) {
-      if (t.kind == rt::TaskKind::force_rigid || t.kind == rt::TaskKind::force_soft)
-        // control.force_law is how the controller controls a contact force for now.
-        throw rt::ConfigError(c.path + ": task '" + t.name + "': force tasks are not in the controller yet");
-      if (t.kind == rt::TaskKind::frame) {
-        auto ft = std::make_unique<control::FrameTask>(t.name, m, m.frame_id(t.frame), t.axes);
-        ft->kp = t.kp, ft->kd = t.kd;
-        owned.push_back(std::move(ft));
-      } else {
-        auto ct = std::make_unique<control::ComTask>(t.name, m, std::array<bool, 3>{t.axes[0], t.axes[1], t.axes[2]});
-        ct->kp = t.kp, ct->kd = t.kd;
-        owned.push_back(std::move(ct));
-      }
-      tasks.add(*owned.back(), t.priority);
-    }
-    posture.kp = c.posture_kp, posture.kd = c.posture_kd;
-    tasks.set_posture(posture);
-    if (c.force_law.enabled) {
-      const rt::ForceLawConfig& f = c.force_law;
-      control::ContactForceLawOptions o;
-      o.law = f.parallel ? control::ContactForceLawOptions::Law::parallel : control::ContactForceLawOptions::Law::feedforward;
-      o.use_skin = f.use_skin, o.joints = f.joints, o.contact_frame = f.contact_frame, o.end_effector = f.end_effector;
-      o.push_local = model::Vector3(f.push_axis[0], f.push_axis[1], f.push_axis[2]);
-      o.force_N = f.force_N, o.k_d = f.k_d, o.amplitude_m = f.amplitude_m, o.period_s = f.period_s, o.hold_kp = f.hold_kp, o.hold_kd = f.hold_kd;
-      o.k_f = f.k_f, o.k_i = f.k_i, o.fixed_direction = f.fixed_direction;
-      try {
-        law = std::make_unique<control::ContactForceLaw>(m, o);
-      } catch (const std::exception& e) {
-        throw rt::ConfigError(c.path + ": control.force_law: " + e.what());
-      }
-      for (std::size_t i = 0; i < c.ft_sensors.size(); ++i)
-        if (c.ft_sensors[i].name == f.ft) law_ft = static_cast<int>(i);
-      if (f.use_skin) law_skin_frame = m.frame_id(std::find_if(c.skin.begin(), c.skin.end(), [&](const auto& s) { return s.name == f.skin; })->frame);
-    }
-    if (c.floating_base) {
-      if (!m.floating()) throw rt::ConfigError(c.path + ": robot.floating_base: the model has a fixed base");
-      const rt::FloatingConfig& f = c.floating;
-      floating = std::make_unique<control::FloatingTsid>(m);
-      try {
-        for (const auto& cc : f.contacts) {
-          control::Contact& k = floating->add_contact(cc.name, m.frame_id(cc.frame), cc.axes, cc.support ? control::Contact::Mode::support : control::Contact::Mode::force);
-          for (const auto& p : cc.corners) k.corners.emplace_back(p[0], p[1], p[2]);
-          k.mu = cc.mu;
-        }
-        for (std::size_t i = 0; i < owned.size(); ++i) floating->add_task(*owned[i], c.tasks[i].priority);
-      } catch (const std::invalid_argument& e) {
-        throw rt::ConfigError(c.path + ": control.floating: " + e.what());
-      }
-      floating->inequalities.enabled = f.inequalities;
-      model::SE3 oMa;
-      oMa.p = model::Vector3(f.anchor_position[0], f.anchor_position[1], f.anchor_position[2]);
-      base = std::make_unique<estimation::AnchoredBase>(m, m.frame_id(f.anchor), oMa);
-    }
-    if (!c.script.empty())
-      script = std::make_unique<Script>(
-          c, 1.0 / c.rt.rate_hz,
-          [&](const std::string& n) {
-            for (auto& o : owned)
-              if (o->name() == n) return o.get();
-            return static_cast<control::Task*>(nullptr);
-          },
-          [&](const std::string& n) { return &floating->contact(n); }, floating.get());
-    if (c.solver == rt::SolverKind::tsid) solver = std::make_unique<control::Tsid>();
-    else if (c.solver == rt::SolverKind::uf) solver = std::make_unique<control::UnifiedFramework>();
-    else solver = std::make_unique<control::Wbcf>();
-  }
-  // References where the robot is now (on entering normal control).
-  void latch(const model::VectorX& q) {
-    model::forward_kinematics(m, d, q);
-    for (auto& t : owned) {
-      if (auto* f = dynamic_cast<control::FrameTask*>(t.get())) {
-        const model::SE3 X = model::frame_placement(m, d, f->frame());
-        f->set_reference(X.p);
-        f->R_r = X.R;
-      } else if (auto* c = dynamic_cast<control::ComTask*>(t.get())) {
-        c->p_r = model::center_of_mass(m, d);
-      }
-    }
-    posture.q_r = q;
-    if (floating) {
-      floating->set_posture(q, cfg.posture_kp, cfg.posture_kd);
-      for (auto& k : floating->contacts()) k.f_desired.setZero();
-    }
-    if (script) script->start();
-  }
-};
+namespace skinwbc::runtime {
 
 class ControlLoop {
  public:
@@ -188,38 +76,20 @@ class ControlLoop {
       t->enabled = r.values[0] != 0;
       return true;
     }
-    auto* f = dynamic_cast<control::FrameTask*>(t);
-    auto* c = dynamic_cast<control::ComTask*>(t);
     if (r.field == F::gains) {
-      if (f) f->kp = r.values[0], f->kd = r.values[1];
-      if (c) c->kp = r.values[0], c->kd = r.values[1];
+      t->kp = r.values[0], t->kd = r.values[1];
       return true;
     }
+    // The values follow the task's axes (a force task's force is its position field).
     const rt::TaskConfig& tc = *cfg_.task(t->name());  // not in the loop: a reference is rare
-    model::Vector3 lin = model::Vector3::Zero(), ang = model::Vector3::Zero();
-    model::Vector3* target = nullptr;
-    int k = 0;
-    for (int a = 0; a < 6 && k < r.count; ++a)
-      if (tc.axes[static_cast<std::size_t>(a)]) (a < 3 ? lin[a] : ang[a - 3]) = r.values[k++];
-    if (f) {
-      model::Vector3 *pl = r.field == F::position ? &f->p_r : r.field == F::velocity ? &f->v_r : &f->a_r;
-      model::Vector3 *pa = r.field == F::velocity ? &f->w_r : r.field == F::acceleration ? &f->dw_r : nullptr;
-      for (int a = 0; a < 3; ++a)
-        if (tc.axes[static_cast<std::size_t>(a)]) (*pl)[a] = lin[a];
-      if (r.field == F::position && (tc.axes[3] || tc.axes[4] || tc.axes[5])) {
-        const double th = ang.norm();
-        f->R_r = th > 0 ? Eigen::AngleAxisd(th, ang / th).toRotationMatrix() : model::Matrix3::Identity();
-      } else if (pa) {
-        for (int a = 0; a < 3; ++a)
-          if (tc.axes[static_cast<std::size_t>(a + 3)]) (*pa)[a] = ang[a];
-      }
-      return true;
-    }
-    if (c) target = r.field == F::position ? &c->p_r : r.field == F::velocity ? &c->v_r : &c->a_r;
-    if (target)
-      for (int a = 0; a < 3; ++a)
-        if (tc.axes[static_cast<std::size_t>(a)]) (*target)[a] = lin[a];
-    return target != nullptr;
+    model::Vector6 v = model::Vector6::Zero();
+    for (int a = 0, k = 0; a < 6 && k < r.count; ++a)
+      if (tc.axes[static_cast<std::size_t>(a)]) v[a] = r.values[k++];
+    const auto field = r.field == F::velocity       ? control::ReferenceField::velocity
+                       : r.field == F::acceleration ? control::ReferenceField::acceleration
+                                                    : control::ReferenceField::position;
+    t->set_reference(field, v, tc.axes);
+    return true;
   }
 
   // The last cycle's state, for the DDS side (no allocation).
@@ -355,4 +225,4 @@ class ControlLoop {
   }
 };
 
-}  // namespace skinwbc::app
+}  // namespace skinwbc::runtime

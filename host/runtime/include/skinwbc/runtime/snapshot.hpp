@@ -7,7 +7,7 @@
 #include "skinwbc/control/floating_tsid.hpp"
 #include "skinwbc/rt/safety.hpp"
 
-namespace skinwbc::app {
+namespace skinwbc::runtime {
 
 struct Snapshot {
   static constexpr int kJoints = 64, kFt = 8, kSkinBoards = 16, kTaxelsPerBoard = 192, kContacts = 16, kContactTaxels = 64,
@@ -63,4 +63,4 @@ struct Snapshot {
   std::array<Task, kTasks> tasks{};
 };
 
-}  // namespace skinwbc::app
+}  // namespace skinwbc::runtime

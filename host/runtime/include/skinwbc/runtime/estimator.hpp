@@ -16,7 +16,7 @@
 #include "skinwbc/rt/config.hpp"
 #include "skinwbc/rt/sensor_hub.hpp"
 
-namespace skinwbc::app {
+namespace skinwbc::runtime {
 
 struct EstimatedContact {
   estimation::SkinContact skin;   // link frame
@@ -150,4 +150,4 @@ class Estimator {
   std::array<int, estimation::ContactWrenchEstimator::kMaxContacts> which_{};
 };
 
-}  // namespace skinwbc::app
+}  // namespace skinwbc::runtime

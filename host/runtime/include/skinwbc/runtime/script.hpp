@@ -11,25 +11,24 @@
 #include "skinwbc/control/trajectory.hpp"
 #include "skinwbc/rt/config.hpp"
 
-namespace skinwbc::app {
+namespace skinwbc::runtime {
 
 class Script {
  public:
   using Vec = control::MinJerkFilter<6>::Vec;
   struct Target {
-    control::ComTask* com = nullptr;
-    control::FrameTask* frame = nullptr;
+    control::Task* task = nullptr;
     control::Contact* contact = nullptr;
-    std::array<bool, 3> axes{};  // a task's linear axes
+    control::AxisMask axes{};    // a task's linear axes
     std::array<int, 6> axis{};   // task: the linear axis of each value; contact: its own rows
     int dim = 0;
     control::MinJerkFilter<6> filter;
     Vec origin = Vec::Zero(), input = Vec::Zero();
   };
   struct Step {
-    double at_s;
-    std::size_t target;
-    Vec value;  // a task's offset, a contact's force
+    double at_s = 0;
+    std::size_t target = 0;
+    Vec value = Vec::Zero();  // a task's offset, a contact's force
     bool done = false;
     rt::ScriptStep::Switch switch_kind = rt::ScriptStep::Switch::none;
     double switch_s = 0;
@@ -44,7 +43,8 @@ class Script {
     for (const auto& s : c.script) {
       if (s.switch_kind != rt::ScriptStep::Switch::none) {
         if (!floating_) throw rt::ConfigError(c.path + ": control.script: a contact's switch needs control.floating");
-        Step st{s.at_s, 0, Vec::Zero()};
+        Step st;
+        st.at_s = s.at_s;
         st.switch_kind = s.switch_kind, st.switch_s = s.switch_s, st.contact = s.contact;
         steps_.push_back(st);
         switched_.push_back(s.contact);
@@ -55,8 +55,7 @@ class Script {
       if (k == targets_.size()) {
         Target t{.filter = control::MinJerkFilter<6>(s.filter_s, dt)};
         if (!s.task.empty()) {
-          control::Task* task = find_task(s.task);
-          t.com = dynamic_cast<control::ComTask*>(task), t.frame = dynamic_cast<control::FrameTask*>(task);
+          t.task = find_task(s.task);
           for (int a = 0; a < 3; ++a) t.axes[static_cast<std::size_t>(a)] = c.task(s.task)->axes[static_cast<std::size_t>(a)];
         } else {
           t.contact = find_contact(s.contact);
@@ -64,7 +63,8 @@ class Script {
         targets_.push_back(t);
         names_.push_back(s.task + "\n" + s.contact);
       }
-      Step st{s.at_s, k, Vec::Zero()};
+      Step st;
+      st.at_s = s.at_s, st.target = k;
       for (std::size_t i = 0; i < s.values.size(); ++i) st.value[static_cast<int>(i)] = s.values[i];
       steps_.push_back(st);
     }
@@ -82,10 +82,9 @@ class Script {
         t.dim = t.contact->dim();
         for (int i = 0; i < t.dim; ++i) t.axis[static_cast<std::size_t>(i)] = i;
       } else {
-        const auto& axes = t.axes;
-        const model::Vector3 p = t.com ? t.com->p_r : t.frame->p_r;
+        const model::Vector6 p = t.task->reference(control::ReferenceField::position);
         for (int a = 0; a < 3; ++a)
-          if (axes[static_cast<std::size_t>(a)]) t.axis[static_cast<std::size_t>(t.dim)] = a, t.origin[t.dim++] = p[a];
+          if (t.axes[static_cast<std::size_t>(a)]) t.axis[static_cast<std::size_t>(t.dim)] = a, t.origin[t.dim++] = p[a];
       }
       t.input = t.origin;
       t.filter.reset(t.origin);
@@ -96,9 +95,8 @@ class Script {
   void hold() {
     for (auto& t : targets_) {
       if (t.contact) continue;
-      model::Vector3& v = t.com ? t.com->v_r : t.frame->v_r;
-      model::Vector3& a = t.com ? t.com->a_r : t.frame->a_r;
-      for (int i = 0; i < t.dim; ++i) v[t.axis[static_cast<std::size_t>(i)]] = 0, a[t.axis[static_cast<std::size_t>(i)]] = 0;
+      t.task->set_reference(control::ReferenceField::velocity, model::Vector6::Zero(), t.axes);
+      t.task->set_reference(control::ReferenceField::acceleration, model::Vector6::Zero(), t.axes);
     }
   }
   // One cycle: the steps that are due, then every filter, into the references.
@@ -121,13 +119,14 @@ class Script {
         t.contact->f_desired = t.filter.x().head(t.dim);
         continue;
       }
-      model::Vector3& p = t.com ? t.com->p_r : t.frame->p_r;
-      model::Vector3& v = t.com ? t.com->v_r : t.frame->v_r;
-      model::Vector3& a = t.com ? t.com->a_r : t.frame->a_r;
+      model::Vector6 p = model::Vector6::Zero(), v = model::Vector6::Zero(), a = model::Vector6::Zero();
       for (int i = 0; i < t.dim; ++i) {
         const int ax = t.axis[static_cast<std::size_t>(i)];
         p[ax] = t.filter.x()[i], v[ax] = t.filter.v()[i], a[ax] = t.filter.a()[i];
       }
+      t.task->set_reference(control::ReferenceField::position, p, t.axes);
+      t.task->set_reference(control::ReferenceField::velocity, v, t.axes);
+      t.task->set_reference(control::ReferenceField::acceleration, a, t.axes);
     }
     t_ += dt_;
   }
@@ -141,4 +140,4 @@ class Script {
   std::vector<Step> steps_;
 };
 
-}  // namespace skinwbc::app
+}  // namespace skinwbc::runtime

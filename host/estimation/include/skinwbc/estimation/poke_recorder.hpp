@@ -17,7 +17,7 @@
 #include "skinwbc/proto/codec.hpp"
 #include "skinwbc/proto/sync_cycle.hpp"
 
-namespace skinwbc::app {
+namespace skinwbc::estimation {
 
 struct PokeRecorderOptions {
   std::uint8_t skin_address = 2, ft_address = 5;
@@ -156,4 +156,4 @@ class PokeRecorder {
   int dataset_ = 0;
 };
 
-}  // namespace skinwbc::app
+}  // namespace skinwbc::estimation

@@ -1,0 +1,11 @@
+# The controller as a library: its objects from the configuration (tasks by the task factory),
+# the estimator, the script, the cycle (ControlLoop) and the snapshot it hands to the DDS side.
+# Above control, estimation and rt; skinwbc-controller, the tests and the benchmarks link it.
+add_library(skinwbc_runtime STATIC src/controller.cpp src/task_factory.cpp)
+set_target_properties(skinwbc_runtime PROPERTIES EXPORT_NAME runtime POSITION_INDEPENDENT_CODE ON)
+target_include_directories(skinwbc_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(skinwbc_runtime PUBLIC skinwbc_control skinwbc_estimation skinwbc_rt)
+target_compile_options(skinwbc_runtime PRIVATE -Wall -Wextra -Werror -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)  # GCC 12 false positives in Eigen
+install(TARGETS skinwbc_runtime EXPORT skinwbcTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
