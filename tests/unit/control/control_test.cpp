@@ -254,3 +254,44 @@ TEST(TaskSet, RejectsBadPriorities) {
   EXPECT_THROW(t.add(b, 4), std::invalid_argument);  // 9 rows in one level
   EXPECT_THROW(FrameTask("none", m, 0, {false, false, false, false, false, false}), std::invalid_argument);
 }
+
+// The one reference interface, against the closed forms: a frame's rotation vector is its angle
+// about its axis; unmasked axes keep their values; a COM task and a force task take the same call;
+// hold_here is where the frame (or the COM) is.
+TEST(TaskReference, OneInterfaceForEveryTask) {
+  const auto& m = humanoid();
+  FrameTask hand("hand", m, m.frame_id("r_hand"), {true, true, true, true, true, true});
+  model::Vector6 v;
+  v << 0.1, 0.2, 0.3, 0, 0, 0.5;  // 0.5 rad about z
+  hand.set_reference(ReferenceField::position, v, {true, false, true, false, false, true});
+  EXPECT_EQ(hand.p_r, model::Vector3(0.1, 0, 0.3));  // y unmasked: still 0
+  const model::Matrix3 Rz = Eigen::AngleAxisd(0.5, model::Vector3::UnitZ()).toRotationMatrix();
+  EXPECT_LT((hand.R_r - Rz).norm(), 1e-15);
+  EXPECT_LT((hand.reference(ReferenceField::position) - (model::Vector6() << 0.1, 0, 0.3, 0, 0, 0.5).finished()).norm(), 1e-15);
+  hand.set_reference(ReferenceField::velocity, v, {false, true, false, false, false, true});
+  EXPECT_EQ(hand.v_r, model::Vector3(0, 0.2, 0));
+  EXPECT_EQ(hand.w_r, model::Vector3(0, 0, 0.5));
+  hand.set_reference(ReferenceField::position, v, {true, true, true, false, false, false});  // linear only: R_r kept
+  EXPECT_LT((hand.R_r - Rz).norm(), 1e-15);
+
+  ComTask com("com", m);
+  com.set_reference(ReferenceField::acceleration, v, {true, true, true, true, true, true});
+  EXPECT_EQ(com.a_r, model::Vector3(0.1, 0.2, 0.3));
+  ForceTask push("push", m, m.frame_id("r_hand"), ForceTask::Kind::soft);
+  push.set_reference(ReferenceField::position, v, {false, false, true, false, false, false});
+  EXPECT_EQ(push.f_d, model::Vector3(0, 0, 0.3));
+  EXPECT_FALSE(push.rigid_contact());
+  EXPECT_TRUE(ForceTask("rigid", m, m.frame_id("r_hand"), ForceTask::Kind::rigid).rigid_contact());
+
+  model::Data d(m);
+  model::VectorX q = m.neutral();
+  q.setConstant(0.2);
+  model::forward_kinematics(m, d, q);
+  const model::SE3 X = model::frame_placement(m, d, m.frame_id("r_hand"));
+  const model::Vector3 c = model::center_of_mass(m, d);
+  for (Task* t : std::initializer_list<Task*>{&hand, &com}) t->hold_here(m, d);
+  EXPECT_EQ(hand.p_r, X.p);
+  EXPECT_EQ(hand.R_r, X.R);
+  EXPECT_EQ(hand.v_r, model::Vector3::Zero());
+  EXPECT_EQ(com.p_r, c);
+}
