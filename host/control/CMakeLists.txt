@@ -1,5 +1,5 @@
 add_library(skinwbc_control STATIC src/tasks.cpp src/solvers.cpp src/simulator.cpp src/experiments.cpp src/force_control.cpp src/contact_force_law.cpp
-            src/floating.cpp src/floating_tsid.cpp src/floating_experiments.cpp)
+            src/floating.cpp src/floating_tsid.cpp src/floating_tsid_torques.cpp src/floating_experiments.cpp)
 set_target_properties(skinwbc_control PROPERTIES EXPORT_NAME control POSITION_INDEPENDENT_CODE ON)
 target_include_directories(skinwbc_control PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -1,6 +1,6 @@
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-add_library(skinwbc_rt STATIC src/periodic.cpp src/config.cpp src/sensor_hub.cpp)
+add_library(skinwbc_rt STATIC src/periodic.cpp src/config.cpp src/config_control.cpp src/task_reference.cpp src/sensor_hub.cpp)
 set_target_properties(skinwbc_rt PROPERTIES EXPORT_NAME rt POSITION_INDEPENDENT_CODE ON)
 target_include_directories(skinwbc_rt PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -13,7 +13,8 @@ foreach(t fuzz_can_dispatch fuzz_skin_assembler fuzz_ft_assembler)
 endforeach()
 
 find_package(yaml-cpp REQUIRED)
-add_executable(fuzz_config fuzz_config.cpp ${SKINWBC_ROOT}/host/rt/src/config.cpp)
+add_executable(fuzz_config fuzz_config.cpp ${SKINWBC_ROOT}/host/rt/src/config.cpp ${SKINWBC_ROOT}/host/rt/src/config_control.cpp
+               ${SKINWBC_ROOT}/host/rt/src/task_reference.cpp)
 target_include_directories(fuzz_config PRIVATE ${SKINWBC_ROOT}/host/rt/include)
 target_compile_options(fuzz_config PRIVATE ${flags})
 target_link_options(fuzz_config PRIVATE ${flags})
@@ -35,7 +36,7 @@ endforeach()
 
 # Scenario files (yaml-cpp) and firmware images / Intel HEX (header-only io).
 add_executable(fuzz_scenario fuzz_scenario.cpp ${SKINWBC_ROOT}/host/sim/src/scenario_file.cpp)
-target_include_directories(fuzz_scenario PRIVATE ${SKINWBC_ROOT}/host/sim/include)
+target_include_directories(fuzz_scenario PRIVATE ${SKINWBC_ROOT}/host/sim/include ${SKINWBC_ROOT}/host/rt/include)
 target_link_libraries(fuzz_scenario PRIVATE yaml-cpp)
 add_executable(fuzz_image fuzz_image.cpp)
 target_include_directories(fuzz_image PRIVATE ${SKINWBC_ROOT}/host/io/include ${SKINWBC_ROOT}/common/include)

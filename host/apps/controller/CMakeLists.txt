@@ -1,4 +1,3 @@
-add_executable(skinwbc-controller main.cpp dds_side.cpp)
-find_package(Threads REQUIRED)
-target_link_libraries(skinwbc-controller PRIVATE skinwbc_runtime skinwbc_io skinwbc_cli Threads::Threads)
+add_executable(skinwbc-controller main.cpp)
+target_link_libraries(skinwbc-controller PRIVATE skinwbc_runtime skinwbc_cli)
 install(TARGETS skinwbc-controller)

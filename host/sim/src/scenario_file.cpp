@@ -1,5 +1,7 @@
 #include "skinwbc/sim/scenario_file.hpp"
 
+#include "skinwbc/rt/yaml_reader.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -42,59 +44,15 @@ const std::map<std::string, std::set<std::string>>& setting_values() {
   return v;
 }
 
-class Reader {
+// The project's YAML reader (FILE:LINE: key: why), and a board's CAN address.
+class Reader : public rt::YamlReader<ScenarioError> {
  public:
-  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& why) const {
-    const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
-    throw ScenarioError(origin_ + (line ? ":" + std::to_string(line) : "") + ": " + key + ": " + why);
-  }
-  void keys(const YAML::Node& n, const std::string& where, const std::set<std::string>& known) const {
-    if (!n.IsMap()) fail(n, where, "expected a map");
-    std::set<std::string> seen;
-    for (const auto& kv : n) {
-      if (!kv.first.IsScalar()) fail(kv.first, where.empty() ? "(a key)" : where, "a key must be a plain name");
-      const std::string k = kv.first.as<std::string>();
-      if (!seen.insert(k).second) fail(kv.first, where.empty() ? k : where + "." + k, "given twice (YAML would keep only one)");
-      if (!known.count(k)) fail(kv.first, where.empty() ? k : where + "." + k, "unknown key");
-    }
-  }
-  std::string text(const YAML::Node& n, const std::string& key) const {
-    if (!n || !n.IsScalar()) fail(n, key, "expected a string");
-    return n.as<std::string>();
-  }
-  double number(const YAML::Node& n, const std::string& key) const {
-    if (!n || !n.IsScalar()) fail(n, key, "expected a number");
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) fail(n, key, "not finite");
-      return v;
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected a number, got '" + n.as<std::string>() + "'");
-    }
-  }
+  using rt::YamlReader<ScenarioError>::YamlReader;
   int can_address(const YAML::Node& n, const std::string& key) const {
     const double v = number(n, key);
     if (v < 1 || v > 15 || v != std::floor(v)) fail(n, key, "a CAN board address is 1..15");
     return static_cast<int>(v);
   }
-  bool boolean(const YAML::Node& n, const std::string& key) const {
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected true or false");
-    }
-  }
-  std::map<std::string, double> numbers(const YAML::Node& n, const std::string& where, const std::set<std::string>& known) const {
-    std::map<std::string, double> out;
-    if (!n) return out;
-    keys(n, where, known);
-    for (const auto& kv : n) out[kv.first.as<std::string>()] = number(kv.second, where + "." + kv.first.as<std::string>());
-    return out;
-  }
-
- private:
-  std::string origin_;
 };
 
 std::string joined(const std::set<std::string>& s) {
@@ -150,6 +108,184 @@ Scenario load_scenario(const std::string& path) {
   return parse_scenario(text, path);
 }
 
+namespace {
+
+// The scenario's name, experiment, plant, robot and duration; its experiment's entry.
+const Experiment& read_header(const Reader& rd, const YAML::Node& root, Scenario& s) {
+  s.name = rd.text(root["name"], "name");
+  s.experiment = rd.text(root["experiment"], "experiment");
+  const auto& ex = experiments();
+  const auto e = std::find_if(ex.begin(), ex.end(), [&](const Experiment& x) { return s.experiment == x.name; });
+  if (e == ex.end()) {
+    std::string known;
+    for (const auto& x : ex) known += (known.empty() ? "" : ", ") + std::string(x.name);
+    rd.fail(root["experiment"], "experiment", "'" + s.experiment + "' is not one of " + known);
+  }
+  if (root["section"]) s.section = rd.text(root["section"], "section");
+  if (root["summary"]) s.summary = rd.text(root["summary"], "summary");
+  if (root["plant"]) s.plant = rd.text(root["plant"], "plant");
+  if (!e->plants.count(s.plant)) rd.fail(root["plant"], "plant", s.experiment + " runs on " + joined(e->plants) + ", not " + s.plant);
+  s.robot = rd.text(root["robot"], "robot");
+  if (root["floating"]) s.floating = rd.boolean(root["floating"], "floating");
+  s.results = root["results"] ? rd.text(root["results"], "results") : "scenario-" + s.name;
+  if (root["duration_s"]) {
+    s.duration_s = rd.number(root["duration_s"], "duration_s");
+    if (s.duration_s < 0 || s.duration_s > 600) rd.fail(root["duration_s"], "duration_s", "must be in [0, 600] s");
+  }
+  return *e;
+}
+
+// skin (calibrate-skin): the patch as files, in place of the generated forearm.
+void read_skin(const Reader& rd, const YAML::Node& skin, const std::string& dir, Scenario& s) {
+  if (s.experiment != "calibrate-skin") rd.fail(skin, "skin", "only calibrate-skin takes a skin patch");
+  rd.keys(skin, "skin", {"taxels", "cover", "frame"});
+  if (!skin["taxels"]) rd.fail(skin, "skin.taxels", "missing");
+  for (const char* k : {"taxels", "cover"})
+    if (skin[k]) {
+      std::string& f = std::string(k) == "taxels" ? s.skin_taxels : s.skin_cover;
+      f = resolve(rd.text(skin[k], std::string("skin.") + k), dir);
+      if (!std::filesystem::is_regular_file(f)) rd.fail(skin[k], std::string("skin.") + k, f + ": no such file");
+    }
+  if (skin["frame"]) s.skin_frame = rd.text(skin["frame"], "skin.frame");
+}
+
+// runs: each named once, its settings among the experiment's, with their values.
+void read_runs(const Reader& rd, const YAML::Node& runs, const Experiment& e, Scenario& s) {
+  if (!runs.IsSequence() || runs.size() == 0) rd.fail(runs, "runs", "expected a list of runs");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string where = "runs[" + std::to_string(i) + "]";
+    std::set<std::string> known = e.settings;
+    known.insert("name");
+    rd.keys(runs[i], where, known);
+    ScenarioRun r;
+    if (!runs[i]["name"]) rd.fail(runs[i], where + ".name", "missing");
+    r.name = rd.text(runs[i]["name"], where + ".name");
+    for (const auto& kv : runs[i]) {
+      const std::string k = kv.first.as<std::string>();
+      if (k == "name") continue;
+      const std::string v = rd.text(kv.second, where + "." + k);
+      const auto& allowed = setting_values().at(k);
+      if (allowed.empty() && !(rd.number(kv.second, where + "." + k) > 0)) rd.fail(kv.second, where + "." + k, "must be > 0");
+      if (!allowed.empty() && !allowed.count(v)) rd.fail(kv.second, where + "." + k, "'" + v + "' is not one of " + joined(allowed));
+      r.settings[k] = v;
+    }
+    if (std::any_of(s.runs.begin(), s.runs.end(), [&](const ScenarioRun& o) { return o.name == r.name; }))
+      rd.fail(runs[i]["name"], where + ".name", "run '" + r.name + "' twice");
+    s.runs.push_back(r);
+  }
+}
+
+// A metric list: RUN.METRIC keys of `run_names` (direct's or hil's), each asserting something.
+std::vector<ScenarioMetric> read_metrics(const Reader& rd, const YAML::Node& list, const std::string& where0, const std::vector<std::string>& run_names) {
+  auto check_key = [&](const YAML::Node& n, const std::string& where, const std::string& key) {
+    const auto dot = key.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) rd.fail(n, where, "'" + key + "': expected RUN.METRIC");
+    if (std::find(run_names.begin(), run_names.end(), key.substr(0, dot)) == run_names.end())
+      rd.fail(n, where, "'" + key + "': no run named " + key.substr(0, dot));
+  };
+  if (!list.IsSequence() || list.size() == 0) rd.fail(list, where0, "expected a list of metrics");
+  std::vector<ScenarioMetric> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = where0 + "[" + std::to_string(i) + "]";
+    const YAML::Node m = list[i];
+    rd.keys(m, where, {"key", "thesis", "max", "min", "below", "label"});
+    ScenarioMetric sm;
+    if (!m["key"]) rd.fail(m, where + ".key", "missing");
+    sm.key = rd.text(m["key"], where + ".key");
+    check_key(m["key"], where + ".key", sm.key);
+    if (m["label"]) sm.label = rd.text(m["label"], where + ".label");
+    if (m["thesis"]) sm.thesis = rd.number(m["thesis"], where + ".thesis");
+    if (m["max"]) sm.max = rd.number(m["max"], where + ".max");
+    if (m["min"]) sm.min = rd.number(m["min"], where + ".min");
+    if (m["below"]) {
+      sm.below = rd.text(m["below"], where + ".below");
+      check_key(m["below"], where + ".below", sm.below);
+    }
+    if (std::isnan(sm.max) && std::isnan(sm.min) && sm.below.empty()) rd.fail(m, where, "asserts nothing: give max, min or below");
+    if (!std::isnan(sm.max) && !std::isnan(sm.min) && sm.min > sm.max) rd.fail(m, where, "min above max");
+    out.push_back(sm);
+  }
+  return out;
+}
+
+// A HIL run's posix board.
+ScenarioBoard read_board(const Reader& rd, const YAML::Node& n, const std::string& bw) {
+  rd.keys(n, bw, {"kind", "address", "serial", "triangles"});
+  ScenarioBoard sb;
+  const std::string kind = rd.text(n["kind"], bw + ".kind");
+  if (kind != "skin" && kind != "ft") rd.fail(n["kind"], bw + ".kind", "'" + kind + "' is not skin or ft");
+  sb.kind = kind == "skin" ? ScenarioBoard::Kind::skin : ScenarioBoard::Kind::ft;
+  sb.address = rd.can_address(n["address"], bw + ".address");
+  sb.serial = n["serial"] ? static_cast<int>(rd.number(n["serial"], bw + ".serial")) : 100 * sb.address;
+  if (n["triangles"]) {
+    if (sb.kind != ScenarioBoard::Kind::skin) rd.fail(n["triangles"], bw + ".triangles", "only a skin board has triangles");
+    const std::string t = rd.text(n["triangles"], bw + ".triangles");
+    std::size_t used = 0;
+    unsigned long v = 0;
+    try {
+      v = std::stoul(t, &used, 0);  // 0x007F or 127
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != t.size() || v < 1 || v > 0xFFFF) rd.fail(n["triangles"], bw + ".triangles", "'" + t + "' is not a mask of 1..16 modules (0x0001..0xFFFF)");
+    sb.triangles = static_cast<unsigned>(v);
+  }
+  return sb;
+}
+
+// hil: the motors, the runs over vcan (their boards, controller, script) and their metrics.
+void read_hil(const Reader& rd, const YAML::Node& hil, const std::string& dir, Scenario& s) {
+  rd.keys(hil, "hil", {"metrics", "motors", "runs"});
+  if (const YAML::Node mo = hil["motors"]) {
+    rd.keys(mo, "hil.motors", {"addresses", "watchdog_ms"});
+    if (const YAML::Node a = mo["addresses"]) {
+      if (!a.IsSequence() || a.size() == 0) rd.fail(a, "hil.motors.addresses", "expected a list of CAN addresses");
+      s.hil_motor_addresses.clear();
+      for (std::size_t j = 0; j < a.size(); ++j) {
+        s.hil_motor_addresses.push_back(rd.can_address(a[j], "hil.motors.addresses[" + std::to_string(j) + "]"));
+      }
+    }
+    if (const YAML::Node w = mo["watchdog_ms"]) {
+      s.hil_motor_watchdog_ms = rd.number(w, "hil.motors.watchdog_ms");
+      if (s.hil_motor_watchdog_ms <= 0) rd.fail(w, "hil.motors.watchdog_ms", "must be > 0");
+    }
+  }
+  const YAML::Node hr = hil["runs"];
+  if (!hr || !hr.IsSequence() || hr.size() == 0) rd.fail(hil, "hil.runs", "expected a list of runs");
+  for (std::size_t i = 0; i < hr.size(); ++i) {
+    const std::string where = "hil.runs[" + std::to_string(i) + "]";
+    rd.keys(hr[i], where, {"name", "plant", "boards", "controller", "controller_args", "script", "timeout_s"});
+    ScenarioHilRun r;
+    for (const char* k : {"name", "script"})
+      if (!hr[i][k]) rd.fail(hr[i], where + "." + k, "missing");
+    r.name = rd.text(hr[i]["name"], where + ".name");
+    r.script = rd.text(hr[i]["script"], where + ".script");
+    if (hr[i]["plant"]) r.plant_args = rd.text(hr[i]["plant"], where + ".plant");
+    if (hr[i]["controller"]) {
+      r.controller = resolve(rd.text(hr[i]["controller"], where + ".controller"), dir);
+      if (!std::filesystem::is_regular_file(r.controller)) rd.fail(hr[i]["controller"], where + ".controller", r.controller + ": no such file");
+    }
+    if (hr[i]["controller_args"]) r.controller_args = rd.text(hr[i]["controller_args"], where + ".controller_args");
+    if (hr[i]["timeout_s"]) {
+      const double t = rd.number(hr[i]["timeout_s"], where + ".timeout_s");
+      if (t < 10 || t > 3600) rd.fail(hr[i]["timeout_s"], where + ".timeout_s", "must be in [10, 3600] s");
+      r.timeout_s = static_cast<int>(t);
+    }
+    if (const YAML::Node b = hr[i]["boards"]) {
+      if (!b.IsSequence()) rd.fail(b, where + ".boards", "expected a list of boards");
+      for (std::size_t j = 0; j < b.size(); ++j) r.boards.push_back(read_board(rd, b[j], where + ".boards[" + std::to_string(j) + "]"));
+    }
+    if (std::any_of(s.hil_runs.begin(), s.hil_runs.end(), [&](const ScenarioHilRun& o) { return o.name == r.name; }))
+      rd.fail(hr[i]["name"], where + ".name", "run '" + r.name + "' twice");
+    s.hil_runs.push_back(r);
+  }
+  std::vector<std::string> hil_names;
+  for (const auto& r : s.hil_runs) hil_names.push_back(r.name);
+  if (hil["metrics"]) s.hil_metrics = read_metrics(rd, hil["metrics"], "hil.metrics", hil_names);
+}
+
+}  // namespace
+
 Scenario parse_scenario(const std::string& yaml, const std::string& path) {
   YAML::Node root;
   try {
@@ -167,173 +303,17 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
                        "skin", "runs", "metrics", "hil"});
     for (const char* k : {"name", "experiment", "robot", "runs", "metrics"})
       if (!root[k]) rd.fail(root, k, "missing");
-    s.name = rd.text(root["name"], "name");
-    s.experiment = rd.text(root["experiment"], "experiment");
-    const auto& ex = experiments();
-    const auto e = std::find_if(ex.begin(), ex.end(), [&](const Experiment& x) { return s.experiment == x.name; });
-    if (e == ex.end()) {
-      std::string known;
-      for (const auto& x : ex) known += (known.empty() ? "" : ", ") + std::string(x.name);
-      rd.fail(root["experiment"], "experiment", "'" + s.experiment + "' is not one of " + known);
-    }
-    if (root["section"]) s.section = rd.text(root["section"], "section");
-    if (root["summary"]) s.summary = rd.text(root["summary"], "summary");
-    if (root["plant"]) s.plant = rd.text(root["plant"], "plant");
-    if (!e->plants.count(s.plant)) rd.fail(root["plant"], "plant", s.experiment + " runs on " + joined(e->plants) + ", not " + s.plant);
-    s.robot = rd.text(root["robot"], "robot");
-    if (root["floating"]) s.floating = rd.boolean(root["floating"], "floating");
-    s.results = root["results"] ? rd.text(root["results"], "results") : "scenario-" + s.name;
-    if (root["duration_s"]) {
-      s.duration_s = rd.number(root["duration_s"], "duration_s");
-      if (s.duration_s < 0 || s.duration_s > 600) rd.fail(root["duration_s"], "duration_s", "must be in [0, 600] s");
-    }
-    if (const YAML::Node skin = root["skin"]) {  // calibrate-skin: the patch as files, in place of the generated forearm
-      if (s.experiment != "calibrate-skin") rd.fail(skin, "skin", "only calibrate-skin takes a skin patch");
-      rd.keys(skin, "skin", {"taxels", "cover", "frame"});
-      if (!skin["taxels"]) rd.fail(skin, "skin.taxels", "missing");
-      for (const char* k : {"taxels", "cover"})
-        if (skin[k]) {
-          std::string& f = std::string(k) == "taxels" ? s.skin_taxels : s.skin_cover;
-          f = resolve(rd.text(skin[k], std::string("skin.") + k), dir);
-          if (!std::filesystem::is_regular_file(f)) rd.fail(skin[k], std::string("skin.") + k, f + ": no such file");
-        }
-      if (skin["frame"]) s.skin_frame = rd.text(skin["frame"], "skin.frame");
-    }
-    s.references = rd.numbers(root["references"], "references", e->references);
-    s.options = rd.numbers(root["options"], "options", e->options);
+    const Experiment& e = read_header(rd, root, s);
+    if (const YAML::Node skin = root["skin"]) read_skin(rd, skin, dir, s);
+    s.references = rd.numbers(root["references"], "references", e.references);
+    s.options = rd.numbers(root["options"], "options", e.options);
 
-    const YAML::Node runs = root["runs"];
-    if (!runs.IsSequence() || runs.size() == 0) rd.fail(runs, "runs", "expected a list of runs");
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      const std::string where = "runs[" + std::to_string(i) + "]";
-      std::set<std::string> known = e->settings;
-      known.insert("name");
-      rd.keys(runs[i], where, known);
-      ScenarioRun r;
-      if (!runs[i]["name"]) rd.fail(runs[i], where + ".name", "missing");
-      r.name = rd.text(runs[i]["name"], where + ".name");
-      for (const auto& kv : runs[i]) {
-        const std::string k = kv.first.as<std::string>();
-        if (k == "name") continue;
-        const std::string v = rd.text(kv.second, where + "." + k);
-        const auto& allowed = setting_values().at(k);
-        if (allowed.empty() && !(rd.number(kv.second, where + "." + k) > 0)) rd.fail(kv.second, where + "." + k, "must be > 0");
-        if (!allowed.empty() && !allowed.count(v)) rd.fail(kv.second, where + "." + k, "'" + v + "' is not one of " + joined(allowed));
-        r.settings[k] = v;
-      }
-      if (std::any_of(s.runs.begin(), s.runs.end(), [&](const ScenarioRun& o) { return o.name == r.name; }))
-        rd.fail(runs[i]["name"], where + ".name", "run '" + r.name + "' twice");
-      s.runs.push_back(r);
-    }
-
-    // A metric list: RUN.METRIC keys of `runs` (direct's or hil's), each asserting something.
-    auto read_metrics = [&](const YAML::Node& list, const std::string& where0, const std::vector<std::string>& run_names) {
-      auto check_key = [&](const YAML::Node& n, const std::string& where, const std::string& key) {
-        const auto dot = key.find('.');
-        if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) rd.fail(n, where, "'" + key + "': expected RUN.METRIC");
-        if (std::find(run_names.begin(), run_names.end(), key.substr(0, dot)) == run_names.end())
-          rd.fail(n, where, "'" + key + "': no run named " + key.substr(0, dot));
-      };
-      if (!list.IsSequence() || list.size() == 0) rd.fail(list, where0, "expected a list of metrics");
-      std::vector<ScenarioMetric> out;
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const std::string where = where0 + "[" + std::to_string(i) + "]";
-        const YAML::Node m = list[i];
-        rd.keys(m, where, {"key", "thesis", "max", "min", "below", "label"});
-        ScenarioMetric sm;
-        if (!m["key"]) rd.fail(m, where + ".key", "missing");
-        sm.key = rd.text(m["key"], where + ".key");
-        check_key(m["key"], where + ".key", sm.key);
-        if (m["label"]) sm.label = rd.text(m["label"], where + ".label");
-        if (m["thesis"]) sm.thesis = rd.number(m["thesis"], where + ".thesis");
-        if (m["max"]) sm.max = rd.number(m["max"], where + ".max");
-        if (m["min"]) sm.min = rd.number(m["min"], where + ".min");
-        if (m["below"]) {
-          sm.below = rd.text(m["below"], where + ".below");
-          check_key(m["below"], where + ".below", sm.below);
-        }
-        if (std::isnan(sm.max) && std::isnan(sm.min) && sm.below.empty()) rd.fail(m, where, "asserts nothing: give max, min or below");
-        if (!std::isnan(sm.max) && !std::isnan(sm.min) && sm.min > sm.max) rd.fail(m, where, "min above max");
-        out.push_back(sm);
-      }
-      return out;
-    };
+    read_runs(rd, root["runs"], e, s);
     std::vector<std::string> run_names;
     for (const auto& r : s.runs) run_names.push_back(r.name);
-    s.metrics = read_metrics(root["metrics"], "metrics", run_names);
+    s.metrics = read_metrics(rd, root["metrics"], "metrics", run_names);
 
-    if (const YAML::Node hil = root["hil"]) {
-      rd.keys(hil, "hil", {"metrics", "motors", "runs"});
-      if (const YAML::Node mo = hil["motors"]) {
-        rd.keys(mo, "hil.motors", {"addresses", "watchdog_ms"});
-        if (const YAML::Node a = mo["addresses"]) {
-          if (!a.IsSequence() || a.size() == 0) rd.fail(a, "hil.motors.addresses", "expected a list of CAN addresses");
-          s.hil_motor_addresses.clear();
-          for (std::size_t j = 0; j < a.size(); ++j) {
-            s.hil_motor_addresses.push_back(rd.can_address(a[j], "hil.motors.addresses[" + std::to_string(j) + "]"));
-          }
-        }
-        if (const YAML::Node w = mo["watchdog_ms"]) {
-          s.hil_motor_watchdog_ms = rd.number(w, "hil.motors.watchdog_ms");
-          if (s.hil_motor_watchdog_ms <= 0) rd.fail(w, "hil.motors.watchdog_ms", "must be > 0");
-        }
-      }
-      const YAML::Node hr = hil["runs"];
-      if (!hr || !hr.IsSequence() || hr.size() == 0) rd.fail(hil, "hil.runs", "expected a list of runs");
-      for (std::size_t i = 0; i < hr.size(); ++i) {
-        const std::string where = "hil.runs[" + std::to_string(i) + "]";
-        rd.keys(hr[i], where, {"name", "plant", "boards", "controller", "controller_args", "script", "timeout_s"});
-        ScenarioHilRun r;
-        for (const char* k : {"name", "script"})
-          if (!hr[i][k]) rd.fail(hr[i], where + "." + k, "missing");
-        r.name = rd.text(hr[i]["name"], where + ".name");
-        r.script = rd.text(hr[i]["script"], where + ".script");
-        if (hr[i]["plant"]) r.plant_args = rd.text(hr[i]["plant"], where + ".plant");
-        if (hr[i]["controller"]) {
-          r.controller = resolve(rd.text(hr[i]["controller"], where + ".controller"), dir);
-          if (!std::filesystem::is_regular_file(r.controller)) rd.fail(hr[i]["controller"], where + ".controller", r.controller + ": no such file");
-        }
-        if (hr[i]["controller_args"]) r.controller_args = rd.text(hr[i]["controller_args"], where + ".controller_args");
-        if (hr[i]["timeout_s"]) {
-          const double t = rd.number(hr[i]["timeout_s"], where + ".timeout_s");
-          if (t < 10 || t > 3600) rd.fail(hr[i]["timeout_s"], where + ".timeout_s", "must be in [10, 3600] s");
-          r.timeout_s = static_cast<int>(t);
-        }
-        if (const YAML::Node b = hr[i]["boards"]) {
-          if (!b.IsSequence()) rd.fail(b, where + ".boards", "expected a list of boards");
-          for (std::size_t j = 0; j < b.size(); ++j) {
-            const std::string bw = where + ".boards[" + std::to_string(j) + "]";
-            rd.keys(b[j], bw, {"kind", "address", "serial", "triangles"});
-            ScenarioBoard sb;
-            const std::string kind = rd.text(b[j]["kind"], bw + ".kind");
-            if (kind != "skin" && kind != "ft") rd.fail(b[j]["kind"], bw + ".kind", "'" + kind + "' is not skin or ft");
-            sb.kind = kind == "skin" ? ScenarioBoard::Kind::skin : ScenarioBoard::Kind::ft;
-            sb.address = rd.can_address(b[j]["address"], bw + ".address");
-            sb.serial = b[j]["serial"] ? static_cast<int>(rd.number(b[j]["serial"], bw + ".serial")) : 100 * sb.address;
-            if (b[j]["triangles"]) {
-              if (sb.kind != ScenarioBoard::Kind::skin) rd.fail(b[j]["triangles"], bw + ".triangles", "only a skin board has triangles");
-              const std::string t = rd.text(b[j]["triangles"], bw + ".triangles");
-              std::size_t used = 0;
-              unsigned long v = 0;
-              try {
-                v = std::stoul(t, &used, 0);  // 0x007F or 127
-              } catch (const std::exception&) {
-                used = 0;
-              }
-              if (used != t.size() || v < 1 || v > 0xFFFF) rd.fail(b[j]["triangles"], bw + ".triangles", "'" + t + "' is not a mask of 1..16 modules (0x0001..0xFFFF)");
-              sb.triangles = static_cast<unsigned>(v);
-            }
-            r.boards.push_back(sb);
-          }
-        }
-        if (std::any_of(s.hil_runs.begin(), s.hil_runs.end(), [&](const ScenarioHilRun& o) { return o.name == r.name; }))
-          rd.fail(hr[i]["name"], where + ".name", "run '" + r.name + "' twice");
-        s.hil_runs.push_back(r);
-      }
-      std::vector<std::string> hil_names;
-      for (const auto& r : s.hil_runs) hil_names.push_back(r.name);
-      if (hil["metrics"]) s.hil_metrics = read_metrics(hil["metrics"], "hil.metrics", hil_names);
-    }
+    if (const YAML::Node hil = root["hil"]) read_hil(rd, hil, dir, s);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }

@@ -98,7 +98,7 @@ TEST(Config, ErrorsNameTheLineAndTheKey) {
   struct Case { std::string from, to, expect; };
   const Case cases[] = {
       {"rate_hz: 1000", "rate_hz: 0", "c.yaml:4: rt.rate_hz: must be in [1, 10000], got 0"},
-      {"rate_hz: 1000", "rate_hz: fast", "c.yaml:4: rt.rate_hz: not a valid number"},
+      {"rate_hz: 1000", "rate_hz: fast", "c.yaml:4: rt.rate_hz: expected a number, got 'fast'"},
       {"  priority: 80", "  priorty: 80", "c.yaml:5: rt.priorty: unknown key"},
       {"mode: sync", "mode: lockstep", "c.yaml:6: rt.mode: must be one of periodic, sync, follow, got 'lockstep'"},
       {"{address: 3, type: skin}", "{address: 2, type: skin}", "c.yaml:11: buses[0].boards[1].address: two boards at address 2"},
@@ -114,7 +114,10 @@ TEST(Config, ErrorsNameTheLineAndTheKey) {
       {"safe_mode: zero_torque", "safe_mode: stand", "safety.safe_mode: stand needs robot.floating_base: true"},
       {"robot:\n  urdf: humanoid23.urdf\n", "robot:\n  floating_base: true\n", "c.yaml:2: robot.urdf: missing"},
       {"  - interface: vcan0", "  - interface: a_very_long_interface0", "buses[0].interface: longer than an interface name can be"},
-      {"torque_limit: 25", "torque_limit: [1, 2]", "c.yaml:29: safety.torque_limit: expected a value"},
+      {"torque_limit: 25", "torque_limit: [1, 2]", "c.yaml:29: safety.torque_limit: expected a number"},
+      {"torque_limit: 25", "torque_limit: .nan", "c.yaml:29: safety.torque_limit: not finite"},
+      {"  priority: 80", "  priority: 80.5", "c.yaml:5: rt.priority: expected a whole number, got 80.5"},
+      {"  mode: sync", "  mode: sync\n  lock_memory: maybe", "c.yaml:7: rt.lock_memory: expected true or false"},
   };
   for (const auto& c : cases) {
     const std::string e = error_of(replace(kGood, c.from, c.to));

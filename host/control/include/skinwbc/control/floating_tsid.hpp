@@ -128,6 +128,8 @@ class FloatingTsid {
     bool operator==(const Indices& o) const { return n == o.n && std::equal(begin(), end(), o.begin()); }
   };
   void update_contacts(const model::Model& m);
+  // q̈* (6.26) into qdd_; the supports and the force-controlled contacts.
+  void desired_accelerations(const model::VectorX& q, const model::VectorX& v, Indices& support, Indices& forced);
   // τ from b = M q̈* + h - J_fᵀ f* for the support rows `support` (indices of contacts); fills
   // each support's force. With `qp`, by the inequality QP.
   void distribute(const Indices& support, const DofVector& b, bool qp, model::VectorX& tau);

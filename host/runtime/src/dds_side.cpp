@@ -1,8 +1,8 @@
-#include "dds_side.hpp"
+#include "skinwbc/runtime/dds_side.hpp"
 
 #include <cstring>
 
-namespace skinwbc::app {
+namespace skinwbc::runtime {
 
 namespace dds = io::dds;
 
@@ -135,4 +135,4 @@ void DdsSide::publish(const Snapshot& s) {
   }
 }
 
-}  // namespace skinwbc::app
+}  // namespace skinwbc::runtime

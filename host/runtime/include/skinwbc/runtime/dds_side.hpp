@@ -15,9 +15,7 @@
 #include "skinwbc/model/model.hpp"
 #include "skinwbc/rt/config.hpp"
 
-namespace skinwbc::app {
-
-using runtime::Snapshot;
+namespace skinwbc::runtime {
 
 class DdsSide {
  public:
@@ -80,4 +78,4 @@ class DdsSide {
   std::vector<msg::TaskStatus> task_buf_;
 };
 
-}  // namespace skinwbc::app
+}  // namespace skinwbc::runtime
