@@ -3,7 +3,7 @@ SHELL := /bin/bash
 JOBS ?= $(shell nproc)
 HOST := build/host
 
-.PHONY: all deps configure build test demo bench fw hil fuzz results docs twins asan clean help
+.PHONY: all deps configure build test demo bench fw hil fuzz results docs twins asan clean help format format-check
 
 all: build
 
@@ -18,6 +18,7 @@ help:
 	@echo "make docs     regenerate docs/protocol.md from the packet definition"
 	@echo "make twins    regenerate the robots' MJCF twins from their URDF"
 	@echo "make asan     build and test with ASan + UBSan"
+	@echo "make format   apply .clang-format to our sources (make test checks it: format-check)"
 
 deps:
 	@toolchain/install-deps
@@ -28,8 +29,15 @@ configure: deps
 build: configure
 	@cmake --build --preset host -j $(JOBS)
 
-test: build
+test: build format-check
 	@ctest --preset host
+
+# Our C++ sources as git tracks them (none outside a checkout: nothing to check).
+FORMAT_SOURCES = $(shell git ls-files '*.cpp' '*.hpp' '*.h' 2>/dev/null)
+format: deps
+	@if [ -n "$(FORMAT_SOURCES)" ]; then clang-format -i $(FORMAT_SOURCES); fi
+format-check: deps
+	@if [ -n "$(FORMAT_SOURCES)" ]; then clang-format --dry-run -Werror $(FORMAT_SOURCES) && echo "clang-format: $(words $(FORMAT_SOURCES)) files clean"; fi
 
 demo: build
 	@tests/hil/demo.sh

@@ -5,10 +5,13 @@ add_library(skinwbc_cli INTERFACE)
 target_include_directories(skinwbc_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli/include)
 target_link_libraries(skinwbc_cli INTERFACE CLI11::CLI11)
 
+add_subdirectory(msgs)  # idlc's generated C: not ours, so before our warnings
+# Every target of ours below: warnings are errors (GCC 12's false positives in Eigen aside).
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra> $<$<COMPILE_LANGUAGE:CXX>:-Werror>
+                    $<$<COMPILE_LANGUAGE:CXX>:-Wno-array-bounds> $<$<COMPILE_LANGUAGE:CXX>:-Wno-stringop-overflow> $<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict>)
 add_subdirectory(tools/protogen)
 add_subdirectory(tools/mjcf_twin)
 add_subdirectory(tools/image)
-add_subdirectory(msgs)
 add_subdirectory(io)
 add_subdirectory(model)
 add_subdirectory(estimation)

@@ -43,7 +43,8 @@ struct PowerCut {
     c.kind = k == "erase" ? Kind::erase : k == "program" ? Kind::program : k == "verify" ? Kind::verify : k == "commit" ? Kind::commit : Kind::none;
     char* end = nullptr;
     c.at = colon == std::string::npos ? 0 : std::strtoull(s.c_str() + colon + 1, &end, 10);
-    if (c.kind == Kind::none || colon == std::string::npos || !end || *end) throw std::runtime_error("SKINWBC_POWER_CUT='" + s + "': expected erase|program|verify|commit:BYTES");
+    if (c.kind == Kind::none || colon == std::string::npos || !end || *end)
+      throw std::runtime_error("SKINWBC_POWER_CUT='" + s + "': expected erase|program|verify|commit:BYTES");
     return c;
   }
 };
@@ -83,7 +84,8 @@ class FileFlash {
     return pwrite(fd_, ff.data(), n, off) == static_cast<ssize_t>(n);
   }
   bool program(std::uint32_t off, const std::uint8_t* b, std::uint32_t n) {
-    const bool counted = (phase_ == Phase::transfer && cut_.kind == PowerCut::Kind::program) || (phase_ == Phase::commit && cut_.kind == PowerCut::Kind::commit);
+    const bool counted =
+        (phase_ == Phase::transfer && cut_.kind == PowerCut::Kind::program) || (phase_ == Phase::commit && cut_.kind == PowerCut::Kind::commit);
     if (counted && done_ + n > cut_.at) {  // a torn page: its first bytes only
       const auto part = static_cast<std::uint32_t>(cut_.at - done_);
       pwrite(fd_, b, part, off);
@@ -196,7 +198,7 @@ int main(int argc, char** argv) {
             stay = true;
           // The command's phase, for a test's power cut: BootEnd verifies, BootCommit writes the record.
           const auto boot = proto::id_class(f.id) == proto::MsgClass::bootloader && f.len > 0 ? f.data[0] : 0;
-          flash.set_phase(boot == proto::BootEnd::info.disc_value    ? FileFlash::Phase::verify
+          flash.set_phase(boot == proto::BootEnd::info.disc_value      ? FileFlash::Phase::verify
                           : boot == proto::BootCommit::info.disc_value ? FileFlash::Phase::commit
                                                                        : FileFlash::Phase::transfer);
           const fw::BootAction act = bl.on_frame(f, out);

@@ -55,8 +55,7 @@ int main(int argc, char** argv) {
         },
         [&](const fw::FtConfig& c) { return !o.nv.empty() && fw::save_config(nv, c); },
         [&] { return posix::g_stop || (end_us && clock.now_us() >= end_us); });
-    std::fprintf(stderr, "ft board: stopped: %u samples, %u frames sent, %u SYNCs, %u TX retries\n", st.samples, st.tx, st.syncs,
-                 st.tx_retries);
+    std::fprintf(stderr, "ft board: stopped: %u samples, %u frames sent, %u SYNCs, %u TX retries\n", st.samples, st.tx, st.syncs, st.tx_retries);
     answered.print("ft board");
     return 0;
   } catch (const std::exception& e) {

@@ -18,7 +18,7 @@ struct BoardOptions {
   std::string stimulus;  // empty: resting values
   std::string sensors;   // the simulator's sensor channel (shared memory); empty: none
   bool lock_step = false;
-  double seconds = 0;    // 0: run until SIGTERM
+  double seconds = 0;  // 0: run until SIGTERM
 
   void add_to(CLI::App& app) {
     app.add_option("--can", can, "SocketCAN interface (can0, vcan0, ...)")->capture_default_str();
@@ -38,8 +38,12 @@ struct BoardOptions {
   fw::hal::Identity identity() const {
     unsigned ma = 1, mi = 0, pa = 0;
     std::sscanf(version.c_str(), "%u.%u.%u", &ma, &mi, &pa);
-    return {serial, static_cast<std::uint8_t>(hw_rev), static_cast<std::uint8_t>(ma), static_cast<std::uint8_t>(mi),
-            static_cast<std::uint8_t>(pa), static_cast<std::uint8_t>(address)};
+    return {serial,
+            static_cast<std::uint8_t>(hw_rev),
+            static_cast<std::uint8_t>(ma),
+            static_cast<std::uint8_t>(mi),
+            static_cast<std::uint8_t>(pa),
+            static_cast<std::uint8_t>(address)};
   }
 };
 

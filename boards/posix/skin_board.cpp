@@ -45,15 +45,16 @@ int main(int argc, char** argv) {
     simshm::Reading sr;
     // Lock step: t_ms is the SYNC cycle (1 ms each), and the physics read are that of the cycle before.
     auto read = [&](std::uint32_t t_ms) {
-      const bool sim = shm && (o.lock_step ? shm->read_for_sync(app.address(), t_ms, sr) : shm->read(app.address(), sr));  // until the simulator writes: resting values
+      const bool sim = shm && (o.lock_step ? shm->read_for_sync(app.address(), t_ms, sr)
+                                           : shm->read(app.address(), sr));  // until the simulator writes: resting values
       for (int t = 0; t < 16; ++t) {
         r[static_cast<std::size_t>(t)].connected = r[static_cast<std::size_t>(t)].acked = true;
         for (int i = 0; i < 12; ++i)
-          r[static_cast<std::size_t>(t)].raw[i] = shm ? (sim ? sr.skin[static_cast<std::size_t>(12 * t + i)] : posix::Stimulus::kSkinRest)
-                                                      : stim.skin_raw(t_ms, t, i);
+          r[static_cast<std::size_t>(t)].raw[i] =
+              shm ? (sim ? sr.skin[static_cast<std::size_t>(12 * t + i)] : posix::Stimulus::kSkinRest) : stim.skin_raw(t_ms, t, i);
       }
     };
-    if (shm) shm->wait_for_reading(app.address(), 30.0);  // the baselines are the simulator's resting values, not ours
+    if (shm) shm->wait_for_reading(app.address(), 30.0);       // the baselines are the simulator's resting values, not ours
     for (int k = 0; k < fw::SkinApp::kBaselineSamples; ++k) {  // start-up baseline on resting values
       read(0);
       app.add_baseline_sample(r);
@@ -70,8 +71,7 @@ int main(int argc, char** argv) {
         },
         [&](const fw::SkinConfig& c) { return !o.nv.empty() && fw::save_config(nv, c); },
         [&] { return posix::g_stop || (end_us && clock.now_us() >= end_us); });
-    std::fprintf(stderr, "skin board: stopped: %u samples, %u frames sent, %u SYNCs, %u TX retries\n", st.samples, st.tx, st.syncs,
-                 st.tx_retries);
+    std::fprintf(stderr, "skin board: stopped: %u samples, %u frames sent, %u SYNCs, %u TX retries\n", st.samples, st.tx, st.syncs, st.tx_retries);
     answered.print("skin board");
     return 0;
   } catch (const std::exception& e) {

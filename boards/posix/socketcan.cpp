@@ -133,8 +133,7 @@ bool SocketCan::receive(proto::CanFrame& f) {
     }
     f = {};
     f.id = c.can_id & (c.can_id & CAN_EFF_FLAG ? CAN_EFF_MASK : CAN_SFF_MASK);
-    f.flags = static_cast<std::uint8_t>((c.can_id & CAN_EFF_FLAG ? proto::kFlagEff : 0) |
-                                        (c.can_id & CAN_RTR_FLAG ? proto::kFlagRtr : 0) |
+    f.flags = static_cast<std::uint8_t>((c.can_id & CAN_EFF_FLAG ? proto::kFlagEff : 0) | (c.can_id & CAN_RTR_FLAG ? proto::kFlagRtr : 0) |
                                         (n == CANFD_MTU ? proto::kFlagFd : 0));
     f.len = c.len > 64 ? 64 : c.len;
     std::memcpy(f.data.data(), c.data, f.len);

@@ -16,8 +16,7 @@ inline void write(const char* s) { call(0x04, s); }  // SYS_WRITE0
 [[noreturn]] inline void exit(int code) {
   const std::uint32_t args[2] = {0x20026u, static_cast<std::uint32_t>(code)};  // ADP_Stopped_ApplicationExit
   call(0x20, args);                                                            // SYS_EXIT_EXTENDED
-  for (;;) {
-  }
+  for (;;) {}
 }
 
 }  // namespace skinwbc::semihost

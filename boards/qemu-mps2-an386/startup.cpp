@@ -27,7 +27,19 @@ extern "C" void Fault_Handler() {
 }
 
 using Vector = void (*)();
-__attribute__((section(".isr_vector"), used)) const Vector kVectors[16] = {
-    reinterpret_cast<Vector>(&_stack_top), Reset_Handler, Fault_Handler, Fault_Handler, Fault_Handler,
-    Fault_Handler, Fault_Handler, nullptr, nullptr, nullptr, nullptr, Fault_Handler, Fault_Handler, nullptr,
-    Fault_Handler, Fault_Handler};
+__attribute__((section(".isr_vector"), used)) const Vector kVectors[16] = {reinterpret_cast<Vector>(&_stack_top),
+                                                                           Reset_Handler,
+                                                                           Fault_Handler,
+                                                                           Fault_Handler,
+                                                                           Fault_Handler,
+                                                                           Fault_Handler,
+                                                                           Fault_Handler,
+                                                                           nullptr,
+                                                                           nullptr,
+                                                                           nullptr,
+                                                                           nullptr,
+                                                                           Fault_Handler,
+                                                                           Fault_Handler,
+                                                                           nullptr,
+                                                                           Fault_Handler,
+                                                                           Fault_Handler};

@@ -57,8 +57,7 @@ class Ad7147FrontEnd {
     std::uint8_t reg[2] = {static_cast<std::uint8_t>(kCdcResultS0 >> 8), static_cast<std::uint8_t>(kCdcResultS0 & 0xFF)};
     std::uint8_t raw[24];
     r.acked = r.connected && bus_.transfer(static_cast<std::uint8_t>(kChipBase + triangle % 4), reg, 2, raw, 24);
-    for (int i = 0; i < 12; ++i)
-      r.raw[i] = r.acked ? static_cast<std::uint16_t>(raw[2 * i] << 8 | raw[2 * i + 1]) : std::uint16_t{0};
+    for (int i = 0; i < 12; ++i) r.raw[i] = r.acked ? static_cast<std::uint16_t>(raw[2 * i] << 8 | raw[2 * i + 1]) : std::uint16_t{0};
   }
 
  private:

@@ -12,8 +12,7 @@ extern "C" std::uint8_t _nv_page[];
 
 namespace skinwbc::stm32 {
 
-inline constexpr std::uintptr_t kCan1 = 0x40006400, kIwdg = 0x40003000, kFlash = 0x40022000, kI2c1 = 0x40005400,
-                                kAdc1 = 0x50040000;
+inline constexpr std::uintptr_t kCan1 = 0x40006400, kIwdg = 0x40003000, kFlash = 0x40022000, kI2c1 = 0x40005400, kAdc1 = 0x50040000;
 inline constexpr std::uint32_t kNvPageNumber = 127;
 
 // Identity programmed at the factory in the last words of OTP would go here; a constant for now.

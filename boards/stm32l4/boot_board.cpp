@@ -58,7 +58,7 @@ bool plausible(std::uintptr_t vtor) {
 }
 
 [[noreturn]] void jump(std::uintptr_t vtor) {
-  at<std::uint32_t>(0xE000E010) = 0;  // SysTick off: the app starts its own
+  at<std::uint32_t>(0xE000E010) = 0;                                 // SysTick off: the app starts its own
   at<std::uint32_t>(0xE000ED08) = static_cast<std::uint32_t>(vtor);  // VTOR
   const std::uint32_t sp = at<std::uint32_t>(vtor), pc = at<std::uint32_t>(vtor + 4);
   asm volatile("msr msp, %0\n bx %1" : : "r"(sp), "r"(pc) : "memory");

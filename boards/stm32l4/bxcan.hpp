@@ -29,9 +29,9 @@ class BxCan {
     const std::uint32_t bit = 1u << i;
     r_.FMR = r_.FMR | 1u;  // FINIT
     r_.FA1R = r_.FA1R & ~bit;
-    r_.FS1R = r_.FS1R | bit;    // 32-bit scale
-    r_.FM1R = r_.FM1R & ~bit;   // mask mode
-    r_.FFA1R = r_.FFA1R & ~bit; // FIFO 0
+    r_.FS1R = r_.FS1R | bit;     // 32-bit scale
+    r_.FM1R = r_.FM1R & ~bit;    // mask mode
+    r_.FFA1R = r_.FFA1R & ~bit;  // FIFO 0
     r_.filter[i].R1 = (f.id & 0x7FFu) << 21;
     r_.filter[i].R2 = ((f.mask & 0x7FFu) << 21) | 0x6u;  // and IDE = RTR = 0
     r_.FA1R = r_.FA1R | bit;
@@ -93,8 +93,8 @@ class BxCan {
 
  private:
   static std::uint32_t word(const proto::CanFrame& f, std::size_t o) {
-    return static_cast<std::uint32_t>(f.data[o]) | static_cast<std::uint32_t>(f.data[o + 1]) << 8 |
-           static_cast<std::uint32_t>(f.data[o + 2]) << 16 | static_cast<std::uint32_t>(f.data[o + 3]) << 24;
+    return static_cast<std::uint32_t>(f.data[o]) | static_cast<std::uint32_t>(f.data[o + 1]) << 8 | static_cast<std::uint32_t>(f.data[o + 2]) << 16 |
+           static_cast<std::uint32_t>(f.data[o + 3]) << 24;
   }
   volatile CanRegs& r_;
 };

@@ -11,8 +11,8 @@ class SysTickClock {
  public:
   static void start() {
     at<std::uint32_t>(0xE000E014) = kCoreHz / 1000 - 1;  // RVR
-    at<std::uint32_t>(0xE000E018) = 0;                    // CVR
-    at<std::uint32_t>(0xE000E010) = 0x7;                  // core clock, interrupt, enable
+    at<std::uint32_t>(0xE000E018) = 0;                   // CVR
+    at<std::uint32_t>(0xE000E010) = 0x7;                 // core clock, interrupt, enable
   }
   std::uint32_t now_us() const {
     std::uint32_t ms, cvr;
@@ -31,16 +31,16 @@ class SysTickClock {
 // MSI 4 MHz -> PLL x40 / 2 = 80 MHz, flash 4 wait states; clocks for GPIOA, CAN1, I2C1, ADC.
 inline void clock_init() {
   auto& rcc = at<RccRegs>(0x40021000);
-  if (((rcc.CFGR >> 2) & 0x3u) != 0x3u) {  // not yet on the PLL (the bootloader may have done it)
+  if (((rcc.CFGR >> 2) & 0x3u) != 0x3u) {                                          // not yet on the PLL (the bootloader may have done it)
     at<std::uint32_t>(0x40022000) = (at<std::uint32_t>(0x40022000) & ~0x7u) | 4u;  // FLASH_ACR latency
-    rcc.PLLCFGR = (1u << 24) | (40u << 8) | (0u << 4) | 1u;  // PLLREN, PLLN 40, PLLM /1, source MSI
-    rcc.CR = rcc.CR | (1u << 24);                             // PLLON
-    wait_for([&] { return (rcc.CR & (1u << 25)) != 0; });    // PLLRDY
-    rcc.CFGR = (rcc.CFGR & ~0x3u) | 0x3u;                    // SYSCLK = PLL
+    rcc.PLLCFGR = (1u << 24) | (40u << 8) | (0u << 4) | 1u;                        // PLLREN, PLLN 40, PLLM /1, source MSI
+    rcc.CR = rcc.CR | (1u << 24);                                                  // PLLON
+    wait_for([&] { return (rcc.CR & (1u << 25)) != 0; });                          // PLLRDY
+    rcc.CFGR = (rcc.CFGR & ~0x3u) | 0x3u;                                          // SYSCLK = PLL
     wait_for([&] { return ((rcc.CFGR >> 2) & 0x3u) == 0x3u; });
   }
-  rcc.AHB2ENR = rcc.AHB2ENR | (1u << 0) | (1u << 13);      // GPIOA, ADC
-  rcc.APB1ENR1 = rcc.APB1ENR1 | (1u << 25) | (1u << 21);   // CAN1, I2C1
+  rcc.AHB2ENR = rcc.AHB2ENR | (1u << 0) | (1u << 13);     // GPIOA, ADC
+  rcc.APB1ENR1 = rcc.APB1ENR1 | (1u << 25) | (1u << 21);  // CAN1, I2C1
   auto& gpioa = at<GpioRegs>(0x48000000);
   // PA11/PA12: CAN1 RX/TX (AF9); PA9/PA10: I2C1 SCL/SDA (AF4, open drain).
   gpioa.MODER = (gpioa.MODER & ~(0xFFu << 18)) | (0xAAu << 18);

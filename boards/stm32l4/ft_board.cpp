@@ -31,6 +31,5 @@ using namespace skinwbc::stm32;
         a.process(raw, out);
       },
       [&](const fw::FtConfig& c) { return fw::save_config(nv, c); }, [] { return false; });
-  for (;;) {
-  }
+  for (;;) {}
 }

@@ -31,8 +31,7 @@ inline constexpr std::uint32_t kBootStayMagic = 0xB0075747u;
   asm volatile("dsb");
   at<std::uint32_t>(0xE000ED0C) = (0x5FAu << 16) | (1u << 2);  // AIRCR: SYSRESETREQ
   asm volatile("dsb");
-  for (;;) {
-  }
+  for (;;) {}
 }
 
 // BootEnter in an app: reset into the bootloader, which stays for flashing.

@@ -9,12 +9,18 @@ namespace skinwbc::stm32 {
 struct CanRegs {  // bxCAN
   std::uint32_t MCR, MSR, TSR, RF0R, RF1R, IER, ESR, BTR;
   std::uint32_t reserved0[88];
-  struct Tx { std::uint32_t TIR, TDTR, TDLR, TDHR; } tx[3];
-  struct Rx { std::uint32_t RIR, RDTR, RDLR, RDHR; } rx[2];
+  struct Tx {
+    std::uint32_t TIR, TDTR, TDLR, TDHR;
+  } tx[3];
+  struct Rx {
+    std::uint32_t RIR, RDTR, RDLR, RDHR;
+  } rx[2];
   std::uint32_t reserved1[12];
   std::uint32_t FMR, FM1R, reserved2, FS1R, reserved3, FFA1R, reserved4, FA1R;
   std::uint32_t reserved5[8];
-  struct Filter { std::uint32_t R1, R2; } filter[28];
+  struct Filter {
+    std::uint32_t R1, R2;
+  } filter[28];
 };
 static_assert(offsetof(CanRegs, BTR) == 0x1C);
 static_assert(offsetof(CanRegs, tx) == 0x180);
@@ -45,9 +51,8 @@ static_assert(offsetof(AdcRegs, SQR1) == 0x30);
 static_assert(offsetof(AdcRegs, DR) == 0x40);
 
 struct RccRegs {
-  std::uint32_t CR, ICSCR, CFGR, PLLCFGR, PLLSAI1CFGR, reserved0, CIER, CIFR, CICR, reserved1, AHB1RSTR, AHB2RSTR,
-      AHB3RSTR, reserved2, APB1RSTR1, APB1RSTR2, APB2RSTR, reserved3, AHB1ENR, AHB2ENR, AHB3ENR, reserved4, APB1ENR1,
-      APB1ENR2, APB2ENR;
+  std::uint32_t CR, ICSCR, CFGR, PLLCFGR, PLLSAI1CFGR, reserved0, CIER, CIFR, CICR, reserved1, AHB1RSTR, AHB2RSTR, AHB3RSTR, reserved2, APB1RSTR1,
+      APB1RSTR2, APB2RSTR, reserved3, AHB1ENR, AHB2ENR, AHB3ENR, reserved4, APB1ENR1, APB1ENR2, APB2ENR;
 };
 static_assert(offsetof(RccRegs, AHB2ENR) == 0x4C);
 static_assert(offsetof(RccRegs, APB1ENR1) == 0x58);

@@ -45,6 +45,5 @@ fw::SkinApp::Readings g_readings;
         a.process(g_readings, out);
       },
       [&](const fw::SkinConfig& c) { return fw::save_config(nv, c); }, [] { return false; });
-  for (;;) {
-  }
+  for (;;) {}
 }

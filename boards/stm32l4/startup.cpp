@@ -36,7 +36,19 @@ extern "C" void Reset_Handler() {
   firmware_main();
 }
 
-__attribute__((section(".isr_vector"), used)) const Vector kVectors[16] = {
-    reinterpret_cast<Vector>(&_stack_top), Reset_Handler, Default_Handler, Default_Handler, Default_Handler,
-    Default_Handler, Default_Handler, nullptr, nullptr, nullptr, nullptr, Default_Handler, Default_Handler, nullptr,
-    Default_Handler, SysTick_Handler};
+__attribute__((section(".isr_vector"), used)) const Vector kVectors[16] = {reinterpret_cast<Vector>(&_stack_top),
+                                                                           Reset_Handler,
+                                                                           Default_Handler,
+                                                                           Default_Handler,
+                                                                           Default_Handler,
+                                                                           Default_Handler,
+                                                                           Default_Handler,
+                                                                           nullptr,
+                                                                           nullptr,
+                                                                           nullptr,
+                                                                           nullptr,
+                                                                           Default_Handler,
+                                                                           Default_Handler,
+                                                                           nullptr,
+                                                                           Default_Handler,
+                                                                           SysTick_Handler};

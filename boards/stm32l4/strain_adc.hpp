@@ -10,11 +10,11 @@ class StrainAdc {
   static constexpr std::uint32_t kAden = 1u << 0, kAdstart = 1u << 2, kAdrdy = 1u << 0, kEoc = 1u << 2;
   explicit StrainAdc(volatile AdcRegs& r) : r_(r) {}
   void init() {
-    r_.CR = 1u << 28;  // ADVREGEN
-    for (int i = 0; i < 2000; ++i) asm volatile("nop");  // regulator start-up, > 20 us
-    r_.SMPR1 = 0x00FFFFFFu;  // long sampling: high-impedance bridges
+    r_.CR = 1u << 28;                                                 // ADVREGEN
+    for (int i = 0; i < 2000; ++i) asm volatile("nop");               // regulator start-up, > 20 us
+    r_.SMPR1 = 0x00FFFFFFu;                                           // long sampling: high-impedance bridges
     r_.SQR1 = 5u | (1u << 6) | (2u << 12) | (3u << 18) | (4u << 24);  // 6 conversions: IN1..IN4
-    r_.SQR2 = 5u | (6u << 6);                                          // IN5, IN6
+    r_.SQR2 = 5u | (6u << 6);                                         // IN5, IN6
     r_.CR = r_.CR | kAden;
     wait_for([&] { return (r_.ISR & kAdrdy) != 0; });
   }

@@ -15,8 +15,7 @@ struct Fixture {
   Data d;
   VectorX q, v, a;
   explicit Fixture(const std::string& robot, const std::string& root, bool floating)
-      : m(model_from_urdf_string(floating ? floating_variant(read_text(robot_path(robot)), root) : read_text(robot_path(robot)))),
-        d(m) {
+      : m(model_from_urdf_string(floating ? floating_variant(read_text(robot_path(robot)), root) : read_text(robot_path(robot)))), d(m) {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> U(-1, 1);
     q = m.neutral();

@@ -28,7 +28,8 @@ void step(benchmark::State& st, WrenchSolver solver) {
   std::vector<std::uint8_t> act(patch.taxels.size(), 0);
   for (int c = 0; c < n; ++c)
     for (std::size_t j = 0; j < act.size(); ++j)
-      act[j] = static_cast<std::uint8_t>(std::min(255.0, act[j] + 200 * std::exp(-(patch.taxels[j].p - patch.taxels[static_cast<std::size_t>(5 + 24 * c)].p).squaredNorm() / 1e-5)));
+      act[j] = static_cast<std::uint8_t>(
+          std::min(255.0, act[j] + 200 * std::exp(-(patch.taxels[j].p - patch.taxels[static_cast<std::size_t>(5 + 24 * c)].p).squaredNorm() / 1e-5)));
   const Eigen::VectorXd q = m.neutral(), v = Eigen::VectorXd::Constant(m.nv, 0.1), a = Eigen::VectorXd::Constant(m.nv, 0.2);
   const Vector6 raw = Vector6::Constant(0.5);
   ContactList contacts;

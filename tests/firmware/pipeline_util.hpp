@@ -21,7 +21,8 @@ inline void put_hex(char*& p, std::uint32_t v, int digits) {
 inline void put_dec(char*& p, std::uint32_t v) {
   char tmp[12];
   int n = 0;
-  do tmp[n++] = static_cast<char>('0' + v % 10); while ((v /= 10) != 0);
+  do tmp[n++] = static_cast<char>('0' + v % 10);
+  while ((v /= 10) != 0);
   while (n) *p++ = tmp[--n];
 }
 

@@ -8,5 +8,5 @@ int test_main();
 // A deterministic cycle-ish counter where the platform has one (QEMU: SysTick under -icount),
 // and how many instructions one count is. Host: unavailable.
 bool test_counter_available();
-std::uint32_t test_counter();          // counts up
+std::uint32_t test_counter();  // counts up
 std::uint32_t test_instructions_per_count();

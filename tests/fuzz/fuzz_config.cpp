@@ -32,8 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const ControllerConfig c = parse_config(std::string(reinterpret_cast<const char*>(data + 1), size - 1), "fuzz", ".", false);
       for (const auto& t : c.tasks)
         if (t.name.empty() || t.priority < 0) __builtin_trap();
-    } catch (const ConfigError&) {
-    }
+    } catch (const ConfigError&) {}
     return 0;
   }
   if (data[0] & 2) {  // a reference message: task name, action, then five sequences of doubles

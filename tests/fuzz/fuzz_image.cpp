@@ -19,7 +19,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     skinwbc::proto::ImageHeader h;
     if (skinwbc::io::check_image(bytes, &h).empty() && h.payload_size + sizeof h != bytes.size()) std::abort();
-  } catch (const std::runtime_error&) {
-  }
+  } catch (const std::runtime_error&) {}
   return 0;
 }

@@ -9,7 +9,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size > 1 << 16) return 0;
   try {
     skinwbc::sim::parse_scenario(std::string(reinterpret_cast<const char*>(data), size), "fuzz.yaml");
-  } catch (const skinwbc::sim::ScenarioError&) {
-  }
+  } catch (const skinwbc::sim::ScenarioError&) {}
   return 0;
 }

@@ -19,8 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         last_lo[d.msg.triangle] = d.msg;
         if (a.push(d.msg, out) && out.taxel[0] != d.msg.taxel[0]) std::abort();
       } else if constexpr (std::is_same_v<M, SkinTaxelsHi>) {
-        if (a.push(d.msg, out) && (out.taxel[7] != d.msg.taxel[0] || out.seq != d.msg.seq ||
-                                   out.taxel[0] != last_lo[d.msg.triangle].taxel[0]))
+        if (a.push(d.msg, out) && (out.taxel[7] != d.msg.taxel[0] || out.seq != d.msg.seq || out.taxel[0] != last_lo[d.msg.triangle].taxel[0]))
           std::abort();
       }
     });

@@ -37,7 +37,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (const MeshTriangle& t : parse_mesh(in, "fuzz"))
           if (!((t.v[1] - t.v[0]).cross(t.v[2] - t.v[0]).norm() > 0)) std::abort();
     }
-  } catch (const EstimationError&) {
-  }
+  } catch (const EstimationError&) {}
   return 0;
 }

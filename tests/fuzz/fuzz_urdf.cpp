@@ -21,7 +21,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const auto& in = m.inertias[static_cast<std::size_t>(b)];
       if (!(in.mass > 0) || Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(in.I).eigenvalues().minCoeff() < -1e-9 * (1 + in.I.norm())) std::abort();
     }
-  } catch (const ModelError&) {
-  }
+  } catch (const ModelError&) {}
   return 0;
 }

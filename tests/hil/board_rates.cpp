@@ -159,8 +159,8 @@ int main(int argc, char** argv) {
   const double tol = lock_step ? 0.0 : 0.05;
   const double skin_want = 4 * 50 * seconds, ft_want = 1000 * seconds;
   check(c.errors == 0, "frames the decoder rejected", double(c.errors), 0);
-  check(std::abs(c.skin_samples - skin_want) <= tol * skin_want + (lock_step ? 0 : 1), "skin samples (4 triangles x 50 Hz)",
-        double(c.skin_samples), skin_want);
+  check(std::abs(c.skin_samples - skin_want) <= tol * skin_want + (lock_step ? 0 : 1), "skin samples (4 triangles x 50 Hz)", double(c.skin_samples),
+        skin_want);
   check(std::abs(c.ft_samples - ft_want) <= tol * ft_want + (lock_step ? 0 : 1), "F/T samples (1 kHz)", double(c.ft_samples), ft_want);
   check(fa.lost() == 0, "F/T samples lost (sequence gaps)", fa.lost(), 0);
   check(sa.lost_halves() == 0, "skin half-frames lost", sa.lost_halves(), 0);

@@ -17,8 +17,8 @@
 
 namespace {
 using PtraceFn = long (*)(int, pid_t, void*, void*);
-std::size_t g_full = 0;                   // the host's XSAVE size, from the first GETREGSET
-alignas(64) unsigned char g_buf[65536];   // UML calls ptrace from one thread
+std::size_t g_full = 0;                  // the host's XSAVE size, from the first GETREGSET
+alignas(64) unsigned char g_buf[65536];  // UML calls ptrace from one thread
 }  // namespace
 
 extern "C" long ptrace(enum __ptrace_request req, ...) noexcept {

@@ -97,15 +97,16 @@ class Bootloader {
     const std::uint8_t dst = proto::id_low(f.id);
     if (dst != address_ && dst != proto::kBroadcastAddress) return BootAction::none;
     BootAction act = BootAction::none;
-    proto::dispatch_in(f, [&](const auto& d) { act = command(d, out); }, Commands{});
+    proto::dispatch_in(
+        f, [&](const auto& d) { act = command(d, out); }, Commands{});
     return act;
   }
 
   proto::BootPhase phase() const { return phase_; }
 
  private:
-  using Commands = proto::TypeList<proto::BootEnter, proto::BootGetState, proto::BootBegin, proto::BootData, proto::BootQuery,
-                                   proto::BootEnd, proto::BootCommit, proto::BootRollback, proto::BootReboot>;
+  using Commands = proto::TypeList<proto::BootEnter, proto::BootGetState, proto::BootBegin, proto::BootData, proto::BootQuery, proto::BootEnd,
+                                   proto::BootCommit, proto::BootRollback, proto::BootReboot>;
 
   template <class D>
   BootAction command(const D& d, Out& out) {
@@ -191,9 +192,7 @@ class Bootloader {
     return BootAction::none;
   }
   std::uint8_t expected_seq() const { return static_cast<std::uint8_t>((offset_ / proto::kBootDataBytes) & 63u); }
-  void ack(Out& out) {
-    out.emit(proto::BootAck{offset_, proto::kBootWindow}, address_, proto::kHostAddress);
-  }
+  void ack(Out& out) { out.emit(proto::BootAck{offset_, proto::kBootWindow}, address_, proto::kHostAddress); }
   // Programs the buffered bytes in 8-byte units and keeps the rest; at the end the tail is padded
   // with 0xFF.
   bool flush(bool last) {

@@ -14,7 +14,7 @@ struct FtConfig {
   std::uint8_t address = 1;
   proto::TxMode mode = proto::TxMode::taxels_or_calibrated;  // F/T: calibrated
   std::uint16_t period_us = 1000;
-  std::int16_t filter_alpha = 0;  // Q15; 0 = filter off
+  std::int16_t filter_alpha = 0;                        // Q15; 0 = filter off
   std::array<std::array<std::int16_t, 6>, 6> matrix{};  // Q15, rows Fx Fy Fz Tx Ty Tz
   std::array<std::int16_t, 6> tare{};
   std::array<std::uint16_t, 6> full_scale{};  // 0.1 N / 0.1 N·m
@@ -26,8 +26,8 @@ struct FtConfig {
     return c;
   }
   bool valid() const {
-    return address >= proto::kMinBoardAddress && address <= proto::kMaxBoardAddress && static_cast<std::uint8_t>(mode) <= 3 &&
-           period_us >= 100 && filter_alpha >= 0;
+    return address >= proto::kMinBoardAddress && address <= proto::kMaxBoardAddress && static_cast<std::uint8_t>(mode) <= 3 && period_us >= 100 &&
+           filter_alpha >= 0;
   }
 };
 
@@ -105,9 +105,9 @@ class FtApp {
   const std::array<std::int16_t, 6>& output() const { return y_; }
   const std::array<std::int16_t, 6>& strain() const { return x_; }
 
-  using Commands = proto::TypeList<proto::Ping, proto::GetSerial, proto::SetAddress, proto::SetTxMode, proto::GetTxMode,
-                                   proto::FtSetMatrix, proto::FtGetMatrix, proto::FtSetFullScale, proto::FtGetFullScale,
-                                   proto::FtSetTare, proto::FtGetTare, proto::FtTareNow, proto::SaveConfig>;
+  using Commands =
+      proto::TypeList<proto::Ping, proto::GetSerial, proto::SetAddress, proto::SetTxMode, proto::GetTxMode, proto::FtSetMatrix, proto::FtGetMatrix,
+                      proto::FtSetFullScale, proto::FtGetFullScale, proto::FtSetTare, proto::FtGetTare, proto::FtTareNow, proto::SaveConfig>;
   void on_frame(const proto::CanFrame& f, Out& out) {
     dispatch_commands<Commands>(f, common_, out, [&](const auto& d) { command(d, out); });
   }

@@ -68,14 +68,11 @@ class SkinApp {
       for (std::size_t i = 0; i < proto::kTaxelsPerTriangle; ++i) sum_[t][i] += r[t].raw[i];
     if (++baseline_n_ == kBaselineSamples)
       for (std::size_t t = 0; t < proto::kTrianglesPerBoard; ++t)
-        for (std::size_t i = 0; i < proto::kTaxelsPerTriangle; ++i)
-          baseline_q16_[t][i] = sum_[t][i] << (16 - kBaselineShift);
+        for (std::size_t i = 0; i < proto::kTaxelsPerTriangle; ++i) baseline_q16_[t][i] = sum_[t][i] << (16 - kBaselineShift);
   }
   bool baseline_ready() const { return baseline_n_ >= kBaselineSamples; }
   // Current baseline of a taxel, in raw counts (rounded).
-  std::uint16_t baseline(std::size_t t, std::size_t i) const {
-    return static_cast<std::uint16_t>((baseline_q16_[t][i] + 0x8000u) >> 16);
-  }
+  std::uint16_t baseline(std::size_t t, std::size_t i) const { return static_cast<std::uint16_t>((baseline_q16_[t][i] + 0x8000u) >> 16); }
 
   std::uint32_t period_us() const {
     return cfg_.mode == proto::TxMode::average_or_raw ? cfg_.average_period_100us * 100u : cfg_.taxel_period_ms * 1000u;
@@ -114,9 +111,8 @@ class SkinApp {
   }
 
   // A received frame: management commands for this board.
-  using Commands = proto::TypeList<proto::Ping, proto::GetSerial, proto::SetAddress, proto::SetTxMode, proto::GetTxMode,
-                                   proto::SkinSetBoard, proto::SkinGetBoard, proto::SkinSetTriangle, proto::SkinGetTriangle,
-                                   proto::SaveConfig>;
+  using Commands = proto::TypeList<proto::Ping, proto::GetSerial, proto::SetAddress, proto::SetTxMode, proto::GetTxMode, proto::SkinSetBoard,
+                                   proto::SkinGetBoard, proto::SkinSetTriangle, proto::SkinGetTriangle, proto::SaveConfig>;
   void on_frame(const proto::CanFrame& f, Out& out) {
     dispatch_commands<Commands>(f, common_, out, [&](const auto& d) { command(d, out); });
   }
@@ -166,8 +162,7 @@ class SkinApp {
         cfg_.mode = d.msg.mode;
         schedule_.restart();
         // The period applies to the mode being set.
-        if (d.msg.mode == TxMode::average_or_raw)
-          cfg_.average_period_100us = static_cast<std::uint8_t>(clamp_u32(d.msg.period_us / 100u, 1, 255));
+        if (d.msg.mode == TxMode::average_or_raw) cfg_.average_period_100us = static_cast<std::uint8_t>(clamp_u32(d.msg.period_us / 100u, 1, 255));
         else if (d.msg.mode == TxMode::taxels_or_calibrated)
           cfg_.taxel_period_ms = static_cast<std::uint8_t>(clamp_u32(d.msg.period_us / 1000u, 1, 255));
       }
@@ -188,8 +183,7 @@ class SkinApp {
   }
   static std::uint32_t clamp_u32(std::uint32_t v, std::uint32_t lo, std::uint32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
   void reply_board(Out& out) {
-    out.emit(proto::SkinBoardReply{{cfg_.enable_mask, cfg_.taxel_period_ms, cfg_.average_period_100us}}, cfg_.address,
-             proto::kHostAddress);
+    out.emit(proto::SkinBoardReply{{cfg_.enable_mask, cfg_.taxel_period_ms, cfg_.average_period_100us}}, cfg_.address, proto::kHostAddress);
   }
   void reply_triangle(std::uint8_t t, Out& out) {
     const auto& c = cfg_.tri[t];

@@ -156,7 +156,9 @@ int main(int argc, char** argv) {
       for (const auto& [ad, pr] : pings) {
         const auto sr = serials.find(ad);
         std::printf("%-8d %-6s %d.%d.%-5d %-10s %-10s\n", ad, type_name(pr.board_type), pr.fw_major, pr.fw_minor, pr.fw_patch,
-                    pr.state == proto::BoardState::app ? "app" : pr.state == proto::BoardState::bootloader ? "bootloader" : "safe",
+                    pr.state == proto::BoardState::app          ? "app"
+                    : pr.state == proto::BoardState::bootloader ? "bootloader"
+                                                                : "safe",
                     sr == serials.end() ? "?" : std::to_string(sr->second.serial).c_str());
       }
       int rc = kOk;
@@ -182,15 +184,12 @@ int main(int argc, char** argv) {
     if (*set) {
       if (param == "tx-mode" && need(2))
         return request<proto::TxModeReply>(bus, a, proto::SetTxMode{{static_cast<proto::TxMode>(values[0]), u16(1)}}, timeout_ms);
-      if (param == "skin-board" && need(3))
-        return request<proto::SkinBoardReply>(bus, a, proto::SkinSetBoard{{u16(0), u8(1), u8(2)}}, timeout_ms);
+      if (param == "skin-board" && need(3)) return request<proto::SkinBoardReply>(bus, a, proto::SkinSetBoard{{u16(0), u8(1), u8(2)}}, timeout_ms);
       if (param == "skin-triangle" && need(4))
         return request<proto::SkinTriangleReply>(bus, a, proto::SkinSetTriangle{{u8(0), u8(1), u8(2), u16(3)}}, timeout_ms);
-      if (param == "ft-matrix" && need(3))
-        return request<proto::FtMatrixReply>(bus, a, proto::FtSetMatrix{{u8(0), u8(1), i16(2)}}, timeout_ms);
+      if (param == "ft-matrix" && need(3)) return request<proto::FtMatrixReply>(bus, a, proto::FtSetMatrix{{u8(0), u8(1), i16(2)}}, timeout_ms);
       if (param == "ft-tare" && need(2)) return request<proto::FtTareReply>(bus, a, proto::FtSetTare{{u8(0), i16(1)}}, timeout_ms);
-      if (param == "ft-full-scale" && need(2))
-        return request<proto::FtFullScaleReply>(bus, a, proto::FtSetFullScale{{u8(0), u16(1)}}, timeout_ms);
+      if (param == "ft-full-scale" && need(2)) return request<proto::FtFullScaleReply>(bus, a, proto::FtSetFullScale{{u8(0), u16(1)}}, timeout_ms);
       if (param == "address" && need(2))
         return request<proto::AddressReply>(bus, a, proto::SetAddress{u8(0), static_cast<std::uint32_t>(values[1])}, timeout_ms, u8(0));
       std::fprintf(stderr, "skinwbc-boards: unknown parameter '%s' or wrong values (see set --help)\n", param.c_str());
@@ -224,9 +223,8 @@ int main(int argc, char** argv) {
           if (!missing[b] && Clock::now() - last[b] > std::chrono::milliseconds(missing_ms)) {
             missing[b] = true;
             rc = kMissing;
-            std::printf("%8.3f board %d MISSING (no heartbeat for %d ms) at %.3f\n",
-                        std::chrono::duration<double>(Clock::now() - t0).count(), b, missing_ms,
-                        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
+            std::printf("%8.3f board %d MISSING (no heartbeat for %d ms) at %.3f\n", std::chrono::duration<double>(Clock::now() - t0).count(), b,
+                        missing_ms, std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
           }
         std::fflush(stdout);
       }

@@ -37,8 +37,8 @@ struct Load {
     for (std::size_t c = 0; c < 8; ++c) {
       if (!frames[c]) continue;
       tf += frames[c], tb += bits[c];
-      std::fprintf(out, "  %-10s %10llu %10.1f %8.2f\n", kClassNames[c], static_cast<unsigned long long>(frames[c]),
-                   frames[c] / seconds, 100.0 * static_cast<double>(bits[c]) / (seconds * bitrate));
+      std::fprintf(out, "  %-10s %10llu %10.1f %8.2f\n", kClassNames[c], static_cast<unsigned long long>(frames[c]), frames[c] / seconds,
+                   100.0 * static_cast<double>(bits[c]) / (seconds * bitrate));
     }
     std::fprintf(out, "  %-10s %10llu %10.1f %8.2f\n", "total", static_cast<unsigned long long>(tf), tf / seconds,
                  100.0 * static_cast<double>(tb) / (seconds * bitrate));

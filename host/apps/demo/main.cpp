@@ -48,8 +48,7 @@ int subscriber(int seconds) {
       last_rx = Clock::now();
     });
     if (Clock::now() >= next_print) {
-      std::printf("  [subscriber] skin samples %5ld  max taxel %3d | F/T samples %5ld  Fz %6.2f N\n", n_skin,
-                  max_taxel, n_ft, fz);
+      std::printf("  [subscriber] skin samples %5ld  max taxel %3d | F/T samples %5ld  Fz %6.2f N\n", n_skin, max_taxel, n_ft, fz);
       std::fflush(stdout);
       next_print += std::chrono::milliseconds(500);
     }
@@ -76,9 +75,10 @@ int main(int argc, char** argv) {
   skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
 
-  std::printf("skinwbc demo: a skin board (addr %d, 1 triangle pressed) and an F/T board (addr %d, force ramp),\n"
-              "encoded to CAN, decoded and published on DDS for %d s. No vcan yet: frames go through memory.\n",
-              kSkinBoard, kFtBoard, seconds);
+  std::printf(
+      "skinwbc demo: a skin board (addr %d, 1 triangle pressed) and an F/T board (addr %d, force ramp),\n"
+      "encoded to CAN, decoded and published on DDS for %d s. No vcan yet: frames go through memory.\n",
+      kSkinBoard, kFtBoard, seconds);
   std::fflush(stdout);
   const pid_t child = fork();
   if (child < 0) {
@@ -90,8 +90,7 @@ int main(int argc, char** argv) {
   dds::Participant p;
   dds::Writer<msg::SkinSample> skin_w(p, dds::Qos::reliable(64));
   dds::Writer<msg::FtWrench> ft_w(p, dds::Qos::reliable(64));
-  for (int i = 0; i < 300 && (skin_w.matched() == 0 || ft_w.matched() == 0); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 300 && (skin_w.matched() == 0 || ft_w.matched() == 0); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
 
   SkinAssembler skin_asm;
   FtAssembler ft_asm;
@@ -123,8 +122,7 @@ int main(int argc, char** argv) {
         w.board = d.src;
         dds::set_string(w.sensor, "r_upper_arm_ft");
         for (int i = 0; i < 6; ++i) w.raw_q15[i] = s.q15[static_cast<std::size_t>(i)];
-        w.wrench.force = {s.q15[0] * kForceFullScale / 32768, s.q15[1] * kForceFullScale / 32768,
-                          s.q15[2] * kForceFullScale / 32768};
+        w.wrench.force = {s.q15[0] * kForceFullScale / 32768, s.q15[1] * kForceFullScale / 32768, s.q15[2] * kForceFullScale / 32768};
         w.seq = s.seq;
         w.lost = ft_asm.lost();
         published += ft_w.write(w);
@@ -171,9 +169,10 @@ int main(int argc, char** argv) {
   int status = 0;
   waitpid(child, &status, 0);
   const bool sub_ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  std::printf("\nsummary: %ld CAN frames (%.1f %% of 1 Mbit/s, worst-case stuffing), %ld decode errors, %ld DDS "
-              "samples published, F/T samples lost %u, subscriber %s\n",
-              bus.frames, 100.0 * static_cast<double>(bus.bits) / (seconds * 1e6), bus.errors, published,
-              ft_asm.lost(), sub_ok ? "saw both streams" : "FAILED");
+  std::printf(
+      "\nsummary: %ld CAN frames (%.1f %% of 1 Mbit/s, worst-case stuffing), %ld decode errors, %ld DDS "
+      "samples published, F/T samples lost %u, subscriber %s\n",
+      bus.frames, 100.0 * static_cast<double>(bus.bits) / (seconds * 1e6), bus.errors, published, ft_asm.lost(),
+      sub_ok ? "saw both streams" : "FAILED");
   return sub_ok && bus.errors == 0 ? 0 : 1;
 }

@@ -95,8 +95,8 @@ int main(int argc, char** argv) {
         return kBadImage;
       }
       image = std::move(bytes);
-      std::printf("image %s: %s board, version %d.%d.%d, %.1f KiB\n", file.c_str(), type_name(hdr.board_type), hdr.major, hdr.minor,
-                  hdr.patch, image.size() / 1024.0);
+      std::printf("image %s: %s board, version %d.%d.%d, %.1f KiB\n", file.c_str(), type_name(hdr.board_type), hdr.major, hdr.minor, hdr.patch,
+                  image.size() / 1024.0);
     }
     io::CanBus bus(can);
     // 1. Find the boards.
@@ -141,10 +141,12 @@ int main(int argc, char** argv) {
     }
     if (dry_run) {
       for (const auto& t : targets)
-        std::printf("board %d: %s %s, would get %d.%d.%d (%zu bytes)\n", t.addr, type_name(static_cast<std::uint8_t>(t.ping.board_type)),
-                    t.in_boot ? "in its bootloader" : ("running " + std::to_string(t.ping.fw_major) + "." + std::to_string(t.ping.fw_minor) + "." +
-                                                       std::to_string(t.ping.fw_patch)).c_str(),
-                    hdr.major, hdr.minor, hdr.patch, image.size());
+        std::printf(
+            "board %d: %s %s, would get %d.%d.%d (%zu bytes)\n", t.addr, type_name(static_cast<std::uint8_t>(t.ping.board_type)),
+            t.in_boot ? "in its bootloader"
+                      : ("running " + std::to_string(t.ping.fw_major) + "." + std::to_string(t.ping.fw_minor) + "." + std::to_string(t.ping.fw_patch))
+                            .c_str(),
+            hdr.major, hdr.minor, hdr.patch, image.size());
       std::printf("dry run: nothing written\n");
       return rc;
     }
@@ -258,10 +260,12 @@ int main(int argc, char** argv) {
     for (const auto& t : targets) {
       const double s = t.session ? std::chrono::duration<double>(t.end - t.start).count() : 0;
       // A board flashed in its bootloader and not back (--no-reboot): the image's type, which its bootloader checked.
-      const auto type = t.ping.board_type != proto::BoardType::unknown ? static_cast<std::uint8_t>(t.ping.board_type) : t.session ? hdr.board_type : 0;
-      std::printf("%-6d %-8s %-10s %8.1f %8.2f %9.1f %8u  %s\n", t.addr, type_name(type),
-                  t.new_version.empty() ? "-" : t.new_version.c_str(), image.size() / 1024.0, s, s > 0 ? image.size() / 1024.0 / s : 0,
-                  t.session ? t.session->rewinds() : 0, t.result.empty() ? "ok" : t.result.c_str());
+      const auto type = t.ping.board_type != proto::BoardType::unknown ? static_cast<std::uint8_t>(t.ping.board_type)
+                        : t.session                                    ? hdr.board_type
+                                                                       : 0;
+      std::printf("%-6d %-8s %-10s %8.1f %8.2f %9.1f %8u  %s\n", t.addr, type_name(type), t.new_version.empty() ? "-" : t.new_version.c_str(),
+                  image.size() / 1024.0, s, s > 0 ? image.size() / 1024.0 / s : 0, t.session ? t.session->rewinds() : 0,
+                  t.result.empty() ? "ok" : t.result.c_str());
     }
     return rc;
   } catch (const std::exception& e) {

@@ -16,8 +16,9 @@ namespace dds = skinwbc::io::dds;
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
-  CLI::App app{"Send a task reference to skinwbc-controller (DDS topic skinwbc/task_reference) and print its verdict.\n"
-               "Exit status: 0 accepted, 2 rejected, 1 no controller answered."};
+  CLI::App app{
+      "Send a task reference to skinwbc-controller (DDS topic skinwbc/task_reference) and print its verdict.\n"
+      "Exit status: 0 accepted, 2 rejected, 1 no controller answered."};
   int domain = 0;
   std::string task;
   std::vector<double> position, velocity, acceleration;
@@ -32,7 +33,10 @@ int main(int argc, char** argv) {
   app.add_flag("--enable", enable, "enable the task");
   app.add_flag("--disable", disable, "disable the task");
   app.add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232))->capture_default_str();
-  app.add_option("--timeout", timeout, "seconds to wait for the controller")->check(CLI::Range(0.1, 600.0))->check(skinwbc::cli::finite)->capture_default_str();
+  app.add_option("--timeout", timeout, "seconds to wait for the controller")
+      ->check(CLI::Range(0.1, 600.0))
+      ->check(skinwbc::cli::finite)
+      ->capture_default_str();
   // No skinwbc::cli::require_finite here: a non-finite set point goes to the controller, whose own
   // check rejects it (exit 2, "not finite"; hil_controller_dds_*).
   CLI11_PARSE(app, argc, argv);
@@ -49,9 +53,7 @@ int main(int argc, char** argv) {
     bool have = false;
     std::uint32_t accepted = 0, rejected = 0;
     while (Clock::now() < deadline && (w.matched() == 0 || !have)) {
-      status.take_each([&](const msg::ControllerStatus& s) {
-        have = true, accepted = s.accepted_references, rejected = s.rejected_references;
-      });
+      status.take_each([&](const msg::ControllerStatus& s) { have = true, accepted = s.accepted_references, rejected = s.rejected_references; });
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     if (!have) {

@@ -47,7 +47,7 @@ class Plant {
   control::Simulator ours_;
   std::unique_ptr<sim::SimRobot> robot_;
 };
-}
+}  // namespace
 
 int main(int argc, char** argv) {
   // As skinwbc-sim (a link to this program), the plant simulator of [scenarios]: MuJoCo by default.
@@ -61,8 +61,13 @@ int main(int argc, char** argv) {
   std::vector<double> q0;
   app.add_option("--can", can)->capture_default_str();
   app.add_option("--urdf", urdf)->capture_default_str()->check(CLI::ExistingFile);
-  app.add_option("--addresses", addresses, "motor board addresses, 3 joints each in model order")->required()->delimiter(',')->check(CLI::Range(1, 14));
-  app.add_option("--watchdog-ms", watchdog_ms, "zero a board's torque when its commands stop this long")->capture_default_str()->check(skinwbc::cli::positive);
+  app.add_option("--addresses", addresses, "motor board addresses, 3 joints each in model order")
+      ->required()
+      ->delimiter(',')
+      ->check(CLI::Range(1, 14));
+  app.add_option("--watchdog-ms", watchdog_ms, "zero a board's torque when its commands stop this long")
+      ->capture_default_str()
+      ->check(skinwbc::cli::positive);
   app.add_option("--free-run-hz", free_hz, "send states at this rate instead of on SYNC (0: lock step)")->capture_default_str();
   app.add_option("--q0", q0, "initial joint positions (rad), model order")->delimiter(',');
   bool arms_forward = false;
@@ -71,8 +76,12 @@ int main(int argc, char** argv) {
   sim::SimRobotOptions so;
   so.twin = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.xml";
   app.add_option("--plant", plant, "ours (our dynamics) or mujoco (MuJoCo in --scene, with sensor physics)")
-      ->capture_default_str()->check(CLI::IsMember({"ours", "mujoco"}));
-  app.add_option("--scene", so.scene, "mujoco: empty, forearm-press, forearm-rope, forearm-bar or forearm-tripod (forearm-force's objects; the robot starts in its pose); floating: wall-push, stand (switch-support)")->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({"ours", "mujoco"}));
+  app.add_option(
+         "--scene", so.scene,
+         "mujoco: empty, forearm-press, forearm-rope, forearm-bar or forearm-tripod (forearm-force's objects; the robot starts in its pose); floating: wall-push, stand (switch-support)")
+      ->capture_default_str();
   app.add_option("--twin", so.twin, "mujoco: the robot's MJCF twin")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--press-depth", so.press_depth, "forearm-press: how deep the bar is pressed into the skin (m)")->capture_default_str();
   app.add_option("--sensors", so.sensors, "mujoco: write the boards' sensor channel (e.g. /skinwbc-sensors)");
@@ -82,11 +91,16 @@ int main(int argc, char** argv) {
   app.add_option("--motor-cutoff-hz", so.plant.motor_cutoff_hz, "mujoco: the motors' first-order low-pass (§4.3.1; 0: ideal)")->capture_default_str();
   bool sync_master = false;
   double master_hz = 1000, master_timeout_ms = 400;
-  app.add_flag("--sync-master", sync_master, "be the lock step's clock: send SYNC, step, wait for every board's command (the controller follows: rt.mode follow)");
+  app.add_flag("--sync-master", sync_master,
+               "be the lock step's clock: send SYNC, step, wait for every board's command (the controller follows: rt.mode follow)");
   app.add_option("--rate-hz", master_hz, "--sync-master: at most this many cycles a second")->capture_default_str()->check(CLI::Range(1.0, 10000.0));
-  app.add_option("--sync-timeout-ms", master_timeout_ms, "--sync-master: how long a cycle waits for the commands")->capture_default_str()->check(CLI::Range(1.0, 10000.0));
+  app.add_option("--sync-timeout-ms", master_timeout_ms, "--sync-master: how long a cycle waits for the commands")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 10000.0));
   double drop = 0;
-  app.add_option("--drop", drop, "lose this fraction of received frames at random (torque commands and SYNCs)")->capture_default_str()->check(CLI::Range(0.0, 0.5));
+  app.add_option("--drop", drop, "lose this fraction of received frames at random (torque commands and SYNCs)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
   skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
@@ -101,7 +115,8 @@ int main(int argc, char** argv) {
     const model::Model m = model::model_from_urdf_file(urdf, uo);
     const int nj = floating ? m.nv - 6 : m.nv, nq0 = floating ? 7 : 0, nv0 = floating ? 6 : 0;  // the boards' joints, where they start in q and v
     if (static_cast<int>(addresses.size()) * 3 < nj)
-      throw std::runtime_error(std::to_string(addresses.size()) + " boards drive " + std::to_string(3 * addresses.size()) + " joints; the model has " + std::to_string(nj));
+      throw std::runtime_error(std::to_string(addresses.size()) + " boards drive " + std::to_string(3 * addresses.size()) +
+                               " joints; the model has " + std::to_string(nj));
     model::VectorX q = arms_forward ? control::table53_posture(m) : m.neutral();
     if (plant == "mujoco" && (so.scene == "forearm-rope" || so.scene == "forearm-bar")) q = sim::forearm_force_posture(m);
     if (floating) q = so.scene == "stand" ? control::standing_posture(m) : sim::wall_push_posture(m);
@@ -110,7 +125,9 @@ int main(int argc, char** argv) {
       for (int i = 0; i < m.nq; ++i) q[i] = q0[static_cast<std::size_t>(i)];
     }
     Plant sim(m, q, plant == "mujoco" ? &so : nullptr);
-    if (plant == "mujoco") std::fprintf(stderr, "motor-sim: MuJoCo plant, scene %s%s%s\n", so.scene.c_str(), so.sensors.empty() ? "" : ", sensors on ", so.sensors.c_str());
+    if (plant == "mujoco")
+      std::fprintf(stderr, "motor-sim: MuJoCo plant, scene %s%s%s\n", so.scene.c_str(), so.sensors.empty() ? "" : ", sensors on ",
+                   so.sensors.c_str());
     const model::VectorX q_start = q;
     model::VectorX q_first = q;  // where the first torque command found the robot (free-running, it sags before)
     double held = 0;             // max |q - q_first| since then, rad

@@ -38,23 +38,40 @@ int main(int argc, char** argv) {
   app.add_option("--sensors", sensors, "the sensor channel (shared memory) the posix boards read")->capture_default_str();
   app.add_option("--skin-board", skin_addr, "the skin board's address")->capture_default_str()->check(CLI::Range(0, 15));
   app.add_option("--ft-board", ft_addr, "the F/T board's address")->capture_default_str()->check(CLI::Range(0, 15));
-  app.add_option("--motors", motors, "the motor boards' addresses, 3 joints each in the model's order")->capture_default_str()->check(CLI::Range(0, 15));
+  app.add_option("--motors", motors, "the motor boards' addresses, 3 joints each in the model's order")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 15));
   app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--seed", po.seed, "the pokes' random draws")->capture_default_str();
-  app.add_option("--pokes-per-minute", po.pokes_per_minute, "per pose, times its Table 2.1 duration")->capture_default_str()->check(skinwbc::cli::positive);
+  app.add_option("--pokes-per-minute", po.pokes_per_minute, "per pose, times its Table 2.1 duration")
+      ->capture_default_str()
+      ->check(skinwbc::cli::positive);
   app.add_option("--rest-samples", po.rest_samples, "rest samples per pose, for the tare")->capture_default_str()->check(CLI::Range(1, 10000));
-  app.add_option("--hold-cycles", hold, "SYNC cycles each poke (or rest sample) is held: the skin board's period, 20 at 50 Hz")->capture_default_str()->check(CLI::Range(1, 10000));
-  app.add_option("--ft-noise", ft_noise, "F/T noise, N (std; the torques' is 1/20 of it in N m, as direct mode's)")->capture_default_str()->check(skinwbc::cli::non_negative);
-  app.add_option("--rate-hz", rate_hz, "at most this many cycles a second (0: as fast as the boards answer); a recorder in UML takes about 5 k frames/s")
-      ->capture_default_str()->check(skinwbc::cli::non_negative);
+  app.add_option("--hold-cycles", hold, "SYNC cycles each poke (or rest sample) is held: the skin board's period, 20 at 50 Hz")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  app.add_option("--ft-noise", ft_noise, "F/T noise, N (std; the torques' is 1/20 of it in N m, as direct mode's)")
+      ->capture_default_str()
+      ->check(skinwbc::cli::non_negative);
+  app.add_option("--rate-hz", rate_hz,
+                 "at most this many cycles a second (0: as fast as the boards answer); a recorder in UML takes about 5 k frames/s")
+      ->capture_default_str()
+      ->check(skinwbc::cli::non_negative);
   app.add_option("--ft-full-scale", full_scale, "the F/T board's Q15 full scale: Fx Fy Fz (N) Tx Ty Tz (N m); the recorder's --full-scale")
-      ->expected(6)->capture_default_str();
-  app.add_option("--stall-s", stall_s, "wait for the answer of every board due to answer a SYNC at most this long (a UML stall); 3 such in a row end the run")
-      ->capture_default_str()->check(CLI::Range(0.01, 600.0));
-  app.add_option("--warmup-s", warmup_s, "wait for the boards' first answers at most this long")->capture_default_str()->check(skinwbc::cli::positive);
+      ->expected(6)
+      ->capture_default_str();
+  app.add_option("--stall-s", stall_s,
+                 "wait for the answer of every board due to answer a SYNC at most this long (a UML stall); 3 such in a row end the run")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 600.0));
+  app.add_option("--warmup-s", warmup_s, "wait for the boards' first answers at most this long")
+      ->capture_default_str()
+      ->check(skinwbc::cli::positive);
   app.add_option("--taxels", taxels_in, "the patch: a taxel file (ours or iCub's) instead of the generated forearm; at most one skin board's taxels")
       ->check(CLI::ExistingFile);
-  app.add_option("--cover", cover_in, "the patch's cover: a mesh file (without it, each taxel's tangent plane)")->check(CLI::ExistingFile)->needs("--taxels");
+  app.add_option("--cover", cover_in, "the patch's cover: a mesh file (without it, each taxel's tangent plane)")
+      ->check(CLI::ExistingFile)
+      ->needs("--taxels");
   app.add_option("--frame", frame, "the model frame of --taxels' coordinates")->capture_default_str()->needs("--taxels");
   app.add_option("--direct", direct_out, "also write the same pokes through direct mode's sensor model (a poke dataset)");
   app.add_option("--reference", reference, "also write the true taxel positions (taxel file)");
@@ -69,13 +86,14 @@ int main(int argc, char** argv) {
     for (int a : motors)
       if (a == skin_addr || a == ft_addr) throw std::runtime_error("--motors: address " + std::to_string(a) + " is the skin or the F/T board's");
     if (skin_addr == ft_addr) throw std::runtime_error("--skin-board and --ft-board: the same address");
-    if (m.nv > 3 * static_cast<int>(motors.size())) throw std::runtime_error("--motors: " + std::to_string(motors.size()) + " boards cannot report " + std::to_string(m.nv) + " joints");
+    if (m.nv > 3 * static_cast<int>(motors.size()))
+      throw std::runtime_error("--motors: " + std::to_string(motors.size()) + " boards cannot report " + std::to_string(m.nv) + " joints");
     estimation::SkinPatch patch = estimation::make_forearm_patch();
     if (!taxels_in.empty()) {
       std::vector<std::string> warnings;
       patch = estimation::read_skin_patch(taxels_in, cover_in, frame, &warnings);
       for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-      m.frame_id(frame);  // throws for a frame the model lacks
+      m.frame_id(frame);                                        // throws for a frame the model lacks
       const std::size_t board = simshm::Reading{}.skin.size();  // one skin board's taxels
       if (patch.taxels.size() > board)
         throw std::runtime_error(taxels_in + ": " + std::to_string(patch.taxels.size()) + " taxels, but the rig pokes one skin board, which reads " +
@@ -102,7 +120,8 @@ int main(int argc, char** argv) {
     sim::SensorWriter writer(sensors);
     // Who answers: the skin and F/T boards (their regular answers end a cycle).
     rt::ControllerConfig hc;
-    hc.buses.push_back({can, false, {{static_cast<std::uint8_t>(skin_addr), rt::BoardKind::skin}, {static_cast<std::uint8_t>(ft_addr), rt::BoardKind::ft}}});
+    hc.buses.push_back(
+        {can, false, {{static_cast<std::uint8_t>(skin_addr), rt::BoardKind::skin}, {static_cast<std::uint8_t>(ft_addr), rt::BoardKind::ft}}});
     rt::FtSensorConfig fs;
     fs.name = "ft", fs.bus = can, fs.address = static_cast<std::uint8_t>(ft_addr);
     hc.ft_sensors.push_back(fs);
@@ -181,8 +200,8 @@ int main(int argc, char** argv) {
     // first pose until both boards answer regularly.
     const estimation::PokeTruth rest = truth.front();  // a pose's events begin with its rest samples
     write_physics(rest);
-    std::fprintf(stderr, "poke-sim: %zu events (%d poses) on %s; waiting for the skin board %d and the F/T board %d\n", truth.size(), direct.datasets(),
-                 can.c_str(), skin_addr, ft_addr);
+    std::fprintf(stderr, "poke-sim: %zu events (%d poses) on %s; waiting for the skin board %d and the F/T board %d\n", truth.size(),
+                 direct.datasets(), can.c_str(), skin_addr, ft_addr);
     const std::int64_t t0 = rt::now_ns();
     int settled = 0;
     while (!g_stop && settled < 3 * hold) {
@@ -196,20 +215,22 @@ int main(int argc, char** argv) {
       }
     }
     std::fprintf(stderr, "poke-sim: both boards answer (after %u cycles); poking\n", k);
-    const std::uint64_t late0 = hub.late_samples(), missed0 = hub.missed_samples(), stalled0 = stalled;  // the warm-up's: before the boards' periods are known
+    const std::uint64_t late0 = hub.late_samples(), missed0 = hub.missed_samples(),
+                        stalled0 = stalled;  // the warm-up's: before the boards' periods are known
     std::int64_t last_status = rt::now_ns();
     for (std::size_t i = 0; i < truth.size() && !g_stop; ++i) {
       for (int c = 0; c < hold && !g_stop; ++c) cycle(truth[i]);
       if (rt::now_ns() - last_status > 2'000'000'000) {
-        std::fprintf(stderr, "poke-sim: event %zu/%zu (pose %d/%d), cycle %u, %llu samples late\n", i + 1, truth.size(),
-                     truth[i].dataset + 1, direct.datasets(), k, static_cast<unsigned long long>(hub.late_samples() - late0));
+        std::fprintf(stderr, "poke-sim: event %zu/%zu (pose %d/%d), cycle %u, %llu samples late\n", i + 1, truth.size(), truth[i].dataset + 1,
+                     direct.datasets(), k, static_cast<unsigned long long>(hub.late_samples() - late0));
         last_status = rt::now_ns();
       }
     }
     for (int c = 0; c < 2 * hold && !g_stop; ++c) cycle(truth.back().pokes.empty() ? truth.back() : rest);  // the last sample out
-    std::printf("poke-sim: played %zu events in %u cycles (%.1f s of wall time); while poking: samples late %llu, missed %llu; SYNCs not answered within %.1f s: %llu\n",
-                truth.size(), k, (rt::now_ns() - t0) / 1e9, static_cast<unsigned long long>(hub.late_samples() - late0),
-                static_cast<unsigned long long>(hub.missed_samples() - missed0), stall_s, static_cast<unsigned long long>(stalled - stalled0));
+    std::printf(
+        "poke-sim: played %zu events in %u cycles (%.1f s of wall time); while poking: samples late %llu, missed %llu; SYNCs not answered within %.1f s: %llu\n",
+        truth.size(), k, (rt::now_ns() - t0) / 1e9, static_cast<unsigned long long>(hub.late_samples() - late0),
+        static_cast<unsigned long long>(hub.missed_samples() - missed0), stall_s, static_cast<unsigned long long>(stalled - stalled0));
     if (!json.empty()) {
       std::FILE* j = std::fopen(json.c_str(), "w");
       if (!j) throw std::runtime_error("cannot write " + json);

@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
     };
     row("wake-up", s.wakeup);
     row("compute", s.compute);
-    std::printf("cycles %llu, overruns %llu, missed %llu%s\n", static_cast<unsigned long long>(s.cycles),
-                static_cast<unsigned long long>(s.overruns), static_cast<unsigned long long>(s.missed), sink == 12345 ? "!" : "");
+    std::printf("cycles %llu, overruns %llu, missed %llu%s\n", static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.overruns),
+                static_cast<unsigned long long>(s.missed), sink == 12345 ? "!" : "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-rt-probe: %s\n", e.what());
     return 1;

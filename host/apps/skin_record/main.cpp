@@ -32,13 +32,17 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", out, "the poke dataset to write")->required();
   app.add_option("--skin", skin, "the skin board's address")->capture_default_str()->check(CLI::Range(0, 15));
   app.add_option("--ft", ft, "the F/T board's address")->capture_default_str()->check(CLI::Range(0, 15));
-  app.add_option("--motors", motors, "the motor boards' addresses, 3 joints each in the model's order")->capture_default_str()->check(CLI::Range(0, 15));
+  app.add_option("--motors", motors, "the motor boards' addresses, 3 joints each in the model's order")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 15));
   app.add_option("--joints", joints, "the joints to record")->capture_default_str();
   app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--taxels", taxels, "taxels of the patch (triangle-major, 12 a triangle)")->capture_default_str()->check(CLI::Range(1, 192));
   app.add_option("--threshold", o.threshold, "a taxel is active at or above this")->capture_default_str()->check(CLI::Range(1, 255));
   app.add_option("--full-scale", full_scale, "the F/T board's full scale: Fx Fy Fz (N) Tx Ty Tz (N m)")->expected(6)->capture_default_str();
-  app.add_option("--pose-change-deg", o.pose_change_deg, "a new dataset when a joint moves this much")->capture_default_str()->check(skinwbc::cli::positive);
+  app.add_option("--pose-change-deg", o.pose_change_deg, "a new dataset when a joint moves this much")
+      ->capture_default_str()
+      ->check(skinwbc::cli::positive);
   app.add_option("--sensor-frame", header.sensor_frame, "the F/T sensor's frame in the model")->capture_default_str();
   app.add_option("--skin-frame", header.skin_frame, "the skin patch's frame in the model")->capture_default_str();
   app.add_option("--json", json, "also write the recording's counts (events, unpaired, lost, late, the sync digests) as JSON");
@@ -75,7 +79,8 @@ int main(int argc, char** argv) {
       if (now - last_status > 2'000'000'000) {
         const auto& s = rec.stats();
         std::fprintf(stderr, "skin-record: %llu frames, %llu SYNCs, %zu events (%llu rest) in %d datasets\n", static_cast<unsigned long long>(frames),
-                     static_cast<unsigned long long>(s.syncs), rec.dataset().events.size(), static_cast<unsigned long long>(s.rest), rec.dataset().datasets());
+                     static_cast<unsigned long long>(s.syncs), rec.dataset().events.size(), static_cast<unsigned long long>(s.rest),
+                     rec.dataset().datasets());
         last_status = now;
       }
       if (idle_s > 0 && frames > 0 && now - last_frame > static_cast<std::int64_t>(idle_s * 1e9)) break;
@@ -85,12 +90,13 @@ int main(int argc, char** argv) {
     estimation::write_dataset_file(out, rec.dataset());
     if (s.syncs_lost || s.skin_lost || s.ft_lost)
       std::fprintf(stderr, "skinwbc-skin-record: frames were lost (the host did not keep up, or the bus drops them): check the events' pairing\n");
-    std::printf("skin-record: wrote %zu events (%llu rest) in %d datasets to %s; %llu skin samples, %llu without their F/T sample, "
-                "%llu skin and %llu F/T samples and %llu SYNCs lost, %llu skin and %llu F/T samples late\n",
-                rec.dataset().events.size(), static_cast<unsigned long long>(s.rest), rec.dataset().datasets(), out.c_str(),
-                static_cast<unsigned long long>(s.skin_samples), static_cast<unsigned long long>(s.unpaired),
-                static_cast<unsigned long long>(s.skin_lost), static_cast<unsigned long long>(s.ft_lost),
-                static_cast<unsigned long long>(s.syncs_lost), static_cast<unsigned long long>(s.skin_late), static_cast<unsigned long long>(s.ft_late));
+    std::printf(
+        "skin-record: wrote %zu events (%llu rest) in %d datasets to %s; %llu skin samples, %llu without their F/T sample, "
+        "%llu skin and %llu F/T samples and %llu SYNCs lost, %llu skin and %llu F/T samples late\n",
+        rec.dataset().events.size(), static_cast<unsigned long long>(s.rest), rec.dataset().datasets(), out.c_str(),
+        static_cast<unsigned long long>(s.skin_samples), static_cast<unsigned long long>(s.unpaired), static_cast<unsigned long long>(s.skin_lost),
+        static_cast<unsigned long long>(s.ft_lost), static_cast<unsigned long long>(s.syncs_lost), static_cast<unsigned long long>(s.skin_late),
+        static_cast<unsigned long long>(s.ft_late));
     if (!json.empty()) {
       std::ofstream j(json);
       j << "{\"events\": " << rec.dataset().events.size() << ", \"rest\": " << s.rest << ", \"datasets\": " << rec.dataset().datasets()

@@ -42,9 +42,11 @@ void write(const std::string& dir, const std::string& name, const std::map<std::
   }
   sim::write_svg_plot(dir + "/" + name + "-com.svg", name + ": the COM and its reference", "t (s)", label, {c, cr});
   if (name == "wall-push" || name == "switch-support")
-    sim::write_svg_plot(dir + "/" + name + "-force.svg", name + (name == "wall-push" ? ": the hand's force on the wall" : ": the right sole's normal force"), "t (s)",
-                        "f (N)", {f, fr});
-  std::fprintf(stderr, "wrote %s/%s.json (.csv, -com.svg%s)\n", dir.c_str(), name.c_str(), name == "wall-push" || name == "switch-support" ? ", -force.svg" : "");
+    sim::write_svg_plot(dir + "/" + name + "-force.svg",
+                        name + (name == "wall-push" ? ": the hand's force on the wall" : ": the right sole's normal force"), "t (s)", "f (N)",
+                        {f, fr});
+  std::fprintf(stderr, "wrote %s/%s.json (.csv, -com.svg%s)\n", dir.c_str(), name.c_str(),
+               name == "wall-push" || name == "switch-support" ? ", -force.svg" : "");
 }
 void print(const char* name, const std::map<std::string, double>& metrics, const char* thesis, const FloatingResult& r) {
   std::printf("%-15s", name);

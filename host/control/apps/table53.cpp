@@ -29,7 +29,10 @@ int main(int argc, char** argv) {
     Tsid tsid;
     UnifiedFramework uf;
     Wbcf wbcf;
-    struct Row { const char* key; Table53Result r; };
+    struct Row {
+      const char* key;
+      Table53Result r;
+    };
     std::vector<Row> rows;
     for (TaskSolver* s : std::initializer_list<TaskSolver*>{&tsid, &uf, &wbcf}) {
       std::fprintf(stderr, "running %s for %.1f s ...\n", s->name(), o.duration);
@@ -47,8 +50,7 @@ int main(int argc, char** argv) {
         const auto& r = rows[k].r;
         js << "  \"" << rows[k].key << "\": {\"err_F_N\": " << r.err_F_N << ", \"err_T2_mm\": " << r.err_T2_mm << ", \"err_T1_mm\": " << r.err_T1_mm
            << ", \"err_P_deg\": " << r.err_P_deg << ", \"time_us_median\": " << percentile(r.time_us, 0.5)
-           << ", \"time_us_p99\": " << percentile(r.time_us, 0.99) << "}"
-           << (k + 1 < rows.size() ? "," : "") << "\n";
+           << ", \"time_us_p99\": " << percentile(r.time_us, 0.99) << "}" << (k + 1 < rows.size() ? "," : "") << "\n";
       }
       js << "}\n";
       if (!js) throw std::runtime_error(json + ": write failed");

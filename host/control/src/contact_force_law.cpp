@@ -39,7 +39,8 @@ const model::VectorX& ContactForceLaw::update(model::Data& d, const model::Vecto
   if (o_.law == ContactForceLawOptions::Law::parallel) {
     x_d_ = x0_;
     x_d_.x() -= 0.5 * o_.amplitude_m * (1 - std::cos(2 * M_PI * t_ / o_.period_s));
-    const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs> Je = model::frame_jacobian(m_, d, hand_, model::ReferenceFrame::local_world_aligned).topRows<3>();
+    const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs> Je =
+        model::frame_jacobian(m_, d, hand_, model::ReferenceFrame::local_world_aligned).topRows<3>();
     const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs> Jc3 = Jc.topRows<3>();
     const Vector3 xd = Je * v;
     pc_.approach = -push;

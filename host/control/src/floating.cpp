@@ -91,7 +91,7 @@ SufficiencyReport sufficiently_constrained(const MatrixXd& Jc, int n, double thr
   SufficiencyReport s;
   int k = 0;
   const MatrixXd V2 = null_basis(Jc, &k);
-  s.needed = static_cast<int>(Jc.cols()) - k;  // n + 6 - k, k the rank of J_c
+  s.needed = static_cast<int>(Jc.cols()) - k;           // n + 6 - k, k the rank of J_c
   const MatrixXd V2tSt = V2.bottomRows(n).transpose();  // V_2ᵀ Sᵀ: the rows of V_2 for the joints
   Eigen::JacobiSVD<MatrixXd> svd(V2tSt);
   const VectorXd sv = svd.singularValues();
@@ -112,8 +112,8 @@ VectorXd constrained_forward_dynamics(const MatrixXd& M, const VectorXd& h, cons
   return Mc.fullPivLu().solve(Nc.transpose() * (Stau - h) - Jp * c.drift);
 }
 
-VectorXd constrained_joint_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
-                                   const Constraints& c, const VectorXd& qdd_star) {
+VectorXd constrained_joint_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v, const Constraints& c,
+                                   const VectorXd& qdd_star) {
   const int n = m.nv - 6;
   const MatrixXd V2 = null_basis(c.Jc);
   const VectorXd b = model::rnea(m, d, q, v, qdd_star);  // M q̈* + h
@@ -123,9 +123,9 @@ VectorXd constrained_joint_control(const model::Model& m, model::Data& d, model:
 VectorXd constrained_task_accelerations(const Constraints& c, const std::vector<FloatingTask>& tasks, const VectorXd& qdd0) {
   const int nv = static_cast<int>(c.Jc.cols());
   const MatrixXd Jp = pinv(c.Jc);
-  VectorXd qdd = -Jp * c.drift;                                   // q̈_{N+1}
-  MatrixXd Np = MatrixXd::Identity(nv, nv) - Jp * c.Jc;           // N_p(N) = N_c
-  for (const auto& t : tasks) {                                   // top priority first: (6.26) from i = N down
+  VectorXd qdd = -Jp * c.drift;                          // q̈_{N+1}
+  MatrixXd Np = MatrixXd::Identity(nv, nv) - Jp * c.Jc;  // N_p(N) = N_c
+  for (const auto& t : tasks) {                          // top priority first: (6.26) from i = N down
     const MatrixXd A = t.J * Np;
     const MatrixXd Ap = pinv(A);
     qdd += Ap * (t.xdd - t.drift - t.J * qdd);
@@ -135,8 +135,8 @@ VectorXd constrained_task_accelerations(const Constraints& c, const std::vector<
   return qdd;
 }
 
-VectorXd partial_force_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
-                               const Constraints& support, const MatrixXd& Jf, const VectorXd& f_star, const VectorXd& qdd_star) {
+VectorXd partial_force_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v, const Constraints& support,
+                               const MatrixXd& Jf, const VectorXd& f_star, const VectorXd& qdd_star) {
   const int n = m.nv - 6;
   const MatrixXd V2 = null_basis(support.Jc);
   VectorXd b = model::rnea(m, d, q, v, qdd_star);  // M q̈* + h
@@ -144,8 +144,8 @@ VectorXd partial_force_control(const model::Model& m, model::Data& d, model::Con
   return pinv(V2.bottomRows(n).transpose()) * (V2.transpose() * b);
 }
 
-VectorXd complete_force_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
-                                const FloatingBase& fb, const Constraints& c, const VectorXd& f_star, const VectorXd& qdd_j0) {
+VectorXd complete_force_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v, const FloatingBase& fb,
+                                const Constraints& c, const VectorXd& f_star, const VectorXd& qdd_j0) {
   const int n = m.nv - 6;
   const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> Mb(fb.Mb());
   const MatrixXd Jcb = c.Jc.leftCols<6>();

@@ -10,8 +10,8 @@
 namespace skinwbc::control {
 
 namespace {
-const std::array<model::Vector3, 4> kSoleCorners = {model::Vector3(0.1, 0.05, 0), model::Vector3(0.1, -0.05, 0),
-                                                    model::Vector3(-0.1, 0.05, 0), model::Vector3(-0.1, -0.05, 0)};
+const std::array<model::Vector3, 4> kSoleCorners = {model::Vector3(0.1, 0.05, 0), model::Vector3(0.1, -0.05, 0), model::Vector3(-0.1, 0.05, 0),
+                                                    model::Vector3(-0.1, -0.05, 0)};
 
 // The robot on the ground with its controller: both soles supporting (6D, with their corners), a
 // COM task, the posture.
@@ -37,8 +37,16 @@ struct Rig {
   int samples = 0;
 
   Rig(const model::Model& mm, const FloatingOptions& oo, const model::VectorX& q_start)
-      : m(mm), o(oo), d(mm), sim(mm, oo.sim_dt), tsid(mm), com_xy("com_xy", mm, {true, true, false}), com_z("com_z", mm, {false, false, true}),
-        l_sole(mm.frame_id("l_sole")), r_sole(mm.frame_id("r_sole")), q0(q_start) {
+      : m(mm),
+        o(oo),
+        d(mm),
+        sim(mm, oo.sim_dt),
+        tsid(mm),
+        com_xy("com_xy", mm, {true, true, false}),
+        com_z("com_z", mm, {false, false, true}),
+        l_sole(mm.frame_id("l_sole")),
+        r_sole(mm.frame_id("r_sole")),
+        q0(q_start) {
     sim.reset(q0, model::VectorX::Zero(m.nv));
     for (int f : {l_sole, r_sole})
       for (const auto& c : kSoleCorners) sim.add_surface_contact(f, c, Vector3::UnitZ(), o.mu);
@@ -78,8 +86,7 @@ struct Rig {
     for (const auto& c : sim.contacts) {
       res.max_slip_m = std::max(res.max_slip_m, c.slip);
       const double fn = -c.force.dot(c.normal);
-      if (c.unilateral && c.mu != 0 && fn > 1.0)
-        res.max_cone_ratio = std::max(res.max_cone_ratio, (c.force + fn * c.normal).norm() / fn);
+      if (c.unilateral && c.mu != 0 && fn > 1.0) res.max_cone_ratio = std::max(res.max_cone_ratio, (c.force + fn * c.normal).norm() / fn);
     }
     for (const auto& c : tsid.contacts())
       if (c.mode == Contact::Mode::support && c.dim() == 6 && -c.force[2] > 10)
@@ -95,8 +102,7 @@ struct Rig {
     return model::center_of_mass(m, d);
   }
   void record(double t, const Vector3& c, const Vector3& c_ref, double f, double f_ref) {
-    if (std::fmod(t + 1e-9, 0.01) < o.control_dt)
-      res.trace.push_back({t, c.x(), c.y(), c.z(), c_ref.x(), c_ref.y(), c_ref.z(), f, f_ref});
+    if (std::fmod(t + 1e-9, 0.01) < o.control_dt) res.trace.push_back({t, c.x(), c.y(), c.z(), c_ref.x(), c_ref.y(), c_ref.z(), f, f_ref});
   }
 };
 double rms(double sum_sq, int n) { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; }

@@ -123,7 +123,8 @@ void FloatingTsid::build_sufficiency_table() {
       if (mask & (1u << i)) k += contacts_[i].dim();
     MatrixXd Jc(k, m_.nv);
     for (std::size_t i = 0, r = 0; i < contacts_.size(); ++i)
-      if (mask & (1u << i)) Jc.middleRows(static_cast<Eigen::Index>(r), contacts_[i].dim()) = contacts_[i].J, r += static_cast<std::size_t>(contacts_[i].dim());
+      if (mask & (1u << i))
+        Jc.middleRows(static_cast<Eigen::Index>(r), contacts_[i].dim()) = contacts_[i].J, r += static_cast<std::size_t>(contacts_[i].dim());
     sufficiency_table_[mask] = sufficiently_constrained(Jc, n_);
   }
   table_built_ = true;

@@ -98,7 +98,8 @@ FloatingTsid::QpStatus FloatingTsid::solve_qp(const Indices& support, const DofV
   int nlim = 0;
   if (inequalities.torque_limits)
     for (int j = 1; j <= m_.nbodies(); ++j)
-      if (m_.joints[static_cast<std::size_t>(j)].type != model::JointType::free_flyer && m_.joints[static_cast<std::size_t>(j)].effort_limit < 1e20) nlim += 2;
+      if (m_.joints[static_cast<std::size_t>(j)].type != model::JointType::free_flyer && m_.joints[static_cast<std::size_t>(j)].effort_limit < 1e20)
+        nlim += 2;
   if (nl > 32 || ncone + nlim > 128) return QpStatus::too_large;
   using CornerCols = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxDofs, 32>;
   CornerCols JG = CornerCols::Zero(m_.nv, nl);  // J_cᵀ G: nv x nl

@@ -4,9 +4,9 @@
 #include "skinwbc/control/floating_tsid.hpp"
 
 namespace skinwbc::control::floating_detail {
+using Eigen::Dynamic;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-using Eigen::Dynamic;
 constexpr int kMaxLevelRows = 12;  // the rows of one priority level
 constexpr int kMaxKkt = kMaxContactRows + 6;
 using RowsMatrix = Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxContactRows, kMaxDofs>;  // stacked contact rows

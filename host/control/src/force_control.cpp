@@ -2,16 +2,15 @@
 
 namespace skinwbc::control {
 
-Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDofs> point_jacobian(const model::Model& m, model::Data& d, int frame,
-                                                                        const Vector3& offset) {
+Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDofs> point_jacobian(const model::Model& m, model::Data& d, int frame, const Vector3& offset) {
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDofs> J = model::frame_jacobian(m, d, frame, model::ReferenceFrame::local_world_aligned);
   J.topRows<3>() -= model::skew(offset) * J.bottomRows<3>();  // v_p = v_o - offset x ω
   return J;
 }
 
 model::VectorX wrench_control(const model::Model& m, model::Data& d, const model::VectorX& q, const model::VectorX& v,
-                              const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDofs>& J, int rows, const Vector6& w_d,
-                              const Vector6& w, const WrenchControlGains& g) {
+                              const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDofs>& J, int rows, const Vector6& w_d, const Vector6& w,
+                              const WrenchControlGains& g) {
   model::VectorX tau(m.nv);
   wrench_control(m, d, q, v, J, rows, w_d, w, g, tau);
   return tau;
@@ -37,9 +36,8 @@ model::VectorX ParallelForcePositionControl::update(const model::Model& m, model
 
 void ParallelForcePositionControl::update(const model::Model& m, model::Data& d, const model::VectorX& q, const model::VectorX& v,
                                           const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs>& J_e,
-                                          const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs>& J_c, const Vector3& x,
-                                          const Vector3& xd, const Vector3& x_d, const Vector3& xd_d, const Vector3& f, double dt,
-                                          model::VectorX& tau) {
+                                          const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs>& J_c, const Vector3& x, const Vector3& xd,
+                                          const Vector3& x_d, const Vector3& xd_d, const Vector3& f, double dt, model::VectorX& tau) {
   // The adaptive force direction: the measured one, once in contact.
   f_d = adaptive_direction && f.norm() > f_N / 2 ? Vector3(f_N * f.normalized()) : Vector3(f_N * approach.normalized());
   integral += (f_d - f) * dt;

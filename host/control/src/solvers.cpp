@@ -73,7 +73,7 @@ const DofVector& Wbcf::solve(const model::Model& m, model::Data& d, const RobotS
   tau_.setZero(n);
   tmp_.setZero(n);
   tasks.add_contact_torques(tmp_);  // the contact forces' torques: balanced by the environment
-  N_.setIdentity(n, n);  // I - sum_j J̄_p(j) J_p(j)
+  N_.setIdentity(n, n);             // I - sum_j J̄_p(j) J_p(j)
   for (auto& L : tasks.levels()) {
     const int k = static_cast<int>(L.J.rows());
     if (k == 0) continue;

@@ -30,10 +30,7 @@ using model::log3;
 
 FrameTask::FrameTask(std::string name, const model::Model& m, int frame, std::array<bool, 6> axes) : Task(std::move(name)), frame_(frame) {
   n_ = select_axes(axes, rows_, this->name());
-  J.resize(n_, m.nv);
-  drift.resize(n_);
-  xdd.resize(n_);
-  error.resize(n_);
+  size_rows(n_, m.nv);
 }
 
 void FrameTask::update(const model::Model& m, model::Data& d, const RobotState& s) {
@@ -84,10 +81,7 @@ void FrameTask::hold_here(const model::Model& m, model::Data& d) {
 
 ComTask::ComTask(std::string name, const model::Model& m, std::array<bool, 3> axes) : Task(std::move(name)) {
   n_ = select_axes(axes, rows_, this->name());
-  J.resize(n_, m.nv);
-  drift.resize(n_);
-  xdd.resize(n_);
-  error.resize(n_);
+  size_rows(n_, m.nv);
   Jc_.resize(3, m.nv);
 }
 
@@ -132,10 +126,7 @@ void ComTask::hold_here(const model::Model& m, model::Data& d) { p_r = model::ce
 ForceTask::ForceTask(std::string name, const model::Model& m, int frame, Kind kind, std::array<bool, 3> axes)
     : Task(std::move(name)), frame_(frame), kind_(kind) {
   n_ = select_axes(axes, rows_, this->name());
-  J.resize(n_, m.nv);
-  drift.resize(n_);
-  xdd.resize(n_);
-  error.resize(n_);
+  size_rows(n_, m.nv);
   Jc_.resize(3, m.nv);
   kp = 50, kd = 25;  // §5.6.4
 }

@@ -31,7 +31,8 @@ void write_svg(const std::string& path, const CalibrationReport& rep) {
   const int W = 900, H = 360, n = static_cast<int>(rep.rows.size());
   double top = 1;
   for (const auto& r : rep.rows)
-    for (const ErrorStats* s : {&r.unconstrained, &r.mesh, &r.cumulative_unconstrained, &r.cumulative_mesh}) top = std::max(top, 1e3 * (s->mean + s->std));
+    for (const ErrorStats* s : {&r.unconstrained, &r.mesh, &r.cumulative_unconstrained, &r.cumulative_mesh})
+      top = std::max(top, 1e3 * (s->mean + s->std));
   top = std::ceil(top / 5) * 5;
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' font-family='sans-serif' font-size='12'>\n"
     << "<rect width='100%' height='100%' fill='white'/>\n";
@@ -52,7 +53,8 @@ void write_svg(const std::string& path, const CalibrationReport& rep) {
         const double bw = pw / (n * 2.5), x = x0 + 10 + k * pw / n + m * bw;
         const double hm = ph * 1e3 * s[m]->mean / top, hs = ph * 1e3 * s[m]->std / top;
         o << "<rect x='" << x << "' y='" << y0 + ph - hm << "' width='" << bw << "' height='" << hm << "' fill='" << colour[m] << "'/>\n";
-        o << "<line x1='" << x + bw / 2 << "' y1='" << y0 + ph - hm - hs << "' x2='" << x + bw / 2 << "' y2='" << y0 + ph - hm + hs << "' stroke='black'/>\n";
+        o << "<line x1='" << x + bw / 2 << "' y1='" << y0 + ph - hm - hs << "' x2='" << x + bw / 2 << "' y2='" << y0 + ph - hm + hs
+          << "' stroke='black'/>\n";
       }
       o << "<text x='" << x0 + 10 + k * pw / n + pw / (n * 2.5) << "' y='" << y0 + ph + 16 << "' text-anchor='middle'>" << k + 1 << "</text>\n";
     }
@@ -72,7 +74,8 @@ int main(int argc, char** argv) {
   app.add_option("dataset", dataset, "poke dataset (skinwbc-skin-dataset)")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", out, "taxel file to write (mesh-constrained estimates, or unconstrained without a mesh)");
   app.add_option("--reference", reference, "true taxel file: print the error table")->check(CLI::ExistingFile);
-  app.add_option("--layout", layout_path, "nominal taxel file (the design): §2.4's neighbours and their distances, for the neighbour-constrained method")
+  app.add_option("--layout", layout_path,
+                 "nominal taxel file (the design): §2.4's neighbours and their distances, for the neighbour-constrained method")
       ->check(CLI::ExistingFile);
   app.add_option("--mesh", mesh_path, "surface mesh (9 numbers a triangle) for (2.9)")->check(CLI::ExistingFile);
   app.add_flag("--forearm-mesh", generated_mesh, "use the generated forearm patch's mesh");
@@ -83,9 +86,15 @@ int main(int argc, char** argv) {
   app.add_option("--svg", svg, "plot the error table (Fig. 2.6 / 2.9) as SVG");
   app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--max-active", o.max_active, "drop events with more active taxels")->capture_default_str()->check(skinwbc::cli::positive);
-  app.add_option("--axis-offset-max", o.axis_offset_max, "(2.3) filter: drop events with |f.m|/|f|^2 above this (m)")->capture_default_str()->check(skinwbc::cli::positive);
-  app.add_option("--smoothness", o.smoothness_weight, "(2.4) smooth-surface penalty weight")->capture_default_str()->check(skinwbc::cli::non_negative);
-  app.add_option("--spacing", o.spacing_weight, "(2.4) neighbour-spacing penalty weight (layout distance +-20 %)")->capture_default_str()->check(skinwbc::cli::non_negative);
+  app.add_option("--axis-offset-max", o.axis_offset_max, "(2.3) filter: drop events with |f.m|/|f|^2 above this (m)")
+      ->capture_default_str()
+      ->check(skinwbc::cli::positive);
+  app.add_option("--smoothness", o.smoothness_weight, "(2.4) smooth-surface penalty weight")
+      ->capture_default_str()
+      ->check(skinwbc::cli::non_negative);
+  app.add_option("--spacing", o.spacing_weight, "(2.4) neighbour-spacing penalty weight (layout distance +-20 %)")
+      ->capture_default_str()
+      ->check(skinwbc::cli::non_negative);
   app.add_option("--candidates", o.candidate_triangles, "triangles tried per taxel in (2.9)")->capture_default_str()->check(skinwbc::cli::positive);
   skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
@@ -120,12 +129,13 @@ int main(int argc, char** argv) {
       if (located == 0) throw EstimationError(dataset + ": no taxel could be located (too few usable events); " + out + " not written");
       write_taxel_file(out, estimated_taxels(est, mesh));
       if (located < static_cast<long>(est.size()))
-        std::fprintf(stderr, "warning: %ld of %zu taxels not located: zero lines in %s\n", static_cast<long>(est.size()) - located, est.size(), out.c_str());
+        std::fprintf(stderr, "warning: %ld of %zu taxels not located: zero lines in %s\n", static_cast<long>(est.size()) - located, est.size(),
+                     out.c_str());
       std::fprintf(stderr, "wrote %s\n", out.c_str());
     }
     if (!reference.empty()) {
-      std::printf("%-8s %6s %6s | %-24s | %-24s | %-24s | %-24s\n", "dataset", "used", "drop", "unconstrained mean/std/max",
-                  "mesh mean/std/max", "cumul. unconstrained", "cumul. mesh");
+      std::printf("%-8s %6s %6s | %-24s | %-24s | %-24s | %-24s\n", "dataset", "used", "drop", "unconstrained mean/std/max", "mesh mean/std/max",
+                  "cumul. unconstrained", "cumul. mesh");
       auto cell = [](const ErrorStats& s) {
         char b[64];
         if (!s.run) return std::string("not run");
@@ -148,23 +158,25 @@ int main(int argc, char** argv) {
          << ",\n  \"max_error_mm_unconstrained\": " << mm(cu, cu.max) << ",\n  \"max_error_mm_mesh\": " << mm(cm, cm.max)
          << ",\n  \"std_error_mm_unconstrained\": " << mm(cu, cu.std) << ",\n  \"std_error_mm_mesh\": " << mm(cm, cm.std)
          << ",\n  \"taxels\": " << d.ntaxels << ",\n  ";
-      json_stats(js, "pooled_unconstrained", rep.pooled_unconstrained_error);
-      js << ",\n  ";
-      json_stats(js, "pooled_mesh", rep.pooled_mesh_error);
-      js << ",\n  ";
-      json_stats(js, "neighbour_constrained", rep.neighbour_constrained_error);
-      js
-         << ",\n  \"thesis\": {\"mean_error_mm_unconstrained\": 7.2, \"mean_error_mm_mesh\": 6.6, \"max_error_mm_unconstrained\": 18.5, \"max_error_mm_mesh\": 19.4},\n  \"datasets\": [\n";
+      const std::pair<const char*, const ErrorStats*> pooled[] = {{"pooled_unconstrained", &rep.pooled_unconstrained_error},
+                                                                  {"pooled_mesh", &rep.pooled_mesh_error},
+                                                                  {"neighbour_constrained", &rep.neighbour_constrained_error}};
+      for (std::size_t k = 0; k < std::size(pooled); ++k) {
+        if (k) js << ",\n  ";
+        json_stats(js, pooled[k].first, *pooled[k].second);
+      }
+      js << ",\n  \"thesis\": {\"mean_error_mm_unconstrained\": 7.2, \"mean_error_mm_mesh\": 6.6, \"max_error_mm_unconstrained\": 18.5, \"max_error_mm_mesh\": 19.4},\n  \"datasets\": [\n";
       for (std::size_t k = 0; k < rep.rows.size(); ++k) {
         const auto& r = rep.rows[k];
         js << "    {\"dataset\": " << r.dataset + 1 << ", \"events_used\": " << r.events_used << ", \"events_dropped\": " << r.events_dropped << ", ";
-        json_stats(js, "unconstrained", r.unconstrained);
-        js << ", ";
-        json_stats(js, "mesh", r.mesh);
-        js << ", ";
-        json_stats(js, "cumulative_unconstrained", r.cumulative_unconstrained);
-        js << ", ";
-        json_stats(js, "cumulative_mesh", r.cumulative_mesh);
+        const std::pair<const char*, const ErrorStats*> stats[] = {{"unconstrained", &r.unconstrained},
+                                                                   {"mesh", &r.mesh},
+                                                                   {"cumulative_unconstrained", &r.cumulative_unconstrained},
+                                                                   {"cumulative_mesh", &r.cumulative_mesh}};
+        for (std::size_t j = 0; j < std::size(stats); ++j) {
+          if (j) js << ", ";
+          json_stats(js, stats[j].first, *stats[j].second);
+        }
         js << "}" << (k + 1 < rep.rows.size() ? "," : "") << "\n";
       }
       js << "  ]\n}\n";
@@ -184,7 +196,8 @@ int main(int argc, char** argv) {
       if (!cs) throw EstimationError(csv + ": write failed");
     }
     if (!svg.empty() && !reference.empty()) write_svg(svg, rep);
-    if ((!json.empty() || !csv.empty() || !svg.empty()) && reference.empty()) std::fprintf(stderr, "note: --json, --csv and --svg need --reference\n");
+    if ((!json.empty() || !csv.empty() || !svg.empty()) && reference.empty())
+      std::fprintf(stderr, "note: --json, --csv and --svg need --reference\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skinwbc-calibrate: %s\n", e.what());
     return 1;

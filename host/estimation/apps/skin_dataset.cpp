@@ -18,14 +18,20 @@ int main(int argc, char** argv) {
   app.add_option("--reference", reference, "also write the true taxel positions (taxel file)");
   app.add_option("--mesh", mesh_out, "also write the patch's surface mesh (one triangle a line: 9 numbers)");
   app.add_option("--taxels", taxels_in, "the patch: a taxel file (ours or iCub's) instead of the generated forearm")->check(CLI::ExistingFile);
-  app.add_option("--cover", cover_in, "the patch's cover: a mesh file (without it, each taxel's tangent plane)")->check(CLI::ExistingFile)->needs("--taxels");
+  app.add_option("--cover", cover_in, "the patch's cover: a mesh file (without it, each taxel's tangent plane)")
+      ->check(CLI::ExistingFile)
+      ->needs("--taxels");
   app.add_option("--frame", frame, "the model frame of --taxels' coordinates")->capture_default_str()->needs("--taxels");
   app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--seed", o.seed)->capture_default_str();
-  app.add_option("--pokes-per-minute", o.pokes_per_minute, "per pose, times its Table 2.1 duration")->capture_default_str()->check(skinwbc::cli::positive);
+  app.add_option("--pokes-per-minute", o.pokes_per_minute, "per pose, times its Table 2.1 duration")
+      ->capture_default_str()
+      ->check(skinwbc::cli::positive);
   app.add_option("--force-noise", o.force_noise, "F/T force noise, N (std)")->capture_default_str()->check(skinwbc::cli::non_negative);
   app.add_option("--torque-noise", o.torque_noise, "F/T torque noise, N m (std)")->capture_default_str()->check(skinwbc::cli::non_negative);
-  app.add_option("--double-contacts", o.double_contact_rate, "share of events with a second poke")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--double-contacts", o.double_contact_rate, "share of events with a second poke")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   skinwbc::cli::require_finite(app);
   CLI11_PARSE(app, argc, argv);
   try {

@@ -12,8 +12,7 @@ AnchoredBase::AnchoredBase(const model::Model& m, int anchor, const model::SE3& 
 
 void AnchoredBase::estimate(model::ConstRefVector qj, model::ConstRefVector vj, model::VectorX& q, model::VectorX& v) {
   const int n = m_.nv - 6;
-  if (qj.size() != n || vj.size() != n || q.size() != m_.nq || v.size() != m_.nv)
-    throw std::invalid_argument("AnchoredBase::estimate: wrong sizes");
+  if (qj.size() != n || vj.size() != n || q.size() != m_.nq || v.size() != m_.nv) throw std::invalid_argument("AnchoredBase::estimate: wrong sizes");
   // The base at the origin: the anchor's placement in the base.
   q.head<7>() << 0, 0, 0, 0, 0, 0, 1;
   q.tail(n) = qj;

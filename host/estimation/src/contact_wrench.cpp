@@ -24,7 +24,8 @@ bool ContactWrenchEstimator::estimate(const Vector6& w_ext, std::span<const Cont
   }
   if (solver == WrenchSolver::cone) {
     if (!cone(b, contacts)) return false;
-    for (std::size_t i = 0; i < contacts.size(); ++i) out[i] = {Vector3::Zero(), contacts[i].type == ContactType::wrench ? Vector3::Zero() : contacts[i].known_moment};
+    for (std::size_t i = 0; i < contacts.size(); ++i)
+      out[i] = {Vector3::Zero(), contacts[i].type == ContactType::wrench ? Vector3::Zero() : contacts[i].known_moment};
     for (int k = 0; k < unknowns_; ++k) {
       auto& o = out[static_cast<std::size_t>(owner_[static_cast<std::size_t>(k)])];
       if (k < kMaxConeColumns && edge_[static_cast<std::size_t>(k)].squaredNorm() > 0) o.force += x_[k] * edge_[static_cast<std::size_t>(k)];
@@ -185,10 +186,10 @@ bool ContactWrenchEstimator::cone(const Vector6& b, std::span<const ContactPoint
   return x_.allFinite();
 }
 
-const model::VectorX& joint_torques_with_contacts(const model::Model& m, model::Data& d, model::ConstRefVector q,
-                                                  model::ConstRefVector v, model::ConstRefVector a, int body,
-                                                  const model::SE3& sensor_in_body, std::span<const ContactPoint> contacts,
-                                                  std::span<const ContactWrench> wrenches, std::vector<Vector6>& fext) {
+const model::VectorX& joint_torques_with_contacts(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                                  model::ConstRefVector a, int body, const model::SE3& sensor_in_body,
+                                                  std::span<const ContactPoint> contacts, std::span<const ContactWrench> wrenches,
+                                                  std::vector<Vector6>& fext) {
   for (auto& f : fext) f.setZero();
   for (std::size_t i = 0; i < contacts.size() && i < wrenches.size(); ++i) {
     const Vector3 p = sensor_in_body.act(contacts[i].p), f = sensor_in_body.R * wrenches[i].force;

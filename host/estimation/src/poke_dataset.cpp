@@ -18,13 +18,13 @@ int PokeDataset::datasets() const {
 }
 
 const std::vector<ArmPose> kTable21Poses = {
-    {{-10, 20, 20, 94, 0}, 13}, {{-30, 30, 0, 15, -90}, 5}, {{-30, 30, 0, 35, -40}, 4}, {{-10, 20, 20, 94, 0}, 7},
+    {{-10, 20, 20, 94, 0}, 13}, {{-30, 30, 0, 15, -90}, 5}, {{-30, 30, 0, 35, -40}, 4},  {{-10, 20, 20, 94, 0}, 7},
     {{-30, 30, 0, 94, 0}, 7},   {{-10, 20, 20, 45, 0}, 7},  {{-10, 20, 20, 94, -90}, 7},
 };
 
 void write_dataset(std::ostream& out, const PokeDataset& d) {
-  out << "skinwbc-pokes 1\nrobot " << d.robot << "\nsensor " << d.sensor_frame << "\nskin " << d.skin_frame << "\ntaxels "
-      << d.ntaxels << "\njoints " << d.joints.size();
+  out << "skinwbc-pokes 1\nrobot " << d.robot << "\nsensor " << d.sensor_frame << "\nskin " << d.skin_frame << "\ntaxels " << d.ntaxels << "\njoints "
+      << d.joints.size();
   for (const auto& j : d.joints) out << ' ' << j;
   out << '\n' << std::setprecision(9);
   for (const auto& e : d.events) {
@@ -106,7 +106,8 @@ PokeDataset read_dataset(std::istream& in, const std::string& origin) {
     if (!(ls >> tag) || tag != "e") fail("expected 'e DATASET ...', got '" + line.substr(0, 40) + "'");
     e.dataset = static_cast<int>(count(ls, 0, kMaxDatasets - 1, "dataset id"));
     if (e.dataset > last_dataset + 1)
-      fail("dataset " + std::to_string(e.dataset) + " after dataset " + std::to_string(last_dataset) + ": datasets are numbered 0, 1, 2 ... without gaps");
+      fail("dataset " + std::to_string(e.dataset) + " after dataset " + std::to_string(last_dataset) +
+           ": datasets are numbered 0, 1, 2 ... without gaps");
     last_dataset = std::max(last_dataset, e.dataset);
     e.q.resize(d.joints.size());
     for (auto& q : e.q)
@@ -170,7 +171,8 @@ Eigen::VectorXd event_configuration(const model::Model& m, const PokeDataset& d,
 void check_options(const PokeSimulatorOptions& o) {
   auto in = [](const char* name, double v, double lo, double hi) {
     if (!(std::isfinite(v) && v >= lo && v <= hi))
-      throw EstimationError(std::string("poke simulator: ") + name + " " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      throw EstimationError(std::string("poke simulator: ") + name + " " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
+                            std::to_string(hi) + "]");
   };
   in("pokes_per_minute", o.pokes_per_minute, 0, kMaxPokesPerMinute);
   in("rest_samples", o.rest_samples, 1, 10000);
@@ -256,7 +258,8 @@ PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const 
         pokes_now.push_back(poke_near(t0));
         if (U(rng) < o.double_contact_rate) {
           int t1 = t0;
-          for (int tries = 0; tries < 100 && (patch.taxels[static_cast<std::size_t>(t1)].p - patch.taxels[static_cast<std::size_t>(t0)].p).norm() < 0.025; ++tries)
+          for (int tries = 0;
+               tries < 100 && (patch.taxels[static_cast<std::size_t>(t1)].p - patch.taxels[static_cast<std::size_t>(t0)].p).norm() < 0.025; ++tries)
             t1 = random_taxel();
           pokes_now.push_back(poke_near(t1));
         }
@@ -267,7 +270,8 @@ PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const 
       for (const int j : present) {
         double t = o.taxel_noise * N(rng);
         for (const auto& p : pokes_now)
-          t += o.gain_per_newton * p.f.norm() * std::exp(-(patch.taxels[static_cast<std::size_t>(j)].p - p.c).squaredNorm() / (2 * o.sigma * o.sigma));
+          t +=
+              o.gain_per_newton * p.f.norm() * std::exp(-(patch.taxels[static_cast<std::size_t>(j)].p - p.c).squaredNorm() / (2 * o.sigma * o.sigma));
         const long v = std::clamp(std::lround(t), 0L, 255L);
         if (v >= o.threshold) e.taxels.emplace_back(static_cast<std::uint16_t>(j), static_cast<std::uint8_t>(v));
       }

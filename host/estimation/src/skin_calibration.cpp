@@ -40,10 +40,15 @@ bool solvable(const TaxelNormalEquations& n, int min_events) {
 }
 }  // namespace
 
-SkinCalibrator::SkinCalibrator(const model::Model& m, const PokeDataset& meta, const std::vector<MeshTriangle>& mesh,
-                               CalibrationOptions o)
-    : m_(m), data_(m), sensor_(m.frame_id(meta.sensor_frame)), skin_(m.frame_id(meta.skin_frame)), mesh_(mesh), o_(o),
-      avg_unc_(static_cast<std::size_t>(meta.ntaxels)), avg_mesh_(static_cast<std::size_t>(meta.ntaxels)) {}
+SkinCalibrator::SkinCalibrator(const model::Model& m, const PokeDataset& meta, const std::vector<MeshTriangle>& mesh, CalibrationOptions o)
+    : m_(m),
+      data_(m),
+      sensor_(m.frame_id(meta.sensor_frame)),
+      skin_(m.frame_id(meta.skin_frame)),
+      mesh_(mesh),
+      o_(o),
+      avg_unc_(static_cast<std::size_t>(meta.ntaxels)),
+      avg_mesh_(static_cast<std::size_t>(meta.ntaxels)) {}
 
 DatasetCalibration SkinCalibrator::calibrate(const PokeDataset& d, int dataset) {
   DatasetCalibration r;
@@ -56,7 +61,8 @@ DatasetCalibration SkinCalibrator::calibrate(const PokeDataset& d, int dataset) 
     if (e.dataset == dataset && e.taxels.empty())
       ft.add_tare_sample(e.wrench, ft.model_wrench(data_, event_configuration(m_, d, e), zero, zero)), ++rest;
   if (rest == 0)
-    throw EstimationError("dataset " + std::to_string(dataset + 1) + " has no rest samples (events without an active taxel): its F/T offset cannot be tared");
+    throw EstimationError("dataset " + std::to_string(dataset + 1) +
+                          " has no rest samples (events without an active taxel): its F/T offset cannot be tared");
   ft.finish_tare();
   r.offset = ft.offset();
   std::vector<TaxelNormalEquations> ne(static_cast<std::size_t>(d.ntaxels));
@@ -76,8 +82,8 @@ DatasetCalibration SkinCalibrator::calibrate(const PokeDataset& d, int dataset) 
     model::forward_kinematics(m_, data_, q);
     const model::SE3 sMw = model::frame_placement(m_, data_, sensor_).inverse() * model::frame_placement(m_, data_, skin_);
     const Vector3 fh = f / fn;
-    const Matrix3 A = model::skew(fh) * sMw.R;                 // (2.5), rows normalised by |f|
-    const Vector3 b = -mo / fn - fh.cross(sMw.p);             // f x (o + R p) = -m
+    const Matrix3 A = model::skew(fh) * sMw.R;     // (2.5), rows normalised by |f|
+    const Vector3 b = -mo / fn - fh.cross(sMw.p);  // f x (o + R p) = -m
     std::uint8_t tmax = 0;
     for (const auto& [id, v] : e.taxels) tmax = std::max(tmax, v);
     for (const auto& [id, v] : e.taxels) ne[id].add(A, b, static_cast<double>(v) / tmax);  // (2.6)
@@ -87,7 +93,7 @@ DatasetCalibration SkinCalibrator::calibrate(const PokeDataset& d, int dataset) 
   for (std::size_t j = 0; j < ne.size(); ++j) {
     const auto& n = ne[j];
     if (!solvable(n, o_.min_events)) continue;
-    r.unconstrained[j] = {true, n.H.ldlt().solve(n.g), n.weight};            // (2.7)
+    r.unconstrained[j] = {true, n.H.ldlt().solve(n.g), n.weight};  // (2.7)
     if (!mesh_.empty()) r.mesh[j] = solve_mesh(n, r.unconstrained[j].p);
   }
   if (pooled_.size() != ne.size()) pooled_.assign(ne.size(), {});
@@ -216,7 +222,8 @@ std::vector<TaxelEstimate> SkinCalibrator::neighbour_constrained(const Neighbour
       for (int a = 0; a < 3; ++a) {
         const int va = var[static_cast<std::size_t>(l[static_cast<std::size_t>(a)])];
         g.segment<3>(3 * va) -= ws * c[a] * r;
-        for (int b = 0; b < 3; ++b) add_block(va, var[static_cast<std::size_t>(l[static_cast<std::size_t>(b)])], ws * c[a] * c[b] * Matrix3::Identity());
+        for (int b = 0; b < 3; ++b)
+          add_block(va, var[static_cast<std::size_t>(l[static_cast<std::size_t>(b)])], ws * c[a] * c[b] * Matrix3::Identity());
       }
     }
     // Spacing: each pair within +-20 % of its layout distance, a hinge on |p_i - p_k|

@@ -46,8 +46,10 @@ std::vector<Taxel> parse_taxels(std::istream& in, const std::string& origin, std
     if (k != 6 || (ls >> rest)) throw EstimationError(at(origin, no) + "expected 'x y z nx ny nz', got '" + line + "'");
     Taxel t{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}};
     if (!t.p.allFinite() || !t.n.allFinite()) throw EstimationError(at(origin, no) + "not a finite number");
-    if (std::abs(t.p.maxCoeff()) > 10 || std::abs(t.p.minCoeff()) > 10) throw EstimationError(at(origin, no) + "a position more than 10 m from the link: not metres?");
-    if (out.size() >= static_cast<std::size_t>(kMaxTaxels)) throw EstimationError(at(origin, no) + "more than " + std::to_string(kMaxTaxels) + " taxels");
+    if (std::abs(t.p.maxCoeff()) > 10 || std::abs(t.p.minCoeff()) > 10)
+      throw EstimationError(at(origin, no) + "a position more than 10 m from the link: not metres?");
+    if (out.size() >= static_cast<std::size_t>(kMaxTaxels))
+      throw EstimationError(at(origin, no) + "more than " + std::to_string(kMaxTaxels) + " taxels");
     if (t.p.isZero(0) && t.n.isZero(0)) {  // iCub's convention: a line of zeros is no taxel
       out.push_back(t);
       continue;
@@ -75,8 +77,7 @@ std::vector<Taxel> read_taxel_file(const std::string& path, std::vector<std::str
 
 void write_taxels(std::ostream& out, const std::vector<Taxel>& taxels) {
   out << std::setprecision(9);
-  for (const auto& t : taxels)
-    out << t.p.x() << ' ' << t.p.y() << ' ' << t.p.z() << ' ' << t.n.x() << ' ' << t.n.y() << ' ' << t.n.z() << '\n';
+  for (const auto& t : taxels) out << t.p.x() << ' ' << t.p.y() << ' ' << t.p.z() << ' ' << t.n.x() << ' ' << t.n.y() << ' ' << t.n.z() << '\n';
 }
 
 void write_taxel_file(const std::string& path, const std::vector<Taxel>& taxels) {
@@ -203,7 +204,10 @@ SkinPatch make_cylinder_patch(const CylinderPatchSpec& spec) {
   const auto layout = module_layout();
   // Strips of alternating up/down triangles, 3 pitches apart (edge taxels 4.8 mm from the next
   // module's), the strips 1.2 pitches apart; each strip starts opposite to the one before.
-  struct Place { double s, z; bool up; };
+  struct Place {
+    double s, z;
+    bool up;
+  };
   std::vector<Place> places;
   const double pitch = 3 * h, row = height + 1.2 * h;
   const int strips = static_cast<int>(spec.modules_per_strip.size());

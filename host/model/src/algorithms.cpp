@@ -77,14 +77,12 @@ void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVec
       }
       const Vector6 vj = motion(j, d.S[u(i)], v);
       d.v[u(i)] = d.liMi[u(i)].act_inv_motion(d.v[u(p)]) + vj;
-      if constexpr (Level >= 2)
-        d.a[u(i)] = d.liMi[u(i)].act_inv_motion(d.a[u(p)]) + motion(j, d.S[u(i)], a) + cross_motion(d.v[u(i)], vj);
+      if constexpr (Level >= 2) d.a[u(i)] = d.liMi[u(i)].act_inv_motion(d.a[u(p)]) + motion(j, d.S[u(i)], a) + cross_motion(d.v[u(i)], vj);
     }
   }
 }
 
-const VectorX& rnea_impl(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a,
-                         const std::vector<Vector6>* fext) {
+const VectorX& rnea_impl(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a, const std::vector<Vector6>* fext) {
   // Gravity as a base acceleration a_0 = -g, carried through the transforms (so d.a includes it).
   Vector6 a0 = Vector6::Zero();
   a0.head<3>() = -m.gravity;
@@ -108,15 +106,10 @@ const VectorX& rnea_impl(const Model& m, Data& d, ConstRefVector q, ConstRefVect
 
 void forward_kinematics(const Model& m, Data& d, ConstRefVector q) { fk<0>(m, d, q, q, q); }
 void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVector v) { fk<1>(m, d, q, v, v); }
-void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a) {
-  fk<2>(m, d, q, v, a);
-}
+void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a) { fk<2>(m, d, q, v, a); }
 
-const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a) {
-  return rnea_impl(m, d, q, v, a, nullptr);
-}
-const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a,
-                    const std::vector<Vector6>& fext) {
+const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a) { return rnea_impl(m, d, q, v, a, nullptr); }
+const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a, const std::vector<Vector6>& fext) {
   return rnea_impl(m, d, q, v, a, &fext);
 }
 
@@ -242,8 +235,7 @@ const Matrix3X& com_jacobian(const Model& m, Data& d) {
     const Joint& j = m.joints[u(k)];
     for (int c = 0; c < j.nv; ++c) {
       const Vector6 s0 = d.oMi[u(k)].act_motion(d.S[u(k)].col(c));
-      d.Jcom.col(j.idx_v + c) =
-          (d.subtree_mass[u(k)] * s0.head<3>() + s0.tail<3>().cross(d.subtree_moment[u(k)])) / total;
+      d.Jcom.col(j.idx_v + c) = (d.subtree_mass[u(k)] * s0.head<3>() + s0.tail<3>().cross(d.subtree_moment[u(k)])) / total;
     }
   }
   return d.Jcom;

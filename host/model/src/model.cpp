@@ -40,10 +40,8 @@ int Model::add_body(const Joint& j, const Inertia& inertia, const std::string& b
     inertias.emplace_back();
     body_names.emplace_back("world");
   }
-  if (j.parent < 0 || j.parent >= static_cast<int>(joints.size()))
-    throw ModelError("body '" + body_name + "': parent must be added first");
-  if (j.type == JointType::free_flyer && j.parent != 0)
-    throw ModelError("body '" + body_name + "': a free flyer must be the root");
+  if (j.parent < 0 || j.parent >= static_cast<int>(joints.size())) throw ModelError("body '" + body_name + "': parent must be added first");
+  if (j.type == JointType::free_flyer && j.parent != 0) throw ModelError("body '" + body_name + "': a free flyer must be the root");
   Joint jj = j;
   jj.principal_axis = -1;
   for (int k = 0; k < 3; ++k)

@@ -34,8 +34,8 @@ SE3 to_se3(const urdf::Pose& p) {
 }
 
 bool finite(const urdf::Pose& p) {
-  return finite(p.position.x) && finite(p.position.y) && finite(p.position.z) && finite(p.rotation.x) &&
-         finite(p.rotation.y) && finite(p.rotation.z) && finite(p.rotation.w);
+  return finite(p.position.x) && finite(p.position.y) && finite(p.position.z) && finite(p.rotation.x) && finite(p.rotation.y) &&
+         finite(p.rotation.z) && finite(p.rotation.w);
 }
 
 Inertia to_inertia(const urdf::Inertial& in, const std::string& where) {
@@ -60,7 +60,6 @@ Inertia to_inertia(const urdf::Inertial& in, const std::string& where) {
   return {in.mass, o.p, o.R * I * o.R.transpose()};
 }
 
-
 // The offset of the first byte that is not well-formed UTF-8 (or is NUL), or npos.
 std::size_t first_bad_utf8(const std::string& t) {
   const auto* b = reinterpret_cast<const unsigned char*>(t.data());
@@ -75,7 +74,6 @@ std::size_t first_bad_utf8(const std::string& t) {
   return std::string::npos;
 }
 }  // namespace
-
 
 Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, const std::string& origin) {
   // TinyXML (under urdfdom) reads past the end of a text that ends inside a UTF-8 sequence: only
@@ -111,9 +109,7 @@ Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, con
   // Fixed links hanging from the world (a fixed base and what is welded to it) count in the
   // robot's mass and COM, though no joint moves them.
   Inertia world_inertia;
-  auto world_or_body_inertia = [&](int body) -> Inertia& {
-    return body == 0 ? world_inertia : m.inertias[static_cast<std::size_t>(body)];
-  };
+  auto world_or_body_inertia = [&](int body) -> Inertia& { return body == 0 ? world_inertia : m.inertias[static_cast<std::size_t>(body)]; };
 
   // Visits the links below `link`; returns the inertia merged into at.body below it (body frame).
   std::function<Inertia(const urdf::LinkConstSharedPtr&, Place)> visit = [&](const urdf::LinkConstSharedPtr& link, Place at) {

@@ -52,7 +52,9 @@ void parse_robot_rt(const Parser& p, const YAML::Node& root, ControllerConfig& c
     if (rt["cpu"]) c.rt.cpu = p.integer(rt["cpu"], "rt.cpu", -1, 1023);
     if (rt["lock_memory"]) c.rt.lock_memory = p.boolean(rt["lock_memory"], "rt.lock_memory");
     if (rt["sync_timeout_ms"]) c.rt.sync_timeout_ms = p.number(rt["sync_timeout_ms"], "rt.sync_timeout_ms", 0.1, 10000);
-    if (rt["mode"]) c.rt.mode = p.choice<LoopMode>(rt["mode"], "rt.mode", {{"periodic", LoopMode::periodic}, {"sync", LoopMode::sync}, {"follow", LoopMode::follow}});
+    if (rt["mode"])
+      c.rt.mode =
+          p.choice<LoopMode>(rt["mode"], "rt.mode", {{"periodic", LoopMode::periodic}, {"sync", LoopMode::sync}, {"follow", LoopMode::follow}});
   }
 }
 
@@ -158,11 +160,12 @@ void parse_dds_safety(const Parser& p, const YAML::Node& root, ControllerConfig&
     p.keys(s, "safety", {"stale_ft_ms", "stale_board_ms", "safe_mode", "damping", "torque_limit", "torque_rate_limit", "motor_watchdog_ms"});
     if (s["stale_ft_ms"]) c.safety.stale_ft_ms = p.number(s["stale_ft_ms"], "safety.stale_ft_ms", 0.1, 1000);
     if (s["stale_board_ms"]) c.safety.stale_board_ms = p.number(s["stale_board_ms"], "safety.stale_board_ms", 0.1, 10000);
-    if (s["safe_mode"])
-    {
-      c.safety.safe_mode = p.choice<SafeMode>(s["safe_mode"], "safety.safe_mode",
-                                              {{"gravity_damping", SafeMode::gravity_damping}, {"zero_torque", SafeMode::zero_torque}, {"stand", SafeMode::stand}});
-      if (c.safety.safe_mode == SafeMode::stand && !c.floating_base) p.fail(s["safe_mode"], "safety.safe_mode", "stand needs robot.floating_base: true");
+    if (s["safe_mode"]) {
+      c.safety.safe_mode =
+          p.choice<SafeMode>(s["safe_mode"], "safety.safe_mode",
+                             {{"gravity_damping", SafeMode::gravity_damping}, {"zero_torque", SafeMode::zero_torque}, {"stand", SafeMode::stand}});
+      if (c.safety.safe_mode == SafeMode::stand && !c.floating_base)
+        p.fail(s["safe_mode"], "safety.safe_mode", "stand needs robot.floating_base: true");
     }
     if (s["damping"]) c.safety.damping = p.number(s["damping"], "safety.damping", 0, 1e3);
     if (s["torque_limit"]) c.safety.torque_limit = p.number(s["torque_limit"], "safety.torque_limit", 0.01, 1e4);
@@ -178,9 +181,9 @@ void check_watchdog(const Parser& p, const YAML::Node& root, const ControllerCon
   const double cycle_ms = c.rt.mode == LoopMode::periodic ? 1000.0 / c.rt.rate_hz : c.rt.sync_timeout_ms;
   if (cycle_ms >= c.safety.motor_watchdog_ms) {
     char why[256];
-    std::snprintf(why, sizeof why, "%g ms: the motor boards would zero their torques while a cycle %s %g ms); give the boards' watchdog, longer than that",
-                  c.safety.motor_watchdog_ms, c.rt.mode == LoopMode::periodic ? "runs (the period," : "waits for their answers (rt.sync_timeout_ms,",
-                  cycle_ms);
+    std::snprintf(
+        why, sizeof why, "%g ms: the motor boards would zero their torques while a cycle %s %g ms); give the boards' watchdog, longer than that",
+        c.safety.motor_watchdog_ms, c.rt.mode == LoopMode::periodic ? "runs (the period," : "waits for their answers (rt.sync_timeout_ms,", cycle_ms);
     p.fail(at, "safety.motor_watchdog_ms", why);
   }
 }
@@ -197,13 +200,9 @@ ControllerConfig parse(const std::string& yaml, const std::string& origin, const
   c.path = origin;
   if (!root || root.IsNull()) throw ConfigError(origin + ": empty configuration");
   p.keys(root, "", {"robot", "rt", "buses", "ft_sensors", "skin", "control", "safety", "dds"}, {"robot", "buses"});
-  parse_robot_rt(p, root, c);
-  parse_buses(p, root, c);
-  parse_sensors(p, root, c);
-  parse_control(p, root, c);
-  parse_floating(p, root, c);
-  parse_script(p, root, c);
-  parse_dds_safety(p, root, c);
+  // The sections in order: each may check against those before it.
+  using Section = void (*)(const Parser&, const YAML::Node&, ControllerConfig&);
+  for (Section read : {parse_robot_rt, parse_buses, parse_sensors, parse_control, parse_floating, parse_script, parse_dds_safety}) read(p, root, c);
   check_watchdog(p, root, c);
   return c;
 }

@@ -9,8 +9,9 @@ namespace {
 // control.force_law: §4.3.2's law, its sensor and patch among those configured.
 void parse_force_law(const Parser& p, const YAML::Node& fl, ControllerConfig& c) {
   const std::string w = "control.force_law";
-  p.keys(fl, w, {"law", "contact", "skin", "ft", "joints", "contact_frame", "end_effector", "push_axis", "force_N", "k_d", "amplitude_m",
-                 "period_s", "hold", "k_f", "k_i", "direction"},
+  p.keys(fl, w,
+         {"law", "contact", "skin", "ft", "joints", "contact_frame", "end_effector", "push_axis", "force_N", "k_d", "amplitude_m", "period_s", "hold",
+          "k_f", "k_i", "direction"},
          {"law", "contact", "ft"});
   ForceLawConfig& f = c.force_law;
   f.enabled = true;
@@ -62,8 +63,9 @@ void parse_tasks(const Parser& p, const YAML::Node& tasks, ControllerConfig& c) 
     tc.name = p.nonempty_text(t["name"], w + ".name");
     if (tc.name.size() >= sizeof(TaskReference::task)) p.fail(t["name"], w + ".name", "longer than 31 characters");
     if (c.task(tc.name)) p.fail(t["name"], w + ".name", "a second task named '" + tc.name + "'");
-    tc.kind = p.choice<TaskKind>(t["type"], w + ".type",
-                                 {{"frame", TaskKind::frame}, {"com", TaskKind::com}, {"force_rigid", TaskKind::force_rigid}, {"force_soft", TaskKind::force_soft}});
+    tc.kind = p.choice<TaskKind>(
+        t["type"], w + ".type",
+        {{"frame", TaskKind::frame}, {"com", TaskKind::com}, {"force_rigid", TaskKind::force_rigid}, {"force_soft", TaskKind::force_soft}});
     if (tc.kind != TaskKind::com) {
       if (!t["frame"]) p.fail(t, w + ".frame", "missing");
       tc.frame = p.nonempty_text(t["frame"], w + ".frame");
@@ -113,7 +115,8 @@ void parse_control(const Parser& p, const YAML::Node& root, ControllerConfig& c)
   p.keys(ctl, "control", {"solver", "tasks", "posture", "force_law", "floating", "script"});
   if (const YAML::Node fl = ctl["force_law"]) parse_force_law(p, fl, c);
   if (ctl["solver"])
-    c.solver = p.choice<SolverKind>(ctl["solver"], "control.solver", {{"tsid", SolverKind::tsid}, {"uf", SolverKind::uf}, {"wbcf", SolverKind::wbcf}});
+    c.solver =
+        p.choice<SolverKind>(ctl["solver"], "control.solver", {{"tsid", SolverKind::tsid}, {"uf", SolverKind::uf}, {"wbcf", SolverKind::wbcf}});
   if (const YAML::Node post = ctl["posture"]) {
     p.keys(post, "control.posture", {"kp", "kd"});
     if (post["kp"]) c.posture_kp = p.number(post["kp"], "control.posture.kp", 0, 1e4);
@@ -200,7 +203,8 @@ void parse_script(const Parser& p, const YAML::Node& root, ControllerConfig& c) 
       if (!cc) p.fail(sc[i]["contact"], wi + ".contact", "no contact named '" + st.contact + "' in control.floating.contacts");
       if (!cc->support) p.fail(sc[i]["contact"], wi + ".contact", "'" + st.contact + "' is force-controlled: only a support switches");
       if (cc->frame == c.floating.anchor)
-        p.fail(sc[i]["contact"], wi + ".contact", "'" + st.contact + "' holds the base estimate (control.floating.anchor: " + c.floating.anchor + "): it stays a support");
+        p.fail(sc[i]["contact"], wi + ".contact",
+               "'" + st.contact + "' holds the base estimate (control.floating.anchor: " + c.floating.anchor + "): it stays a support");
       st.switch_kind = rel ? ScriptStep::Switch::release : ScriptStep::Switch::engage;
       st.switch_s = p.number(sc[i][k], wi + "." + k, 0, 100);
       // In time order, a support's switches alternate: release, engage, release, ...
@@ -209,8 +213,9 @@ void parse_script(const Parser& p, const YAML::Node& root, ControllerConfig& c) 
         if (o.contact == st.contact && o.switch_kind != ScriptStep::Switch::none && o.at_s <= st.at_s)
           supporting = o.switch_kind == ScriptStep::Switch::engage;
       if (rel != supporting)
-        p.fail(sc[i], wi, rel ? "'" + st.contact + "' is not a support then (released before, not engaged again)"
-                              : "'" + st.contact + "' is a support then: release it first");
+        p.fail(sc[i], wi,
+               rel ? "'" + st.contact + "' is not a support then (released before, not engaged again)"
+                   : "'" + st.contact + "' is a support then: release it first");
       for (const auto& o : c.script)
         if (o.contact == st.contact && o.switch_kind != ScriptStep::Switch::none && o.at_s > st.at_s)
           p.fail(sc[i], wi + ".at_s", "a contact's switches in time order");
@@ -241,7 +246,8 @@ void parse_script(const Parser& p, const YAML::Node& root, ControllerConfig& c) 
     if (!v) p.fail(sc[i], wi + "." + values_key, "missing");
     if (!v.IsSequence() || static_cast<int>(v.size()) != dim)
       p.fail(v, wi + "." + values_key, "expected " + std::to_string(dim) + " values (the target's axes)");
-    for (std::size_t k = 0; k < v.size(); ++k) st.values.push_back(p.number(v[k], at(wi + "." + values_key, k), st.task.empty() ? -500 : -10, st.task.empty() ? 500 : 10));
+    for (std::size_t k = 0; k < v.size(); ++k)
+      st.values.push_back(p.number(v[k], at(wi + "." + values_key, k), st.task.empty() ? -500 : -10, st.task.empty() ? 500 : 10));
     for (const auto& o : c.script)
       if (o.task == st.task && o.contact == st.contact && o.filter_s != st.filter_s)
         p.fail(sc[i], wi + ".filter_s", "one filter_s per target (" + std::to_string(o.filter_s) + " before)");

@@ -23,11 +23,23 @@ std::optional<std::string> validate_reference(const ControllerConfig& c, const T
   int want = dim;
   double lo = -1, hi = 1;
   switch (r.field) {
-    case F::position: lo = -10, hi = 10; if (force) return "'" + name + "' is a force task: set its force"; break;
-    case F::velocity: lo = -10, hi = 10; if (force) return "'" + name + "' is a force task: set its force"; break;
-    case F::acceleration: lo = -100, hi = 100; if (force) return "'" + name + "' is a force task: set its force"; break;
+    case F::position:
+      lo = -10, hi = 10;
+      if (force) return "'" + name + "' is a force task: set its force";
+      break;
+    case F::velocity:
+      lo = -10, hi = 10;
+      if (force) return "'" + name + "' is a force task: set its force";
+      break;
+    case F::acceleration:
+      lo = -100, hi = 100;
+      if (force) return "'" + name + "' is a force task: set its force";
+      break;
     case F::gains: want = 2, lo = 0, hi = 1e4; break;
-    case F::force: lo = -500, hi = 500; if (!force) return "'" + name + "' is not a force task"; break;
+    case F::force:
+      lo = -500, hi = 500;
+      if (!force) return "'" + name + "' is not a force task";
+      break;
     case F::enable: want = 1, lo = 0, hi = 1; break;
     default: return "unknown field";
   }

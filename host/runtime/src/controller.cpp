@@ -36,7 +36,8 @@ Controller::Controller(const rt::ControllerConfig& c, const model::Model& model)
     floating = std::make_unique<control::FloatingTsid>(m);
     try {
       for (const auto& cc : f.contacts) {
-        control::Contact& k = floating->add_contact(cc.name, m.frame_id(cc.frame), cc.axes, cc.support ? control::Contact::Mode::support : control::Contact::Mode::force);
+        control::Contact& k = floating->add_contact(cc.name, m.frame_id(cc.frame), cc.axes,
+                                                    cc.support ? control::Contact::Mode::support : control::Contact::Mode::force);
         for (const auto& p : cc.corners) k.corners.emplace_back(p[0], p[1], p[2]);
         k.mu = cc.mu;
       }

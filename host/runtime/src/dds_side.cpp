@@ -67,7 +67,8 @@ void DdsSide::publish(const Snapshot& s) {
     dds::set_string(w.sensor, fc.name.c_str());
     w.board = fc.address;
     for (int k = 0; k < 6; ++k)
-      w.raw_q15[k] = static_cast<std::int16_t>(std::clamp(std::lround(f.wrench[static_cast<std::size_t>(k)] / fc.full_scale[static_cast<std::size_t>(k)] * 32768.0), -32768L, 32767L));
+      w.raw_q15[k] = static_cast<std::int16_t>(
+          std::clamp(std::lround(f.wrench[static_cast<std::size_t>(k)] / fc.full_scale[static_cast<std::size_t>(k)] * 32768.0), -32768L, 32767L));
     w.saturated = f.saturated ? 0x3F : 0;
     w.seq = f.samples;
     w.lost = f.lost;
@@ -102,7 +103,8 @@ void DdsSide::publish(const Snapshot& s) {
       if (c.has_wrench) o.wrench = {{c.wrench[0], c.wrench[1], c.wrench[2]}, {c.wrench[3], c.wrench[4], c.wrench[5]}};
       o.pressure = c.pressure;
       o.type = c.type;
-      o.taxel_ids = {static_cast<std::uint32_t>(c.ntaxels), static_cast<std::uint32_t>(c.ntaxels), const_cast<std::uint16_t*>(c.taxels.data()), false};
+      o.taxel_ids = {static_cast<std::uint32_t>(c.ntaxels), static_cast<std::uint32_t>(c.ntaxels), const_cast<std::uint16_t*>(c.taxels.data()),
+                     false};
     }
     cl.contacts = {nc, nc, contact_buf_.data(), false};
     contacts_.write(cl);

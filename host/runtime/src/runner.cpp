@@ -69,7 +69,9 @@ class SideThread {
   }
   ~SideThread() { stop(); }
   bool dds() const { return dds_ != nullptr; }
-  void start() { thread_ = std::thread([this] { run(); }); }
+  void start() {
+    thread_ = std::thread([this] { run(); });
+  }
   void stop() {
     done_ = true;
     if (thread_.joinable()) thread_.join();
@@ -88,11 +90,12 @@ class SideThread {
       else std::printf("controller: state %s (stale mask 0x%x) at %.3f s\n", c.state == rt::LoopState::safe ? "SAFE" : "normal", c.stale_mask, c.t_s);
   }
   void print_status(const Status& st) {
-    std::printf("controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us read median %.1f us compute median %.1f us limited=%llu non-finite=%llu sync-timeouts=%llu late-samples=%llu missed-samples=%llu qp-fallbacks=%llu\n",
-                st.t_s, st.state == rt::LoopState::safe ? "SAFE" : "normal", st.cycles, st.wakeup_median_us, st.read_median_us,
-                st.compute_median_us, static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite), static_cast<unsigned long long>(st.sync_timeouts),
-                static_cast<unsigned long long>(st.late_samples), static_cast<unsigned long long>(st.missed_samples),
-                static_cast<unsigned long long>(st.qp_fallbacks));
+    std::printf(
+        "controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us read median %.1f us compute median %.1f us limited=%llu non-finite=%llu sync-timeouts=%llu late-samples=%llu missed-samples=%llu qp-fallbacks=%llu\n",
+        st.t_s, st.state == rt::LoopState::safe ? "SAFE" : "normal", st.cycles, st.wakeup_median_us, st.read_median_us, st.compute_median_us,
+        static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite),
+        static_cast<unsigned long long>(st.sync_timeouts), static_cast<unsigned long long>(st.late_samples),
+        static_cast<unsigned long long>(st.missed_samples), static_cast<unsigned long long>(st.qp_fallbacks));
   }
   void run() {
     Status st;
@@ -149,7 +152,8 @@ void print_lock_step_summary(const rt::ControllerConfig& cfg, const rt::SensorHu
   };
   for (std::size_t i = 0; i < cfg.ft_sensors.size(); ++i) digest("ft", cfg.ft_sensors[i].name, cfg.ft_sensors[i].address, hub.ft()[i].sync);
   for (std::size_t p = 0; p < cfg.skin.size(); ++p)
-    for (std::size_t b = 0; b < cfg.skin[p].addresses.size(); ++b) digest("skin", cfg.skin[p].name, cfg.skin[p].addresses[b], hub.skin()[p].board_sync[b]);
+    for (std::size_t b = 0; b < cfg.skin[p].addresses.size(); ++b)
+      digest("skin", cfg.skin[p].name, cfg.skin[p].addresses[b], hub.skin()[p].board_sync[b]);
 }
 
 // read -> update -> write until the mode's run ends.
@@ -160,11 +164,13 @@ void run_loop(const rt::ControllerConfig& cfg, ControlLoop& loop, CanBuses& buse
   const auto snapshot_ns = static_cast<std::int64_t>(1e9 / cfg.dds.rate_hz);  // on time: the lock step's rate varies
   std::int64_t last_snapshot = 0, last_status = t0, last_quantiles = 0;
   std::array<double, 4> wake_q{}, read_q{}, compute_q{};
-  auto quantiles = [](const rt::Histogram& h, std::array<double, 4>& q) { q = {h.min_ns() / 1e3, h.quantile_us(0.5), h.quantile_us(0.99), h.max_ns() / 1e3}; };
+  auto quantiles = [](const rt::Histogram& h, std::array<double, 4>& q) {
+    q = {h.min_ns() / 1e3, h.quantile_us(0.5), h.quantile_us(0.99), h.max_ns() / 1e3};
+  };
   auto cycles = [&] { return mode.cycle() ? mode.cycle() : static_cast<std::uint32_t>(stats.cycles); };
   rt::TaskReference ref;
   while (mode.running()) {
-    if (!mode.read(buses, hub, stats)) break;  // read
+    if (!mode.read(buses, hub, stats)) break;          // read
     while (side.references.pop(ref)) loop.apply(ref);  // references that the DDS side validated
     const std::int64_t read_done = rt::now_ns();
     stats.read.add(read_done - mode.woke());
@@ -174,7 +180,7 @@ void run_loop(const rt::ControllerConfig& cfg, ControlLoop& loop, CanBuses& buse
     if (loop.changed()) side.changes.push({loop.state(), loop.stale_mask(), t_s});
     if (loop.law_started()) side.changes.push({loop.state(), loop.stale_mask(), t_s, cycles()});
     if (loop.script_started()) side.changes.push({loop.state(), loop.stale_mask(), t_s, cycles(), true});
-    buses.write(loop);  // write
+    buses.write(loop);            // write
     mode.done(stats, read_done);  // lock step: no period to overrun (the master paces)
     if (side.dds() && read_done - last_snapshot >= snapshot_ns) {
       last_snapshot = read_done;
@@ -190,8 +196,8 @@ void run_loop(const rt::ControllerConfig& cfg, ControlLoop& loop, CanBuses& buse
       side.snapshots->publish();
     }
     if (rt::now_ns() - last_status > 1'000'000'000) {  // once a second
-      side.status.write({(rt::now_ns() - t0) / 1e9, stats.wakeup.quantile_us(0.5), stats.read.quantile_us(0.5), stats.compute.quantile_us(0.5), loop.state(),
-                         cycles(), loop.limited(), loop.non_finite(), mode.sync_timeouts(), hub.late_samples(), hub.missed_samples(),
+      side.status.write({(rt::now_ns() - t0) / 1e9, stats.wakeup.quantile_us(0.5), stats.read.quantile_us(0.5), stats.compute.quantile_us(0.5),
+                         loop.state(), cycles(), loop.limited(), loop.non_finite(), mode.sync_timeouts(), hub.late_samples(), hub.missed_samples(),
                          loop.qp_fallbacks().total()});
       last_status = rt::now_ns();
     }
@@ -209,8 +215,9 @@ int run_controller(const RunOptions& o, const volatile std::sig_atomic_t& stop) 
     const model::Model m = load_model(cfg);
     ControlLoop loop(cfg, m);
     if (o.check) {
-      std::printf("%s: ok (%zu buses, %zu motor boards, %zu F/T sensors, %zu skin patches, %zu tasks, %d DoF%s)\n", o.config.c_str(), cfg.buses.size(),
-                  loop.hub().motors().size(), cfg.ft_sensors.size(), cfg.skin.size(), cfg.tasks.size(), m.nv, m.floating() ? ", floating base" : "");
+      std::printf("%s: ok (%zu buses, %zu motor boards, %zu F/T sensors, %zu skin patches, %zu tasks, %d DoF%s)\n", o.config.c_str(),
+                  cfg.buses.size(), loop.hub().motors().size(), cfg.ft_sensors.size(), cfg.skin.size(), cfg.tasks.size(), m.nv,
+                  m.floating() ? ", floating base" : "");
       return 0;
     }
     std::vector<std::string> warnings;
@@ -219,8 +226,8 @@ int run_controller(const RunOptions& o, const volatile std::sig_atomic_t& stop) 
     configure_rt_thread(cfg);
     loop.hub().set_sync_digest(proto::SyncDigest::window(std::getenv("SKINWBC_SYNC_DIGEST")));  // the HIL tests' oracle
     const std::unique_ptr<ReadMode> mode = make_read_mode(cfg, stop, o.seconds);
-    std::printf("controller: %d DoF, %zu tasks, %s at %.0f Hz, %s\n", m.nv, cfg.tasks.size(), (loop.controller().floating ? "FloatingTsid" : loop.controller().solver->name()),
-                cfg.rt.rate_hz, mode->name());
+    std::printf("controller: %d DoF, %zu tasks, %s at %.0f Hz, %s\n", m.nv, cfg.tasks.size(),
+                (loop.controller().floating ? "FloatingTsid" : loop.controller().solver->name()), cfg.rt.rate_hz, mode->name());
     std::fflush(stdout);
     SideThread side(cfg, m);
     side.start();

@@ -115,14 +115,19 @@ std::string today() {
 int main(int argc, char** argv) {
   CLI::App app{"Run a scenario file in direct mode (our controller and estimators, the plant in one process) or over vcan (--mode hil)."};
   std::string name = "forearm-force", out, robots = SKINWBC_ROBOTS_DIR, scenarios = SKINWBC_SCENARIOS_DIR;
-  app.add_option("scenario", name, "a scenario file, a scenario's name in --scenarios, or score-forearm-force / score-wall-push / score-switch-support (a hil run's truth)")
+  app.add_option(
+         "scenario", name,
+         "a scenario file, a scenario's name in --scenarios, or score-forearm-force / score-wall-push / score-switch-support (a hil run's truth)")
       ->capture_default_str();
   std::string mode = "direct", hil_run, get;
   bool dry_run = false;
-  app.add_option("--mode", mode, "direct (one process) or hil (over vcan, in the User-Mode Linux bench)")->capture_default_str()->check(CLI::IsMember({"direct", "hil"}));
+  app.add_option("--mode", mode, "direct (one process) or hil (over vcan, in the User-Mode Linux bench)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"direct", "hil"}));
   app.add_option("--run", hil_run, "hil: the file's hil run (default: its first)");
   app.add_flag("--dry-run", dry_run, "hil: print the bench's command, do not run it");
-  app.add_option("--get", get, "print the file's value at a dotted key (hil.motors.watchdog_ms), or a metric's thesis.RUN.METRIC or max.RUN.METRIC, and exit");
+  app.add_option("--get", get,
+                 "print the file's value at a dotted key (hil.motors.watchdog_ms), or a metric's thesis.RUN.METRIC or max.RUN.METRIC, and exit");
   std::string check_hil;
   std::vector<std::string> results;
   bool update_baseline = false, check_bounds_only = false;
@@ -130,21 +135,26 @@ int main(int argc, char** argv) {
   app.add_option("--results", results, "--check-hil: the run's results JSON; --update-baseline --mode hil: repeated runs' results JSON");
   app.add_flag("--update-baseline", update_baseline,
                "rewrite the file's baselines (baselines/NAME.yaml): direct, by running it; --mode hil, from --results of repeated runs");
-  app.add_flag("--check-bounds", check_bounds_only, "check that every bound of the scenario files given (or in --scenarios) keeps to its baseline; exit 1 if not");
+  app.add_flag("--check-bounds", check_bounds_only,
+               "check that every bound of the scenario files given (or in --scenarios) keeps to its baseline; exit 1 if not");
   double duration = 0;
   std::vector<std::string> only, scores;
   std::string law = "parallel";
   bool fixed_direction = false;
-  app.add_flag("--fixed-direction", fixed_direction,
-               "forearm-force and score-forearm-force, parallel: f_d along the contact normal, not along the measured force (direct: its bounds are then not checked)");
+  app.add_flag(
+      "--fixed-direction", fixed_direction,
+      "forearm-force and score-forearm-force, parallel: f_d along the contact normal, not along the measured force (direct: its bounds are then not checked)");
   bool list = false;
   app.add_flag("--list", list, "list the scenario files in --scenarios and exit");
-  app.add_option("--duration", duration, "direct: seconds per run, in place of the file's (its bounds are then not checked)")->check(skinwbc::cli::non_negative);
+  app.add_option("--duration", duration, "direct: seconds per run, in place of the file's (its bounds are then not checked)")
+      ->check(skinwbc::cli::non_negative);
   std::string truth;
   app.add_option("--truth", truth, "score-wall-push, score-switch-support: TRUTH_CSV@CYCLE (the cycle the controller's script started)");
   app.add_option("--only", only, "direct: only these runs of the file (its bounds are then not checked)")->delimiter(',');
   app.add_option("--score", scores, "score-forearm-force: KEY=TRUTH_CSV@CYCLE (the cycle the controller's force law started), repeated");
-  app.add_option("--law", law, "score-forearm-force: the law the runs used")->capture_default_str()->check(CLI::IsMember({"feedforward", "parallel"}));
+  app.add_option("--law", law, "score-forearm-force: the law the runs used")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"feedforward", "parallel"}));
   app.add_option("--out", out, "direct: the directory for RESULTS.json (and .csv)")->check(CLI::ExistingDirectory);
   app.add_option("--robots", robots, "the robots' URDF and MJCF directory")->capture_default_str()->check(CLI::ExistingDirectory);
   app.add_option("--scenarios", scenarios, "the scenario files' directory")->capture_default_str()->check(CLI::ExistingDirectory);
@@ -186,7 +196,8 @@ int main(int argc, char** argv) {
       std::printf("%-10s %14s %14s %8s\n", "hil run", "force err (N)", "pos err (cm)", "rows");
       for (const auto& sc : scores) {
         const auto eq = sc.find('='), at = sc.rfind('@');
-        if (eq == std::string::npos || at == std::string::npos || at < eq) throw std::runtime_error("--score " + sc + ": expected KEY=TRUTH_CSV@CYCLE");
+        if (eq == std::string::npos || at == std::string::npos || at < eq)
+          throw std::runtime_error("--score " + sc + ": expected KEY=TRUTH_CSV@CYCLE");
         const std::string key = sc.substr(0, eq), file = sc.substr(eq + 1, at - eq - 1);
         const double t0 = std::stod(sc.substr(at + 1)) * 1e-3;  // lock step: the plant has made CYCLE 1 ms steps by then
         std::ifstream in(file);
@@ -247,27 +258,32 @@ int main(int argc, char** argv) {
       if (rows.empty()) throw std::runtime_error(file + ": no rows after the script started");
       if (!wall) {
         const SwitchSupportScore r = score_switch_support(rows);
-        std::printf("switch-support hil: COM RMSE %.4f mm, right sole %.2f N at the release, %.2f N released, %.2f N engaged, over %.2f s (%d rows); thesis COM 3 mm\n",
-                    r.com_rmse_mm, r.force_at_release_N, r.force_released_N, r.force_engaged_N, rows.back().t, r.rows);
+        std::printf(
+            "switch-support hil: COM RMSE %.4f mm, right sole %.2f N at the release, %.2f N released, %.2f N engaged, over %.2f s (%d rows); thesis COM 3 mm\n",
+            r.com_rmse_mm, r.force_at_release_N, r.force_released_N, r.force_engaged_N, rows.back().t, r.rows);
         if (!out.empty()) {
           std::ofstream js(out + "/switch-support-hil.json");
-          js << "{\"com_rmse_mm\": " << r.com_rmse_mm << ", \"force_at_release_N\": " << r.force_at_release_N << ", \"force_released_N\": " << r.force_released_N
-             << ", \"force_engaged_N\": " << r.force_engaged_N << ", \"seconds\": " << rows.back().t << "}\n";
+          js << "{\"com_rmse_mm\": " << r.com_rmse_mm << ", \"force_at_release_N\": " << r.force_at_release_N
+             << ", \"force_released_N\": " << r.force_released_N << ", \"force_engaged_N\": " << r.force_engaged_N
+             << ", \"seconds\": " << rows.back().t << "}\n";
           if (!js) throw std::runtime_error(out + ": write failed");
           std::fprintf(stderr, "wrote %s/switch-support-hil.json\n", out.c_str());
           // Fig. 6.7 style: the right sole's force through the release and the engage; the COM over the left sole.
           PlotSeries f{"right sole (hil)", "#1f77b4", {}, {}}, c{"COM y (hil)", "#1f77b4", {}, {}}, cr{"reference", "#ff7f0e", {}, {}};
           for (const auto& t : r.trace)
-            f.x.push_back(t[0]), f.y.push_back(t[1]), c.x.push_back(t[0]), c.y.push_back(1e3 * t[2]), cr.x.push_back(t[0]), cr.y.push_back(1e3 * t[3]);
-          write_svg_plot(out + "/switch-support-hil-force.svg", "switch-support over vcan: the ground's force on the right sole", "t (s)", "f_z (N)", {f});
-          write_svg_plot(out + "/switch-support-hil-com.svg", "switch-support over vcan: the COM towards the left sole", "t (s)", "COM y (mm)", {c, cr});
+            f.x.push_back(t[0]), f.y.push_back(t[1]), c.x.push_back(t[0]), c.y.push_back(1e3 * t[2]), cr.x.push_back(t[0]),
+                cr.y.push_back(1e3 * t[3]);
+          write_svg_plot(out + "/switch-support-hil-force.svg", "switch-support over vcan: the ground's force on the right sole", "t (s)", "f_z (N)",
+                         {f});
+          write_svg_plot(out + "/switch-support-hil-com.svg", "switch-support over vcan: the COM towards the left sole", "t (s)", "COM y (mm)",
+                         {c, cr});
           std::fprintf(stderr, "wrote %s/switch-support-hil-force.svg and switch-support-hil-com.svg\n", out.c_str());
         }
         return 0;
       }
       const WallPushScore r = score_wall_push(rows);
-      std::printf("wall-push hil: force RMSE %.4f N, COM RMSE %.4f mm, final force %.3f N, over %.2f s (%d rows); thesis 0.01 N, 0.6 mm\n", r.force_rmse_N,
-                  r.com_rmse_mm, r.final_force_N, rows.back().t, r.rows);
+      std::printf("wall-push hil: force RMSE %.4f N, COM RMSE %.4f mm, final force %.3f N, over %.2f s (%d rows); thesis 0.01 N, 0.6 mm\n",
+                  r.force_rmse_N, r.com_rmse_mm, r.final_force_N, rows.back().t, r.rows);
       if (!out.empty()) {
         std::ofstream js(out + "/wall-push-hil.json");
         js << "{\"force_rmse_N\": " << r.force_rmse_N << ", \"com_rmse_mm\": " << r.com_rmse_mm << ", \"final_force_N\": " << r.final_force_N
@@ -275,7 +291,8 @@ int main(int argc, char** argv) {
         if (!js) throw std::runtime_error(out + ": write failed");
         std::fprintf(stderr, "wrote %s/wall-push-hil.json\n", out.c_str());
         // Fig. 6.5-6.6 style: the hand's force and the COM against their references.
-        PlotSeries f{"force (hil)", "#1f77b4", {}, {}}, fr{"reference", "#ff7f0e", {}, {}}, c{"COM y (hil)", "#1f77b4", {}, {}}, cr{"reference", "#ff7f0e", {}, {}};
+        PlotSeries f{"force (hil)", "#1f77b4", {}, {}}, fr{"reference", "#ff7f0e", {}, {}}, c{"COM y (hil)", "#1f77b4", {}, {}},
+            cr{"reference", "#ff7f0e", {}, {}};
         for (const auto& t : r.trace) {
           f.x.push_back(t[0]), f.y.push_back(t[1]), fr.x.push_back(t[0]), fr.y.push_back(t[2]);
           c.x.push_back(t[0]), c.y.push_back(1e3 * t[3]), cr.x.push_back(t[0]), cr.y.push_back(1e3 * t[4]);
@@ -347,7 +364,10 @@ int main(int argc, char** argv) {
     char runs_for[48] = "";
     if (o.duration_s > 0) std::snprintf(runs_for, sizeof runs_for, ", %g s a run", o.duration_s);
     std::printf("%s (%s), direct mode on %s%s\n", sc.name.c_str(), sc.section.c_str(),
-                sc.plant == "mujoco" ? "MuJoCo" : sc.plant == "rig" ? "the poking rig" : "our simulator", runs_for);
+                sc.plant == "mujoco" ? "MuJoCo"
+                : sc.plant == "rig"  ? "the poking rig"
+                                     : "our simulator",
+                runs_for);
     std::printf("%-20s", "run");
     std::vector<std::string> cols;
     for (const auto& [run, ms] : r.metrics)

@@ -22,7 +22,8 @@ namespace {
 // a 1 cm sphere on the right hand.
 std::string standing_scene(const std::string& twin_path, const std::string& extra, bool hand) {
   auto sole = [](const char* name) {
-    return std::string("<geom name=\"") + name + "\" type=\"box\" size=\"0.1 0.05 0.005\" pos=\"0 0 0.005\" friction=\"1 0.005 0.0001\" solref=\"0.002 1\"/>";
+    return std::string("<geom name=\"") + name +
+           "\" type=\"box\" size=\"0.1 0.05 0.005\" pos=\"0 0 0.005\" friction=\"1 0.005 0.0001\" solref=\"0.002 1\"/>";
   };
   std::vector<std::pair<std::string, std::string>> bodies = {{"l_sole", sole("l_foot")}, {"r_sole", sole("r_foot")}};
   if (hand) bodies.push_back({"r_hand", "<geom name=\"hand\" type=\"sphere\" size=\"0.01\" condim=\"1\"/>"});
@@ -103,7 +104,8 @@ namespace {
 struct StandingController {
   control::FloatingTsid tsid;
   control::ComTask com;
-  StandingController(const model::Model& m, const model::VectorX& q0, const control::FloatingOptions& o) : tsid(m), com("com_xy", m, {true, true, false}) {
+  StandingController(const model::Model& m, const model::VectorX& q0, const control::FloatingOptions& o)
+      : tsid(m), com("com_xy", m, {true, true, false}) {
     using control::Contact;
     for (const char* s : {"l_sole", "r_sole"}) {
       Contact& c = tsid.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, Contact::Mode::support);
@@ -173,7 +175,8 @@ control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::s
     const Vector3 cm = model::center_of_mass(m, d);
     ec += (cm.head<2>() - com.p_r.head<2>()).squaredNorm(), ++nc;
     if (t >= 1.5) ef += std::pow(f - ref.force(), 2), ++nf;  // after the first second of the ramp (MuJoCo's soft contact settles)
-    if (std::fmod(t + 1e-9, 0.01) < o.control_dt) res.trace.push_back({t, cm.x(), cm.y(), cm.z(), com.p_r.x(), com.p_r.y(), com0.z(), f, ref.force()});
+    if (std::fmod(t + 1e-9, 0.01) < o.control_dt)
+      res.trace.push_back({t, cm.x(), cm.y(), cm.z(), com.p_r.x(), com.p_r.y(), com0.z(), f, ref.force()});
   }
   res.metrics["force_rmse_N"] = nf ? std::sqrt(ef / nf) : 0;
   res.metrics["com_rmse_mm"] = nc ? 1e3 * std::sqrt(ec / nc) : 0;
@@ -222,7 +225,8 @@ control::FloatingResult run_switch_support_mujoco(const model::Model& m, const s
     model::forward_kinematics(m, d, plant.q());
     const Vector3 cm = model::center_of_mass(m, d);
     ec += (cm.head<2>() - cref.x()).squaredNorm(), ++nc;
-    if (std::fmod(t + 1e-9, 0.01) < o.control_dt) res.trace.push_back({t, cm.x(), cm.y(), cm.z(), cref.x().x(), cref.x().y(), com0.z(), f.z(), rf.force[2]});
+    if (std::fmod(t + 1e-9, 0.01) < o.control_dt)
+      res.trace.push_back({t, cm.x(), cm.y(), cm.z(), cref.x().x(), cref.x().y(), com0.z(), f.z(), rf.force[2]});
   }
   res.metrics["force_rmse_N"] = nf ? std::sqrt(ef / nf) : 0;
   res.metrics["com_rmse_mm"] = nc ? 1e3 * std::sqrt(ec / nc) : 0;

@@ -35,11 +35,11 @@ std::string forearm_force_object(const model::Model& m, const model::VectorX& q0
   const Vector3 touch = Xf.p + Xf.R * Vector3(kForearmRadius, 0, -0.10);
   char g[1200];
   if (object == Object::tripod) {
-    const Vector3 along = -Xf.R.col(2);              // towards the hand
+    const Vector3 along = -Xf.R.col(2);  // towards the hand
     const Vector3 across = up.cross(along).normalized();
     const double r = 0.01, half = 0.05, slant = 30 * M_PI / 180, tilt = 10 * M_PI / 180;
     const Vector3 dir = std::cos(tilt) * (std::cos(slant) * across + std::sin(slant) * along) + std::sin(tilt) * up;
-    const Vector3 c = touch + r * up;                // the pan bar, touching the skin at its middle
+    const Vector3 c = touch + r * up;  // the pan bar, touching the skin at its middle
     const Vector3 a = c - half * dir, b = c + half * dir;
     const double rk = 0.008;
     const Vector3 k = touch - 0.025 * along + (rk - 0.004) * up;  // the knob, 4 mm proud, towards the elbow
@@ -87,7 +87,12 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   model::Data d(m);
   const model::VectorX q0 = forearm_force_posture(m);
   const int forearm = m.frame_id("r_forearm");
-  std::string scene = edit_mjcf(read_text(o.twin), {{"r_forearm", kForearmSkinGeom}}, forearm_force_object(m, q0, o.object != ForearmForceOptions::Object::by_law ? o.object : parallel ? ForearmForceOptions::Object::bar : ForearmForceOptions::Object::rope), "");
+  std::string scene = edit_mjcf(read_text(o.twin), {{"r_forearm", kForearmSkinGeom}},
+                                forearm_force_object(m, q0,
+                                                     o.object != ForearmForceOptions::Object::by_law ? o.object
+                                                     : parallel                                      ? ForearmForceOptions::Object::bar
+                                                                                                     : ForearmForceOptions::Object::rope),
+                                "");
   scene.insert(scene.find("<size"), "<option timestep=\"0.0005\"/>\n");
   PlantOptions po;
   po.motor_cutoff_hz = o.motor_cutoff_hz;

@@ -22,8 +22,8 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-std::string edit_mjcf(const std::string& twin, const std::vector<std::pair<std::string, std::string>>& body_geoms,
-                      const std::string& world, const std::string& sensors) {
+std::string edit_mjcf(const std::string& twin, const std::vector<std::pair<std::string, std::string>>& body_geoms, const std::string& world,
+                      const std::string& sensors) {
   std::string x = twin;
   for (const auto& [body, geom] : body_geoms) {
     const std::string key = "<body name=\"" + body + "\"";
@@ -117,7 +117,8 @@ void MujocoPlant::read_state() {
     v_.head<3>() = vb;
     v_.segment<3>(3) = Vector3(w[3], w[4], w[5]);
   }
-  for (std::size_t i = 0; i < qadr_.size(); ++i) q_[oq + static_cast<long>(i)] = d_->qpos[qadr_[i]], v_[ov + static_cast<long>(i)] = d_->qvel[vadr_[i]];
+  for (std::size_t i = 0; i < qadr_.size(); ++i)
+    q_[oq + static_cast<long>(i)] = d_->qpos[qadr_[i]], v_[ov + static_cast<long>(i)] = d_->qvel[vadr_[i]];
 }
 
 void MujocoPlant::step(const VectorX& tau_cmd) {

@@ -42,8 +42,8 @@ std::map<std::string, Baseline> read_section(const YAML::Node& n, const std::str
   return out;
 }
 
-void check_list(const std::vector<ScenarioMetric>& metrics, const std::map<std::string, Baseline>& base, const std::string& file,
-                const char* where, std::vector<std::string>& out) {
+void check_list(const std::vector<ScenarioMetric>& metrics, const std::map<std::string, Baseline>& base, const std::string& file, const char* where,
+                std::vector<std::string>& out) {
   for (const auto& m : metrics) {
     if (std::isnan(m.max) && std::isnan(m.min)) continue;  // `below` alone: one of our figures against another
     const auto it = base.find(m.key);

@@ -23,8 +23,11 @@ struct Experiment {
 const std::vector<Experiment>& experiments() {
   static const std::set<std::string> floating_options = {"com_kp", "com_kd", "posture_kp", "posture_kd", "mu", "leg_splay"};
   static const std::vector<Experiment> e = {
-      {"forearm-force", {"law", "skin", "scene"}, {"k_f", "k_i", "fixed_direction", "force_cutoff_hz", "seed", "motor_cutoff_hz"},
-       {"feedforward_force_N", "parallel_force_N", "amplitude_m", "period_s"}, {"mujoco"}},
+      {"forearm-force",
+       {"law", "skin", "scene"},
+       {"k_f", "k_i", "fixed_direction", "force_cutoff_hz", "seed", "motor_cutoff_hz"},
+       {"feedforward_force_N", "parallel_force_N", "amplitude_m", "period_s"},
+       {"mujoco"}},
       {"wall-push", {"qp"}, floating_options, {"push_N"}, {"mujoco", "ours"}},
       {"table-5-3", {"solver"}, {}, {}, {"ours"}},
       {"balance", {"axis", "qp"}, floating_options, {}, {"ours"}},
@@ -37,10 +40,14 @@ const std::vector<Experiment>& experiments() {
 
 // Setting values that each key may take (anything else is an error).
 const std::map<std::string, std::set<std::string>>& setting_values() {
-  static const std::map<std::string, std::set<std::string>> v = {
-      {"law", {"feedforward", "parallel"}}, {"skin", {"true", "false"}}, {"scene", {"forearm-rope", "forearm-bar", "forearm-tripod"}},
-      {"qp", {"true", "false"}},           {"solver", {"tsid", "uf", "wbcf"}}, {"axis", {"x", "y"}},
-      {"pokes_per_minute", {}},            {"rest_samples", {}}};  // empty: a positive number
+  static const std::map<std::string, std::set<std::string>> v = {{"law", {"feedforward", "parallel"}},
+                                                                 {"skin", {"true", "false"}},
+                                                                 {"scene", {"forearm-rope", "forearm-bar", "forearm-tripod"}},
+                                                                 {"qp", {"true", "false"}},
+                                                                 {"solver", {"tsid", "uf", "wbcf"}},
+                                                                 {"axis", {"x", "y"}},
+                                                                 {"pokes_per_minute", {}},
+                                                                 {"rest_samples", {}}};  // empty: a positive number
   return v;
 }
 
@@ -101,7 +108,8 @@ Scenario load_scenario(const std::string& path) {
   std::ifstream f(path, std::ios::binary | std::ios::ate);
   if (!f) throw ScenarioError(path + ": cannot read");
   const auto size = f.tellg();
-  if (size < 0 || size > kMaxScenarioBytes) throw ScenarioError(path + ": " + std::to_string(static_cast<long long>(size)) + " bytes: not a scenario file");
+  if (size < 0 || size > kMaxScenarioBytes)
+    throw ScenarioError(path + ": " + std::to_string(static_cast<long long>(size)) + " bytes: not a scenario file");
   f.seekg(0);
   std::string text(static_cast<std::size_t>(size), '\0');
   if (!f.read(text.data(), size)) throw ScenarioError(path + ": cannot read");
@@ -176,7 +184,8 @@ void read_runs(const Reader& rd, const YAML::Node& runs, const Experiment& e, Sc
 }
 
 // A metric list: RUN.METRIC keys of `run_names` (direct's or hil's), each asserting something.
-std::vector<ScenarioMetric> read_metrics(const Reader& rd, const YAML::Node& list, const std::string& where0, const std::vector<std::string>& run_names) {
+std::vector<ScenarioMetric> read_metrics(const Reader& rd, const YAML::Node& list, const std::string& where0,
+                                         const std::vector<std::string>& run_names) {
   auto check_key = [&](const YAML::Node& n, const std::string& where, const std::string& key) {
     const auto dot = key.find('.');
     if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) rd.fail(n, where, "'" + key + "': expected RUN.METRIC");
@@ -227,7 +236,8 @@ ScenarioBoard read_board(const Reader& rd, const YAML::Node& n, const std::strin
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != t.size() || v < 1 || v > 0xFFFF) rd.fail(n["triangles"], bw + ".triangles", "'" + t + "' is not a mask of 1..16 modules (0x0001..0xFFFF)");
+    if (used != t.size() || v < 1 || v > 0xFFFF)
+      rd.fail(n["triangles"], bw + ".triangles", "'" + t + "' is not a mask of 1..16 modules (0x0001..0xFFFF)");
     sb.triangles = static_cast<unsigned>(v);
   }
   return sb;
@@ -299,8 +309,9 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
   s.path = path;
   const std::string dir = std::filesystem::path(path).parent_path().string();
   try {
-    rd.keys(root, "", {"name", "section", "summary", "experiment", "plant", "robot", "floating", "results", "duration_s", "references", "options",
-                       "skin", "runs", "metrics", "hil"});
+    rd.keys(root, "",
+            {"name", "section", "summary", "experiment", "plant", "robot", "floating", "results", "duration_s", "references", "options", "skin",
+             "runs", "metrics", "hil"});
     for (const char* k : {"name", "experiment", "robot", "runs", "metrics"})
       if (!root[k]) rd.fail(root, k, "missing");
     const Experiment& e = read_header(rd, root, s);

@@ -30,7 +30,8 @@ double number_setting(const Scenario& s, const ScenarioRun& r, const std::string
     used = 0;
   }
   if (used != text.size() || !(v >= lo && v <= hi))
-    throw ScenarioError(s.path + ": run " + r.name + ": " + key + " '" + text + "' is not a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw ScenarioError(s.path + ": run " + r.name + ": " + key + " '" + text + "' is not a number in [" + std::to_string(lo) + ", " +
+                        std::to_string(hi) + "]");
   return v;
 }
 std::string twin_of(const Scenario& s) {
@@ -67,7 +68,9 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
   for (const auto& run : s.runs) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), run.name) == o.only.end()) continue;
     std::fprintf(stderr, "running %s %s on %s ...\n", s.name.c_str(), run.name.c_str(),
-                 s.plant == "mujoco" ? "MuJoCo" : s.plant == "rig" ? "the poking rig" : "our simulator");
+                 s.plant == "mujoco" ? "MuJoCo"
+                 : s.plant == "rig"  ? "the poking rig"
+                                     : "our simulator");
     auto& mt = out.metrics[run.name];
     if (s.experiment == "forearm-force") {
       ForearmForceOptions fo;
@@ -89,8 +92,10 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
       fo.amplitude_m = s.reference("amplitude_m", fo.amplitude_m), fo.period_s = s.reference("period_s", fo.period_s);
       const ForearmForceResult r = run_forearm_force(m, fo);
       if (!r.finite) throw ScenarioError(s.name + " " + run.name + ": the simulation diverged");
-      mt = {{"force_error_N", r.force_error_N},           {"position_error_cm", r.position_error_cm},
-            {"localisation_error_mm", r.localisation_error_mm}, {"mean_force_N", r.mean_force_N},
+      mt = {{"force_error_N", r.force_error_N},
+            {"position_error_cm", r.position_error_cm},
+            {"localisation_error_mm", r.localisation_error_mm},
+            {"mean_force_N", r.mean_force_N},
             {"max_joint_travel_deg", r.max_joint_travel_deg}};
       out.traces[run.name] = r.trace;
       out.thesis = "thesis: feedforward 1.7 N with skin, 4 N without; parallel 1.1 N / 1.5 cm with skin, 1.4 N / 2.3 cm without";
@@ -116,9 +121,12 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
       double lo = 1e9, hi = 0;
       for (const auto& row : rep.rows) lo = std::min(lo, row.unconstrained.mean), hi = std::max(hi, row.unconstrained.mean);
       const auto& last = rep.rows.back();
-      mt = {{"mean_error_mm_unconstrained", 1e3 * last.cumulative_unconstrained.mean}, {"max_error_mm_unconstrained", 1e3 * last.cumulative_unconstrained.max},
-            {"single_dataset_mean_mm_min", 1e3 * lo},                                 {"single_dataset_mean_mm_max", 1e3 * hi},
-            {"datasets", static_cast<double>(rep.rows.size())},                       {"events", static_cast<double>(d.events.size())}};
+      mt = {{"mean_error_mm_unconstrained", 1e3 * last.cumulative_unconstrained.mean},
+            {"max_error_mm_unconstrained", 1e3 * last.cumulative_unconstrained.max},
+            {"single_dataset_mean_mm_min", 1e3 * lo},
+            {"single_dataset_mean_mm_max", 1e3 * hi},
+            {"datasets", static_cast<double>(rep.rows.size())},
+            {"events", static_cast<double>(d.events.size())}};
       if (last.cumulative_mesh.run)  // no cover mesh: the mesh method did not run, and has no figure
         mt["mean_error_mm_mesh"] = 1e3 * last.cumulative_mesh.mean, mt["max_error_mm_mesh"] = 1e3 * last.cumulative_mesh.max;
       out.thesis = "thesis (Fig. 2.6, 2.9): all datasets 7.2 mm unconstrained, 6.6 mm mesh (max 18.5, 19.4); single datasets 8.1-18.5 mm";
@@ -127,12 +135,17 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
       control::UnifiedFramework uf;
       control::Wbcf wbcf;
       const std::string solver = run.setting("solver", "tsid");
-      control::TaskSolver& ts = solver == "uf" ? static_cast<control::TaskSolver&>(uf) : solver == "wbcf" ? static_cast<control::TaskSolver&>(wbcf) : tsid;
+      control::TaskSolver& ts = solver == "uf"     ? static_cast<control::TaskSolver&>(uf)
+                                : solver == "wbcf" ? static_cast<control::TaskSolver&>(wbcf)
+                                                   : tsid;
       control::Table53Options to;
       if (duration > 0) to.duration = duration;
       const control::Table53Result r = control::run_table_5_3(m, ts, to);
       if (!r.finite) throw ScenarioError(s.name + " " + run.name + ": the simulation diverged");
-      mt = {{"err_F_N", r.err_F_N}, {"err_T2_mm", r.err_T2_mm}, {"err_T1_mm", r.err_T1_mm}, {"err_P_deg", r.err_P_deg},
+      mt = {{"err_F_N", r.err_F_N},
+            {"err_T2_mm", r.err_T2_mm},
+            {"err_T1_mm", r.err_T1_mm},
+            {"err_P_deg", r.err_P_deg},
             {"time_us_median", control::percentile(r.time_us, 0.5)}};
       out.thesis = "thesis: TSID 0.46 N 0.3 mm 0.7 mm 10.4 deg 298 us; WBCF 0.46 0.1 0.9 10.4 681 us; UF 0.46 139.7 145.2 6.2 316 us";
     } else {

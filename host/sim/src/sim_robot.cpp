@@ -25,8 +25,9 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
     const Vector3 up = X.R.col(0), along = X.R.col(2), across = up.cross(along).normalized();
     const Vector3 c = X.p + X.R * Vector3(0.032, 0, -0.10) + (0.01 - o.press_depth) * up;  // a 1 cm bar, pressed in
     char g[400];
-    std::snprintf(g, sizeof g, "<geom name=\"object\" type=\"capsule\" size=\"0.01\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\"/>", c.x() - 0.06 * across.x(),
-                  c.y() - 0.06 * across.y(), c.z() - 0.06 * across.z(), c.x() + 0.06 * across.x(), c.y() + 0.06 * across.y(), c.z() + 0.06 * across.z());
+    std::snprintf(g, sizeof g, "<geom name=\"object\" type=\"capsule\" size=\"0.01\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\"/>",
+                  c.x() - 0.06 * across.x(), c.y() - 0.06 * across.y(), c.z() - 0.06 * across.z(), c.x() + 0.06 * across.x(),
+                  c.y() + 0.06 * across.y(), c.z() + 0.06 * across.z());
     world = g;
     bodies.push_back({"r_forearm", kForearmSkinGeom});
   } else if (o.scene == "forearm-rope" || o.scene == "forearm-bar" || o.scene == "forearm-tripod") {  // forearm-force's objects, there from the start
@@ -34,7 +35,8 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
     world = forearm_force_object(m, q0, o.scene == "forearm-bar" ? Object::bar : o.scene == "forearm-tripod" ? Object::tripod : Object::rope);
     bodies.push_back({"r_forearm", kForearmSkinGeom});
   } else if (o.scene != "empty") {
-    throw std::invalid_argument("unknown scene '" + o.scene + "' (empty, forearm-press, forearm-rope, forearm-bar, forearm-tripod, wall-push, stand)");
+    throw std::invalid_argument("unknown scene '" + o.scene +
+                                "' (empty, forearm-press, forearm-rope, forearm-bar, forearm-tripod, wall-push, stand)");
   }
   std::string x = edit_mjcf(read_text(o.twin), bodies, world, sensors);
   x.insert(x.find("<size"), opt);
@@ -42,7 +44,13 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
 }
 
 SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptions& o)
-    : m_(m), d_(m), o_(o), plant_(build_scene(m, q0, o), m, o.plant), skin_(estimation::make_forearm_patch()), forearm_(m.frame_id("r_forearm")), hand_(m.frame_id("r_hand")) {
+    : m_(m),
+      d_(m),
+      o_(o),
+      plant_(build_scene(m, q0, o), m, o.plant),
+      skin_(estimation::make_forearm_patch()),
+      forearm_(m.frame_id("r_forearm")),
+      hand_(m.frame_id("r_hand")) {
   wall_ = o.scene == "wall-push", stand_ = o.scene == "stand";
   has_object_ = o.scene != "empty" && !wall_ && !stand_;
   pressed_ = o.scene != "forearm-press";  // the rope and the bar are there from the start
@@ -87,7 +95,7 @@ void SimRobot::step(const VectorX& tau, std::uint32_t sync_cycle) {
   for (int k = 0; k < n; ++k) plant_.step(tau);
   ++cycle_;
   if (wall_ || stand_) {  // the truth: the COM, the hand's force on the wall (y, robot on the wall) or the
-                         // ground's on the right sole (z), the base's height
+                          // ground's on the right sole (z), the base's height
     if (truth_.is_open() && cycle_ % 10 == 0) {
       double f = 0;
       if (wall_)

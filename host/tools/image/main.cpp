@@ -35,17 +35,19 @@ int main(int argc, char** argv) {
         return 1;
       }
       std::printf("%s: %s board image, version %d.%d.%d, %u payload bytes, payload CRC %08X, hw mask 0x%02X%s\n", in.c_str(),
-                  h.board_type == 1 ? "skin" : h.board_type == 2 ? "ft" : "unknown", h.major, h.minor, h.patch, h.payload_size,
-                  h.payload_crc, h.hw_compat, (h.flags & proto::kImageFlagPosix) ? ", posix" : "");
+                  h.board_type == 1   ? "skin"
+                  : h.board_type == 2 ? "ft"
+                                      : "unknown",
+                  h.major, h.minor, h.patch, h.payload_size, h.payload_crc, h.hw_compat, (h.flags & proto::kImageFlagPosix) ? ", posix" : "");
       return 0;
     }
     if (out.empty()) throw std::runtime_error("give -o OUTPUT (or --info)");
     unsigned ma = 0, mi = 0, pa = 0;
     if (std::sscanf(version.c_str(), "%u.%u.%u", &ma, &mi, &pa) != 3 || ma > 255 || mi > 255 || pa > 255)
       throw std::runtime_error("--version must be MAJOR.MINOR.PATCH, each 0-255");
-    const auto img = io::wrap_image(io::read_file(in), type == "ft" ? proto::BoardType::ft : proto::BoardType::skin,
-                                    static_cast<std::uint8_t>(ma), static_cast<std::uint8_t>(mi), static_cast<std::uint8_t>(pa),
-                                    static_cast<std::uint8_t>(hw), posix ? proto::kImageFlagPosix : 0, build_id, in);
+    const auto img = io::wrap_image(io::read_file(in), type == "ft" ? proto::BoardType::ft : proto::BoardType::skin, static_cast<std::uint8_t>(ma),
+                                    static_cast<std::uint8_t>(mi), static_cast<std::uint8_t>(pa), static_cast<std::uint8_t>(hw),
+                                    posix ? proto::kImageFlagPosix : 0, build_id, in);
     std::ofstream f(out, std::ios::binary);
     f.write(reinterpret_cast<const char*>(img.data()), static_cast<std::streamsize>(img.size()));
     if (!f) throw std::runtime_error(out + ": cannot write");

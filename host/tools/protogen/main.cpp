@@ -105,8 +105,7 @@ void field_rows(std::ostringstream& o, unsigned base, const std::string& prefix)
     using E = typename AT::elem;
     if constexpr (detail::Record<E>) {
       for (std::size_t i = 0; i < AT::size; ++i)
-        field_rows<E>(o, base + f.bit + static_cast<unsigned>(i * E::kBits),
-                      prefix + f.name + "[" + std::to_string(i) + "].");
+        field_rows<E>(o, base + f.bit + static_cast<unsigned>(i * E::kBits), prefix + f.name + "[" + std::to_string(i) + "].");
     } else {
       std::string where;
       if (f.bit == kIdNibble) where = "ID[3:0]";
@@ -114,8 +113,7 @@ void field_rows(std::ostringstream& o, unsigned base, const std::string& prefix)
         const unsigned start = base + f.bit;
         const unsigned total = f.width * static_cast<unsigned>(AT::size);
         where = "bits " + std::to_string(start) + "–" + std::to_string(start + total - 1);
-        if (start % 8 == 0 && total % 8 == 0)
-          where = "bytes " + std::to_string(start / 8) + "–" + std::to_string((start + total) / 8 - 1);
+        if (start % 8 == 0 && total % 8 == 0) where = "bytes " + std::to_string(start / 8) + "–" + std::to_string((start + total) / 8 - 1);
       }
       std::string name = prefix + f.name + (AT::is_array ? "[" + std::to_string(AT::size) + "]" : "");
       std::string type = std::string(f.min < 0 ? "int" : "uint") + std::to_string(f.width);
@@ -125,8 +123,7 @@ void field_rows(std::ostringstream& o, unsigned base, const std::string& prefix)
         return s.str();
       }())
                                      : "–";
-      o << "| " << where << " | `" << name << "` | " << type << " | " << f.min << " … " << f.max << " | " << lsb
-        << " | " << f.doc << " |\n";
+      o << "| " << where << " | `" << name << "` | " << type << " | " << f.min << " … " << f.max << " | " << lsb << " | " << f.doc << " |\n";
     }
   });
 }
@@ -141,16 +138,15 @@ void message_section(std::ostringstream& o) {
   else id += ", ID[3:0] = " + hex(i.id_low, 1);
   o << "- Identifier: " << id << "\n";
   if (i.disc_bits)
-    o << "- Discriminator: payload bits " << int(i.disc_bit) << "–" << int(i.disc_bit + i.disc_bits - 1) << " = "
-      << hex(i.disc_value, 2) << (i.cls == MsgClass::board_mgmt ? " (opcode)" : "") << "\n";
-  o << "- Direction: " << (i.dir == Direction::to_board ? "host → board" : "board → host") << "; sent "
-    << i.rate << "\n";
+    o << "- Discriminator: payload bits " << int(i.disc_bit) << "–" << int(i.disc_bit + i.disc_bits - 1) << " = " << hex(i.disc_value, 2)
+      << (i.cls == MsgClass::board_mgmt ? " (opcode)" : "") << "\n";
+  o << "- Direction: " << (i.dir == Direction::to_board ? "host → board" : "board → host") << "; sent " << i.rate << "\n";
   o << "- Payload: " << int(i.len) << " bytes" << (i.fd ? ", CAN FD only" : "");
   if (!i.fd) o << "; " << classic_bits_worst(i.len) << " bits on the wire at worst-case stuffing";
   o << "\n\n| where | field | type | range | LSB | meaning |\n|---|---|---|---|---|---|\n";
   if (i.disc_bits)
-    o << "| bits " << int(i.disc_bit) << "–" << int(i.disc_bit + i.disc_bits - 1) << " | *discriminator* | uint"
-      << int(i.disc_bits) << " | " << int(i.disc_value) << " | – | fixed |\n";
+    o << "| bits " << int(i.disc_bit) << "–" << int(i.disc_bit + i.disc_bits - 1) << " | *discriminator* | uint" << int(i.disc_bits) << " | "
+      << int(i.disc_value) << " | – | fixed |\n";
   field_rows<M>(o, 0, "");
   o << "\n";
 }
@@ -163,15 +159,18 @@ void all_sections(std::ostringstream& o, TypeList<Ts...>) {
 template <class... Ts>
 void summary(std::ostringstream& o, TypeList<Ts...>) {
   o << "| message | class | ID[3:0] | discriminator | bytes | direction |\n|---|---|---|---|---|---|\n";
-  ((o << "| [" << Ts::info.name << "](#" << [] {
-     std::string a = Ts::info.name;
-     for (auto& c : a) c = static_cast<char>(std::tolower(c));
-     return a;
-   }() << ") | " << int(Ts::info.cls) << " " << class_name(Ts::info.cls) << " | "
-      << (is_polling(Ts::info.cls) ? std::string("dst") : Ts::info.id_low == kAnyLow ? std::string("field") : hex(Ts::info.id_low, 1))
-      << " | " << (Ts::info.disc_bits ? hex(Ts::info.disc_value, 2) : std::string("–")) << " | " << int(Ts::info.len)
-      << (Ts::info.fd ? " (FD)" : "") << " | " << (Ts::info.dir == Direction::to_board ? "host → board" : "board → host")
-      << " |\n"),
+  ((o << "| [" << Ts::info.name << "](#" <<
+    [] {
+      std::string a = Ts::info.name;
+      for (auto& c : a) c = static_cast<char>(std::tolower(c));
+      return a;
+    }()
+      << ") | " << int(Ts::info.cls) << " " << class_name(Ts::info.cls) << " | "
+      << (is_polling(Ts::info.cls)     ? std::string("dst")
+          : Ts::info.id_low == kAnyLow ? std::string("field")
+                                       : hex(Ts::info.id_low, 1))
+      << " | " << (Ts::info.disc_bits ? hex(Ts::info.disc_value, 2) : std::string("–")) << " | " << int(Ts::info.len) << (Ts::info.fd ? " (FD)" : "")
+      << " | " << (Ts::info.dir == Direction::to_board ? "host → board" : "board → host") << " |\n"),
    ...);
 }
 
@@ -215,8 +214,7 @@ std::string write_markdown() {
        "does not discover them yet.\n\n"
        "| type | topic | ROS 2 layout |\n|---|---|---|\n";
   for (const auto& s : idl::kStructs)
-    o << "| " << s.name << " | " << (s.topic ? std::string("`") + s.topic + "`" : std::string("(nested)")) << " | "
-      << s.ros2 << " |\n";
+    o << "| " << s.name << " | " << (s.topic ? std::string("`") + s.topic + "`" : std::string("(nested)")) << " | " << s.ros2 << " |\n";
   o << "\n```idl\n" << write_idl() << "```\n";
   return o.str();
 }

@@ -56,7 +56,7 @@ ArmRun run(Puma& p, bool rank6, int rows, double k_p, double seconds, const Vect
   for (int k = 0; k < static_cast<int>(seconds * 1e4); ++k) {  // 10 kHz control
     model::forward_kinematics(p.m, p.d, sim.q());
     const auto J = point_jacobian(p.m, p.d, p.flange, e_p);  // the estimated contact point's
-    r.w << -c.force, -c.moment;  // at the real contact point
+    r.w << -c.force, -c.moment;                              // at the real contact point
     // What the F/T sensor gives, expressed at the estimated point: w̄ = w - [0; e_p x f] (§4.2.2).
     Vector6 w_bar = r.w;
     w_bar.tail<3>() -= e_p.cross(r.w.head<3>());
@@ -115,10 +115,10 @@ TEST(Chapter4, RankThreeFeedforwardMatchesTheRigidContactPrediction) {
   const Prediction pr = rigid_contact(p, r, 3);
   EXPECT_LT((r.w.head<3>() - pr.w.head<3>()).norm(), 0.02 * pr.w.head<3>().norm());
   EXPECT_GT((r.w.head<3>() - Vector3(0, 10, 0)).norm(), 0.2);  // a real force error
-  EXPECT_GT(r.qdd.norm(), 0.1);                               // and joint accelerations
+  EXPECT_GT(r.qdd.norm(), 0.1);                                // and joint accelerations
   EXPECT_LT((r.qdd - pr.qdd).norm(), 0.05 * pr.qdd.norm());
-  std::printf("  rank 3 feedforward: f = [%.2f %.2f %.2f] N, |q̈| = %.2f rad/s² (thesis, its pose: f_y = 11.66, 3.67)\n", r.w[0], r.w[1],
-              r.w[2], r.qdd.norm());
+  std::printf("  rank 3 feedforward: f = [%.2f %.2f %.2f] N, |q̈| = %.2f rad/s² (thesis, its pose: f_y = 11.66, 3.67)\n", r.w[0], r.w[1], r.w[2],
+              r.qdd.norm());
 }
 
 TEST(Chapter4, Fig43ForceErrorShrinksAsTheGainGrows) {

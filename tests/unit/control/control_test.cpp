@@ -26,6 +26,17 @@ model::VectorX forward_dynamics(const model::Model& m, const model::VectorX& q, 
   const model::VectorX h = model::nonlinear_effects(m, d, q, v);
   return M.ldlt().solve(tau - h);
 }
+// Three tasks at priorities 3, 2, 1, and the posture.
+void stack(TaskSet& tasks, Task& a, Task& b, Task& c, PostureTask& p) {
+  tasks.add(a, 3), tasks.add(b, 2), tasks.add(c, 1);
+  tasks.set_posture(p);
+}
+// A random state (q within ±0.8 rad) and posture reference.
+template <class Rng, class Dist>
+void random_state(const model::Model& m, Rng& rng, Dist& U, model::VectorX& q, model::VectorX& v, PostureTask& p) {
+  q = m.neutral(), v.resize(m.nv);
+  for (int i = 0; i < m.nv; ++i) q[i] = 0.8 * U(rng), v[i] = U(rng), p.q_r[i] = U(rng);
+}
 // A task's achieved acceleration J q̈ + J̇ q̇ (after tasks.update).
 TaskVector achieved(const Task& t, const model::VectorX& qdd) { return t.J * qdd + t.drift; }
 }  // namespace
@@ -77,10 +88,7 @@ TEST(Soundness, LowerTasksNeverChangeHigherTaskAccelerations) {
   ComTask c("com", m, {true, true, false});
   PostureTask p(m);
   TaskSet tasks;
-  tasks.add(a, 3);
-  tasks.add(b, 2);
-  tasks.add(c, 1);
-  tasks.set_posture(p);
+  stack(tasks, a, b, c, p);
   Tsid tsid;
   UnifiedFramework uf;
   Wbcf wbcf;
@@ -114,15 +122,12 @@ TEST(Tsid, EqualsTheDirectLexicographicLeastSquaresSolve) {
   FrameTask c("neck", m, m.frame_id("neck_base"), {true, true, true, true, true, true});  // conflicts: least squares
   PostureTask p(m);
   TaskSet tasks;
-  tasks.add(a, 3);
-  tasks.add(b, 2);
-  tasks.add(c, 1);
-  tasks.set_posture(p);
+  stack(tasks, a, b, c, p);
   Tsid tsid;
   tsid.damping = 0;
   for (int trial = 0; trial < 10; ++trial) {
-    model::VectorX q = m.neutral(), v(m.nv);
-    for (int i = 0; i < m.nv; ++i) q[i] = 0.8 * U(rng), v[i] = U(rng), p.q_r[i] = U(rng);
+    model::VectorX q, v;
+    random_state(m, rng, U, q, v, p);
     a.set_reference(Vector3(U(rng), U(rng), U(rng)));
     b.set_reference(Vector3(U(rng), U(rng), U(rng)));
     c.set_reference(Vector3(U(rng), U(rng), U(rng)));
@@ -158,15 +163,12 @@ TEST(UnifiedFramework, EqualsEachTaskSolvedAloneThenProjectedDirectly) {
   ComTask c("com", m, {true, true, false});
   PostureTask p(m);
   TaskSet tasks;
-  tasks.add(a, 3);
-  tasks.add(b, 2);
-  tasks.add(c, 1);
-  tasks.set_posture(p);
+  stack(tasks, a, b, c, p);
   UnifiedFramework uf;
   uf.damping = 0;
   for (int trial = 0; trial < 10; ++trial) {
-    model::VectorX q = m.neutral(), v(m.nv);
-    for (int i = 0; i < m.nv; ++i) q[i] = 0.8 * U(rng), v[i] = U(rng), p.q_r[i] = U(rng);
+    model::VectorX q, v;
+    random_state(m, rng, U, q, v, p);
     a.set_reference(Vector3(U(rng), U(rng), U(rng)));
     b.set_reference(Vector3(U(rng), U(rng), U(rng)));
     const RobotState s{q, v};

@@ -28,9 +28,7 @@ struct Stand {
   const model::Model& m = humanoid();
   model::Data d{m};
   VectorXd q, v;
-  explicit Stand(double splay = 0) : q(standing_posture(m, splay)), v(VectorXd::Zero(m.nv)) {
-    v.tail(m.nv - 6) = 0.2 * VectorXd::Random(m.nv - 6);
-  }
+  explicit Stand(double splay = 0) : q(standing_posture(m, splay)), v(VectorXd::Zero(m.nv)) { v.tail(m.nv - 6) = 0.2 * VectorXd::Random(m.nv - 6); }
   void feet(FloatingTsid& t, double mu = 0.5) {
     for (const char* s : {"l_sole", "r_sole"}) {
       Contact& c = t.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, Contact::Mode::support);

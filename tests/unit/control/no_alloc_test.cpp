@@ -14,7 +14,6 @@
 #include "skinwbc/control/floating_experiments.hpp"
 #include "skinwbc/model/urdf.hpp"
 
-
 using namespace skinwbc;
 using namespace skinwbc::control;
 

@@ -12,7 +12,6 @@
 
 #include "skinwbc/control/qp.hpp"
 
-
 using namespace skinwbc::control;
 using Qp = QpSolver<64, 128>;
 
@@ -103,11 +102,11 @@ TEST(Qp, SatisfiesKktOnWholeBodySizedProblems) {
     Qp::ConVec lam;
     qp.multipliers(me, mi, lam);
     const Eigen::VectorXd grad = p.G * x + p.g - p.Ae.transpose() * lam.head(me) - p.Ai.transpose() * lam.tail(mi);
-    EXPECT_LT(grad.norm(), 1e-7 * (1 + p.g.norm()));           // stationarity
-    EXPECT_LT((p.Ae * x - p.be).norm(), 1e-8);                  // equalities
+    EXPECT_LT(grad.norm(), 1e-7 * (1 + p.g.norm()));  // stationarity
+    EXPECT_LT((p.Ae * x - p.be).norm(), 1e-8);        // equalities
     const Eigen::VectorXd s = p.Ai * x - p.bi;
-    EXPECT_GT(s.minCoeff(), -1e-8);                             // inequalities
-    EXPECT_GT(lam.tail(mi).minCoeff(), -1e-10);                 // dual feasibility
+    EXPECT_GT(s.minCoeff(), -1e-8);                                       // inequalities
+    EXPECT_GT(lam.tail(mi).minCoeff(), -1e-10);                           // dual feasibility
     EXPECT_LT(s.cwiseProduct(lam.tail(mi)).cwiseAbs().maxCoeff(), 1e-7);  // complementarity
   }
 }

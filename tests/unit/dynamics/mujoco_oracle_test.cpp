@@ -37,9 +37,7 @@ std::unique_ptr<mjModel, MjDeleter> load_mujoco(const std::string& urdf) {
   return std::unique_ptr<mjModel, MjDeleter>(m);
 }
 
-double rel_err(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
-}
+double rel_err(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff()); }
 
 struct Case {
   const char* robot;
@@ -153,15 +151,13 @@ TEST_P(MujocoOracle, RneaMassMatrixJacobiansCom) {
   EXPECT_LE(e.M, kTol);
   EXPECT_LE(e.J, kTol);
   EXPECT_LE(e.com, kTol);
-  std::printf("%s %s: rel err tau %.2e  M %.2e  J %.2e  com %.2e\n", c.robot, c.floating ? "floating" : "fixed", e.tau,
-              e.M, e.J, e.com);
+  std::printf("%s %s: rel err tau %.2e  M %.2e  J %.2e  com %.2e\n", c.robot, c.floating ? "floating" : "fixed", e.tau, e.M, e.J, e.com);
 }
 
 // The committed MJCF twins (make twins) describe the same robots. MuJoCo writes 6 significant
 // digits, hence the looser tolerance.
 TEST(MjcfTwin, CommittedTwinsMatchTheUrdf) {
-  for (const Case c : {Case{"planar2", "", false}, Case{"puma560", "", false}, Case{"humanoid23", "", false},
-                       Case{"humanoid23", "pelvis", true}}) {
+  for (const Case c : {Case{"planar2", "", false}, Case{"puma560", "", false}, Case{"humanoid23", "", false}, Case{"humanoid23", "pelvis", true}}) {
     SCOPED_TRACE(std::string(c.robot) + (c.floating ? " floating" : ""));
     std::string urdf = read_text(robot_path(c.robot));
     if (c.floating) urdf = floating_variant(urdf, c.root);
@@ -184,7 +180,5 @@ INSTANTIATE_TEST_SUITE_P(AllRobots, MujocoOracle,
                          ::testing::Values(Case{"planar2", "base_link", false}, Case{"planar2", "base_link", true},
                                            Case{"puma560", "base_link", false}, Case{"puma560", "base_link", true},
                                            Case{"humanoid23", "pelvis", false}, Case{"humanoid23", "pelvis", true}),
-                         [](const auto& info) {
-                           return std::string(info.param.robot) + (info.param.floating ? "_floating" : "_fixed");
-                         });
+                         [](const auto& info) { return std::string(info.param.robot) + (info.param.floating ? "_floating" : "_fixed"); });
 }  // namespace

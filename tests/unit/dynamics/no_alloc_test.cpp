@@ -11,7 +11,6 @@
 #include "skinwbc/model/algorithms.hpp"
 #include "skinwbc/model/urdf.hpp"
 
-
 using namespace skinwbc::model;
 
 TEST(NoAlloc, AlgorithmsAllocateNothing) {

@@ -18,11 +18,12 @@ inline std::string floating_variant(std::string urdf, const std::string& root) {
   const std::string bare = "<link name=\"" + root + "\"/>";
   if (const auto at = urdf.find(bare); at != std::string::npos)
     urdf.replace(at, bare.size(),
-                 "<link name=\"" + root + "\"><inertial><origin xyz=\"0.01 -0.02 0.03\"/><mass value=\"2\"/>"
-                 "<inertia ixx=\"0.02\" iyy=\"0.03\" izz=\"0.04\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>");
+                 "<link name=\"" + root +
+                     "\"><inertial><origin xyz=\"0.01 -0.02 0.03\"/><mass value=\"2\"/>"
+                     "<inertia ixx=\"0.02\" iyy=\"0.03\" izz=\"0.04\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>");
   const std::string tag = "</mujoco>";
   const auto at = urdf.find(tag) + tag.size();
-  urdf.insert(at, "\n  <link name=\"world\"/>\n  <joint name=\"root_joint\" type=\"floating\"><parent link=\"world\"/><child link=\"" +
-                      root + "\"/></joint>");
+  urdf.insert(at, "\n  <link name=\"world\"/>\n  <joint name=\"root_joint\" type=\"floating\"><parent link=\"world\"/><child link=\"" + root +
+                      "\"/></joint>");
   return urdf;
 }

@@ -56,7 +56,8 @@ TEST(UrdfErrors, Loops) {
     <joint name="a" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/></joint>
     <joint name="b" type="revolute"><parent link="l2"/><child link="l1"/><axis xyz="0 0 1"/></joint>
     <joint name="c" type="revolute"><parent link="l1"/><child link="l2"/><axis xyz="0 0 1"/></joint>
-    <link name="l1">)" + std::string(kGood) + R"(</link><link name="l2">)" + kGood + "</link></robot>";
+    <link name="l1">)" + std::string(kGood) +
+                           R"(</link><link name="l2">)" + kGood + "</link></robot>";
   EXPECT_NE(error_of(loop).find("not a valid URDF"), std::string::npos) << error_of(loop);
 }
 

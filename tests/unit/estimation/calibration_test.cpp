@@ -17,6 +17,15 @@ const model::Model& humanoid() {
   static const model::Model m = model::model_from_urdf_file(robot_path("humanoid23"));
   return m;
 }
+// run_calibration's EstimationError on d, or "no error".
+std::string calibration_error(const model::Model& m, const PokeDataset& d, const SkinPatch& patch) {
+  try {
+    run_calibration(m, d, patch.mesh, &patch.taxels);
+  } catch (const EstimationError& e) {
+    return e.what();
+  }
+  return "no error";
+}
 }  // namespace
 
 TEST(PokeSimulator, WrenchIsTheSubChainWeightMinusTheContactAtTheSensor) {
@@ -46,8 +55,8 @@ TEST(PokeSimulator, WrenchIsTheSubChainWeightMinusTheContactAtTheSensor) {
     const Vector3 f = w_ext.head<3>(), mo = w_ext.tail<3>();
     EXPECT_LT(std::abs(f.dot(mo)), 1e-9);
     model::forward_kinematics(m, data, q);
-    const model::SE3 sMw = model::frame_placement(m, data, m.frame_id(d.sensor_frame)).inverse() *
-                           model::frame_placement(m, data, m.frame_id(d.skin_frame));
+    const model::SE3 sMw =
+        model::frame_placement(m, data, m.frame_id(d.sensor_frame)).inverse() * model::frame_placement(m, data, m.frame_id(d.skin_frame));
     const Vector3 axis_point_s = f.cross(mo) / f.squaredNorm();  // the axis point nearest the sensor
     const Vector3 axis_point_w = sMw.inverse().act(axis_point_s), dir_w = sMw.R.transpose() * f.normalized();
     auto best = *std::max_element(e.taxels.begin(), e.taxels.end(), [](auto a, auto b) { return a.second < b.second; });
@@ -112,8 +121,7 @@ TEST(MeshConstrained, TriangleMinimiserMatchesBruteForce) {
     const double c = ne.cost(minimise_on_triangle(ne, t));
     double best = 1e300;
     for (int a = 0; a <= 300; ++a)
-      for (int b = 0; a + b <= 300; ++b)
-        best = std::min(best, ne.cost(t.v[0] + a / 300.0 * (t.v[1] - t.v[0]) + b / 300.0 * (t.v[2] - t.v[0])));
+      for (int b = 0; a + b <= 300; ++b) best = std::min(best, ne.cost(t.v[0] + a / 300.0 * (t.v[1] - t.v[0]) + b / 300.0 * (t.v[2] - t.v[0])));
     EXPECT_LE(c, best + 1e-9);
     EXPECT_GT(c, best - 1e-2 * (1 + std::abs(best)));
   }
@@ -126,12 +134,8 @@ TEST(SkinCalibration, AnEmptyDatasetIsAClearError) {
   const SkinPatch patch = make_forearm_patch();
   PokeDataset d = simulate_pokes(m, patch, PokeSimulatorOptions{});
   d.events.clear();
-  try {
-    run_calibration(m, d, patch.mesh, &patch.taxels);
-    ADD_FAILURE() << "no error";
-  } catch (const EstimationError& e) {
-    EXPECT_NE(std::string(e.what()).find("no poking events"), std::string::npos) << e.what();
-  }
+  const std::string e = calibration_error(m, d, patch);
+  EXPECT_NE(e.find("no poking events"), std::string::npos) << e;
 }
 
 TEST(SkinCalibration, NoiseFreePokesLocateEveryTaxelWithinTheTipsSpread) {
@@ -205,12 +209,8 @@ TEST(SkinCalibration, ADatasetWithoutRestSamplesIsAnErrorNotAZeroTare) {
   o.pokes_per_minute = 5;
   PokeDataset d = simulate_pokes(m, patch, o);
   std::erase_if(d.events, [](const PokeEvent& e) { return e.dataset == 2 && e.taxels.empty(); });
-  try {
-    run_calibration(m, d, patch.mesh, &patch.taxels);
-    ADD_FAILURE() << "no error";
-  } catch (const EstimationError& e) {
-    EXPECT_NE(std::string(e.what()).find("dataset 3 has no rest samples"), std::string::npos) << e.what();
-  }
+  const std::string e = calibration_error(m, d, patch);
+  EXPECT_NE(e.find("dataset 3 has no rest samples"), std::string::npos) << e;
 }
 
 TEST(SkinCalibration, MethodsThatDidNotRunAreReportedNotRun) {
@@ -281,7 +281,8 @@ TEST(NeighbourConstrained, RenumberingTheTaxelsRenumbersTheEstimates) {
   ASSERT_EQ(a.neighbour_constrained.size(), b.neighbour_constrained.size());
   double moved = 0;
   for (int i = 0; i < n; ++i) {
-    const auto &x = a.neighbour_constrained[static_cast<std::size_t>(i)], &y = b.neighbour_constrained[static_cast<std::size_t>(perm[static_cast<std::size_t>(i)])];
+    const auto &x = a.neighbour_constrained[static_cast<std::size_t>(i)],
+               &y = b.neighbour_constrained[static_cast<std::size_t>(perm[static_cast<std::size_t>(i)])];
     ASSERT_EQ(x.valid, y.valid);
     EXPECT_LT((x.p - y.p).norm(), 1e-7) << "taxel " << i;
     moved += (x.p - a.pooled_unconstrained[static_cast<std::size_t>(i)].p).norm();
@@ -332,9 +333,10 @@ TEST(NeighbourConstrained, OnIcubsRealForearmGeometryIsNoWorseThanWithout) {
   const PokeDataset d = simulate_pokes(m, patch, o);
   const auto rep = run_calibration(m, d, {}, &patch.taxels, &layout);
   const auto &without = rep.pooled_unconstrained_error, &with = rep.neighbour_constrained_error;
-  std::printf("  iCub forearm, all events in one solve: unconstrained %.2f mm (max %.1f), neighbour-constrained %.2f mm (max %.1f); "
-              "the issue saw 4.6 and 7.0 with index neighbours\n",
-              1e3 * without.mean, 1e3 * without.max, 1e3 * with.mean, 1e3 * with.max);
+  std::printf(
+      "  iCub forearm, all events in one solve: unconstrained %.2f mm (max %.1f), neighbour-constrained %.2f mm (max %.1f); "
+      "the issue saw 4.6 and 7.0 with index neighbours\n",
+      1e3 * without.mean, 1e3 * without.max, 1e3 * with.mean, 1e3 * with.max);
   EXPECT_EQ(with.n, without.n);
   EXPECT_GT(with.n, 250);
   EXPECT_LE(with.mean, without.mean);

@@ -14,7 +14,6 @@
 #include "skinwbc/estimation/skin_contacts.hpp"
 #include "skinwbc/model/urdf.hpp"
 
-
 using namespace skinwbc;
 using namespace skinwbc::estimation;
 

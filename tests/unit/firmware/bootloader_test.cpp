@@ -38,8 +38,7 @@ struct RamFlash {
   }
 };
 
-std::vector<std::uint8_t> make_image(std::uint8_t major, std::size_t payload, proto::BoardType t = proto::BoardType::skin,
-                                     std::uint8_t hw = 0xFF) {
+std::vector<std::uint8_t> make_image(std::uint8_t major, std::size_t payload, proto::BoardType t = proto::BoardType::skin, std::uint8_t hw = 0xFF) {
   std::vector<std::uint8_t> p(payload);
   for (std::size_t i = 0; i < payload; ++i) p[i] = static_cast<std::uint8_t>(i * 7 + major);
   proto::ImageHeader h;
@@ -57,8 +56,8 @@ std::vector<std::uint8_t> make_image(std::uint8_t major, std::size_t payload, pr
 
 // Runs a session against a bootloader. drop_rate of the frames each way are lost; with `messy`,
 // the board's replies also arrive late (up to 3 polls) and some twice, as stale acks do on a busy bus.
-io::FlashSession::Step flash(Bootloader<RamFlash>& bl, const std::vector<std::uint8_t>& img, double drop_rate = 0,
-                             std::uint32_t seed = 1, std::uint64_t* frames = nullptr, bool messy = false) {
+io::FlashSession::Step flash(Bootloader<RamFlash>& bl, const std::vector<std::uint8_t>& img, double drop_rate = 0, std::uint32_t seed = 1,
+                             std::uint64_t* frames = nullptr, bool messy = false, std::string* error = nullptr) {
   io::FlashSession s(bl.address(), img, false);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(0, 1);
@@ -84,6 +83,7 @@ io::FlashSession::Step flash(Bootloader<RamFlash>& bl, const std::vector<std::ui
     }
   }
   if (frames) *frames = s.data_frames();
+  if (error) *error = s.error();
   if (s.step() == io::FlashSession::Step::failed) std::printf("  session: %s\n", s.error().c_str());
   return s.step();
 }
@@ -116,35 +116,19 @@ TEST(Bootloader, BadImagesAreRejectedAndTheOldOneStays) {
   flipped[100] ^= 1;  // one bit of the payload: the header's payload CRC no longer matches
   EXPECT_EQ(flash(bl, flipped), io::FlashSession::Step::failed);
   EXPECT_EQ(flash(bl, make_image(2, 2000, proto::BoardType::ft)), io::FlashSession::Step::failed);  // wrong board
-  EXPECT_EQ(flash(bl, make_image(2, 9000)), io::FlashSession::Step::failed);                        // oversize
+  // Oversize: refused at BootBegin before anything is erased, the host told the slot's size (8192).
+  const auto before = f.mem;
+  std::string error;
+  EXPECT_EQ(flash(bl, make_image(2, 9000), 0, 1, nullptr, false, &error), io::FlashSession::Step::failed);
+  EXPECT_EQ(error, "board 4: image too large for the slot: the image is " + std::to_string(sizeof(proto::ImageHeader) + 9000) +
+                       " bytes, the slot holds 8192");
+  EXPECT_TRUE(f.mem == before);
   EXPECT_EQ(flash(bl, make_image(2, 2000, proto::BoardType::skin, 0x01)), io::FlashSession::Step::failed);  // hw rev 0 only
   auto truncated_header = make_image(2, 2000);
   truncated_header.resize(40);  // not even a header
   EXPECT_EQ(flash(bl, truncated_header), io::FlashSession::Step::failed);
   EXPECT_EQ(bl.boot_slot(), 0);
   EXPECT_EQ(bl.state().version_major, 1);
-}
-
-// An image larger than the slot is refused at BootBegin, before anything is erased, and the host
-// is told the slot's size (kLayout: 8192 bytes).
-TEST(Bootloader, OversizeImageIsRefusedBeforeAnyErase) {
-  RamFlash f;
-  Bootloader<RamFlash> bl(f, kLayout, proto::BoardType::skin, 1, 4);
-  ASSERT_EQ(flash(bl, make_image(1, 2000)), io::FlashSession::Step::done);
-  const auto before = f.mem;
-  const auto img = make_image(2, 9000);
-  io::FlashSession s(bl.address(), img, false);
-  Bootloader<RamFlash>::Out out;
-  for (std::uint64_t t = 0; t < 10000 && !s.finished(); t += 5)
-    for (const auto& fr : s.poll(t)) {
-      bl.on_frame(fr, out);
-      proto::CanFrame r;
-      while (out.pop(r)) s.receive(r);
-    }
-  ASSERT_EQ(s.step(), io::FlashSession::Step::failed);
-  EXPECT_EQ(s.error(), "board 4: image too large for the slot: the image is " + std::to_string(img.size()) + " bytes, the slot holds 8192");
-  EXPECT_TRUE(f.mem == before);  // not a byte erased or written
-  EXPECT_EQ(bl.boot_slot(), 0);
 }
 
 TEST(Bootloader, PowerCutsNeverBrick) {

@@ -16,9 +16,7 @@ struct BusCount {
   std::uint64_t frames = 0, bits = 0, bytes = 0;
   double gaps_s = 0;  // idle time the scheme imposes (canLoader's 5 ms per line)
   double frames_per_kib() const { return static_cast<double>(frames) * 1024.0 / static_cast<double>(bytes); }
-  double kib_per_s(double bitrate = 1e6) const {
-    return static_cast<double>(bytes) / 1024.0 / (static_cast<double>(bits) / bitrate + gaps_s);
-  }
+  double kib_per_s(double bitrate = 1e6) const { return static_cast<double>(bytes) / 1024.0 / (static_cast<double>(bits) / bitrate + gaps_s); }
 };
 
 struct RamFlash {
@@ -61,8 +59,7 @@ inline std::vector<std::uint8_t> random_image(std::size_t payload, std::uint32_t
 
 // Flashes `img` from BootBegin to the commit's answer, counting every frame both ways. `drop` of
 // the frames each way are lost; `timeouts` counts the host's silent timeouts.
-inline BusCount ours(const std::vector<std::uint8_t>& img, double drop = 0, std::uint32_t seed = 1, int* timeouts = nullptr,
-                     bool* ok = nullptr) {
+inline BusCount ours(const std::vector<std::uint8_t>& img, double drop = 0, std::uint32_t seed = 1, int* timeouts = nullptr, bool* ok = nullptr) {
   constexpr std::uint32_t kSlot = 1u << 20;
   const fw::FlashLayout layout{{0, kSlot}, kSlot, {2 * kSlot, 2 * kSlot + 4096}, 4096};
   RamFlash flash(2 * kSlot + 8192);

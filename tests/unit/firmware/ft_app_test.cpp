@@ -87,8 +87,8 @@ TEST(FtApp, SaturationFlagsAndHoldsTheLastGoodValue) {
   raw[0] = 0xFFFF;  // rail
   app.process(raw, out);
   const auto after = samples(out)[0];
-  EXPECT_EQ(after.saturated, 1u);           // axis 0 uses channel 0
-  EXPECT_EQ(after.q15[0], before.q15[0]);   // held
+  EXPECT_EQ(after.saturated, 1u);          // axis 0 uses channel 0
+  EXPECT_EQ(after.q15[0], before.q15[0]);  // held
   EXPECT_EQ(before.saturated, 0u);
 }
 
@@ -121,8 +121,7 @@ TEST(FtApp, ModesRatesAndCommands) {
   std::vector<std::string> names;
   CanFrame f;
   while (out.pop(f)) names.push_back(proto::identify(f)->name);
-  EXPECT_EQ(names, (std::vector<std::string>{"TxModeReply", "FtMatrixReply", "FtMatrixReply", "FtFullScaleReply",
-                                             "FtTareReply", "ErrorReply"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"TxModeReply", "FtMatrixReply", "FtMatrixReply", "FtFullScaleReply", "FtTareReply", "ErrorReply"}));
   EXPECT_EQ(app.config().matrix[2][3], -1234);
   std::uint16_t raw[6] = {32768, 32768, 32768, 32768, 32768, 32768};
   int n = 0, raw_frames = 0, wrenches = 0;

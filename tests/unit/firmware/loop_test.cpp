@@ -54,7 +54,8 @@ void run(App& app, FakeCan& can, Sample&& sample) {
   fw::LoopOptions o;
   o.lock_step = true;
   int passes = 0;
-  fw::run_loop(app, can, clock, wd, o, sample, [](const auto&) { return true; }, [&] { return passes++ > 0; });
+  fw::run_loop(
+      app, can, clock, wd, o, sample, [](const auto&) { return true; }, [&] { return passes++ > 0; });
 }
 CanFrame sync(std::uint32_t k) { return *proto::encode(proto::Sync{k}, proto::kHostAddress); }
 }  // namespace
@@ -74,8 +75,8 @@ TEST(BoardLoop, LockStepSkinSamplesNameTheirSyncAndMarkTheirLastTriangle) {
   // SYNCs 1000 .. 1100, but 1055 .. 1065 lost on the way; frames of other boards in between.
   for (std::uint32_t k = 1000; k <= 1100; ++k) {
     if (k < 1055 || k > 1065) can.rx.push_back(sync(k));
-    can.rx.push_back(*proto::encode(proto::JointPosition{}, 6));         // a motor board's
-    can.rx.push_back(*proto::encode(proto::FtForce{}, 5));               // another sensor's
+    can.rx.push_back(*proto::encode(proto::JointPosition{}, 6));              // a motor board's
+    can.rx.push_back(*proto::encode(proto::FtForce{}, 5));                    // another sensor's
     can.rx.push_back(*proto::encode(proto::Ping{}, 3, proto::kHostAddress));  // a board's command: not from the host
   }
   std::vector<std::uint32_t> cycles;

@@ -143,7 +143,7 @@ TEST(SkinApp, ThermalPadRemovesCommonModeDrift) {
   for (auto& t : cfg.tri) t.drift_gain = 0;
   SkinApp app = started(cfg);
   SkinApp::Out out;
-  auto r = flat(kBase + 300);  // every taxel and the pad warm up by 300 counts
+  auto r = flat(kBase + 300);       // every taxel and the pad warm up by 300 counts
   r[0].raw[3] = kBase + 300 + 200;  // and one taxel is pressed
   app.process(r, out);
   const auto s = decode_all(out).samples[0];
@@ -176,7 +176,7 @@ TEST(SkinApp, BothModesAndTheirRates) {
     SkinApp::Out out;
     int samples = 0, averages = 0;
     auto r = flat(kBase);
-    r[1].raw[0] = kBase + 4 * 120;  // triangle 1 average: 120 / 12 = 10
+    r[1].raw[0] = kBase + 4 * 120;                      // triangle 1 average: 120 / 12 = 10
     for (std::uint32_t t = 0; t < 2000000; t += 100) {  // 2 s in 100 us steps
       if (!app.sample_due(t)) continue;
       app.process(r, out);
@@ -203,8 +203,8 @@ TEST(SkinApp, ManagementCommands) {
   app.on_frame(cmd(proto::Ping{}, 15), out);
   app.on_frame(cmd(proto::SkinSetTriangle{{4, 3, 9, 100}}), out);
   app.on_frame(cmd(proto::SkinGetTriangle{4}), out);
-  app.on_frame(cmd(proto::FtTareNow{}), out);          // not a skin command
-  app.on_frame(cmd(proto::Ping{}, 7), out);            // another board's
+  app.on_frame(cmd(proto::FtTareNow{}), out);              // not a skin command
+  app.on_frame(cmd(proto::Ping{}, 7), out);                // another board's
   app.on_frame(cmd(proto::SetAddress{9, 999}, 15), out);   // wrong serial, broadcast: silent
   app.on_frame(cmd(proto::SetAddress{9, 1234}, 15), out);  // ours
   app.on_frame(cmd(proto::GetSerial{}, 9), out);           // answers at the new address
@@ -226,8 +226,7 @@ TEST(SkinApp, ManagementCommands) {
       EXPECT_EQ(proto::id_source(f.id), 9);
     }
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"PingReply", "SkinTriangleReply", "SkinTriangleReply", "ErrorReply",
-                                             "AddressReply", "SerialReply"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"PingReply", "SkinTriangleReply", "SkinTriangleReply", "ErrorReply", "AddressReply", "SerialReply"}));
   EXPECT_EQ(app.address(), 9);
   EXPECT_EQ(app.config().tri[4].threshold, 9);
 }

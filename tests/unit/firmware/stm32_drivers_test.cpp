@@ -14,8 +14,7 @@ using namespace skinwbc::stm32;
 TEST(Crc32, CheckValue) {
   const char* s = "123456789";
   EXPECT_EQ(crc32(reinterpret_cast<const std::uint8_t*>(s), 9), 0xCBF43926u);  // the CRC-32 check value
-  EXPECT_EQ(crc32_update(crc32(reinterpret_cast<const std::uint8_t*>(s), 4), reinterpret_cast<const std::uint8_t*>(s) + 4, 5),
-            0xCBF43926u);
+  EXPECT_EQ(crc32_update(crc32(reinterpret_cast<const std::uint8_t*>(s), 4), reinterpret_cast<const std::uint8_t*>(s) + 4, 5), 0xCBF43926u);
 }
 
 TEST(BxCan, InitTimesOutOnDeadHardwareAndSetsBitTiming) {
@@ -114,8 +113,8 @@ TEST(FlashNv, ErasesPageProgramsAndLocks) {
   FlashNv nv(r, page, 127);
   const std::uint8_t data[13] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13};
   ASSERT_TRUE(nv.write(data, sizeof data));
-  EXPECT_EQ(r.KEYR, 0xCDEF89ABu);  // unlocked with the second key last
-  EXPECT_EQ(r.CR, FlashNv::kLock); // locked again
+  EXPECT_EQ(r.KEYR, 0xCDEF89ABu);   // unlocked with the second key last
+  EXPECT_EQ(r.CR, FlashNv::kLock);  // locked again
   std::uint8_t back[13];
   ASSERT_TRUE(nv.read(back, sizeof back));
   EXPECT_EQ(std::memcmp(back, data, sizeof data), 0);
@@ -181,8 +180,8 @@ TEST(InternalFlash, ErasesThePagesTouchedProgramsDoubleWordsAndLocks) {
   std::uint8_t back[16];
   ASSERT_TRUE(fl.read(4096, back, 16));
   EXPECT_EQ(std::memcmp(back, data, 16), 0);
-  EXPECT_FALSE(fl.program(4100, data, 8));  // not 8-byte aligned
-  EXPECT_FALSE(fl.program(4096, data, 12));  // not whole double words
+  EXPECT_FALSE(fl.program(4100, data, 8));         // not 8-byte aligned
+  EXPECT_FALSE(fl.program(4096, data, 12));        // not whole double words
   EXPECT_FALSE(fl.read(sizeof mem - 4, back, 8));  // past the end
   EXPECT_FALSE(fl.erase(sizeof mem, 1));
   r.SR = 1u << 7;  // PGSERR stuck
@@ -191,8 +190,8 @@ TEST(InternalFlash, ErasesThePagesTouchedProgramsDoubleWordsAndLocks) {
 
 TEST(McuLayout, SlotsExecutionRegionAndNvPageDoNotOverlap) {
   // bootloader | meta 0 | meta 1 | exec | slot A | slot B | (free) | NV page, all page aligned
-  const std::uint32_t starts[] = {0, kMcuLayout.meta_offset[0], kMcuLayout.meta_offset[1], kExecOffset,
-                                  kMcuLayout.slot_offset[0], kMcuLayout.slot_offset[1], 0x3F800};
+  const std::uint32_t starts[] = {
+      0, kMcuLayout.meta_offset[0], kMcuLayout.meta_offset[1], kExecOffset, kMcuLayout.slot_offset[0], kMcuLayout.slot_offset[1], 0x3F800};
   const std::uint32_t sizes[] = {16384, 2048, 2048, kSlotSize, kSlotSize, kSlotSize, 2048};
   for (std::size_t i = 0; i < std::size(starts); ++i) {
     EXPECT_EQ(starts[i] % InternalFlash::kPage, 0u) << i;

@@ -59,8 +59,8 @@ msg::FtWrench ft() {
   return s;
 }
 bool check(const msg::FtWrench& s) {
-  return s.header.stamp.sec == 2 && s.wrench.force.z == 3.25 && std::strcmp(s.sensor, "r_upper_arm_ft") == 0 &&
-         s.raw_q15[5] == -32768 && s.seq == 77 && std::strcmp(s.header.frame_id, "world") == 0;
+  return s.header.stamp.sec == 2 && s.wrench.force.z == 3.25 && std::strcmp(s.sensor, "r_upper_arm_ft") == 0 && s.raw_q15[5] == -32768 &&
+         s.seq == 77 && std::strcmp(s.header.frame_id, "world") == 0;
 }
 msg::JointState joints() {
   static char names[2][idl_name_len] = {"r_shoulder_pitch", "r_elbow"};
@@ -74,8 +74,8 @@ msg::JointState joints() {
   return s;
 }
 bool check(const msg::JointState& s) {
-  return s.header.stamp.sec == 3 && s.name._length == 2 && std::strcmp(s.name._buffer[1], "r_elbow") == 0 &&
-         s.position._length == 2 && s.position._buffer[1] == -1.25 && s.velocity._length == 0;
+  return s.header.stamp.sec == 3 && s.name._length == 2 && std::strcmp(s.name._buffer[1], "r_elbow") == 0 && s.position._length == 2 &&
+         s.position._buffer[1] == -1.25 && s.velocity._length == 0;
 }
 msg::TorqueCommand torques() {
   static double eff[3] = {1, 2, 3};
@@ -129,8 +129,8 @@ msg::TaskReference reference() {
   return s;
 }
 bool check(const msg::TaskReference& s) {
-  return s.header.stamp.sec == 7 && std::strcmp(s.task, "right_hand") == 0 && s.position._length == 3 &&
-         s.position._buffer[2] == 0.9 && s.weight == 1.0;
+  return s.header.stamp.sec == 7 && std::strcmp(s.task, "right_hand") == 0 && s.position._length == 3 && s.position._buffer[2] == 0.9 &&
+         s.weight == 1.0;
 }
 
 template <class T, class Make>

@@ -16,8 +16,7 @@ std::set<std::string>& covered() {
 }
 
 template <class M>
-void golden(const M& m, std::uint8_t src, std::uint8_t dst, std::uint32_t id, std::vector<std::uint8_t> bytes,
-            bool fd = false) {
+void golden(const M& m, std::uint8_t src, std::uint8_t dst, std::uint32_t id, std::vector<std::uint8_t> bytes, bool fd = false) {
   SCOPED_TRACE(M::info.name);
   covered().insert(M::info.name);
   if (fd) bytes.resize(64, 0);
@@ -91,8 +90,7 @@ void force_torque() {
 
 void skin() {
   golden(SkinTaxelsLo{3, 5, {1, 2, 3, 4, 5, 6, 7}}, 2, 15, 0x423, {0x05, 1, 2, 3, 4, 5, 6, 7});
-  golden(SkinTaxelsHi{15, 63, {8, 9, 10, 11, 255}, 0xABC, 2}, 2, 15, 0x42F,
-         {0x7F, 0x08, 0x09, 0x0A, 0x0B, 0xFF, 0xBC, 0x2A});
+  golden(SkinTaxelsHi{15, 63, {8, 9, 10, 11, 255}, 0xABC, 2}, 2, 15, 0x42F, {0x7F, 0x08, 0x09, 0x0A, 0x0B, 0xFF, 0xBC, 0x2A});
   // The sample's last triangle (bit 62), answering SYNC 0x1234 in lock step (seq 0x34 & 63 = 0x34).
   golden(SkinTaxelsHi{9, 0x1234 & 63, {1, 2, 3, 4, 5}, 0, 0, true}, 2, 15, 0x429, {0x74, 1, 2, 3, 4, 5, 0x00, 0x40});
   golden(SkinTriangleAverage{0, 1, 200, true, 1}, 1, 15, 0x410, {0x81, 0xC8, 0x03});
@@ -116,8 +114,7 @@ void skin() {
 
 void board_management() {
   golden(Ping{}, H, 15, 0x20F, {0x01});
-  golden(PingReply{BoardType::skin, 1, 2, 3, 4, BoardState::bootloader}, 2, H, 0x220,
-         {0x81, 0x01, 0x01, 0x02, 0x03, 0x04, 0x01});
+  golden(PingReply{BoardType::skin, 1, 2, 3, 4, BoardState::bootloader}, 2, H, 0x220, {0x81, 0x01, 0x01, 0x02, 0x03, 0x04, 0x01});
   golden(GetSerial{}, H, 3, 0x203, {0x02});
   golden(SerialReply{0xDEADBEEF, 2}, 3, H, 0x230, {0x82, 0xEF, 0xBE, 0xAD, 0xDE, 0x02});
   golden(SetAddress{9, 0x01020304}, H, 15, 0x20F, {0x03, 0x09, 0x04, 0x03, 0x02, 0x01});
@@ -150,8 +147,7 @@ void board_management() {
 void bootloader() {
   golden(BootEnter{kBootUnlock}, H, 4, 0x704, {0x01, 0xA5, 0xF1, 0x07, 0xB0});
   golden(BootGetState{}, H, 4, 0x704, {0x02});
-  golden(BootState{BoardState::bootloader, BootPhase::receiving, 1, 3, 2, 5, 7}, 4, H, 0x740,
-         {0x82, 0x01, 0x01, 0x01, 0x03, 0x02, 0x05, 0x07});
+  golden(BootState{BoardState::bootloader, BootPhase::receiving, 1, 3, 2, 5, 7}, 4, H, 0x740, {0x82, 0x01, 0x01, 0x01, 0x03, 0x02, 0x05, 0x07});
   golden(BootBegin{0x012345, 0xDEADBEEF}, H, 4, 0x704, {0x03, 0x45, 0x23, 0x01, 0xEF, 0xBE, 0xAD, 0xDE});
   golden(BootData{5, {1, 2, 3, 4, 5, 6, 7}}, H, 4, 0x704, {0x45, 1, 2, 3, 4, 5, 6, 7});
   golden(BootQuery{}, H, 4, 0x704, {0x04});
@@ -171,7 +167,9 @@ TEST(Golden, Skin) { skin(); }
 TEST(Golden, BoardManagement) { board_management(); }
 
 template <class... Ts>
-std::set<std::string> names(TypeList<Ts...>) { return {Ts::info.name...}; }
+std::set<std::string> names(TypeList<Ts...>) {
+  return {Ts::info.name...};
+}
 
 TEST(Golden, EveryMessageHasAGoldenFrame) {
   covered().clear();

@@ -76,11 +76,11 @@ TEST(Malformed, ReservedBits) {
 }
 
 TEST(Malformed, OutOfRange) {
-  EXPECT_EQ(rejected(frame(0x20F, {0x03, 0x00, 1, 2, 3, 4})), Error::out_of_range);  // SetAddress to 0
-  EXPECT_EQ(rejected(frame(0x20F, {0x03, 0x0F, 1, 2, 3, 4})), Error::out_of_range);  // SetAddress to 15
-  EXPECT_EQ(rejected(frame(0x220, {0x81, 0x00, 1, 0, 0, 0, 0})), Error::out_of_range);  // board type 0
+  EXPECT_EQ(rejected(frame(0x20F, {0x03, 0x00, 1, 2, 3, 4})), Error::out_of_range);        // SetAddress to 0
+  EXPECT_EQ(rejected(frame(0x20F, {0x03, 0x0F, 1, 2, 3, 4})), Error::out_of_range);        // SetAddress to 15
+  EXPECT_EQ(rejected(frame(0x220, {0x81, 0x00, 1, 0, 0, 0, 0})), Error::out_of_range);     // board type 0
   EXPECT_EQ(rejected(frame(0x205, {0x10, 0x06, 0x00, 0x00, 0x00})), Error::out_of_range);  // matrix row 6
-  EXPECT_EQ(rejected(frame(0x204, {0x04, 0x01, 0x10, 0x00})), Error::out_of_range);  // period 16 us
+  EXPECT_EQ(rejected(frame(0x204, {0x04, 0x01, 0x10, 0x00})), Error::out_of_range);        // period 16 us
   CanFrame fd;
   fd.id = 0x474;
   fd.flags = kFlagFd;
@@ -117,8 +117,8 @@ TEST(Malformed, WrongMessage) {
 TEST(Malformed, EncodeRefusesBadInput) {
   EXPECT_EQ(encode(SetAddress{0, 1}, kHostAddress, 15).error(), Error::out_of_range);
   EXPECT_EQ(encode(Ping{}, 3, 15).error(), Error::bad_address);
-  EXPECT_EQ(encode(PingReply{}, 3, kHostAddress).error(), Error::out_of_range);  // board type unknown
-  EXPECT_EQ(encode(PingReply{BoardType::ft}, 3, 5).error(), Error::bad_address);   // replies go to the host
+  EXPECT_EQ(encode(PingReply{}, 3, kHostAddress).error(), Error::out_of_range);   // board type unknown
+  EXPECT_EQ(encode(PingReply{BoardType::ft}, 3, 5).error(), Error::bad_address);  // replies go to the host
   SkinTrianglesFd fd;
   fd.count = 1;
   fd.tri[3].triangle = 2;

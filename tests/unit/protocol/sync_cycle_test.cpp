@@ -12,9 +12,7 @@ using skinwbc::proto::SyncCycle;
 
 namespace {
 // The board answers true cycle `c`; the host's newest SYNC is `newest`.
-std::uint32_t answer(SyncCycle& s, unsigned bits, std::uint32_t c, std::uint32_t newest) {
-  return s.on_sample(c & ((1u << bits) - 1u), newest);
-}
+std::uint32_t answer(SyncCycle& s, unsigned bits, std::uint32_t c, std::uint32_t newest) { return s.on_sample(c & ((1u << bits) - 1u), newest); }
 }  // namespace
 
 TEST(SyncCycle, OnTimeSamplesAreTheirSyncAndSetThePeriod) {
@@ -106,7 +104,7 @@ TEST(SyncCycle, ShortGapsAreAlwaysExact) {
       std::uint32_t last = start, arrived = start;
       bool have = false;
       for (std::uint32_t c = start; c != start + 2000 * period; c += period) {
-        if (have && rng() % 8 == 0 && c + period - last < range) continue;  // lost, the next still in range
+        if (have && rng() % 8 == 0 && c + period - last < range) continue;      // lost, the next still in range
         const std::uint32_t lo = std::max(arrived - start, c - start) + start;  // in order, never before its SYNC
         const std::uint32_t hi = have ? last + range - 1 : c + range - 1;
         const std::uint32_t at = lo + static_cast<std::uint32_t>(rng() % (hi - lo + 1));

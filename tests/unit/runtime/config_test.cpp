@@ -87,7 +87,8 @@ TEST(Config, ForceLawParsesAndNamesItsErrors) {
   EXPECT_TRUE(parse_config(replace(with, "ft: r_arm}", "ft: r_arm, direction: normal}"), "c.yaml", ".", false).force_law.fixed_direction);
   EXPECT_FALSE(parse_config(kGood, "c.yaml", ".", false).force_law.enabled);
   EXPECT_NE(error_of(replace(with, "ft: r_arm}", "ft: l_arm}")).find("control.force_law.ft: no F/T sensor named 'l_arm'"), std::string::npos);
-  EXPECT_NE(error_of(replace(with, "skin: r_forearm,", "skin: chest,")).find("control.force_law.skin: no skin patch named 'chest'"), std::string::npos);
+  EXPECT_NE(error_of(replace(with, "skin: r_forearm,", "skin: chest,")).find("control.force_law.skin: no skin patch named 'chest'"),
+            std::string::npos);
   EXPECT_NE(error_of(replace(with, "skin: r_forearm,", "")).find("contact: skin needs the skin patch"), std::string::npos);
   EXPECT_NE(error_of(replace(with, "law: parallel", "law: hybrid")).find("must be one of feedforward, parallel"), std::string::npos);
   const ControllerConfig ee = parse_config(replace(with, "contact: skin, skin: r_forearm,", "contact: end_effector,"), "c.yaml", ".", false);
@@ -95,7 +96,9 @@ TEST(Config, ForceLawParsesAndNamesItsErrors) {
 }
 
 TEST(Config, ErrorsNameTheLineAndTheKey) {
-  struct Case { std::string from, to, expect; };
+  struct Case {
+    std::string from, to, expect;
+  };
   const Case cases[] = {
       {"rate_hz: 1000", "rate_hz: 0", "c.yaml:4: rt.rate_hz: must be in [1, 10000], got 0"},
       {"rate_hz: 1000", "rate_hz: fast", "c.yaml:4: rt.rate_hz: expected a number, got 'fast'"},
@@ -241,7 +244,8 @@ TEST(Config, FloatingAndScriptParseAndNameTheirErrors) {
   EXPECT_NE(err("offset: [0, -0.03]", "offset: [-0.03]").find("expected 2 values"), std::string::npos);
   EXPECT_NE(err("offset: [0, 0], filter_s: 1.5", "offset: [0, 0], filter_s: 2").find("one filter_s per target"), std::string::npos);
   EXPECT_NE(err("{name: r_hand, frame: r_hand, axes: [y], mode: force}", "{name: r_hand, frame: r_hand, axes: [y], mode: push}")
-                .find("must be one of support, force"), std::string::npos);
+                .find("must be one of support, force"),
+            std::string::npos);
   EXPECT_NE(err("{at_s: 0.5, contact: r_hand,", "{at_s: 0.5, task: com_xy, contact: r_hand,").find("names a task or a contact"), std::string::npos);
 }
 
@@ -256,8 +260,9 @@ TEST(Config, SupportSwitchesParseInTimeOrderAndNameTheirErrors) {
   EXPECT_TRUE(c.script[2].values.empty());
   const std::string text = read_file(SKINWBC_HIL_DIR "/controller-switch-support.yaml");
   auto err = [&](const std::string& from, const std::string& to) { return error_of(replace(text, from, to)); };
-  EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_sole, engage_s: 2.0}").find("is a support then: release it first"),
-            std::string::npos);
+  EXPECT_NE(
+      err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_sole, engage_s: 2.0}").find("is a support then: release it first"),
+      std::string::npos);
   EXPECT_NE(err("{at_s: 6.0, contact: r_sole, engage_s: 2.0}", "{at_s: 6.0, contact: r_sole, release_s: 2.0}").find("is not a support then"),
             std::string::npos);
   EXPECT_NE(err("{at_s: 6.0, contact: r_sole, engage_s: 2.0}", "{at_s: 3.0, contact: r_sole, engage_s: 2.0}").find("is a support then"),
@@ -266,8 +271,9 @@ TEST(Config, SupportSwitchesParseInTimeOrderAndNameTheirErrors) {
             std::string::npos);
   EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, task: com_xy, release_s: 2.0}").find("switches a contact, not a task"),
             std::string::npos);
-  EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_sole, release_s: 2.0, force: [1]}").find("a switch takes no force"),
-            std::string::npos);
+  EXPECT_NE(
+      err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_sole, release_s: 2.0, force: [1]}").find("a switch takes no force"),
+      std::string::npos);
   EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_foot, release_s: 2.0}").find("no contact named 'r_foot'"),
             std::string::npos);
   EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_sole, release_s: -1}").find("release_s"), std::string::npos);

@@ -60,7 +60,6 @@ TEST(ControlLoop, NormalSafeAndBackWithoutAllocating) {
   EXPECT_EQ(loop.state(), rt::LoopState::normal);
 }
 
-
 // The F/T tare waits for the robot to still: a reading taken while the joints move (the motors
 // taking the arm) is not the offset. Moving at 0.05 rad/s with one reading, then still with
 // another: the tare is the still one's. A robot that never stills is tared after the longest wait.

@@ -16,7 +16,6 @@
 #include "skinwbc/rt/periodic.hpp"
 #include "skinwbc/rt/spsc_queue.hpp"
 
-
 using namespace skinwbc::rt;
 
 TEST(SpscQueue, EveryItemArrivesOnceInOrderAcrossThreads) {
@@ -125,8 +124,7 @@ TEST(PeriodicClock, CountsMissedPeriodsAndOverruns) {
     const std::int64_t woke = clock.wait(s);
     if (k == 20) {  // one cycle of ~3.5 ms: an overrun, and 2 or 3 whole periods lost
       const std::int64_t until = now_ns() + 3'500'000;
-      while (now_ns() < until) {
-      }
+      while (now_ns() < until) {}
     }
     clock.done(s, woke);
   }
@@ -144,10 +142,9 @@ TEST(PeriodicClock, PaceNeverRunsFasterThanThePeriodAndDoesNotSleepWhenLate) {
   const std::int64_t first = clock.pace(s);
   std::int64_t last = first;
   for (int k = 0; k < 20; ++k) last = clock.pace(s);
-  EXPECT_GE(last - first, 19'000'000);  // never faster than the period (on its grid)
+  EXPECT_GE(last - first, 19'000'000);              // never faster than the period (on its grid)
   const std::int64_t until = now_ns() + 5'000'000;  // a 5 ms cycle
-  while (now_ns() < until) {
-  }
+  while (now_ns() < until) {}
   const std::size_t waits = s.wakeup.count();
   const std::int64_t called = now_ns(), woke = clock.pace(s);
   EXPECT_EQ(s.wakeup.count(), waits) << "late: it must not wait for a period boundary";

@@ -19,7 +19,8 @@ using namespace skinwbc;
 namespace {
 // The motor boards' frames of cycle k at the plant's state (joints only).
 // Every motor board's states for cycle k, but board `silent`'s (-1: none).
-void feed(runtime::ControlLoop& loop, const model::VectorX& q, const model::VectorX& v, int nq0, int nv0, int nj, std::uint32_t k, std::int64_t t, int silent = -1) {
+void feed(runtime::ControlLoop& loop, const model::VectorX& q, const model::VectorX& v, int nq0, int nv0, int nj, std::uint32_t k, std::int64_t t,
+          int silent = -1) {
   auto& hub = loop.hub();
   for (int b = 0; b < static_cast<int>(hub.motors().size()); ++b) {
     if (b == silent) continue;
@@ -89,9 +90,10 @@ TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
   control::FloatingOptions o;
   const auto direct = sim::run_wall_push_mujoco(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", o);
   const double df = direct.metrics.at("force_rmse_N"), dc = direct.metrics.at("com_rmse_mm");
-  std::printf("controller on MuJoCo: force RMSE %.4f N, COM RMSE %.3f mm (its estimate's %.3f mm), final %.2f N, base error up to %.2f mm; direct %.4f N, %.3f mm\n",
-              s.force_rmse_N, s.com_rmse_mm, est_com, s.final_force_N, 1e3 * worst_base, df, dc);
-  EXPECT_LT(worst_base, 0.005);  // the soles sink and tilt in MuJoCo's soft ground: leg odometry's error
+  std::printf(
+      "controller on MuJoCo: force RMSE %.4f N, COM RMSE %.3f mm (its estimate's %.3f mm), final %.2f N, base error up to %.2f mm; direct %.4f N, %.3f mm\n",
+      s.force_rmse_N, s.com_rmse_mm, est_com, s.final_force_N, 1e3 * worst_base, df, dc);
+  EXPECT_LT(worst_base, 0.005);            // the soles sink and tilt in MuJoCo's soft ground: leg odometry's error
   EXPECT_NEAR(s.final_force_N, -20, 0.5);  // the robot on the wall, -y
   // docs/results.md: the tolerances of the joints-only controller against direct mode (true base).
   EXPECT_LT(std::abs(s.force_rmse_N - df), 0.05);
@@ -156,8 +158,9 @@ TEST(ControllerOnMujoco, SafeModeStandKeepsTheHumanoidUpWhereGravityDampingFalls
     return o;
   };
   const Outcome stand = run(rt::SafeMode::stand), gd = run(rt::SafeMode::gravity_damping);
-  std::printf("3 s of safe mode after 1 s of control: stand: base down %.2f mm, COM moved %.2f mm; gravity_damping: base down %.0f mm, COM moved %.0f mm\n",
-              1e3 * stand.base_drop_m, 1e3 * stand.com_travel_m, 1e3 * gd.base_drop_m, 1e3 * gd.com_travel_m);
+  std::printf(
+      "3 s of safe mode after 1 s of control: stand: base down %.2f mm, COM moved %.2f mm; gravity_damping: base down %.0f mm, COM moved %.0f mm\n",
+      1e3 * stand.base_drop_m, 1e3 * stand.com_travel_m, 1e3 * gd.base_drop_m, 1e3 * gd.com_travel_m);
   EXPECT_LT(stand.base_drop_m, 0.005);
   EXPECT_LT(stand.com_travel_m, 0.005);
   EXPECT_GT(gd.base_drop_m, 0.10);  // it falls: the case stand is for
@@ -238,14 +241,15 @@ TEST(ControllerOnMujoco, TheScriptSwitchesTheSupportingLeg) {
     o.inequalities = true;
     return o;
   }());
-  std::printf("switch-support from the script on MuJoCo: right sole %.1f N at the release, %.2f N released, %.1f N engaged; COM RMSE %.3f mm; "
-              "base down %.2f mm at most; %ld allocations while switching; our simulator: right foot %.1f -> %.1f N, COM %.3f mm\n",
-              f_start, f_released, f_engaged, com_rmse_mm, 1e3 * z_drop, allocs, ours.metrics.at("released_from_N"), ours.metrics.at("engaged_to_N"),
-              ours.metrics.at("com_rmse_mm"));
-  EXPECT_GT(f_start, 50);      // a support's share before: about a third of 32 kg with the COM over the left foot
-  EXPECT_LT(f_released, 5);    // released: the sole barely touches
+  std::printf(
+      "switch-support from the script on MuJoCo: right sole %.1f N at the release, %.2f N released, %.1f N engaged; COM RMSE %.3f mm; "
+      "base down %.2f mm at most; %ld allocations while switching; our simulator: right foot %.1f -> %.1f N, COM %.3f mm\n",
+      f_start, f_released, f_engaged, com_rmse_mm, 1e3 * z_drop, allocs, ours.metrics.at("released_from_N"), ours.metrics.at("engaged_to_N"),
+      ours.metrics.at("com_rmse_mm"));
+  EXPECT_GT(f_start, 50);               // a support's share before: about a third of 32 kg with the COM over the left foot
+  EXPECT_LT(f_released, 5);             // released: the sole barely touches
   EXPECT_GT(f_engaged, 0.5 * f_start);  // engaged again: it carries its share
-  EXPECT_LT(com_rmse_mm, 6.0);  // 2x the thesis's 3 mm
+  EXPECT_LT(com_rmse_mm, 6.0);          // 2x the thesis's 3 mm
   EXPECT_LT(z_drop, 0.02);
   EXPECT_EQ(allocs, 0);
 }
@@ -275,11 +279,12 @@ TEST(ControllerOnMujoco, SafeModeStandEngagesASoleBeingReleased) {
     if (k == 5990) safe_at_end = b.loop.state() == rt::LoopState::safe, f_safe_end = b.right_force();
   }
   const control::Contact& rs = b.loop.controller().floating->contact("r_sole");
-  std::printf("safe mode stand mid-release: the right sole %.1f N at the release, %.1f N when safe mode began, %.1f N at its end (5.99 s), %.1f N at 7 s (%s)\n",
-              f_start, f_safe, f_safe_end, b.right_force(), rs.mode == control::Contact::Mode::support ? "a support" : "not a support");
+  std::printf(
+      "safe mode stand mid-release: the right sole %.1f N at the release, %.1f N when safe mode began, %.1f N at its end (5.99 s), %.1f N at 7 s (%s)\n",
+      f_start, f_safe, f_safe_end, b.right_force(), rs.mode == control::Contact::Mode::support ? "a support" : "not a support");
   EXPECT_TRUE(was_safe);
   EXPECT_TRUE(safe_at_end);
-  EXPECT_GT(f_safe_end, 0.5 * f_start);  // engaged again in safe mode (the release alone: < 5 N by 6 s)
+  EXPECT_GT(f_safe_end, 0.5 * f_start);              // engaged again in safe mode (the release alone: < 5 N by 6 s)
   EXPECT_EQ(b.loop.state(), rt::LoopState::normal);  // the board is back
   EXPECT_GT(f_start, 50);
   EXPECT_LT(f_safe, 0.9 * f_start);  // the release was under way

@@ -88,7 +88,7 @@ TEST(ForearmForce, FeedforwardTheSkinLowersTheForceError) {
   ASSERT_TRUE(skin.finite && ee.finite);
   EXPECT_NEAR(skin.mean_force_N, 5, 0.3);  // the contact carries the commanded force
   EXPECT_LT(skin.force_error_N, 2 * 1.7);
-  EXPECT_LT(skin.localisation_error_mm, 10);  // the skin finds the rope
+  EXPECT_LT(skin.localisation_error_mm, 10);      // the skin finds the rope
   EXPECT_NEAR(ee.localisation_error_mm, 90, 15);  // the end-effector is about 9 cm away
   EXPECT_GT(ee.force_error_N, 2 * skin.force_error_N + 1);
   // The hil runs are scored from the truth every 10 ms: on this run's truth, that score is the

@@ -136,13 +136,24 @@ TEST(ScenarioFile, TheHilBenchCommandCarriesTheFilesProcesses) {
   const Scenario s = load_scenario(SKINWBC_SCENARIOS_DIR "/forearm-force.yaml");
   const auto cmd = hil_bench_command(s, s.hil_run("no_skin"), "/B", "/H");
   const std::vector<std::string> want = {
-      "/H/skinwbc-bench", "--timeout", "300", "--start",
+      "/H/skinwbc-bench",
+      "--timeout",
+      "300",
+      "--start",
       "motor=/B/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco "
       "--truth $SKINWBC_BENCH_LOGS/truth.csv --sensors /skinwbc-sensors --skin-board 2 --ft-board 5 --scene forearm-rope",
-      "--start", "ft=/B/boards/posix/skinwbc-ft-board --address 5 --serial 200 --sensors /skinwbc-sensors --lock-step", "--start",
-      "skin=/B/boards/posix/skinwbc-skin-board --address 2 --serial 100 --triangles 0x007F --sensors /skinwbc-sensors --lock-step", "--start",
-      "controller=/B/host/apps/controller/skinwbc-controller " + std::filesystem::path(SKINWBC_HIL_DIR "/controller-forearm-force-no-skin.yaml").lexically_normal().string(),
-      "--", "/H/scenario-forearm-force.sh", "no_skin", "3", "feedforward"};
+      "--start",
+      "ft=/B/boards/posix/skinwbc-ft-board --address 5 --serial 200 --sensors /skinwbc-sensors --lock-step",
+      "--start",
+      "skin=/B/boards/posix/skinwbc-skin-board --address 2 --serial 100 --triangles 0x007F --sensors /skinwbc-sensors --lock-step",
+      "--start",
+      "controller=/B/host/apps/controller/skinwbc-controller " +
+          std::filesystem::path(SKINWBC_HIL_DIR "/controller-forearm-force-no-skin.yaml").lexically_normal().string(),
+      "--",
+      "/H/scenario-forearm-force.sh",
+      "no_skin",
+      "3",
+      "feedforward"};
   EXPECT_EQ(cmd, want);
   const Scenario w = load_scenario(SKINWBC_SCENARIOS_DIR "/wall-push.yaml");
   const auto lossy = hil_bench_command(w, w.hil_run("lossy"), "/B", "/H");
@@ -151,8 +162,9 @@ TEST(ScenarioFile, TheHilBenchCommandCarriesTheFilesProcesses) {
   EXPECT_NE(lossy[6].find("controller-wall-push.yaml --sync-timeout-ms 20"), std::string::npos);
   EXPECT_THROW(w.hil_run("nominal2"), ScenarioError);
   // hil.motors: another robot's motor boards and watchdog, in place of the humanoid's 8 at 6..13.
-  const Scenario m = load_scenario(write_file("skinwbc-scenario-motors.yaml", std::string(kMinimal) +
-                                                                               "hil:\n  motors: {addresses: [3, 4], watchdog_ms: 50}\n  runs:\n    - {name: a, script: x.sh}\n"));
+  const Scenario m = load_scenario(
+      write_file("skinwbc-scenario-motors.yaml",
+                 std::string(kMinimal) + "hil:\n  motors: {addresses: [3, 4], watchdog_ms: 50}\n  runs:\n    - {name: a, script: x.sh}\n"));
   EXPECT_EQ(m.hil_motor_addresses, (std::vector<int>{3, 4}));
   Scenario w2 = w;
   w2.hil_motor_addresses = m.hil_motor_addresses, w2.hil_motor_watchdog_ms = m.hil_motor_watchdog_ms;

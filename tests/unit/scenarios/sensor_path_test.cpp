@@ -232,7 +232,8 @@ TEST(FtPhysics, TheBoardsCalibrationGivesTheWrenchBack) {
   cfg.address = 5;
   // The board tares the unloaded offsets (its TareFt command does this on the robot).
   const auto rest = ft.sample(Vector6::Zero());
-  for (int k = 0; k < 6; ++k) cfg.tare[static_cast<std::size_t>(k)] = static_cast<std::int16_t>(static_cast<int>(rest[static_cast<std::size_t>(k)]) - 32768);
+  for (int k = 0; k < 6; ++k)
+    cfg.tare[static_cast<std::size_t>(k)] = static_cast<std::int16_t>(static_cast<int>(rest[static_cast<std::size_t>(k)]) - 32768);
   fw::FtApp app({}, cfg);
   const Vector6 w = (Vector6() << 12.5, -3.0, 40.0, 1.5, -0.8, 0.2).finished();
   const auto raw = ft.sample(w);
@@ -245,8 +246,10 @@ TEST(FtPhysics, TheBoardsCalibrationGivesTheWrenchBack) {
   while (out.pop(f)) {
     proto::dispatch(f, [&](const auto& d) {
       using M = std::remove_cvref_t<decltype(d.msg)>;
-      if constexpr (std::is_same_v<M, proto::FtForce>) for (int k = 0; k < 3; ++k) got[k] = d.msg.value[static_cast<std::size_t>(k)] / 32768.0 * 100;
-      if constexpr (std::is_same_v<M, proto::FtTorque>) for (int k = 0; k < 3; ++k) got[3 + k] = d.msg.value[static_cast<std::size_t>(k)] / 32768.0 * 100;
+      if constexpr (std::is_same_v<M, proto::FtForce>)
+        for (int k = 0; k < 3; ++k) got[k] = d.msg.value[static_cast<std::size_t>(k)] / 32768.0 * 100;
+      if constexpr (std::is_same_v<M, proto::FtTorque>)
+        for (int k = 0; k < 3; ++k) got[3 + k] = d.msg.value[static_cast<std::size_t>(k)] / 32768.0 * 100;
     });
   }
   EXPECT_LT((got - w).cwiseAbs().maxCoeff(), 0.02) << got.transpose();  // ±2 counts of noise at 100/32768 N a count

@@ -10,14 +10,16 @@ struct Unexpected {
   E error;
 };
 template <class E>
-constexpr Unexpected<E> unexpected(E e) { return {e}; }
+constexpr Unexpected<E> unexpected(E e) {
+  return {e};
+}
 
 template <class T, class E>
 class Expected {
   static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_copyable_v<E>);
 
  public:
-  constexpr Expected(const T& v) : value_(v), ok_(true) {}  // NOLINT: implicit like std::expected
+  constexpr Expected(const T& v) : value_(v), ok_(true) {}              // NOLINT: implicit like std::expected
   constexpr Expected(Unexpected<E> u) : error_(u.error), ok_(false) {}  // NOLINT
 
   constexpr bool has_value() const { return ok_; }

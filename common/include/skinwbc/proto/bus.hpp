@@ -68,8 +68,6 @@ constexpr std::uint32_t fd_frame_bits_upper(const CanFrame& f) {
   return head + data + (head + data - 1) / 4 + crc_field + 13;
 }
 
-constexpr std::uint32_t frame_bits(const CanFrame& f) {
-  return (f.flags & kFlagFd) ? fd_frame_bits_upper(f) : classic_frame_bits(f);
-}
+constexpr std::uint32_t frame_bits(const CanFrame& f) { return (f.flags & kFlagFd) ? fd_frame_bits_upper(f) : classic_frame_bits(f); }
 
 }  // namespace skinwbc::proto

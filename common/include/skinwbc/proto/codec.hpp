@@ -12,13 +12,12 @@ struct TypeList {
 };
 
 using AllMessages =
-    TypeList<Sync, JointPosition, JointVelocity, JointTorque, TorqueCommand, FtForce, FtTorque, FtRawLo, FtRawHi,
-             SkinTaxelsLo, SkinTaxelsHi, SkinTriangleAverage, SkinTrianglesFd, Ping, PingReply, GetSerial,
-             SerialReply, SetAddress, AddressReply, SetTxMode, GetTxMode, TxModeReply, FtSetMatrix, FtGetMatrix,
-             FtMatrixReply, FtSetFullScale, FtGetFullScale, FtFullScaleReply, FtSetTare, FtGetTare, FtTareReply,
-             FtTareNow, SkinSetBoard, SkinGetBoard, SkinBoardReply, SkinSetTriangle, SkinGetTriangle,
-             SkinTriangleReply, SaveConfig, Ack, Heartbeat, ErrorReply, BootEnter, BootGetState, BootState, BootBegin,
-             BootData, BootQuery, BootAck, BootEnd, BootVerified, BootCommit, BootRollback, BootReboot, BootError>;
+    TypeList<Sync, JointPosition, JointVelocity, JointTorque, TorqueCommand, FtForce, FtTorque, FtRawLo, FtRawHi, SkinTaxelsLo, SkinTaxelsHi,
+             SkinTriangleAverage, SkinTrianglesFd, Ping, PingReply, GetSerial, SerialReply, SetAddress, AddressReply, SetTxMode, GetTxMode,
+             TxModeReply, FtSetMatrix, FtGetMatrix, FtMatrixReply, FtSetFullScale, FtGetFullScale, FtFullScaleReply, FtSetTare, FtGetTare,
+             FtTareReply, FtTareNow, SkinSetBoard, SkinGetBoard, SkinBoardReply, SkinSetTriangle, SkinGetTriangle, SkinTriangleReply, SaveConfig, Ack,
+             Heartbeat, ErrorReply, BootEnter, BootGetState, BootState, BootBegin, BootData, BootQuery, BootAck, BootEnd, BootVerified, BootCommit,
+             BootRollback, BootReboot, BootError>;
 
 namespace detail {
 
@@ -37,7 +36,10 @@ constexpr bool fields_disjoint(std::array<std::uint8_t, kFdMaxLen>& used, unsign
         ok = ok && f.width == 4 && f.min >= 0 && f.max <= 15;
       } else {
         const unsigned start = base + f.bit + static_cast<unsigned>(i * f.width);
-        if (f.width == 0 || f.width > 32 || start + f.width > limit_bits) { ok = false; continue; }
+        if (f.width == 0 || f.width > 32 || start + f.width > limit_bits) {
+          ok = false;
+          continue;
+        }
         if (get_bits(used.data(), start, f.width) != 0) ok = false;
         put_bits(used.data(), start, f.width, ~0ull);
         const std::int64_t lo = f.min < 0 ? -(std::int64_t{1} << (f.width - 1)) : 0;
@@ -61,9 +63,7 @@ constexpr bool layout_ok() {
 template <class A, class B>
 constexpr bool same_identity() {
   if (A::info.cls != B::info.cls) return false;
-  if (!is_polling(A::info.cls) && A::info.id_low != kAnyLow && B::info.id_low != kAnyLow &&
-      A::info.id_low != B::info.id_low)
-    return false;
+  if (!is_polling(A::info.cls) && A::info.id_low != kAnyLow && B::info.id_low != kAnyLow && A::info.id_low != B::info.id_low) return false;
   if (A::info.disc_bits && B::info.disc_bits) {
     // Distinct when the two discriminators disagree on a payload bit they both fix.
     const unsigned lo = A::info.disc_bit > B::info.disc_bit ? A::info.disc_bit : B::info.disc_bit;
@@ -79,7 +79,9 @@ constexpr bool same_identity() {
 }
 
 template <class A, class... Rest>
-constexpr bool unique_with() { return (!same_identity<A, Rest>() && ...); }
+constexpr bool unique_with() {
+  return (!same_identity<A, Rest>() && ...);
+}
 
 template <class... Ts>
 constexpr bool all_unique(TypeList<Ts...>) {
@@ -97,7 +99,9 @@ constexpr bool all_unique(TypeList<Ts...>) {
 }
 
 template <class... Ts>
-constexpr bool all_layouts_ok(TypeList<Ts...>) { return (layout_ok<Ts>() && ...); }
+constexpr bool all_layouts_ok(TypeList<Ts...>) {
+  return (layout_ok<Ts>() && ...);
+}
 
 }  // namespace detail
 
@@ -115,7 +119,10 @@ constexpr Error dispatch_in(const CanFrame& f, Visitor&& visit, TypeList<Ts...>)
      if (done || !matches<Ts>(f)) return;
      done = true;
      const auto d = decode<Ts>(f);
-     if (!d) { result = d.error(); return; }
+     if (!d) {
+       result = d.error();
+       return;
+     }
      visit(*d);
      result = Error::none;
    }()),

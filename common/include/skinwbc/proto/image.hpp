@@ -15,8 +15,8 @@ inline constexpr std::uint8_t kImageFlagPosix = 1u << 0;   // payload is a Linux
 struct ImageHeader {
   std::uint32_t magic = kImageMagic;
   std::uint16_t header_version = 1;
-  std::uint8_t board_type = 0;   // proto::BoardType
-  std::uint8_t hw_compat = 0xFF; // bit r: runs on hardware revision r (0xFF: any)
+  std::uint8_t board_type = 0;    // proto::BoardType
+  std::uint8_t hw_compat = 0xFF;  // bit r: runs on hardware revision r (0xFF: any)
   std::uint8_t major = 0, minor = 0, patch = 0, flags = 0;
   std::uint32_t payload_size = 0;
   std::uint32_t payload_crc = 0;

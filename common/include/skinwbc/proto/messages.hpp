@@ -22,7 +22,12 @@ enum class BoardState : std::uint8_t { app = 0, bootloader = 1, safe = 2 };
 // F/T boards: off (stop), calibrated, raw, both.
 enum class TxMode : std::uint8_t { off = 0, taxels_or_calibrated = 1, average_or_raw = 2, both = 3 };
 enum class BoardError : std::uint8_t {
-  none = 0, unknown_command = 1, bad_argument = 2, not_supported = 3, nv_failure = 4, busy = 5,
+  none = 0,
+  unknown_command = 1,
+  bad_argument = 2,
+  not_supported = 3,
+  nv_failure = 4,
+  busy = 5,
   wrong_serial = 6,
 };
 
@@ -34,12 +39,18 @@ inline constexpr std::uint8_t kSkinNoAck = 1u << 1;
 // Class 5: sync / time
 struct Sync {
   std::uint32_t cycle = 0;
-  static constexpr MessageInfo info{"Sync", MsgClass::sync, 0x0, 0, 0, 0, 4, false, Direction::to_board,
+  static constexpr MessageInfo info{"Sync",
+                                    MsgClass::sync,
+                                    0x0,
+                                    0,
+                                    0,
+                                    0,
+                                    4,
+                                    false,
+                                    Direction::to_board,
                                     "every control period (1 kHz) in lock-step mode",
                                     "CANopen-style SYNC. Boards sample and send on it; the cycle counter pairs replies."};
-  static constexpr auto schema() {
-    return std::tuple{field(&Sync::cycle, "cycle", 0, 32, 0, UINT32_MAX, "cycle counter, wraps")};
-  }
+  static constexpr auto schema() { return std::tuple{field(&Sync::cycle, "cycle", 0, 32, 0, UINT32_MAX, "cycle counter, wraps")}; }
 };
 
 // ---------------------------------------------------------------------------------------------------
@@ -63,8 +74,8 @@ struct FrameSpec {
 
 template <const FrameSpec& S>
 struct JointFrameT : JointFrame {
-  static constexpr MessageInfo info{S.name, MsgClass::motor_periodic, S.type, 0, 0, 0, 8, false, Direction::to_host,
-                                    "after each SYNC (1 kHz)", S.doc};
+  static constexpr MessageInfo info{S.name, MsgClass::motor_periodic, S.type, 0, 0, 0, 8, false, Direction::to_host, "after each SYNC (1 kHz)",
+                                    S.doc};
   static constexpr auto schema() {
     return std::tuple{field(&JointFrame::cycle, "cycle", 0, 8, 0, 255, "low byte of the SYNC cycle"),
                       field(&JointFrame::value, "value", 8, 16, INT16_MIN, INT16_MAX, S.value_doc, S.lsb, S.unit),
@@ -83,8 +94,16 @@ using JointTorque = JointFrameT<kJointTorqueSpec>;
 struct TorqueCommand {
   std::uint8_t seq = 0;
   std::array<std::int16_t, kJointsPerFrame> torque{};
-  static constexpr MessageInfo info{"TorqueCommand", MsgClass::motor_polling, 0, 0x01, 8, 0, 8, false,
-                                    Direction::to_board, "every control period (1 kHz)",
+  static constexpr MessageInfo info{"TorqueCommand",
+                                    MsgClass::motor_polling,
+                                    0,
+                                    0x01,
+                                    8,
+                                    0,
+                                    8,
+                                    false,
+                                    Direction::to_board,
+                                    "every control period (1 kHz)",
                                     "Desired joint torques, ±327.67 N·m. Boards zero the torque when commands stop."};
   static constexpr auto schema() {
     return std::tuple{field(&TorqueCommand::seq, "seq", 8, 8, 0, 255, "sequence counter"),
@@ -106,22 +125,21 @@ struct FtQ15Frame {
 };
 template <const FrameSpec& S>
 struct FtQ15FrameT : FtQ15Frame {
-  static constexpr MessageInfo info{S.name, MsgClass::ft_periodic, S.type, 0, 0, 0, 8, false, Direction::to_host,
-                                    "every F/T period (1 kHz default)", S.doc};
+  static constexpr MessageInfo info{S.name, MsgClass::ft_periodic, S.type, 0, 0, 0, 8, false, Direction::to_host, "every F/T period (1 kHz default)",
+                                    S.doc};
   static constexpr auto schema() {
     return std::tuple{field(&FtQ15Frame::value, "value", 0, 16, INT16_MIN, INT16_MAX, S.value_doc, S.lsb, S.unit),
-                      field(&FtQ15Frame::seq, "seq", 48, 8, 0, 255, "shared by the frames of one sample; lock step: the SYNC cycle's low byte, free-running: sample counter"),
+                      field(&FtQ15Frame::seq, "seq", 48, 8, 0, 255,
+                            "shared by the frames of one sample; lock step: the SYNC cycle's low byte, free-running: sample counter"),
                       field(&FtQ15Frame::saturated, "saturated", 56, 3, 0, 7, "bit i: channel i saturated, last good value held")};
   }
 };
-inline constexpr FrameSpec kFtForceSpec{0xA, "FtForce", "Calibrated force x, y, z in Q15 of the force full scale.",
-                                        "Q15 of full scale", 1.0 / 32768, "FS"};
-inline constexpr FrameSpec kFtTorqueSpec{0xB, "FtTorque", "Calibrated torque x, y, z in Q15 of the torque full scale.",
-                                         "Q15 of full scale", 1.0 / 32768, "FS"};
-inline constexpr FrameSpec kFtRawLoSpec{0xC, "FtRawLo", "Raw strain channels 0-2 (TX mode raw or both).",
-                                        "raw strain count, tare removed", 0.0, ""};
-inline constexpr FrameSpec kFtRawHiSpec{0xD, "FtRawHi", "Raw strain channels 3-5 (TX mode raw or both).",
-                                        "raw strain count, tare removed", 0.0, ""};
+inline constexpr FrameSpec kFtForceSpec{0xA,         "FtForce", "Calibrated force x, y, z in Q15 of the force full scale.", "Q15 of full scale",
+                                        1.0 / 32768, "FS"};
+inline constexpr FrameSpec kFtTorqueSpec{0xB,         "FtTorque", "Calibrated torque x, y, z in Q15 of the torque full scale.", "Q15 of full scale",
+                                         1.0 / 32768, "FS"};
+inline constexpr FrameSpec kFtRawLoSpec{0xC, "FtRawLo", "Raw strain channels 0-2 (TX mode raw or both).", "raw strain count, tare removed", 0.0, ""};
+inline constexpr FrameSpec kFtRawHiSpec{0xD, "FtRawHi", "Raw strain channels 3-5 (TX mode raw or both).", "raw strain count, tare removed", 0.0, ""};
 using FtForce = FtQ15FrameT<kFtForceSpec>;
 using FtTorque = FtQ15FrameT<kFtTorqueSpec>;
 using FtRawLo = FtQ15FrameT<kFtRawLoSpec>;
@@ -135,12 +153,21 @@ struct SkinTaxelsLo {
   std::uint8_t triangle = 0;
   std::uint8_t seq = 0;
   std::array<std::uint8_t, 7> taxel{};
-  static constexpr MessageInfo info{"SkinTaxelsLo", MsgClass::skin_periodic, kAnyLow, kSkinKindLo, 2, 6, 8, false,
-                                    Direction::to_host, "taxel mode, every period (50 Hz default)",
+  static constexpr MessageInfo info{"SkinTaxelsLo",
+                                    MsgClass::skin_periodic,
+                                    kAnyLow,
+                                    kSkinKindLo,
+                                    2,
+                                    6,
+                                    8,
+                                    false,
+                                    Direction::to_host,
+                                    "taxel mode, every period (50 Hz default)",
                                     "Taxels 0-6 of one triangle (0 = untouched ... 255)."};
   static constexpr auto schema() {
     return std::tuple{field(&SkinTaxelsLo::triangle, "triangle", kIdNibble, 4, 0, 15, "triangle on the board (ID[3:0])"),
-                      field(&SkinTaxelsLo::seq, "seq", 0, 6, 0, 63, "shared with SkinTaxelsHi; lock step: the SYNC cycle's low 6 bits, free-running: sample counter"),
+                      field(&SkinTaxelsLo::seq, "seq", 0, 6, 0, 63,
+                            "shared with SkinTaxelsHi; lock step: the SYNC cycle's low 6 bits, free-running: sample counter"),
                       field(&SkinTaxelsLo::taxel, "taxel", 8, 8, 0, 255, "taxels 0-6")};
   }
 };
@@ -151,8 +178,16 @@ struct SkinTaxelsHi {
   std::uint16_t out_of_range = 0;  // bit i: taxel i's raw count outside the front-end range
   std::uint8_t errors = 0;         // kSkinNotConnected | kSkinNoAck
   bool last = false;               // the sample's last triangle: the board's sample is complete
-  static constexpr MessageInfo info{"SkinTaxelsHi", MsgClass::skin_periodic, kAnyLow, kSkinKindHi, 2, 6, 8, false,
-                                    Direction::to_host, "taxel mode, right after SkinTaxelsLo",
+  static constexpr MessageInfo info{"SkinTaxelsHi",
+                                    MsgClass::skin_periodic,
+                                    kAnyLow,
+                                    kSkinKindHi,
+                                    2,
+                                    6,
+                                    8,
+                                    false,
+                                    Direction::to_host,
+                                    "taxel mode, right after SkinTaxelsLo",
                                     "Taxels 7-11, out-of-range mask and error bits of one triangle."};
   static constexpr auto schema() {
     return std::tuple{field(&SkinTaxelsHi::triangle, "triangle", kIdNibble, 4, 0, 15, "triangle on the board (ID[3:0])"),
@@ -170,8 +205,16 @@ struct SkinTriangleAverage {
   bool out_of_range = false;
   std::uint8_t errors = 0;
   bool last = false;
-  static constexpr MessageInfo info{"SkinTriangleAverage", MsgClass::skin_periodic, kAnyLow, kSkinKindAverage, 2, 6, 3,
-                                    false, Direction::to_host, "average mode, every period (~500 Hz default)",
+  static constexpr MessageInfo info{"SkinTriangleAverage",
+                                    MsgClass::skin_periodic,
+                                    kAnyLow,
+                                    kSkinKindAverage,
+                                    2,
+                                    6,
+                                    3,
+                                    false,
+                                    Direction::to_host,
+                                    "average mode, every period (~500 Hz default)",
                                     "Mean of a triangle's 12 taxels, for the fast mode."};
   static constexpr auto schema() {
     return std::tuple{field(&SkinTriangleAverage::triangle, "triangle", kIdNibble, 4, 0, 15, "triangle (ID[3:0])"),
@@ -202,8 +245,16 @@ struct SkinTrianglesFd {
   std::uint8_t count = 0;
   bool last = false;  // holds the sample's last triangle
   std::array<SkinFdTriangle, kFdTrianglesPerFrame> tri{};
-  static constexpr MessageInfo info{"SkinTrianglesFd", MsgClass::skin_periodic, kAnyLow, kSkinKindFd, 2, 6, 64, true,
-                                    Direction::to_host, "taxel mode on CAN FD, every period",
+  static constexpr MessageInfo info{"SkinTrianglesFd",
+                                    MsgClass::skin_periodic,
+                                    kAnyLow,
+                                    kSkinKindFd,
+                                    2,
+                                    6,
+                                    64,
+                                    true,
+                                    Direction::to_host,
+                                    "taxel mode on CAN FD, every period",
                                     "Up to 4 whole triangles in one CAN FD frame; unused slots are zero."};
   static constexpr auto schema() {
     return std::tuple{field(&SkinTrianglesFd::first, "first", kIdNibble, 4, 0, 15, "first triangle (ID[3:0])"),
@@ -227,7 +278,7 @@ struct SkinTrianglesFd {
 // Class 2: sensor-board management. Payload byte 0 = opcode; replies set bit 7 of the command's
 // opcode; any command may instead be answered by ErrorReply.
 #define SKINWBC_MGMT(Name, Op, Dir, Len, Doc) \
-  static constexpr MessageInfo info{Name, MsgClass::board_mgmt, 0, Op, 8, 0, Len, false, Direction::Dir, "on request", Doc}
+  static constexpr MessageInfo info { Name, MsgClass::board_mgmt, 0, Op, 8, 0, Len, false, Direction::Dir, "on request", Doc }
 
 struct Ping {
   SKINWBC_MGMT("Ping", 0x01, to_board, 1, "Discover boards (send to 15 for all). Answered by PingReply.");
@@ -264,8 +315,7 @@ struct SerialReply {
 struct SetAddress {
   std::uint8_t address = 0;
   std::uint32_t serial = 0;
-  SKINWBC_MGMT("SetAddress", 0x03, to_board, 6,
-               "Change the CAN address of the board with this serial (safe on a bus with clashing addresses).");
+  SKINWBC_MGMT("SetAddress", 0x03, to_board, 6, "Change the CAN address of the board with this serial (safe on a bus with clashing addresses).");
   static constexpr auto schema() {
     return std::tuple{field(&SetAddress::address, "address", 8, 8, 1, 14, "new address"),
                       field(&SetAddress::serial, "serial", 16, 32, 0, UINT32_MAX, "must match the board's serial")};
@@ -315,8 +365,7 @@ struct FtGetMatrix {
   std::uint8_t row = 0, col = 0;
   SKINWBC_MGMT("FtGetMatrix", 0x11, to_board, 3, "Ask for one calibration matrix entry.");
   static constexpr auto schema() {
-    return std::tuple{field(&FtGetMatrix::row, "row", 8, 8, 0, 5, "output axis"),
-                      field(&FtGetMatrix::col, "col", 16, 8, 0, 5, "strain channel")};
+    return std::tuple{field(&FtGetMatrix::row, "row", 8, 8, 0, 5, "output axis"), field(&FtGetMatrix::col, "col", 16, 8, 0, 5, "strain channel")};
   }
 };
 
@@ -432,9 +481,9 @@ struct ErrorReply {
   BoardError code = BoardError::none;
   SKINWBC_MGMT("ErrorReply", 0xFF, to_host, 3, "The command failed.");
   static constexpr auto schema() {
-    return std::tuple{field(&ErrorReply::opcode, "opcode", 8, 8, 0, 127, "the command's opcode"),
-                      field(&ErrorReply::code, "code", 16, 8, 1, 6,
-                            "1 unknown command, 2 bad argument, 3 not supported, 4 NV failure, 5 busy, 6 wrong serial")};
+    return std::tuple{
+        field(&ErrorReply::opcode, "opcode", 8, 8, 0, 127, "the command's opcode"),
+        field(&ErrorReply::code, "code", 16, 8, 1, 6, "1 unknown command, 2 bad argument, 3 not supported, 4 NV failure, 5 busy, 6 wrong serial")};
   }
 };
 #undef SKINWBC_MGMT
@@ -445,15 +494,24 @@ struct ErrorReply {
 // kBootWindow data frames and a BootQuery; the board programs the window and answers with its next
 // expected offset (go-back-N: frames after a gap are ignored).
 #define SKINWBC_BOOT(Name, Op, Dir, Len, Doc) \
-  static constexpr MessageInfo info{Name, MsgClass::bootloader, 0, Op, 8, 0, Len, false, Direction::Dir, "while flashing", Doc}
+  static constexpr MessageInfo info { Name, MsgClass::bootloader, 0, Op, 8, 0, Len, false, Direction::Dir, "while flashing", Doc }
 
 inline constexpr std::uint32_t kBootUnlock = 0xB007F1A5u;
 inline constexpr std::uint8_t kBootWindow = 32;
 inline constexpr std::uint8_t kBootDataBytes = 7;
 enum class BootPhase : std::uint8_t { idle = 0, receiving = 1, verified = 2, failed = 3 };
 enum class BootResult : std::uint8_t {
-  ok = 0, bad_unlock = 1, too_large = 2, wrong_board = 3, bad_header = 4, crc_mismatch = 5, not_verified = 6,
-  flash_error = 7, sequence = 8, truncated = 9, hw_incompatible = 10,
+  ok = 0,
+  bad_unlock = 1,
+  too_large = 2,
+  wrong_board = 3,
+  bad_header = 4,
+  crc_mismatch = 5,
+  not_verified = 6,
+  flash_error = 7,
+  sequence = 8,
+  truncated = 9,
+  hw_incompatible = 10,
 };
 
 struct BootEnter {
@@ -469,7 +527,7 @@ struct BootState {
   BoardState mode = BoardState::bootloader;
   BootPhase phase = BootPhase::idle;
   std::uint8_t active_slot = 0;
-  std::uint8_t valid_slots = 0;  // bit s: slot s holds a valid image
+  std::uint8_t valid_slots = 0;                                          // bit s: slot s holds a valid image
   std::uint8_t version_major = 0, version_minor = 0, version_patch = 0;  // of the active image
   SKINWBC_BOOT("BootState", 0x82, to_host, 8, "Bootloader or app state, active slot and its version. Sent at boot too.");
   static constexpr auto schema() {
@@ -494,7 +552,16 @@ struct BootBegin {
 struct BootData {
   std::uint8_t seq = 0;
   std::array<std::uint8_t, kBootDataBytes> data{};
-  static constexpr MessageInfo info{"BootData", MsgClass::bootloader, 0, 1, 2, 6, 8, false, Direction::to_board, "while flashing",
+  static constexpr MessageInfo info{"BootData",
+                                    MsgClass::bootloader,
+                                    0,
+                                    1,
+                                    2,
+                                    6,
+                                    8,
+                                    false,
+                                    Direction::to_board,
+                                    "while flashing",
                                     "7 image bytes at offset 7 x n; seq = n mod 64 (a resent window never passes for the next)."};
   static constexpr auto schema() {
     return std::tuple{field(&BootData::seq, "seq", 0, 6, 0, 63, "(offset / 7) mod 64"),

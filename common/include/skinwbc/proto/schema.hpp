@@ -67,7 +67,7 @@ struct MessageInfo {
   std::uint8_t len;         // payload bytes
   bool fd;                  // CAN FD only
   Direction dir;
-  const char* rate;         // when it is sent
+  const char* rate;  // when it is sent
   const char* doc;
 };
 
@@ -76,19 +76,18 @@ template <class M, class T>
 struct Field {
   T M::*member;
   const char* name;
-  std::uint16_t bit;    // payload bit offset, or kIdNibble
-  std::uint8_t width;   // bits per element
-  std::int64_t min;     // valid raw range, inclusive
+  std::uint16_t bit;   // payload bit offset, or kIdNibble
+  std::uint8_t width;  // bits per element
+  std::int64_t min;    // valid raw range, inclusive
   std::int64_t max;
-  double lsb;           // physical value of one count (0: not a physical quantity)
+  double lsb;  // physical value of one count (0: not a physical quantity)
   const char* unit;
   const char* doc;
 };
 
 template <class M, class T>
-constexpr Field<M, T> field(T M::*m, const char* name, std::uint16_t bit, std::uint8_t width,
-                            std::int64_t min, std::int64_t max, const char* doc, double lsb = 0.0,
-                            const char* unit = "") {
+constexpr Field<M, T> field(T M::*m, const char* name, std::uint16_t bit, std::uint8_t width, std::int64_t min, std::int64_t max, const char* doc,
+                            double lsb = 0.0, const char* unit = "") {
   return {m, name, bit, width, min, max, lsb, unit, doc};
 }
 
@@ -108,23 +107,21 @@ struct ArrayTraits<std::array<T, N>> {
 };
 
 template <class T>
-concept Record = requires { T::schema(); T::kBits; };
+concept Record = requires {
+  T::schema();
+  T::kBits;
+};
 
 template <class T>
 constexpr std::int64_t to_raw(T v) {
-  if constexpr (std::is_enum_v<T>)
-    return static_cast<std::int64_t>(static_cast<std::underlying_type_t<T>>(v));
-  else
-    return static_cast<std::int64_t>(v);
+  if constexpr (std::is_enum_v<T>) return static_cast<std::int64_t>(static_cast<std::underlying_type_t<T>>(v));
+  else return static_cast<std::int64_t>(v);
 }
 template <class T>
 constexpr T from_raw(std::int64_t v) {
-  if constexpr (std::is_same_v<T, bool>)
-    return v != 0;
-  else if constexpr (std::is_enum_v<T>)
-    return static_cast<T>(static_cast<std::underlying_type_t<T>>(v));
-  else
-    return static_cast<T>(v);
+  if constexpr (std::is_same_v<T, bool>) return v != 0;
+  else if constexpr (std::is_enum_v<T>) return static_cast<T>(static_cast<std::underlying_type_t<T>>(v));
+  else return static_cast<T>(v);
 }
 
 constexpr void put_bits(std::uint8_t* d, unsigned bit, unsigned width, std::uint64_t v) {
@@ -202,9 +199,7 @@ constexpr bool decode_fields(M& m, const std::uint8_t* data, std::uint8_t id_low
       if constexpr (Record<E>) {
         ok = decode_fields(*e, data, id_low, base + f.bit + static_cast<unsigned>(i * E::kBits)) && ok;
       } else {
-        const std::uint64_t u = f.bit == kIdNibble
-                                    ? id_low
-                                    : get_bits(data, base + f.bit + static_cast<unsigned>(i * f.width), f.width);
+        const std::uint64_t u = f.bit == kIdNibble ? id_low : get_bits(data, base + f.bit + static_cast<unsigned>(i * f.width), f.width);
         const std::int64_t raw = f.min < 0 ? sign_extend(u, f.width) : static_cast<std::int64_t>(u);
         if (raw < f.min || raw > f.max) ok = false;
         *e = from_raw<E>(raw);
@@ -243,7 +238,9 @@ template <class M>
 inline constexpr std::array<std::uint8_t, kFdMaxLen> kUsedMask = used_mask<M>();
 
 template <class M>
-concept HasValidate = requires(const M& m) { { M::validate(m) } -> std::same_as<bool>; };
+concept HasValidate = requires(const M& m) {
+  { M::validate(m) } -> std::same_as<bool>;
+};
 
 template <class M>
 constexpr bool extra_valid(const M& m) {
@@ -283,8 +280,7 @@ struct Decoded {
 template <class M>
 constexpr bool valid_addresses(std::uint8_t src, std::uint8_t dst) {
   const bool polling = is_polling(M::info.cls);
-  if (M::info.dir == Direction::to_board)
-    return src == kHostAddress && (!polling || dst >= kMinBoardAddress);
+  if (M::info.dir == Direction::to_board) return src == kHostAddress && (!polling || dst >= kMinBoardAddress);
   return src >= kMinBoardAddress && src <= kMaxBoardAddress && (!polling || dst == kHostAddress);
 }
 
@@ -342,8 +338,7 @@ constexpr Expected<Decoded<M>, Error> decode(const CanFrame& f) {
   d.src = id_source(f.id);
   d.dst = is_polling(M::info.cls) ? id_low(f.id) : kBroadcastAddress;
   if (!valid_addresses<M>(d.src, d.dst)) return unexpected(Error::bad_address);
-  if (!detail::decode_fields(d.msg, f.data.data(), id_low(f.id), 0) || !detail::extra_valid(d.msg))
-    return unexpected(Error::out_of_range);
+  if (!detail::decode_fields(d.msg, f.data.data(), id_low(f.id), 0) || !detail::extra_valid(d.msg)) return unexpected(Error::out_of_range);
   return d;
 }
 

@@ -15,12 +15,12 @@ namespace skinwbc::simshm {
 
 inline constexpr std::uint32_t kMagic = 0x53484b53;  // "SKHS"
 inline constexpr std::uint32_t kVersion = 2;
-inline constexpr int kSlots = 16;                     // CAN addresses 0..15
+inline constexpr int kSlots = 16;  // CAN addresses 0..15
 inline constexpr int kSkinValues = 16 * 12;
 inline constexpr const char* kDefaultName = "/skinwbc-sensors";
 
 struct Reading {
-  std::uint32_t cycle = 0;  // lock step: the SYNC cycle whose step wrote it; else the step count
+  std::uint32_t cycle = 0;                        // lock step: the SYNC cycle whose step wrote it; else the step count
   std::array<std::uint16_t, kSkinValues> skin{};  // triangle-major
   std::array<std::uint16_t, 6> strain{};
 };
@@ -68,8 +68,6 @@ inline bool read_latest(const std::array<Slot, 2>& s, Reading& out) {
 }
 
 // The reading of exactly `cycle`, or false (not written yet, or overwritten by a later one).
-inline bool read_cycle(const std::array<Slot, 2>& s, std::uint32_t cycle, Reading& out) {
-  return read(s[cycle & 1u], out) && out.cycle == cycle;
-}
+inline bool read_cycle(const std::array<Slot, 2>& s, std::uint32_t cycle, Reading& out) { return read(s[cycle & 1u], out) && out.cycle == cycle; }
 
 }  // namespace skinwbc::simshm

@@ -20,17 +20,14 @@ struct ConfigBlock {
   Config payload{};
   std::uint32_t crc = 0;
 
-  std::uint32_t compute_crc() const {
-    return crc32(reinterpret_cast<const std::uint8_t*>(this), offsetof(ConfigBlock, crc));
-  }
+  std::uint32_t compute_crc() const { return crc32(reinterpret_cast<const std::uint8_t*>(this), offsetof(ConfigBlock, crc)); }
 };
 
 template <class Config, class Nv>
 bool load_config(Nv& nv, Config& out) {
   ConfigBlock<Config> b;
   if (nv.capacity() < sizeof b || !nv.read(reinterpret_cast<std::uint8_t*>(&b), sizeof b)) return false;
-  if (b.magic != kConfigMagic || b.version != Config::kVersion || b.size != sizeof(Config) || b.crc != b.compute_crc())
-    return false;
+  if (b.magic != kConfigMagic || b.version != Config::kVersion || b.size != sizeof(Config) || b.crc != b.compute_crc()) return false;
   if (!b.payload.valid()) return false;
   out = b.payload;
   return true;

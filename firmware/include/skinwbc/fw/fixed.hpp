@@ -8,27 +8,17 @@ namespace skinwbc::fw {
 constexpr std::int16_t sat16(std::int32_t x) {
   return x > INT16_MAX ? std::int16_t{INT16_MAX} : x < INT16_MIN ? std::int16_t{INT16_MIN} : static_cast<std::int16_t>(x);
 }
-constexpr std::int32_t sat32(std::int64_t x) {
-  return x > INT32_MAX ? INT32_MAX : x < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(x);
-}
-constexpr std::uint8_t sat_u8(std::int32_t x) {
-  return x > 255 ? std::uint8_t{255} : x < 0 ? std::uint8_t{0} : static_cast<std::uint8_t>(x);
-}
+constexpr std::int32_t sat32(std::int64_t x) { return x > INT32_MAX ? INT32_MAX : x < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(x); }
+constexpr std::uint8_t sat_u8(std::int32_t x) { return x > 255 ? std::uint8_t{255} : x < 0 ? std::uint8_t{0} : static_cast<std::uint8_t>(x); }
 
 // a + b, saturated (ARM QADD).
-constexpr std::int32_t add_sat(std::int32_t a, std::int32_t b) {
-  return sat32(static_cast<std::int64_t>(a) + b);
-}
+constexpr std::int32_t add_sat(std::int32_t a, std::int32_t b) { return sat32(static_cast<std::int64_t>(a) + b); }
 
 // Q15 product, rounded to nearest, saturated (-1 * -1 -> 0x7FFF).
-constexpr std::int16_t mul_q15(std::int16_t a, std::int16_t b) {
-  return sat16((static_cast<std::int32_t>(a) * b + (1 << 14)) >> 15);
-}
+constexpr std::int16_t mul_q15(std::int16_t a, std::int16_t b) { return sat16((static_cast<std::int32_t>(a) * b + (1 << 14)) >> 15); }
 
 // Q31 product, rounded, saturated.
-constexpr std::int32_t mul_q31(std::int32_t a, std::int32_t b) {
-  return sat32((static_cast<std::int64_t>(a) * b + (std::int64_t{1} << 30)) >> 31);
-}
+constexpr std::int32_t mul_q31(std::int32_t a, std::int32_t b) { return sat32((static_cast<std::int64_t>(a) * b + (std::int64_t{1} << 30)) >> 31); }
 
 // Sum of six Q15 x int16 products with saturating int32 accumulation, then back to int16:
 // y = sat16(sum_j c_j * x_j >> 15). Six (-32768)*(-32768) products overflow a plain int32.

@@ -13,8 +13,8 @@ namespace skinwbc::fw {
 
 struct LoopOptions {
   bool lock_step = false;
-  std::uint32_t tick_us = 1000;           // free-running poll period
-  std::uint32_t sync_period_us = 1000;    // app time per SYNC cycle
+  std::uint32_t tick_us = 1000;         // free-running poll period
+  std::uint32_t sync_period_us = 1000;  // app time per SYNC cycle
 };
 
 struct LoopStats {
@@ -72,11 +72,8 @@ LoopStats run_loop(App& app, Can& can, Clk& clock, Wd& wd, const LoopOptions& op
     if (app.common().save_requested) {
       app.common().save_requested = false;
       ++st.saves;
-      if (save(app.config()))
-        out.emit(proto::Ack{proto::SaveConfig::info.disc_value}, app.address(), proto::kHostAddress);
-      else
-        out.emit(proto::ErrorReply{proto::SaveConfig::info.disc_value, proto::BoardError::nv_failure}, app.address(),
-                 proto::kHostAddress);
+      if (save(app.config())) out.emit(proto::Ack{proto::SaveConfig::info.disc_value}, app.address(), proto::kHostAddress);
+      else out.emit(proto::ErrorReply{proto::SaveConfig::info.disc_value, proto::BoardError::nv_failure}, app.address(), proto::kHostAddress);
     }
     drain();
   };
@@ -94,8 +91,7 @@ LoopStats run_loop(App& app, Can& can, Clk& clock, Wd& wd, const LoopOptions& op
       if (proto::id_class(f.id) == proto::MsgClass::bootloader) {
         // BootEnter with the unlock word, to this board: hand over to the bootloader.
         const auto e = proto::decode<proto::BootEnter>(f);
-        if (e && e->dst == app.address() && e->msg.unlock == proto::kBootUnlock && app.common().enter_bootloader)
-          app.common().enter_bootloader();
+        if (e && e->dst == app.address() && e->msg.unlock == proto::kBootUnlock && app.common().enter_bootloader) app.common().enter_bootloader();
         continue;
       }
       app.on_frame(f, out);

@@ -17,14 +17,14 @@ struct ContactForceLawOptions {
   enum class Law { feedforward, parallel } law = Law::feedforward;
   std::vector<std::string> joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_elbow"};
   std::string contact_frame = "r_forearm", end_effector = "r_hand";
-  Vector3 push_local = Vector3::UnitX();  // feedforward: the robot pushes along this axis of the contact frame
-  double force_N = 5;                     // feedforward |f_d| (§4.3.2.1: 5 N); parallel f_N (§4.3.2.2: 3 N)
-  double k_d = 0.5;                       // feedforward joint damping
+  Vector3 push_local = Vector3::UnitX();    // feedforward: the robot pushes along this axis of the contact frame
+  double force_N = 5;                       // feedforward |f_d| (§4.3.2.1: 5 N); parallel f_N (§4.3.2.2: 3 N)
+  double k_d = 0.5;                         // feedforward joint damping
   double amplitude_m = 0.05, period_s = 8;  // parallel: the end-effector goes amplitude_m back (-x, world) and forth
   double hold_kp = 100, hold_kd = 20;       // the held joints: 1/s², 1/s
   bool use_skin = true;                     // false: the contact is assumed at the end-effector
-  double k_f = 0.5, k_i = 0.02;              // parallel: §4.3.2.2's force gains
-  bool fixed_direction = false;              // parallel: f_d along -push (the contact normal), not along the measured f
+  double k_f = 0.5, k_i = 0.02;             // parallel: §4.3.2.2's force gains
+  bool fixed_direction = false;             // parallel: f_d along -push (the contact normal), not along the measured f
 };
 
 class ContactForceLaw {
@@ -38,9 +38,9 @@ class ContactForceLaw {
   // τ for the measured contact force f (environment on robot, world). forward_kinematics is run here.
   const model::VectorX& update(model::Data& d, const model::VectorX& q, const model::VectorX& v, const Vector3& f, double dt);
   const Vector3& contact_point() const { return p_c_; }  // world, as the last update used it
-  const Vector3& f_d() const { return f_d_; }        // the desired contact force (environment on robot)
-  const Vector3& x_d() const { return x_d_; }        // parallel: the end-effector's desired position
-  const Vector3& x_hand() const { return x_hand_; }  // the end-effector's position
+  const Vector3& f_d() const { return f_d_; }            // the desired contact force (environment on robot)
+  const Vector3& x_d() const { return x_d_; }            // parallel: the end-effector's desired position
+  const Vector3& x_hand() const { return x_hand_; }      // the end-effector's position
 
  private:
   const model::Model& m_;

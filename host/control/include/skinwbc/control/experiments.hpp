@@ -20,7 +20,7 @@ struct Table53Options {
 };
 struct Table53Result {
   double err_F_N = 0, err_T2_mm = 0, err_T1_mm = 0, err_P_deg = 0;  // mean error norms
-  std::vector<double> time_us;  // the solver's computation time per cycle
+  std::vector<double> time_us;                                      // the solver's computation time per cycle
   bool finite = true;
 };
 // The initial posture: arms forward and bent, legs straight.

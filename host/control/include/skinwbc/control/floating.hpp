@@ -38,7 +38,7 @@ class FloatingBase {
                                    const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& drift,
                                    const Eigen::Ref<const Eigen::VectorXd>& xdd, const model::VectorX* qdd_j0 = nullptr);
   const TaskJacobian& generalized_jacobian() const { return Jhat_; }  // Ĵ of the last task_space call
-  double damping = 0;  // of the pseudoinverses (0: exact)
+  double damping = 0;                                                 // of the pseudoinverses (0: exact)
 
  private:
   int n_;
@@ -60,8 +60,8 @@ namespace skinwbc::control {
 // M q̈ + h - J_cᵀ f = Sᵀ τ (6.13). Dense, dynamic sizes (k may exceed 6): these allocate, and are
 // not yet in the real-time loop.
 struct Constraints {
-  Eigen::MatrixXd Jc;        // k x (n + 6)
-  Eigen::VectorXd drift;     // J̇_c q̇
+  Eigen::MatrixXd Jc;     // k x (n + 6)
+  Eigen::VectorXd drift;  // J̇_c q̇
 };
 
 // (6.22): rank(V_2ᵀ Sᵀ) = n + 6 - k, V_2 a basis of J_c's null space, S = [0 I]; singular values
@@ -74,8 +74,7 @@ struct SufficiencyReport {
 SufficiencyReport sufficiently_constrained(const Eigen::MatrixXd& Jc, int n, double threshold = 1e-6);
 
 // (6.18): constrained direct dynamics, q̈ = M_c⁻¹ (N_cᵀ (Sᵀ τ - h) - J_c⁺ J̇_c q̇), M_c = N_cᵀ M + J_c⁺ J_c.
-Eigen::VectorXd constrained_forward_dynamics(const Eigen::MatrixXd& M, const Eigen::VectorXd& h, const Constraints& c,
-                                             const Eigen::VectorXd& tau);
+Eigen::VectorXd constrained_forward_dynamics(const Eigen::MatrixXd& M, const Eigen::VectorXd& h, const Constraints& c, const Eigen::VectorXd& tau);
 
 // (6.23) in its V_2 form: τ* = (V_2ᵀ Sᵀ)⁺ V_2ᵀ (M q̈* + h), with M q̈* + h by one RNEA.
 Eigen::VectorXd constrained_joint_control(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
@@ -89,8 +88,7 @@ struct FloatingTask {
 // (6.26): tasks[0] has the top priority; q̈_0* fills what the tasks leave (zero when empty). Returns
 // q̈*, constraint consistent; the torques are constrained_joint_control(q̈*). With one task this is
 // task-space control (6.25).
-Eigen::VectorXd constrained_task_accelerations(const Constraints& c, const std::vector<FloatingTask>& tasks,
-                                               const Eigen::VectorXd& qdd0 = {});
+Eigen::VectorXd constrained_task_accelerations(const Constraints& c, const std::vector<FloatingTask>& tasks, const Eigen::VectorXd& qdd0 = {});
 
 // (6.29) partial force control: `support` keeps the robot sufficiently constrained (feet); the
 // constraints J_f (a hand on a wall) get the forces f*. q̈* must satisfy both sets (build it with

@@ -16,25 +16,25 @@ namespace skinwbc::control {
 
 struct FloatingOptions {
   double control_dt = 1e-3, sim_dt = 1e-4;
-  double mu = 1.0;              // ground friction (Coulomb; < 0: the feet never slip)
-  bool inequalities = false;    // FloatingTsid's QP (friction cones, torque limits)
+  double mu = 1.0;            // ground friction (Coulomb; < 0: the feet never slip)
+  bool inequalities = false;  // FloatingTsid's QP (friction cones, torque limits)
   double com_kp = 10, com_kd = 5, posture_kp = 10, posture_kd = 5, force_kp = 0;
-  double push_N = 20;           // wall-push: the hand's force on the wall
-  char swing_axis = 'y';        // balance: 'y' side swing, 'x' back-forth (feet side by side in both)
-  double leg_splay = 0;         // rad: the hips' roll outwards (the ankles keep the soles flat): a wide stance
-  double duration_s = 0;        // 0: the test's own length
+  double push_N = 20;     // wall-push: the hand's force on the wall
+  char swing_axis = 'y';  // balance: 'y' side swing, 'x' back-forth (feet side by side in both)
+  double leg_splay = 0;   // rad: the hips' roll outwards (the ankles keep the soles flat): a wide stance
+  double duration_s = 0;  // 0: the test's own length
 };
 
 struct FloatingResult {
   std::map<std::string, double> metrics;  // the keys of build/results/NAME.json
   // Every 10 ms: t, com xyz, com_ref xyz, force (the task's axis or the foot's normal), force_ref.
   std::vector<std::array<double, 9>> trace;
-  std::vector<double> step_us;            // FloatingTsid::compute per cycle
-  std::vector<double> tau_jump;           // max |τ_k - τ_{k-1}| per cycle
-  double max_slip_m = 0;                  // the largest slip of a sole corner's anchor on the ground
-  double max_cone_ratio = 0;              // the largest |f_t| / f_n at any sole corner (simulated)
-  double max_foot_travel_m = 0;           // the soles' largest horizontal travel from their start
-  double max_foot_ratio = 0;              // the largest |f_t| / f_n of a supporting sole's force, as the controller set it
+  std::vector<double> step_us;   // FloatingTsid::compute per cycle
+  std::vector<double> tau_jump;  // max |τ_k - τ_{k-1}| per cycle
+  double max_slip_m = 0;         // the largest slip of a sole corner's anchor on the ground
+  double max_cone_ratio = 0;     // the largest |f_t| / f_n at any sole corner (simulated)
+  double max_foot_travel_m = 0;  // the soles' largest horizontal travel from their start
+  double max_foot_ratio = 0;     // the largest |f_t| / f_n of a supporting sole's force, as the controller set it
   bool finite = true, fell = false;
 };
 
@@ -42,9 +42,9 @@ struct FloatingResult {
 // placed to match, the world origin between the feet).
 model::VectorX standing_posture(const model::Model& m, double splay = 0);
 
-FloatingResult run_balance(const model::Model& m, const FloatingOptions& o = {});         // Test 1 (§6.4.2)
-FloatingResult run_squat(const model::Model& m, const FloatingOptions& o = {});           // Test 2 (§6.4.3)
-FloatingResult run_wall_push(const model::Model& m, const FloatingOptions& o = {});       // Test 3 (§6.4.4)
+FloatingResult run_balance(const model::Model& m, const FloatingOptions& o = {});    // Test 1 (§6.4.2)
+FloatingResult run_squat(const model::Model& m, const FloatingOptions& o = {});      // Test 2 (§6.4.3)
+FloatingResult run_wall_push(const model::Model& m, const FloatingOptions& o = {});  // Test 3 (§6.4.4)
 // Test 4 (§6.4.5). On these unilateral feet it needs o.inequalities: with the equality-only split
 // (min ||τ||) the unloading foot is asked to pull and the robot tips over.
 FloatingResult run_switch_support(const model::Model& m, const FloatingOptions& o = {});

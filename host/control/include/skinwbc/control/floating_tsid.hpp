@@ -41,7 +41,7 @@ struct Contact {
   int frame = -1;
   std::array<bool, 6> axes{};  // world axes [x y z rx ry rz] at the frame's origin
   Mode mode = Mode::support;
-  ContactVector f_desired;     // force mode: f* on the selected axes (robot on environment)
+  ContactVector f_desired;  // force mode: f* on the selected axes (robot on environment)
   // For the inequalities (support contacts): the contact's corners in the frame (a 6D contact's
   // wrench is the sum of their forces; a point contact has none), friction coefficient, least normal force.
   std::vector<model::Vector3> corners;
@@ -84,8 +84,8 @@ class FloatingTsid {
 
   struct Inequalities {
     bool enabled = false;
-    bool torque_limits = true;         // |τ_i| <= the model's effort limits
-    double regularization = 1e-4;      // weight of ||λ||² beside ||τ||²
+    bool torque_limits = true;     // |τ_i| <= the model's effort limits
+    double regularization = 1e-4;  // weight of ||λ||² beside ||τ||²
   } inequalities;
   // The QP's outcome; on infeasible or too_large the step used the equality law instead (a fallback).
   enum class QpStatus { unused, optimal, infeasible, too_large };

@@ -38,8 +38,7 @@ class Pinv {
     model::Vector6 y = model::Vector6::Zero();
     y.head(m_) = r;
     y = es_.eigenvectors().transpose() * y;
-    for (int k = 0; k < 6; ++k)
-      y[k] = damping > 0 ? y[k] / (std::max(lam_[k], 0.0) + damping * damping) : keep_[k] ? y[k] / lam_[k] : 0.0;
+    for (int k = 0; k < 6; ++k) y[k] = damping > 0 ? y[k] / (std::max(lam_[k], 0.0) + damping * damping) : keep_[k] ? y[k] / lam_[k] : 0.0;
     const model::Vector6 z = es_.eigenvectors() * y;
     x.noalias() = A.transpose() * z.head(m_);
   }

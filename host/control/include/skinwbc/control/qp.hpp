@@ -50,7 +50,7 @@ class QpSolver {
       x += t2 * z_;
       for (int i = 0; i < iq_; ++i) u_[i] -= t2 * r_[i];
       u_[iq_] = t2;
-      active_[iq_] = -1 - k;  // equality k
+      active_[iq_] = -1 - k;                              // equality k
       if (!add_constraint(n)) return Status::infeasible;  // dependent equalities
     }
     // The inequalities: add the most violated until none is.

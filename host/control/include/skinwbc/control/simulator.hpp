@@ -18,7 +18,7 @@ struct SpringContact {
   int frame = -1;
   model::Vector3 offset = model::Vector3::Zero();  // the point, in the frame
   model::Vector3 anchor = model::Vector3::Zero();  // world
-  std::array<bool, 3> axes = {true, true, true};    // world axes it acts on
+  std::array<bool, 3> axes = {true, true, true};   // world axes it acts on
   double k = 2e5, d = 1e3;
   // Optionally the frame's orientation too (a fully constrained end-effector): a rotational
   // spring-damper on the world axes selected, on log(R R_anchor^T).
@@ -45,8 +45,7 @@ class Simulator {
   // Advances `duration` seconds under the constant torques tau (zero-order hold).
   void advance(const model::VectorX& tau, double duration);
   // A contact anchored where the frame's point `offset` is now.
-  SpringContact& add_contact_here(int frame, std::array<bool, 3> axes = {true, true, true},
-                                  const model::Vector3& offset = model::Vector3::Zero());
+  SpringContact& add_contact_here(int frame, std::array<bool, 3> axes = {true, true, true}, const model::Vector3& offset = model::Vector3::Zero());
   // A unilateral contact with friction at the frame's point `offset`, touching its surface now.
   SpringContact& add_surface_contact(int frame, const model::Vector3& offset, const model::Vector3& normal, double mu);
   const model::VectorX& q() const { return q_; }

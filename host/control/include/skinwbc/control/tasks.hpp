@@ -44,6 +44,12 @@ class Task {
   bool enabled = true;
   double kp = 10, kd = 5;  // PD gains (§5.6.2)
 
+ protected:
+  void size_rows(int n, int nv) {  // J, drift, xdd and error for n rows
+    J.resize(n, nv), drift.resize(n), xdd.resize(n), error.resize(n);
+  }
+
+ public:
   TaskJacobian J;
   TaskVector drift, xdd;
   TaskVector error;  // x_r - x after update (for reports)
@@ -123,8 +129,8 @@ class ForceTask : public Task {
   int frame() const { return frame_; }
   Vector3 f_d = Vector3::Zero(), df_d = Vector3::Zero(), ddf_d = Vector3::Zero();  // desired force and derivatives
   Vector3 f_measured = Vector3::Zero();
-  double k_s = 1e3;  // §5.6.4; kp 50, kd 25
-  TaskVector desired_force() const;    // the selected rows of f_d
+  double k_s = 1e3;                  // §5.6.4; kp 50, kd 25
+  TaskVector desired_force() const;  // the selected rows of f_d
   // The full 3 x nv contact Jacobian after update (for τ += J^T f).
   const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs>& contact_jacobian() const { return Jc_; }
 

@@ -6,8 +6,8 @@
 
 namespace skinwbc::control {
 
-inline constexpr int kMaxDofs = 32;     // nv
-inline constexpr int kMaxTaskDim = 6;   // rows of one priority level (posture aside)
+inline constexpr int kMaxDofs = 32;    // nv
+inline constexpr int kMaxTaskDim = 6;  // rows of one priority level (posture aside)
 
 using model::Matrix3;
 using model::Vector3;

@@ -53,7 +53,7 @@ class ContactWrenchEstimator {
   bool estimate(const Vector6& w_ext, std::span<const ContactPoint> contacts, std::span<ContactWrench> out,
                 WrenchSolver solver = WrenchSolver::pseudoinverse);
 
-  int rank() const { return rank_; }            // of A, last call
+  int rank() const { return rank_; }  // of A, last call
   int unknowns() const { return unknowns_; }
   double residual() const { return residual_; }  // |A x - b|, last call
 
@@ -78,9 +78,9 @@ class ContactWrenchEstimator {
 // rnea(q, v, a) with the contact wrenches on `body` as external wrenches. d.tau and d.f (each
 // joint's transmitted wrench) hold the result. `sensor_in_body` is the sensor frame's placement
 // in that body's frame. fext must have nbodies + 1 entries (preallocated).
-const model::VectorX& joint_torques_with_contacts(const model::Model& m, model::Data& d, model::ConstRefVector q,
-                                                  model::ConstRefVector v, model::ConstRefVector a, int body,
-                                                  const model::SE3& sensor_in_body, std::span<const ContactPoint> contacts,
-                                                  std::span<const ContactWrench> wrenches, std::vector<Vector6>& fext);
+const model::VectorX& joint_torques_with_contacts(const model::Model& m, model::Data& d, model::ConstRefVector q, model::ConstRefVector v,
+                                                  model::ConstRefVector a, int body, const model::SE3& sensor_in_body,
+                                                  std::span<const ContactPoint> contacts, std::span<const ContactWrench> wrenches,
+                                                  std::vector<Vector6>& fext);
 
 }  // namespace skinwbc::estimation

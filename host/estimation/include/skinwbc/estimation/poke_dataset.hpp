@@ -13,9 +13,9 @@
 namespace skinwbc::estimation {
 
 struct PokeEvent {
-  int dataset = 0;                // the arm pose (Table 2.1 row, from 0)
-  std::vector<double> q;          // the dataset's recorded joints, in PokeDataset::joints order
-  Vector6 wrench = Vector6::Zero();  // raw F/T measurement [f; m], sensor frame (N, N m)
+  int dataset = 0;                                             // the arm pose (Table 2.1 row, from 0)
+  std::vector<double> q;                                       // the dataset's recorded joints, in PokeDataset::joints order
+  Vector6 wrench = Vector6::Zero();                            // raw F/T measurement [f; m], sensor frame (N, N m)
   std::vector<std::pair<std::uint16_t, std::uint8_t>> taxels;  // active taxel index, compensated output
 };
 

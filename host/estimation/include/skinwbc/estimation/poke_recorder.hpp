@@ -21,8 +21,8 @@ namespace skinwbc::estimation {
 
 struct PokeRecorderOptions {
   std::uint8_t skin_address = 2, ft_address = 5;
-  std::vector<std::uint8_t> motor_addresses;  // board i reports joints 3i .. 3i + 2 of the model's order
-  std::vector<int> joints;                    // the recorded joints' indices in that order (PokeDataset::joints)
+  std::vector<std::uint8_t> motor_addresses;                          // board i reports joints 3i .. 3i + 2 of the model's order
+  std::vector<int> joints;                                            // the recorded joints' indices in that order (PokeDataset::joints)
   std::array<double, 6> full_scale = {100, 100, 100, 100, 100, 100};  // the F/T board's Q15 full scale, N and N m
   int threshold = 10;
   double pose_change_deg = 1.0;
@@ -56,7 +56,7 @@ class PokeRecorder {
         if (synced_ && d.msg.cycle != cycle_ + 1u) st_.syncs_lost += d.msg.cycle - cycle_ - 1u;  // the cycles' labels are lost with them
         cycle_ = d.msg.cycle, synced_ = true;
         ++st_.syncs;
-        auto& h = q_before_[cycle_ % kHistory];  // the joints as of the cycle before this SYNC
+        auto& h = q_before_[cycle_ % kHistory];                                              // the joints as of the cycle before this SYNC
         h.cycle = cycle_, h.valid = motors_seen_ == (1u << o_.motor_addresses.size()) - 1u;  // every board has reported
         for (std::size_t k = 0; k < o_.joints.size(); ++k) h.q[k] = q_[static_cast<std::size_t>(o_.joints[k])];
       } else if constexpr (std::is_same_v<M, proto::JointPosition>) {
@@ -117,7 +117,8 @@ class PokeRecorder {
     e.q = qb.q;
     e.wrench = ft.w;
     for (int i = 0; i < d_.ntaxels; ++i)
-      if (taxels_[static_cast<std::size_t>(i)] >= o_.threshold) e.taxels.emplace_back(static_cast<std::uint16_t>(i), taxels_[static_cast<std::size_t>(i)]);
+      if (taxels_[static_cast<std::size_t>(i)] >= o_.threshold)
+        e.taxels.emplace_back(static_cast<std::uint16_t>(i), taxels_[static_cast<std::size_t>(i)]);
     if (e.taxels.empty()) ++st_.rest;
     bool moved = d_.events.empty();
     for (std::size_t k = 0; k < e.q.size() && !moved; ++k) moved = std::abs(e.q[k] - pose_q_[k]) > o_.pose_change_deg * M_PI / 180;

@@ -17,11 +17,11 @@
 namespace skinwbc::estimation {
 
 struct CalibrationOptions {
-  int min_events = 3;             // per taxel, for an estimate
-  int max_active = 6;             // events with more active taxels are dropped (double contacts)
+  int min_events = 3;              // per taxel, for an estimate
+  int max_active = 6;              // events with more active taxels are dropped (double contacts)
   double axis_offset_max = 0.012;  // (2.3): |f.m| / |f|^2 above this (m) is no single pure force
-  int candidate_triangles = 8;    // (2.9) is solved on this many triangles nearest the force axes
-  double min_force = 0.5;         // N
+  int candidate_triangles = 8;     // (2.9) is solved on this many triangles nearest the force axes
+  double min_force = 0.5;          // N
   // §2.4 penalties, relative to a taxel's mean data weight.
   double smoothness_weight = 1.0, spacing_weight = 10.0;
 };
@@ -122,8 +122,8 @@ struct CalibrationRow {
 };
 struct CalibrationReport {
   std::vector<CalibrationRow> rows;
-  std::vector<TaxelEstimate> unconstrained, mesh;  // the final averages, (e)
-  std::vector<TaxelEstimate> pooled_unconstrained, pooled_mesh, neighbour_constrained;  // beyond the thesis
+  std::vector<TaxelEstimate> unconstrained, mesh;                                         // the final averages, (e)
+  std::vector<TaxelEstimate> pooled_unconstrained, pooled_mesh, neighbour_constrained;    // beyond the thesis
   ErrorStats pooled_unconstrained_error, pooled_mesh_error, neighbour_constrained_error;  // with a reference
   std::vector<std::string> warnings;
 };

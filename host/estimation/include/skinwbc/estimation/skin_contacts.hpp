@@ -15,12 +15,12 @@ inline constexpr int kMaxContacts = 16;
 inline constexpr int kMaxContactTaxels = 64;
 
 struct SkinContact {
-  int frame = -1;                   // model frame of the patch (its link)
-  Vector3 cop = Vector3::Zero();    // centre of pressure: activation-weighted mean position
+  int frame = -1;                     // model frame of the patch (its link)
+  Vector3 cop = Vector3::Zero();      // centre of pressure: activation-weighted mean position
   Vector3 normal = Vector3::UnitZ();  // activation-weighted mean normal, unit, outward
-  double pressure = 0;              // mean activation of its taxels (counts)
-  double activation = 0;            // summed activation
-  int ntaxels = 0;                  // all of them; the first kMaxContactTaxels are listed
+  double pressure = 0;                // mean activation of its taxels (counts)
+  double activation = 0;              // summed activation
+  int ntaxels = 0;                    // all of them; the first kMaxContactTaxels are listed
   std::array<std::uint16_t, kMaxContactTaxels> taxels{};
 };
 

@@ -23,11 +23,11 @@ class CanBus {
   CanBus(const CanBus&) = delete;
   CanBus& operator=(const CanBus&) = delete;
 
-  bool receive(proto::CanFrame& f);   // non-blocking
+  bool receive(proto::CanFrame& f);  // non-blocking
   bool send(const proto::CanFrame& f);
   // Up to 64 frames in one system call (sendmmsg; UML pays per call). Returns how many went.
   int send_batch(const proto::CanFrame* f, int n);
-  bool wait(int timeout_us);          // true when readable
+  bool wait(int timeout_us);  // true when readable
   // Kernel acceptance filter: frames whose id matches (id & mask) == (f.id & mask) for any entry.
   bool set_filters(const std::uint32_t* ids, const std::uint32_t* masks, int n);
   const CanBusStats& stats() const { return stats_; }

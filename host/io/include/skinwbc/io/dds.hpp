@@ -13,8 +13,7 @@ namespace skinwbc::io::dds {
 
 class Error : public std::runtime_error {
  public:
-  Error(const std::string& what, dds_return_t rc)
-      : std::runtime_error(what + ": " + dds_strretcode(rc)), code(rc) {}
+  Error(const std::string& what, dds_return_t rc) : std::runtime_error(what + ": " + dds_strretcode(rc)), code(rc) {}
   dds_return_t code;
 };
 
@@ -101,8 +100,7 @@ template <class T>
 class Writer {
  public:
   Writer(const Participant& p, const Qos& qos)
-      : topic_(check(dds_create_topic(p.get(), msg::Topic<T>::descriptor(), msg::Topic<T>::name, qos.get(), nullptr),
-                     "dds_create_topic")),
+      : topic_(check(dds_create_topic(p.get(), msg::Topic<T>::descriptor(), msg::Topic<T>::name, qos.get(), nullptr), "dds_create_topic")),
         writer_(check(dds_create_writer(p.get(), topic_.get(), qos.get(), nullptr), "dds_create_writer")) {}
   // Returns false when DDS refused the sample (never throws: usable from a publishing loop).
   bool write(const T& sample) { return dds_write(writer_.get(), &sample) == DDS_RETCODE_OK; }
@@ -122,8 +120,7 @@ template <class T>
 class Reader {
  public:
   Reader(const Participant& p, const Qos& qos)
-      : topic_(check(dds_create_topic(p.get(), msg::Topic<T>::descriptor(), msg::Topic<T>::name, qos.get(), nullptr),
-                     "dds_create_topic")),
+      : topic_(check(dds_create_topic(p.get(), msg::Topic<T>::descriptor(), msg::Topic<T>::name, qos.get(), nullptr), "dds_create_topic")),
         reader_(check(dds_create_reader(p.get(), topic_.get(), qos.get(), nullptr), "dds_create_reader")) {}
 
   // Takes up to `max` samples and calls fn(const T&) for each valid one. Returns how many.
@@ -132,8 +129,8 @@ class Reader {
     constexpr int kBatch = 16;
     void* samples[kBatch] = {};
     dds_sample_info_t infos[kBatch];
-    const int n = dds_take(reader_.get(), samples, infos, static_cast<size_t>(max < kBatch ? max : kBatch),
-                           static_cast<uint32_t>(max < kBatch ? max : kBatch));
+    const int n =
+        dds_take(reader_.get(), samples, infos, static_cast<size_t>(max < kBatch ? max : kBatch), static_cast<uint32_t>(max < kBatch ? max : kBatch));
     if (n < 0) throw Error("dds_take", n);
     int valid = 0;
     for (int i = 0; i < n; ++i) {

@@ -24,7 +24,8 @@ inline std::vector<std::uint8_t> read_file(const std::string& path, std::size_t 
   const auto size = f.tellg();
   if (size < 0) throw std::runtime_error(path + ": cannot tell its size");
   if (static_cast<std::uint64_t>(size) > max_bytes)
-    throw std::runtime_error(path + ": " + std::to_string(static_cast<std::uint64_t>(size)) + " bytes, more than any image (" + std::to_string(max_bytes) + ")");
+    throw std::runtime_error(path + ": " + std::to_string(static_cast<std::uint64_t>(size)) + " bytes, more than any image (" +
+                             std::to_string(max_bytes) + ")");
   f.seekg(0);
   return {std::istreambuf_iterator<char>(f), {}};
 }
@@ -41,7 +42,10 @@ inline std::vector<std::uint8_t> parse_intel_hex(const std::string& text, const 
   std::istringstream in(text);
   std::string line;
   int n = 0;
-  struct Rec { std::uint32_t addr; std::vector<std::uint8_t> data; };
+  struct Rec {
+    std::uint32_t addr;
+    std::vector<std::uint8_t> data;
+  };
   std::vector<Rec> recs;
   bool ended = false;
   while (std::getline(in, line)) {
@@ -61,7 +65,8 @@ inline std::vector<std::uint8_t> parse_intel_hex(const std::string& text, const 
     for (auto v : b) sum = static_cast<std::uint8_t>(sum + v);
     if (sum != 0) throw bad("checksum mismatch");
     const std::size_t len = b[0];
-    if (b.size() != len + 5) throw bad("the record's length byte says " + std::to_string(len) + " data bytes, it has " + std::to_string(b.size() - 5));
+    if (b.size() != len + 5)
+      throw bad("the record's length byte says " + std::to_string(len) + " data bytes, it has " + std::to_string(b.size() - 5));
     const std::uint32_t addr = static_cast<std::uint32_t>(b[1] << 8 | b[2]);
     const std::uint8_t type = b[3];
     if (type == 0) {
@@ -81,12 +86,16 @@ inline std::vector<std::uint8_t> parse_intel_hex(const std::string& text, const 
   std::uint64_t highest = 0;
   for (const auto& r : recs) highest = std::max<std::uint64_t>(highest, std::uint64_t{r.addr} + r.data.size());
   if (highest - lowest > kMaxHexImageBytes)
-    throw std::runtime_error(origin + ": records span " + std::to_string(highest - lowest) + " bytes (more than " + std::to_string(kMaxHexImageBytes) +
-                             "): not one board image");
+    throw std::runtime_error(origin + ": records span " + std::to_string(highest - lowest) + " bytes (more than " +
+                             std::to_string(kMaxHexImageBytes) + "): not one board image");
   std::sort(recs.begin(), recs.end(), [](const Rec& a, const Rec& b) { return a.addr < b.addr; });
   for (std::size_t i = 1; i < recs.size(); ++i)
     if (std::uint64_t{recs[i - 1].addr} + recs[i - 1].data.size() > recs[i].addr)
-      throw std::runtime_error(origin + ": records overlap at address 0x" + [](std::uint32_t a) { char b[16]; std::snprintf(b, sizeof b, "%08X", a); return std::string(b); }(recs[i].addr));
+      throw std::runtime_error(origin + ": records overlap at address 0x" + [](std::uint32_t a) {
+        char b[16];
+        std::snprintf(b, sizeof b, "%08X", a);
+        return std::string(b);
+      }(recs[i].addr));
   for (const auto& r : recs) {
     const std::size_t at = r.addr - lowest;
     if (out.size() < at + r.data.size()) out.resize(at + r.data.size(), 0xFF);
@@ -95,9 +104,9 @@ inline std::vector<std::uint8_t> parse_intel_hex(const std::string& text, const 
   return out;
 }
 
-inline std::vector<std::uint8_t> wrap_image(const std::vector<std::uint8_t>& payload, proto::BoardType type, std::uint8_t major,
-                                            std::uint8_t minor, std::uint8_t patch, std::uint8_t hw_compat, std::uint8_t flags,
-                                            const std::string& build_id, const std::string& origin = "the payload") {
+inline std::vector<std::uint8_t> wrap_image(const std::vector<std::uint8_t>& payload, proto::BoardType type, std::uint8_t major, std::uint8_t minor,
+                                            std::uint8_t patch, std::uint8_t hw_compat, std::uint8_t flags, const std::string& build_id,
+                                            const std::string& origin = "the payload") {
   if (payload.size() >= sizeof(proto::kImageMagic)) {
     std::remove_const_t<decltype(proto::kImageMagic)> inner;
     std::memcpy(&inner, payload.data(), sizeof inner);
@@ -128,8 +137,8 @@ inline std::string check_image(const std::vector<std::uint8_t>& img, proto::Imag
   if (h.payload_size + sizeof h > img.size())
     return "truncated: the header says " + std::to_string(h.payload_size) + " payload bytes, the file has " + std::to_string(img.size() - sizeof h);
   if (h.payload_size + sizeof h < img.size())
-    return std::to_string(img.size() - sizeof h - h.payload_size) + " bytes after the image's end (the header says " + std::to_string(h.payload_size) +
-           " payload bytes)";
+    return std::to_string(img.size() - sizeof h - h.payload_size) + " bytes after the image's end (the header says " +
+           std::to_string(h.payload_size) + " payload bytes)";
   if (crc32(img.data() + sizeof h, h.payload_size) != h.payload_crc) return "payload CRC mismatch";
   if (h.payload_size >= sizeof(proto::kImageMagic)) {
     std::remove_const_t<decltype(proto::kImageMagic)> inner;

@@ -16,11 +16,10 @@ void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVecto
 // joint i transmits from body parent(i) to body i, in body i's frame. rnea updates d.liMi but not
 // the world placements d.oMi; after rnea, d.a includes the gravity base acceleration.
 const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a);
-const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a,
-                    const std::vector<Vector6>& fext);
+const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a, const std::vector<Vector6>& fext);
 
 const VectorX& nonlinear_effects(const Model& m, Data& d, ConstRefVector q, ConstRefVector v);  // h(q, v)
-const VectorX& gravity_torques(const Model& m, Data& d, ConstRefVector q);                    // g(q)
+const VectorX& gravity_torques(const Model& m, Data& d, ConstRefVector q);                      // g(q)
 
 // Joint-space inertia matrix (both triangles filled). Also updates d.oMi and leaves the world-axes
 // motion subspaces in d.J (d.J is a scratch buffer: frame_jacobian overwrites it).

@@ -30,8 +30,8 @@ struct Joint {
   Vector3 axis = Vector3::UnitZ();  // in the joint frame
   int principal_axis = -1;          // 0/1/2 when axis is +-x/y/z (fast path), else -1
   double axis_sign = 1.0;
-  int parent = 0;                   // parent body (0 = world)
-  SE3 placement;                    // joint frame in the parent body frame, at q = 0
+  int parent = 0;  // parent body (0 = world)
+  SE3 placement;   // joint frame in the parent body frame, at q = 0
   int idx_q = 0, idx_v = 0, nq = 1, nv = 1;
   double lower = -1e30, upper = 1e30, velocity_limit = 1e30, effort_limit = 1e30;
 };
@@ -40,8 +40,8 @@ enum class FrameKind { body, fixed };  // a moving link, or a link (or sensor) m
 
 struct Frame {
   std::string name;
-  int body = 0;    // the moving body the frame is attached to (0 = world)
-  SE3 placement;   // in that body's frame
+  int body = 0;   // the moving body the frame is attached to (0 = world)
+  SE3 placement;  // in that body's frame
   FrameKind kind = FrameKind::body;
   // For a fixed-joint frame (an F/T sensor splitting a link): what lies beyond the cut. The inertia
   // of the links merged into `body` below it (in the body frame) and the bodies that hang from them.
@@ -58,14 +58,14 @@ class Model {
   std::vector<Inertia> inertias;  // per body, in the body frame (fixed children merged)
   std::vector<std::string> body_names;
   std::vector<Frame> frames;
-  std::vector<int> subtree_end;   // bodies i..subtree_end[i]-1 are i's subtree (depth-first order)
+  std::vector<int> subtree_end;           // bodies i..subtree_end[i]-1 are i's subtree (depth-first order)
   std::vector<int> parents, idx_vs, nvs;  // compact copies of joints[i].parent/idx_v/nv for the hot loops
   Vector3 gravity{0, 0, -9.81};
 
   int nbodies() const { return static_cast<int>(joints.size()) - 1; }
   bool floating() const { return nbodies() > 0 && joints[1].type == JointType::free_flyer; }
-  int frame_id(const std::string& n) const;  // throws ModelError when absent
-  int body_id(const std::string& n) const;   // throws ModelError when absent
+  int frame_id(const std::string& n) const;        // throws ModelError when absent
+  int body_id(const std::string& n) const;         // throws ModelError when absent
   const Joint& joint(const std::string& n) const;  // throws ModelError when absent
   double total_mass() const;
   VectorX neutral() const;  // q with identity base orientation and zero joints
@@ -80,17 +80,17 @@ class Model {
 struct Data {
   explicit Data(const Model& m);
 
-  std::vector<SE3> liMi, oMi;       // body placement in parent / world
-  std::vector<Vector6> v, a, f;     // body velocity, acceleration, transmitted wrench (body frame)
-  std::vector<InertiaO> Ycrb;       // composite inertias about the world origin (crba)
-  std::vector<Matrix6> S;           // joint motion subspace columns (body frame), nv_i used
+  std::vector<SE3> liMi, oMi;    // body placement in parent / world
+  std::vector<Vector6> v, a, f;  // body velocity, acceleration, transmitted wrench (body frame)
+  std::vector<InertiaO> Ycrb;    // composite inertias about the world origin (crba)
+  std::vector<Matrix6> S;        // joint motion subspace columns (body frame), nv_i used
   std::vector<double> subtree_mass;
   std::vector<Vector3> subtree_moment;  // sum of m * com over the subtree, world frame
   VectorX tau, nle, g;
-  VectorX zero;     // nv zeros, for the algorithms' own calls
+  VectorX zero;  // nv zeros, for the algorithms' own calls
   MatrixX M;
-  Matrix6X J;       // frame Jacobian (frame_jacobian)
-  Matrix3X Jcom;    // COM Jacobian
+  Matrix6X J;     // frame Jacobian (frame_jacobian)
+  Matrix3X Jcom;  // COM Jacobian
   Vector3 com = Vector3::Zero();
 };
 

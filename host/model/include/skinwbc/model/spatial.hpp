@@ -67,9 +67,7 @@ struct SE3 {
     r.tail<3>() = R.transpose() * (f.tail<3>() - p.cross(f.head<3>()));
     return r;
   }
-  bool is_approx(const SE3& o, double tol = 1e-12) const {
-    return (R - o.R).cwiseAbs().maxCoeff() <= tol && (p - o.p).cwiseAbs().maxCoeff() <= tol;
-  }
+  bool is_approx(const SE3& o, double tol = 1e-12) const { return (R - o.R).cwiseAbs().maxCoeff() <= tol && (p - o.p).cwiseAbs().maxCoeff() <= tol; }
 };
 
 // m x n (motion cross motion).
@@ -107,9 +105,7 @@ struct Inertia {
     const double m = mass + o.mass;
     if (m <= 0) return {0, Vector3::Zero(), I + o.I};
     const Vector3 c = (mass * com + o.mass * o.com) / m;
-    auto shift = [](double mk, const Vector3& d) {
-      return Matrix3(mk * (d.squaredNorm() * Matrix3::Identity() - d * d.transpose()));
-    };
+    auto shift = [](double mk, const Vector3& d) { return Matrix3(mk * (d.squaredNorm() * Matrix3::Identity() - d * d.transpose())); };
     return {m, c, I + shift(mass, com - c) + o.I + shift(o.mass, o.com - c)};
   }
   Matrix6 matrix() const {

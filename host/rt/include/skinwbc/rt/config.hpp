@@ -73,8 +73,8 @@ struct ForceLawConfig {
 // anchor_position in the world, level (leg odometry: estimation::AnchoredBase).
 struct ContactConfig {
   std::string name, frame;
-  std::array<bool, 6> axes{};  // world axes [x y z rx ry rz]
-  bool support = true;         // mode: support, or force (f* from control.script, else 0)
+  std::array<bool, 6> axes{};                  // world axes [x y z rx ry rz]
+  bool support = true;                         // mode: support, or force (f* from control.script, else 0)
   std::vector<std::array<double, 3>> corners;  // a support's corners in its frame (the QP's friction cones)
   double mu = 0.5;
 };
@@ -100,7 +100,7 @@ struct ScriptStep {
 struct SafetyConfig {
   double stale_ft_ms = 3, stale_board_ms = 50;
   SafeMode safe_mode = SafeMode::gravity_damping;
-  double damping = 1.0;                   // N m s/rad, in safe mode
+  double damping = 1.0;                                // N m s/rad, in safe mode
   double torque_limit = 30, torque_rate_limit = 3000;  // N m, N m/s
   double motor_watchdog_ms = 50;
 };
@@ -139,8 +139,7 @@ struct ControllerConfig {
 
 // Parses and validates. `origin` names the text in errors; relative paths resolve against
 // `base_dir`; with check_files, the URDF and taxel files must exist.
-ControllerConfig parse_config(const std::string& yaml, const std::string& origin, const std::string& base_dir = ".",
-                              bool check_files = true);
+ControllerConfig parse_config(const std::string& yaml, const std::string& origin, const std::string& base_dir = ".", bool check_files = true);
 ControllerConfig load_config(const std::string& path);
 
 // A task reference from outside (DDS): checked before it can reach the loop.

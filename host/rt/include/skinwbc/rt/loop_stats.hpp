@@ -9,8 +9,8 @@ namespace skinwbc::rt {
 
 class Histogram {
  public:
-  static constexpr int kFine = 5000;          // 1 µs bins: [0, 5 ms)
-  static constexpr int kCoarse = 995;         // 1 ms bins: [5 ms, 1 s)
+  static constexpr int kFine = 5000;   // 1 µs bins: [0, 5 ms)
+  static constexpr int kCoarse = 995;  // 1 ms bins: [5 ms, 1 s)
   static constexpr int kBins = kFine + kCoarse;
   void add(std::int64_t ns) {
     if (ns < 0) ns = 0;
@@ -48,7 +48,7 @@ class Histogram {
 };
 
 struct LoopStats {
-  Histogram wakeup, read, compute;  // read: SYNC to the last board's answer, in lock step
+  Histogram wakeup, read, compute;                     // read: SYNC to the last board's answer, in lock step
   std::uint64_t cycles = 0, overruns = 0, missed = 0;  // compute > period; whole periods skipped
 };
 

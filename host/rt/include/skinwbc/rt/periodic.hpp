@@ -16,9 +16,9 @@ namespace skinwbc::rt {
 inline constexpr std::int64_t kNever = INT64_MIN;  // a time that never was
 
 struct RtOptions {
-  int priority = 80;         // SCHED_FIFO 1..99; 0: leave the scheduler alone
-  int cpu = -1;              // pin to this CPU; -1: no affinity
-  bool lock_memory = true;   // mlockall(MCL_CURRENT | MCL_FUTURE)
+  int priority = 80;                   // SCHED_FIFO 1..99; 0: leave the scheduler alone
+  int cpu = -1;                        // pin to this CPU; -1: no affinity
+  bool lock_memory = true;             // mlockall(MCL_CURRENT | MCL_FUTURE)
   std::int64_t period_ns = 1'000'000;  // 1 kHz
 };
 
@@ -46,8 +46,7 @@ class PeriodicClock {
   // already missed. Returns the wake-up time (pass it to done()).
   std::int64_t wait(LoopStats& s) {
     timespec t{static_cast<time_t>(next_ / 1'000'000'000), static_cast<long>(next_ % 1'000'000'000)};
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &t, nullptr) != 0) {
-    }
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &t, nullptr) != 0) {}
     const std::int64_t woke = now_ns();
     s.wakeup.add(woke - next_);
     next_ += period_;

@@ -48,8 +48,8 @@ class StaleSupervisor {
 };
 
 struct TorqueLimits {
-  double torque = 30;    // |τ_i| <= torque (N m)
-  double rate = 3000;    // |τ_i - τ_i,prev| <= rate x dt (N m/s)
+  double torque = 30;  // |τ_i| <= torque (N m)
+  double rate = 3000;  // |τ_i - τ_i,prev| <= rate x dt (N m/s)
 };
 
 struct LimitReport {

@@ -30,7 +30,7 @@ class SensorHub {
 
   struct Ft {
     Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();  // [f; m], N and N m, sensor frame
-    std::int64_t t_ns = kNever;  // the last sample's time
+    std::int64_t t_ns = kNever;                                                // the last sample's time
     std::uint32_t samples = 0, lost = 0;
     bool saturated = false;
     std::uint32_t cycle = 0;  // lock step: the SYNC the last sample answers
@@ -52,8 +52,8 @@ class SensorHub {
   // deterministic lock step.
   bool sensors_answered() const;
   struct Skin {
-    std::vector<std::uint8_t> taxels;     // the patch's activations
-    std::vector<std::int64_t> board_t_ns;  // per configured board: last complete triangle
+    std::vector<std::uint8_t> taxels;          // the patch's activations
+    std::vector<std::int64_t> board_t_ns;      // per configured board: last complete triangle
     std::vector<proto::SyncCycle> board_sync;  // per configured board, lock step: its samples' SYNCs
   };
   // The HIL tests' oracle: every sensor counts the cycles it files samples under in this window.

@@ -24,7 +24,12 @@ namespace skinwbc::runtime {
 class ControlLoop {
  public:
   ControlLoop(const rt::ControllerConfig& c, const model::Model& m)
-      : cfg_(c), m_(m), ctl_(c, m), hub_(c), limits_{c.safety.torque_limit, c.safety.torque_rate_limit}, dt_(1.0 / c.rt.rate_hz),
+      : cfg_(c),
+        m_(m),
+        ctl_(c, m),
+        hub_(c),
+        limits_{c.safety.torque_limit, c.safety.torque_rate_limit},
+        dt_(1.0 / c.rt.rate_hz),
         nj_(m.floating() ? m.nv - 6 : m.nv) {
     if (hub_.joints() < nj_)
       throw rt::ConfigError(c.path + ": " + std::to_string(hub_.motors().size()) + " motor boards drive " + std::to_string(hub_.joints()) +
@@ -49,7 +54,7 @@ class ControlLoop {
   rt::SensorHub& hub() { return hub_; }
   const Controller& controller() const { return ctl_; }
   rt::LoopState state() const { return state_; }
-  bool changed() const { return changed_; }  // the state changed this cycle
+  bool changed() const { return changed_; }          // the state changed this cycle
   bool law_started() const { return law_started_; }  // control.force_law took over this cycle
   bool script_started() const { return changed_ && state_ == rt::LoopState::normal && ctl_.script; }
   // The whole state (floating: the base from the anchor), after the last cycle.
@@ -59,7 +64,9 @@ class ControlLoop {
   std::uint64_t limited() const { return limited_; }
   std::uint64_t non_finite() const { return non_finite_; }
   // FloatingTsid's QP steps that fell back to the equality law (infeasible, too large); none without it.
-  control::FloatingTsid::QpFallbacks qp_fallbacks() const { return ctl_.floating ? ctl_.floating->qp_fallbacks() : control::FloatingTsid::QpFallbacks{}; }
+  control::FloatingTsid::QpFallbacks qp_fallbacks() const {
+    return ctl_.floating ? ctl_.floating->qp_fallbacks() : control::FloatingTsid::QpFallbacks{};
+  }
   const model::VectorX& tau() const { return tau_; }
   const Estimator& estimator() const { return *est_; }
 
@@ -177,7 +184,7 @@ class ControlLoop {
       else tau_ = ctl_.solver->solve(m_, ctl_.d, control::RobotState{q_, v_}, ctl_.tasks);
     } else if (cfg_.safety.safe_mode == rt::SafeMode::stand && ctl_.floating && been_normal_) {
       if (changed_ && ctl_.script) ctl_.script->hold();  // the references stop where they are
-      if (changed_) ctl_.floating->cancel_releases();      // a sole being released is still down
+      if (changed_) ctl_.floating->cancel_releases();    // a sole being released is still down
       tau_ = ctl_.floating->compute(qf_, vf_, dt_);
     } else {
       tau_ = safe_;

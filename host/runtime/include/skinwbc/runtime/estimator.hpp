@@ -19,10 +19,10 @@
 namespace skinwbc::runtime {
 
 struct EstimatedContact {
-  estimation::SkinContact skin;   // link frame
+  estimation::SkinContact skin;                    // link frame
   model::Vector6 wrench = model::Vector6::Zero();  // [f; m] on the robot at the CoP, world orientation
   estimation::ContactType type = estimation::ContactType::force;
-  bool has_wrench = false;        // an F/T sensor measures it
+  bool has_wrench = false;  // an F/T sensor measures it
 };
 
 class Estimator {

@@ -66,7 +66,7 @@ class ReadMode {
   virtual bool lock_step() const { return true; }
   // The stamp of this cycle's inputs, read at read_done: the SYNC count's time in lock step.
   std::int64_t stamp(std::int64_t read_done) const { return lock_step() ? sync_time() : read_done; }
-  std::int64_t woke() const { return woke_; }  // when the cycle woke
+  std::int64_t woke() const { return woke_; }     // when the cycle woke
   std::uint32_t cycle() const { return cycle_; }  // the SYNC number (lock step), else 0
   std::uint64_t sync_timeouts() const { return sync_timeouts_; }
   // After the cycle's work: its compute time; periodic mode counts an overrun.

@@ -10,10 +10,10 @@
 namespace skinwbc::runtime {
 
 struct RunOptions {
-  std::string config;  // the YAML configuration
-  bool check = false;  // validate the configuration and the model, then return
-  double seconds = 0;  // 0: until stop
-  std::string mode;    // overrides rt.mode: periodic, sync or follow
+  std::string config;                       // the YAML configuration
+  bool check = false;                       // validate the configuration and the model, then return
+  double seconds = 0;                       // 0: until stop
+  std::string mode;                         // overrides rt.mode: periodic, sync or follow
   double rate_hz = 0, sync_timeout_ms = 0;  // override rt.rate_hz, rt.sync_timeout_ms (0: keep)
 };
 

@@ -19,8 +19,8 @@ class Script {
   struct Target {
     control::Task* task = nullptr;
     control::Contact* contact = nullptr;
-    control::AxisMask axes{};    // a task's linear axes
-    std::array<int, 6> axis{};   // task: the linear axis of each value; contact: its own rows
+    control::AxisMask axes{};   // a task's linear axes
+    std::array<int, 6> axis{};  // task: the linear axis of each value; contact: its own rows
     int dim = 0;
     control::MinJerkFilter<6> filter;
     Vec origin = Vec::Zero(), input = Vec::Zero();

@@ -10,12 +10,11 @@
 namespace skinwbc::runtime {
 
 struct Snapshot {
-  static constexpr int kJoints = 64, kFt = 8, kSkinBoards = 16, kTaxelsPerBoard = 192, kContacts = 16, kContactTaxels = 64,
-                       kTasks = 16;
+  static constexpr int kJoints = 64, kFt = 8, kSkinBoards = 16, kTaxelsPerBoard = 192, kContacts = 16, kContactTaxels = 64, kTasks = 16;
   std::int64_t t_ns = 0;  // CLOCK_MONOTONIC
   std::uint64_t cycles = 0, overruns = 0, missed = 0, limited = 0, non_finite = 0;
   control::FloatingTsid::QpFallbacks qp_fallbacks;  // the equality law in place of the QP, by reason
-  std::uint8_t timing = 0;  // 0 periodic, 1 lock step (SYNC master), 2 lock step (following)
+  std::uint8_t timing = 0;                          // 0 periodic, 1 lock step (SYNC master), 2 lock step (following)
   rt::LoopState state = rt::LoopState::safe;
   std::uint32_t stale_mask = 0, seq = 0;
   std::array<double, 4> wakeup_us{}, read_us{}, compute_us{};  // min, median, p99, max

@@ -19,30 +19,30 @@ namespace skinwbc::sim {
 struct ForearmForceOptions {
   enum class Mode { feedforward, parallel } mode = Mode::feedforward;
   bool use_skin = true;
-  double duration = 0;  // s; 0: 6 s feedforward, 2 cycles of 8 s parallel
-  std::string twin;     // the fixed-base MJCF twin (humanoid23.xml)
-  unsigned seed = 1;    // taxel noise
+  double duration = 0;                                       // s; 0: 6 s feedforward, 2 cycles of 8 s parallel
+  std::string twin;                                          // the fixed-base MJCF twin (humanoid23.xml)
+  unsigned seed = 1;                                         // taxel noise
   double motor_cutoff_hz = 40, hold_kp = 100, hold_kd = 20;  // the held joints: 1/s², 1/s
-  double k_f = 0.5, k_i = 0.02;  // parallel: §4.3.2.2's force gains
-  bool fixed_direction = false;  // parallel: f_d along the contact normal, not the measured force
-  double force_cutoff_hz = 0;  // the measured force through a first-order low-pass (an F/T path's; 0: none)
-  double force_N = 0;          // |f_d| (feedforward) or f_N (parallel); 0: §4.3.2's 5 N and 3 N
-  double amplitude_m = 0.05, period_s = 8;  // parallel: the end-effector's path back and forth
+  double k_f = 0.5, k_i = 0.02;                              // parallel: §4.3.2.2's force gains
+  bool fixed_direction = false;                              // parallel: f_d along the contact normal, not the measured force
+  double force_cutoff_hz = 0;                                // the measured force through a first-order low-pass (an F/T path's; 0: none)
+  double force_N = 0;                                        // |f_d| (feedforward) or f_N (parallel); 0: §4.3.2's 5 N and 3 N
+  double amplitude_m = 0.05, period_s = 8;                   // parallel: the end-effector's path back and forth
   enum class Object { by_law, rope, bar, tripod } object = Object::by_law;  // by_law: the rope for feedforward, the bar for parallel
 };
 
 struct ForearmTruthRow {
-  double t = 0;                       // s since the law started
+  double t = 0;                                       // s since the law started
   model::Vector3 f_forearm = model::Vector3::Zero();  // the true contact force on the robot, forearm frame
   model::Vector3 x_hand = model::Vector3::Zero();     // world
 };
 struct ForearmForceResult {
-  double force_error_N = 0;       // mean |f - f_d| over the measuring window
-  double position_error_cm = 0;   // parallel: mean |x_d - x| of the end-effector
+  double force_error_N = 0;          // mean |f - f_d| over the measuring window
+  double position_error_cm = 0;      // parallel: mean |x_d - x| of the end-effector
   double localisation_error_mm = 0;  // mean distance from the controller's contact point to the true one
-  double mean_force_N = 0;        // mean |f|
-  int skin_samples = 0;           // cycles the skin saw the contact
-  double max_joint_travel_deg = 0;  // max |q - q0| over every joint
+  double mean_force_N = 0;           // mean |f|
+  int skin_samples = 0;              // cycles the skin saw the contact
+  double max_joint_travel_deg = 0;   // max |q - q0| over every joint
   bool finite = true;
   std::vector<std::array<double, 5>> trace;  // every 10 ms: t, |f|, |f_d|, |x_d - x| (m), localisation (m)
   std::vector<ForearmTruthRow> truth;        // every 10 ms, for score_forearm_force

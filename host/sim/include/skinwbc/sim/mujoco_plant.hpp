@@ -83,8 +83,8 @@ class MujocoPlant {
 
 // The MJCF twin's text with additions: `body_geoms` are (body, geom XML) pairs put inside that
 // body, `world` goes into the worldbody, `sensors` into a <sensor> block.
-std::string edit_mjcf(const std::string& twin, const std::vector<std::pair<std::string, std::string>>& body_geoms,
-                      const std::string& world, const std::string& sensors);
+std::string edit_mjcf(const std::string& twin, const std::vector<std::pair<std::string, std::string>>& body_geoms, const std::string& world,
+                      const std::string& sensors);
 std::string read_text(const std::string& path);
 
 }  // namespace skinwbc::sim

@@ -47,14 +47,14 @@ struct ScenarioHilRun {
 };
 
 struct Scenario {
-  std::string path;        // the file
+  std::string path;  // the file
   std::string name, section, summary;
-  std::string experiment;  // forearm-force, wall-push, table-5-3, balance, squat, switch-support, calibrate-skin
+  std::string experiment;        // forearm-force, wall-push, table-5-3, balance, squat, switch-support, calibrate-skin
   std::string plant = "mujoco";  // mujoco, ours (our own simulator, host/control) or rig (§2.3's poking rig, kinematic)
-  std::string robot;       // the URDF's file name in the robots directory
+  std::string robot;             // the URDF's file name in the robots directory
   bool floating = false;
-  std::string results;     // OUT/RESULTS.json (default scenario-NAME)
-  double duration_s = 0;   // 0: the experiment's own length
+  std::string results;    // OUT/RESULTS.json (default scenario-NAME)
+  double duration_s = 0;  // 0: the experiment's own length
   std::map<std::string, double> references, options;
   // calibrate-skin's patch (skin.taxels, skin.cover, skin.frame): files, or the generated forearm.
   std::string skin_taxels, skin_cover, skin_frame = "r_forearm";
@@ -96,7 +96,6 @@ std::string metrics_json(const ScenarioMetrics& r);
 
 // The bench's command line for a hil run (skinwbc-bench and its arguments): the simulator as
 // the motor boards (skinwbc-motor-sim, MuJoCo), the posix boards, the controller, the script.
-std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilRun& run, const std::string& build_dir,
-                                           const std::string& hil_dir);
+std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilRun& run, const std::string& build_dir, const std::string& hil_dir);
 
 }  // namespace skinwbc::sim

@@ -11,9 +11,9 @@
 namespace skinwbc::sim {
 
 struct DirectOptions {
-  std::string robots_dir;          // the robots' URDF and MJCF twins
-  double duration_s = -1;          // < 0: the file's
-  std::vector<std::string> only;   // these runs only (empty: all)
+  std::string robots_dir;         // the robots' URDF and MJCF twins
+  double duration_s = -1;         // < 0: the file's
+  std::vector<std::string> only;  // these runs only (empty: all)
 };
 struct DirectResult {
   ScenarioMetrics metrics;

@@ -16,12 +16,12 @@
 namespace skinwbc::sim {
 
 struct SkinModelOptions {
-  double rest = 20000;           // counts (the posix boards' resting value)
-  double offset_spread = 200;    // counts: per-taxel offsets, uniform ±
-  double drift_per_s = 2;        // counts/s, per taxel, up to ±
-  double counts_per_N = 160;     // raw counts at a contact's centre per newton (4 raw counts = 1 output count)
-  double sigma = 0.005;          // m: the pressure kernel
-  double noise = 4;              // counts, uniform ±
+  double rest = 20000;         // counts (the posix boards' resting value)
+  double offset_spread = 200;  // counts: per-taxel offsets, uniform ±
+  double drift_per_s = 2;      // counts/s, per taxel, up to ±
+  double counts_per_N = 160;   // raw counts at a contact's centre per newton (4 raw counts = 1 output count)
+  double sigma = 0.005;        // m: the pressure kernel
+  double noise = 4;            // counts, uniform ±
   unsigned seed = 1;
 };
 
@@ -41,9 +41,9 @@ class SkinModel {
 
 struct FtModelOptions {
   Eigen::Matrix<double, 6, 6> calibration = Eigen::Matrix<double, 6, 6>::Identity() * (32767.0 / 32768.0);  // the board's Q15 matrix / 32768
-  std::array<double, 6> full_scale = {100, 100, 100, 100, 100, 100};  // N, N m
-  double offset_spread = 50, noise = 2;  // counts
-  double torque_noise = -1;              // counts on the torque channels; < 0: `noise`
+  std::array<double, 6> full_scale = {100, 100, 100, 100, 100, 100};                                        // N, N m
+  double offset_spread = 50, noise = 2;                                                                     // counts
+  double torque_noise = -1;  // counts on the torque channels; < 0: `noise`
   unsigned seed = 2;
 };
 

@@ -16,13 +16,13 @@
 namespace skinwbc::sim {
 
 struct SimRobotOptions {
-  std::string twin;                   // the MJCF twin (the floating one for wall-push)
+  std::string twin;                     // the MJCF twin (the floating one for wall-push)
   std::string scene = "forearm-press";  // empty, forearm-press, forearm-rope, forearm-bar, forearm-tripod; floating: wall-push, stand
-  double press_depth = 0.003;         // m
-  double press_at = 0.5;              // s: the bar arrives then, at the forearm (after the skin baselines and the F/T tare)
-  std::string sensors;                // shared-memory channel name; empty: none
-  int skin_board = -1, ft_board = -1; // addresses whose readings are written (-1: none)
-  std::string truth;                  // CSV of the ground truth every 10 ms; empty: none
+  double press_depth = 0.003;           // m
+  double press_at = 0.5;                // s: the bar arrives then, at the forearm (after the skin baselines and the F/T tare)
+  std::string sensors;                  // shared-memory channel name; empty: none
+  int skin_board = -1, ft_board = -1;   // addresses whose readings are written (-1: none)
+  std::string truth;                    // CSV of the ground truth every 10 ms; empty: none
   PlantOptions plant;
 };
 

@@ -22,7 +22,8 @@ inline void write_svg_plot(const std::string& path, const std::string& title, co
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
   for (const auto& s : series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
-      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]), y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+        x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]), y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
   if (!(x1 > x0)) throw std::invalid_argument(path + ": nothing to plot");
   if (!(y1 > y0)) y0 -= 1, y1 += 1;
   const double pad = 0.05 * (y1 - y0);
@@ -37,13 +38,15 @@ inline void write_svg_plot(const std::string& path, const std::string& title, co
     << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" << title << "</text>\n";
   for (int k = 0; k <= 5; ++k) {
     const double xv = x0 + k * (x1 - x0) / 5, yv = y0 + k * (y1 - y0) / 5;
-    std::snprintf(buf, sizeof buf,
-                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%.3g</text>\n",
-                  px(xv), T, px(xv), H - B, px(xv), H - B + 16, xv);
+    std::snprintf(
+        buf, sizeof buf,
+        "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%.3g</text>\n",
+        px(xv), T, px(xv), H - B, px(xv), H - B + 16, xv);
     f << buf;
-    std::snprintf(buf, sizeof buf,
-                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%.3g</text>\n", L,
-                  py(yv), W - R, py(yv), L - 6, py(yv) + 4, yv);
+    std::snprintf(
+        buf, sizeof buf,
+        "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%.3g</text>\n", L,
+        py(yv), W - R, py(yv), L - 6, py(yv) + 4, yv);
     f << buf;
   }
   f << "<text x=\"" << (L + W - R) / 2 << "\" y=\"" << H - 12 << "\" text-anchor=\"middle\">" << xlabel << "</text>\n"
@@ -56,7 +59,8 @@ inline void write_svg_plot(const std::string& path, const std::string& title, co
         std::snprintf(buf, sizeof buf, "%.1f,%.1f ", px(series[s].x[i]), py(series[s].y[i])), f << buf;
     f << "\"/>\n";
     const double ly = T + 10 + 20.0 * static_cast<double>(s);
-    std::snprintf(buf, sizeof buf, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"2\"/><text x=\"%.1f\" y=\"%.1f\">", W - R + 12,
+    std::snprintf(buf, sizeof buf,
+                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"2\"/><text x=\"%.1f\" y=\"%.1f\">", W - R + 12,
                   ly, W - R + 36, ly, series[s].color.c_str(), W - R + 42, ly + 4);
     f << buf << series[s].name << "</text>\n";
   }
