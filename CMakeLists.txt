@@ -8,6 +8,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SkinwbcWarnings)
 include(GNUInstallDirs)
+# The board apps, listed once: firmware/apps/<app>/<app>_app.hpp, and each platform's
+# boards/<platform>/<app>_board.cpp recipe for its one board main.
+set(SKINWBC_BOARD_APPS skin ft)
 
 option(SKINWBC_TESTS "Build the tests" ON)
 option(SKINWBC_FUZZ "Build the libFuzzer targets with clang (host builds)" ON)

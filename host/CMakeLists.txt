@@ -4,6 +4,11 @@ find_package(CLI11 REQUIRED)
 add_library(skinwbc_cli INTERFACE)
 target_include_directories(skinwbc_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli/include)
 target_link_libraries(skinwbc_cli INTERFACE CLI11::CLI11)
+# skinwbc/data_dir.hpp: the build tree's binaries fall back on the source tree's data.
+target_compile_definitions(skinwbc_cli INTERFACE $<BUILD_INTERFACE:SKINWBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}">)
+# Installed tools find their data in <prefix>/share/skinwbc, in the source tree's layout.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/host/model/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/skinwbc/host/model/robots)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/host/sim/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/skinwbc/host/sim/scenarios)
 
 add_subdirectory(msgs)  # idlc's generated C: not ours, so before our warnings
 # Every target of ours below: warnings are errors (GCC 12's false positives in Eigen aside).

@@ -20,7 +20,7 @@ endfunction()
 # --- protocol ---------------------------------------------------------------------------------------
 skinwbc_gtest(test_protocol protocol unit/protocol/golden_test.cpp unit/protocol/property_test.cpp
               unit/protocol/malformed_test.cpp unit/protocol/assemble_test.cpp unit/protocol/bus_test.cpp
-              unit/protocol/sync_cycle_test.cpp)
+              unit/protocol/sync_cycle_test.cpp unit/protocol/checklist_test.cpp)
 target_link_libraries(test_protocol PRIVATE skinwbc_common)
 skinwbc_strict(test_protocol)
 
@@ -36,7 +36,8 @@ set_tests_properties(protocol_doc_up_to_date PROPERTIES LABELS protocol)
 
 # --- firmware (host-run) -----------------------------------------------------------------------------
 skinwbc_gtest(test_firmware firmware unit/firmware/fixed_test.cpp unit/firmware/skin_app_test.cpp unit/firmware/loop_test.cpp
-              unit/firmware/ft_app_test.cpp unit/firmware/stm32_drivers_test.cpp unit/firmware/bootloader_test.cpp)
+              unit/firmware/ft_app_test.cpp unit/firmware/stm32_drivers_test.cpp unit/firmware/bootloader_test.cpp
+              unit/firmware/checklist_board_test.cpp)
 target_link_libraries(test_firmware PRIVATE skinwbc_firmware)
 target_include_directories(test_firmware PRIVATE ${PROJECT_SOURCE_DIR}/boards/stm32l4 ${PROJECT_SOURCE_DIR}/host/io/include)
 skinwbc_strict(test_firmware)
@@ -73,7 +74,7 @@ target_link_libraries(test_forearm_force PRIVATE skinwbc_sim skinwbc_model)
 target_compile_definitions(test_forearm_force PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 skinwbc_gtest(test_controller_on_mujoco scenarios unit/scenarios/controller_on_mujoco_test.cpp)
 target_link_libraries(test_controller_on_mujoco PRIVATE skinwbc_sim skinwbc_runtime)
-target_compile_definitions(test_controller_on_mujoco PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots" SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil")
+target_compile_definitions(test_controller_on_mujoco PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots" SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios")
 skinwbc_gtest(test_scenario_file scenarios unit/scenarios/scenario_file_test.cpp unit/scenarios/scenario_baseline_test.cpp)
 target_link_libraries(test_scenario_file PRIVATE skinwbc_sim)
 target_compile_definitions(test_scenario_file PRIVATE SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios" SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil")
@@ -83,6 +84,9 @@ set_tests_properties(sim_is_the_mujoco_plant PROPERTIES LABELS scenarios PASS_RE
 # Every asserted bound of every scenario file within the rule of its committed baseline (3x, or 4 sigma).
 add_test(NAME scenario_bounds_hold_baselines COMMAND skinwbc-scenario --check-bounds)
 set_tests_properties(scenario_bounds_hold_baselines PROPERTIES LABELS scenarios)
+# docs/architecture.md's checklist "A scenario", walked with a new file.
+add_test(NAME checklist_scenario COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checklist_scenario.sh $<TARGET_FILE:skinwbc-scenario> ${PROJECT_SOURCE_DIR}/host/sim/scenarios)
+set_tests_properties(checklist_scenario PROPERTIES LABELS scenarios)
 # Every scenario file in direct mode, its metrics' bounds asserted by skinwbc-scenario (exit 1).
 file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/host/sim/scenarios/*.yaml)
 foreach(f ${scenario_files})
@@ -100,15 +104,19 @@ skinwbc_gtest(test_rt runtime unit/runtime/rt_test.cpp)
 target_link_libraries(test_rt PRIVATE skinwbc_rt)
 skinwbc_gtest(test_controller_loop runtime unit/runtime/controller_loop_test.cpp)
 target_link_libraries(test_controller_loop PRIVATE skinwbc_runtime skinwbc_sim)
-target_compile_definitions(test_controller_loop PRIVATE SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil")
+target_compile_definitions(test_controller_loop PRIVATE SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil" SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots" SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios")
 # Every shipped controller configuration passes --check (the model, the boards, the taxel files).
-foreach(c controller-bench controller-ft-bench controller-full controller-demo controller-wall-push controller-forearm-force-parallel)
-  add_test(NAME config_check_${c} COMMAND skinwbc-controller ${CMAKE_CURRENT_SOURCE_DIR}/hil/${c}.yaml --check)
+# The bench's in tests/hil; the scenarios' beside them in host/sim/scenarios/controllers.
+file(GLOB scenario_configs ${PROJECT_SOURCE_DIR}/host/sim/scenarios/controllers/*.yaml)
+foreach(file ${CMAKE_CURRENT_SOURCE_DIR}/hil/controller-bench.yaml ${CMAKE_CURRENT_SOURCE_DIR}/hil/controller-ft-bench.yaml
+        ${CMAKE_CURRENT_SOURCE_DIR}/hil/controller-full.yaml ${CMAKE_CURRENT_SOURCE_DIR}/hil/controller-demo.yaml ${scenario_configs})
+  get_filename_component(c ${file} NAME_WE)
+  add_test(NAME config_check_${c} COMMAND skinwbc-controller ${file} --check)
   set_tests_properties(config_check_${c} PROPERTIES LABELS runtime)  # its exit status: 0 only when the config is ok
 endforeach()
 skinwbc_gtest(test_config runtime unit/runtime/config_test.cpp unit/runtime/safety_test.cpp unit/runtime/sensor_hub_test.cpp)
 target_link_libraries(test_config PRIVATE skinwbc_rt)
-target_compile_definitions(test_config PRIVATE SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil")
+target_compile_definitions(test_config PRIVATE SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil" SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios")
 
 # --- dynamics ---------------------------------------------------------------------------------------
 find_package(mujoco REQUIRED)
@@ -130,6 +138,8 @@ set_tests_properties(install_to_prefix PROPERTIES LABELS protocol FIXTURES_SETUP
 set_tests_properties(consumer_configure PROPERTIES LABELS protocol FIXTURES_REQUIRED installed FIXTURES_SETUP consumer_cfg)
 set_tests_properties(consumer_build PROPERTIES LABELS protocol FIXTURES_REQUIRED consumer_cfg FIXTURES_SETUP consumer_bin)
 set_tests_properties(consumer_run PROPERTIES LABELS protocol FIXTURES_REQUIRED consumer_bin)
+add_test(NAME installed_tools_find_their_data COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_data.sh ${prefix})
+set_tests_properties(installed_tools_find_their_data PROPERTIES LABELS runtime FIXTURES_REQUIRED installed)
 
 # --- bad inputs: every tool on the corpus in tests/inputs (cases.txt), under a time and an
 # address-space limit: a named error or the right result, never a signal, a hang or garbage.
@@ -206,7 +216,7 @@ if(SKINWBC_CROSS_CHECKS AND ARM_GXX AND QEMU_ARM)
       BUILD_ALWAYS ON)
   endforeach()
   set(FWQ ${PROJECT_BINARY_DIR}/fw-qemu)
-  foreach(app skin ft)  # issue budget: 32 KiB flash, 8 KiB RAM, no heap
+  foreach(app ${SKINWBC_BOARD_APPS})  # issue budget: 32 KiB flash, 8 KiB RAM, no heap
     add_test(NAME fw_budget_${app}_board
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check-budget
                      ${PROJECT_BINARY_DIR}/fw-arm/boards/stm32l4/${app}_board_stm32l4.elf 32768 8192)

@@ -4,7 +4,7 @@ add_library(board_posix STATIC socketcan.cpp stimulus.cpp board.cpp sensor_shm.c
 target_include_directories(board_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(board_posix PUBLIC skinwbc_firmware CLI11::CLI11)
 skinwbc_strict(board_posix)
-foreach(app skin ft)
+foreach(app ${SKINWBC_BOARD_APPS})
   add_executable(skinwbc-${app}-board ${app}_board.cpp)
   target_link_libraries(skinwbc-${app}-board PRIVATE board_posix)
   skinwbc_strict(skinwbc-${app}-board)

@@ -13,7 +13,7 @@ function(skinwbc_stm32_executable name ld)
                      COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:${name}> $<TARGET_FILE_DIR:${name}>/${name}.bin)
 endfunction()
 
-foreach(app skin ft)
+foreach(app ${SKINWBC_BOARD_APPS})
   skinwbc_stm32_executable(${app}_board_stm32l4 ${CMAKE_CURRENT_SOURCE_DIR}/stm32l443.ld ${app}_board.cpp)
   skinwbc_stm32_executable(${app}_boot_stm32l4 ${CMAKE_CURRENT_SOURCE_DIR}/boot.ld boot_board.cpp)
 endforeach()

@@ -15,7 +15,7 @@ endforeach()
 find_package(yaml-cpp REQUIRED)
 add_executable(fuzz_config fuzz_config.cpp ${SKINWBC_ROOT}/host/rt/src/config.cpp ${SKINWBC_ROOT}/host/rt/src/config_control.cpp
                ${SKINWBC_ROOT}/host/rt/src/task_reference.cpp)
-target_include_directories(fuzz_config PRIVATE ${SKINWBC_ROOT}/host/rt/include)
+target_include_directories(fuzz_config PRIVATE ${SKINWBC_ROOT}/host/rt/include ${SKINWBC_ROOT}/common/include)
 target_compile_options(fuzz_config PRIVATE ${flags})
 target_link_options(fuzz_config PRIVATE ${flags})
 target_link_libraries(fuzz_config PRIVATE yaml-cpp)
@@ -28,7 +28,8 @@ add_executable(fuzz_skin_files fuzz_skin_files.cpp ${model_src} ${SKINWBC_ROOT}/
                ${SKINWBC_ROOT}/host/estimation/src/skin_geometry.cpp)
 add_executable(fuzz_urdf fuzz_urdf.cpp ${model_src})
 foreach(t fuzz_skin_files fuzz_urdf)
-  target_include_directories(${t} PRIVATE ${SKINWBC_ROOT}/host/model/include ${SKINWBC_ROOT}/host/estimation/include ${urdfdom_INCLUDE_DIRS})
+  target_include_directories(${t} PRIVATE ${SKINWBC_ROOT}/host/model/include ${SKINWBC_ROOT}/host/estimation/include ${SKINWBC_ROOT}/common/include
+                                      ${urdfdom_INCLUDE_DIRS})
   target_compile_options(${t} PRIVATE ${flags})
   target_link_options(${t} PRIVATE ${flags})
   target_link_libraries(${t} PRIVATE Eigen3::Eigen ${urdfdom_LIBRARIES})
@@ -36,7 +37,7 @@ endforeach()
 
 # Scenario files (yaml-cpp) and firmware images / Intel HEX (header-only io).
 add_executable(fuzz_scenario fuzz_scenario.cpp ${SKINWBC_ROOT}/host/sim/src/scenario_file.cpp)
-target_include_directories(fuzz_scenario PRIVATE ${SKINWBC_ROOT}/host/sim/include ${SKINWBC_ROOT}/host/rt/include)
+target_include_directories(fuzz_scenario PRIVATE ${SKINWBC_ROOT}/host/sim/include ${SKINWBC_ROOT}/host/rt/include ${SKINWBC_ROOT}/common/include)
 target_link_libraries(fuzz_scenario PRIVATE yaml-cpp)
 add_executable(fuzz_image fuzz_image.cpp)
 target_include_directories(fuzz_image PRIVATE ${SKINWBC_ROOT}/host/io/include ${SKINWBC_ROOT}/common/include)

@@ -1,4 +1,4 @@
-# make demo's controller: scenario wall-push (chapter 6, Test 3) as tests/hil/controller-wall-push.yaml,
+# make demo's controller: scenario wall-push (chapter 6, Test 3) as host/sim/scenarios/controllers/controller-wall-push.yaml,
 # with the motor boards on their own bus (vcan1), as iCub has one bus per body part; the skin
 # boards that make demo flashes stay on vcan0. make demo runs it with --mode follow: the simulator is
 # the SYNC master.

@@ -25,7 +25,7 @@ buses:
 ft_sensors:
   - {name: r_arm, frame: r_upper_arm_ft, bus: vcan0, address: 5}
 skin:
-  - {name: r_forearm, frame: r_forearm, taxels: r_forearm.taxels, bus: vcan0, addresses: [2], threshold: 10}
+  - {name: r_forearm, frame: r_forearm, taxels: ../../host/model/robots/humanoid23_r_forearm.taxels, bus: vcan0, addresses: [2], threshold: 10}
 control:
   solver: tsid
   posture: {kp: 100, kd: 20}

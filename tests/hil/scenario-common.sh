@@ -43,3 +43,14 @@ restarted() {
 }
 # base_drop_mm TRUTH: how far the base's height moved at most (mm), column 6 of the truth.
 base_drop_mm() { awk -F, 'NR == 2 { z0 = $6 } NR > 1 { d = $6 - z0; if (d < 0) d = -d; if (d > m) m = d } END { printf "%.3f", 1000 * m }' "$1"; }
+# score_floating WHAT: a floating scenario's run scored (wall-push, switch-support): control stayed
+# normal, the truth cut at $end, scored from $cycle by skinwbc-scenario score-WHAT ($S); sets hj to
+# its JSON.
+score_floating() {
+  check "control stayed normal" not grep -q 'state SAFE' "$L/controller.log"
+  awk -F, -v e="$end" 'NR == 1 || $1 <= e' "$L/truth.csv" > "$L/truth-scored.csv"
+  mkdir -p "$L/results" "$L/direct"
+  "$S" "score-$1" --truth "$L/truth-scored.csv@$cycle" --out "$L/results" > "$L/hil.txt"
+  cat "$L/hil.txt"
+  hj=$L/results/$1-hil.json
+}

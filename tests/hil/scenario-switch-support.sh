@@ -2,7 +2,7 @@
 # HIL scenario switch-support (chapter 6, Test 4, §6.4.5): MuJoCo's floating robot standing on the
 # ground (skinwbc-motor-sim --plant mujoco --scene stand) as the motor boards on CAN,
 # skinwbc-controller running FloatingTsid with its QP and the script that moves the COM over the
-# left sole, releases the right sole and engages it again (tests/hil/controller-switch-support.yaml).
+# left sole, releases the right sole and engages it again (host/sim/scenarios/controllers/controller-switch-support.yaml).
 # Scored from the simulator's truth (skinwbc-scenario score-switch-support); its hil metrics checked
 # against their baselines (host/sim/scenarios/switch-support-mujoco.yaml, hil.metrics); direct mode
 # (the same test on MuJoCo with the true base) printed beside them.
@@ -23,12 +23,7 @@ else
 fi
 grep -E 'controller: (state|script|stopped)' "$L/controller.log"
 tail -n 1 "$L/motor.log"
-check "control stayed normal" not grep -q 'state SAFE' "$L/controller.log"
-awk -F, -v e="$end" 'NR == 1 || $1 <= e' "$L/truth.csv" > "$L/truth-scored.csv"
-mkdir -p "$L/results" "$L/direct"
-"$S" score-switch-support --truth "$L/truth-scored.csv@$cycle" --out "$L/results" > "$L/hil.txt"
-cat "$L/hil.txt"
-hj=$L/results/switch-support-hil.json
+score_floating switch-support
 fallbacks=$(field "the controller's QP fallbacks" '.*QP fallbacks to the equality law: \([0-9]*\) infeasible.*' "$L/controller.log")
 too_large=$(field "the controller's QP fallbacks (too large)" '.*QP fallbacks .* \([0-9]*\) too large.*' "$L/controller.log")
 { printf '{"%s": {' "$run"; tr -d '\n' < "$hj" | sed 's/^{//; s/}[[:space:]]*$//'

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # HIL scenario wall-push (chapter 6, Test 3): MuJoCo's floating robot (skinwbc-motor-sim --plant
 # mujoco --scene wall-push) as the motor boards on CAN, skinwbc-controller running FloatingTsid
-# with control.script in lock step (tests/hil/controller-wall-push.yaml). Scored from the
+# with control.script in lock step (host/sim/scenarios/controllers/controller-wall-push.yaml). Scored from the
 # simulator's truth as direct mode scores itself (skinwbc-scenario score-wall-push); its hil
 # metrics checked against their baselines (host/sim/scenarios/wall-push.yaml, hil.metrics); direct
 # mode over the same time printed beside them.
@@ -24,12 +24,7 @@ fi
 grep -E 'controller: (state|script)' "$L/controller.log"
 grep 'sync-timeouts' "$L/controller.log" | tail -n 1
 tail -n 1 "$L/motor.log"
-check "control stayed normal" not grep -q 'state SAFE' "$L/controller.log"
-awk -F, -v e="$end" 'NR == 1 || $1 <= e' "$L/truth.csv" > "$L/truth-scored.csv"
-mkdir -p "$L/results" "$L/direct"
-"$S" score-wall-push --truth "$L/truth-scored.csv@$cycle" --out "$L/results" > "$L/hil.txt"
-cat "$L/hil.txt"
-hj=$L/results/wall-push-hil.json
+score_floating wall-push
 dropped=0
 if [ "$run" = lossy ]; then
   tail -n 5 "$L/motor.log" > "$L/motor-tail.log"  # (no process substitution: the guest has no /dev/fd)

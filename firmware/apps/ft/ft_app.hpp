@@ -37,6 +37,9 @@ class FtApp {
   static constexpr std::size_t kQueue = 16;
   using Out = FrameQueue<kQueue>;
   using Raw = std::uint16_t[6];
+  using Readings = Raw;
+  using Config = FtConfig;
+  static Config default_config() { return FtConfig::identity_matrix(); }
 
   FtApp(const hal::Identity& id, const FtConfig& cfg) : cfg_(cfg) {
     common_.type = proto::BoardType::ft;

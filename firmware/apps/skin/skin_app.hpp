@@ -50,6 +50,8 @@ class SkinApp {
   static constexpr std::size_t kQueue = 40;
   using Readings = std::array<hal::TriangleReading, proto::kTrianglesPerBoard>;
   using Out = FrameQueue<kQueue>;
+  using Config = SkinConfig;
+  static Config default_config() { return SkinConfig{}; }
 
   SkinApp(const hal::Identity& id, const SkinConfig& cfg) : cfg_(cfg) {
     common_.type = proto::BoardType::skin;

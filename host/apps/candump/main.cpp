@@ -19,7 +19,7 @@
 using namespace skinwbc;
 
 namespace {
-volatile sig_atomic_t g_stop = 0;
+volatile std::sig_atomic_t g_stop = 0;
 
 const char* kClassNames[8] = {"motor-poll", "motor", "mgmt", "ft", "skin", "sync", "reserved", "boot"};
 
@@ -107,8 +107,7 @@ int main(int argc, char** argv) {
   app.add_option("--count", count, "stop after this many frames")->check(skinwbc::cli::non_negative);
   app.add_option("--throttle-ms", throttle_ms, "print each message type at most once per this many ms (a readable live view)");
   app.add_option("--bitrate", bitrate, "nominal bit rate for the load")->check(skinwbc::cli::positive)->capture_default_str();
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
 
   Load load, window;
   long shown = 0, total = 0;
@@ -165,8 +164,7 @@ int main(int argc, char** argv) {
 
   try {
     io::CanBus bus(can);
-    signal(SIGINT, [](int) { g_stop = 1; });
-    signal(SIGTERM, [](int) { g_stop = 1; });
+    skinwbc::cli::stop_on_signals(g_stop);
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     auto last_stats = t0;

@@ -26,9 +26,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"periodic", "sync", "follow"}));
   app.add_option("--rate-hz", o.rate_hz, "override rt.rate_hz")->check(CLI::Range(1.0, 10000.0));
   app.add_option("--sync-timeout-ms", o.sync_timeout_ms, "override rt.sync_timeout_ms (lock step)")->check(CLI::Range(0.1, 10000.0));
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
-  std::signal(SIGTERM, [](int) { g_stop = 1; });
-  std::signal(SIGINT, [](int) { g_stop = 1; });
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
+  skinwbc::cli::stop_on_signals(g_stop);
   return skinwbc::runtime::run_controller(o, g_stop);
 }

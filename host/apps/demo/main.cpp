@@ -72,8 +72,7 @@ int main(int argc, char** argv) {
       "(loopback) -> a subscriber. The vcan HIL bench and the controller come later."};
   int seconds = 5;
   app.add_option("-s,--seconds", seconds, "how long to stream")->check(CLI::Range(1, 600));
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
 
   std::printf(
       "skinwbc demo: a skin board (addr %d, 1 triangle pressed) and an F/T board (addr %d, force ramp),\n"

@@ -1,6 +1,5 @@
 add_executable(skinwbc-motor-sim main.cpp)
 target_link_libraries(skinwbc-motor-sim PRIVATE skinwbc_control skinwbc_io skinwbc_rt skinwbc_sim skinwbc_cli)
-target_compile_definitions(skinwbc-motor-sim PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 install(TARGETS skinwbc-motor-sim)
 # skinwbc-sim: the same program as the plant simulator ([scenarios]), --plant mujoco by default.
 add_custom_command(TARGET skinwbc-motor-sim POST_BUILD

@@ -3,6 +3,7 @@
 // prints the wake-up latency and compute-time statistics (min, median, p99, max), overruns and
 // missed cycles.
 #include "skinwbc/cli.hpp"
+#include "skinwbc/data_dir.hpp"
 #include <cstdio>
 
 #include "skinwbc/control/experiments.hpp"
@@ -15,14 +16,13 @@ int main(int argc, char** argv) {
   CLI::App app{"Measure the real-time loop's wake-up latency and compute time (one TSID step a cycle)."};
   double seconds = 10, rate = 1000;
   rt::RtOptions o;
-  std::string urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
+  std::string urdf = cli::data_dir("robots") + "/humanoid23.urdf";
   app.add_option("--seconds", seconds, "how long to run")->capture_default_str()->check(CLI::Range(0.1, 3600.0));
   app.add_option("--rate", rate, "loop rate (Hz)")->capture_default_str()->check(CLI::Range(1.0, 20000.0));
   app.add_option("--priority", o.priority, "SCHED_FIFO priority (0: none)")->capture_default_str()->check(CLI::Range(0, 99));
   app.add_option("--cpu", o.cpu, "pin to this CPU (-1: no)")->capture_default_str();
   app.add_option("--urdf", urdf)->capture_default_str()->check(CLI::ExistingFile);
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
   try {
     const model::Model m = model::model_from_urdf_file(urdf);
     model::Data d(m);

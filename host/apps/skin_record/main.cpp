@@ -2,6 +2,7 @@
 // skin board's samples, the F/T board's and the arm's joints (PokeRecorder). Stops on SIGINT /
 // SIGTERM or after --idle-s without a frame, then writes the dataset.
 #include "skinwbc/cli.hpp"
+#include "skinwbc/data_dir.hpp"
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -19,7 +20,7 @@ volatile std::sig_atomic_t g_stop = 0;
 
 int main(int argc, char** argv) {
   CLI::App app{"Record a poke dataset (skin + F/T + joints) from a CAN bus for skinwbc-calibrate."};
-  std::string can = "can0", out, urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
+  std::string can = "can0", out, urdf = cli::data_dir("robots") + "/humanoid23.urdf";
   std::vector<int> motors = {6, 7, 8, 9, 10, 11, 12, 13};
   std::vector<std::string> joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"};
   int skin = 2, ft = 5, taxels = 84;
@@ -47,10 +48,8 @@ int main(int argc, char** argv) {
   app.add_option("--skin-frame", header.skin_frame, "the skin patch's frame in the model")->capture_default_str();
   app.add_option("--json", json, "also write the recording's counts (events, unpaired, lost, late, the sync digests) as JSON");
   app.add_option("--idle-s", idle_s, "stop after this long without a frame, once recording (0: only on a signal)")->check(skinwbc::cli::non_negative);
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
-  std::signal(SIGTERM, [](int) { g_stop = 1; });
-  std::signal(SIGINT, [](int) { g_stop = 1; });
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
+  skinwbc::cli::stop_on_signals(g_stop);
   try {
     if (skin == ft) throw std::runtime_error("--skin and --ft: the same address");
     const model::Model m = model::model_from_urdf_file(urdf);

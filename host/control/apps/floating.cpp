@@ -4,6 +4,7 @@
 // Fig. 6.2-6.7: OUT/NAME-com.svg (the COM against its reference) and, where a force is controlled,
 // OUT/NAME-force.svg.
 #include "skinwbc/cli.hpp"
+#include "skinwbc/data_dir.hpp"
 
 #include "skinwbc/control/percentile.hpp"
 #include <algorithm>
@@ -58,12 +59,11 @@ void print(const char* name, const std::map<std::string, double>& metrics, const
 int main(int argc, char** argv) {
   CLI::App app{"Reproduce the thesis's chapter 6 tests on the floating-base humanoid (spring-damper ground contacts)."};
   std::vector<std::string> tests = {"balance", "squat", "wall-push", "switch-support"};
-  std::string out, urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
+  std::string out, urdf = cli::data_dir("robots") + "/humanoid23.urdf";
   app.add_option("--test", tests, "which tests")->capture_default_str()->check(CLI::IsMember({"balance", "squat", "wall-push", "switch-support"}));
   app.add_option("--out", out, "directory for NAME.json and NAME.csv")->check(CLI::ExistingDirectory);
   app.add_option("--urdf", urdf)->capture_default_str()->check(CLI::ExistingFile);
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
   try {
     model::UrdfOptions uo;
     uo.floating_base = true;

@@ -1,6 +1,7 @@
 // skinwbc-table-5-3: Table 5.3 (TSID, UF, WBCF on the same tasks, one run each) and the Fig. 5.4
 // soft-force sweep, on the 23-DoF humanoid with its base fixed; JSON and CSV out.
 #include "skinwbc/cli.hpp"
+#include "skinwbc/data_dir.hpp"
 
 #include "skinwbc/control/percentile.hpp"
 #include <algorithm>
@@ -15,15 +16,14 @@ using namespace skinwbc::control;
 
 int main(int argc, char** argv) {
   CLI::App app{"Reproduce Table 5.3 (TSID vs UF vs WBCF) and Fig. 5.4 (soft force vs estimated stiffness)."};
-  std::string json, csv, fig54, urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
+  std::string json, csv, fig54, urdf = cli::data_dir("robots") + "/humanoid23.urdf";
   Table53Options o;
   app.add_option("--json", json, "write build/results/table-5-3.json style output");
   app.add_option("--csv", csv, "the same as CSV");
   app.add_option("--fig54", fig54, "write the Fig. 5.4 sweep (CSV)");
   app.add_option("--duration", o.duration, "seconds per controller")->capture_default_str()->check(CLI::Range(0.1, 600.0));
   app.add_option("--urdf", urdf)->capture_default_str()->check(CLI::ExistingFile);
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
   try {
     const model::Model m = model::model_from_urdf_file(urdf);
     Tsid tsid;

@@ -41,7 +41,8 @@ Contact& FloatingTsid::add_contact(const std::string& name, int frame, std::arra
   Contact c;
   c.name = name, c.frame = frame, c.axes = axes, c.mode = mode;
   if (c.dim() == 0) throw std::invalid_argument("FloatingTsid: contact '" + name + "' selects no axis");
-  if (contacts_.size() >= static_cast<std::size_t>(kMaxContacts)) throw std::invalid_argument("FloatingTsid: at most 8 contacts");
+  if (contacts_.size() >= static_cast<std::size_t>(kMaxContacts))
+    throw std::invalid_argument("FloatingTsid: at most " + std::to_string(kMaxContacts) + " contacts");
   int rows = c.dim();
   for (const auto& o : contacts_) rows += o.dim();
   if (rows > kMaxContactRows) throw std::invalid_argument("FloatingTsid: contact '" + name + "': more than 24 contact rows in all");

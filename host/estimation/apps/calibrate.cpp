@@ -1,6 +1,7 @@
 // skinwbc-calibrate: skin spatial calibration (ch. 2) of a poke dataset: taxel file out; with a
 // reference, the error table of Fig. 2.6 / 2.9 (per dataset and cumulative).
 #include "skinwbc/cli.hpp"
+#include "skinwbc/data_dir.hpp"
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -64,11 +65,77 @@ void write_svg(const std::string& path, const CalibrationReport& rep) {
   o << "<text x='60' y='350' fill='#3060c0'>unconstrained</text><text x='180' y='350' fill='#c03030'>mesh-constrained</text>\n</svg>\n";
   if (!o) throw EstimationError(path + ": write failed");
 }
+
+// The error table beside the thesis's Fig. 2.9.
+void print_table(const CalibrationReport& rep) {
+  std::printf("%-8s %6s %6s | %-24s | %-24s | %-24s | %-24s\n", "dataset", "used", "drop", "unconstrained mean/std/max", "mesh mean/std/max",
+              "cumul. unconstrained", "cumul. mesh");
+  auto cell = [](const ErrorStats& s) {
+    char b[64];
+    if (!s.run) return std::string("not run");
+    if (s.n == 0) std::snprintf(b, sizeof b, "no estimate (%d missing)", s.missing);
+    else std::snprintf(b, sizeof b, "%5.1f %5.1f %5.1f mm (%d)", 1e3 * s.mean, 1e3 * s.std, 1e3 * s.max, s.n);
+    return std::string(b);
+  };
+  for (const auto& r : rep.rows)
+    std::printf("%-8d %6d %6d | %-24s | %-24s | %-24s | %-24s\n", r.dataset + 1, r.events_used, r.events_dropped, cell(r.unconstrained).c_str(),
+                cell(r.mesh).c_str(), cell(r.cumulative_unconstrained).c_str(), cell(r.cumulative_mesh).c_str());
+  std::printf("thesis (Fig. 2.9, all datasets): 7.2 mm unconstrained, 6.6 mm mesh-constrained (max 18.5 / 19.4 mm)\n");
+  std::printf("beyond the thesis, all events in one solve: unconstrained %s, mesh %s; with neighbour spacing and smoothness (2.4): %s\n",
+              cell(rep.pooled_unconstrained_error).c_str(), cell(rep.pooled_mesh_error).c_str(), cell(rep.neighbour_constrained_error).c_str());
+}
+
+void write_json(const std::string& path, const CalibrationReport& rep, int ntaxels) {
+  std::ofstream js(path);
+  const auto& last = rep.rows.back();
+  const auto &cu = last.cumulative_unconstrained, &cm = last.cumulative_mesh;
+  js << "{\n  \"mean_error_mm_unconstrained\": " << mm(cu, cu.mean) << ",\n  \"mean_error_mm_mesh\": " << mm(cm, cm.mean)
+     << ",\n  \"max_error_mm_unconstrained\": " << mm(cu, cu.max) << ",\n  \"max_error_mm_mesh\": " << mm(cm, cm.max)
+     << ",\n  \"std_error_mm_unconstrained\": " << mm(cu, cu.std) << ",\n  \"std_error_mm_mesh\": " << mm(cm, cm.std)
+     << ",\n  \"taxels\": " << ntaxels << ",\n  ";
+  const std::pair<const char*, const ErrorStats*> pooled[] = {{"pooled_unconstrained", &rep.pooled_unconstrained_error},
+                                                              {"pooled_mesh", &rep.pooled_mesh_error},
+                                                              {"neighbour_constrained", &rep.neighbour_constrained_error}};
+  for (std::size_t k = 0; k < std::size(pooled); ++k) {
+    if (k) js << ",\n  ";
+    json_stats(js, pooled[k].first, *pooled[k].second);
+  }
+  js << ",\n  \"thesis\": {\"mean_error_mm_unconstrained\": 7.2, \"mean_error_mm_mesh\": 6.6, \"max_error_mm_unconstrained\": 18.5, \"max_error_mm_mesh\": 19.4},\n  \"datasets\": [\n";
+  for (std::size_t k = 0; k < rep.rows.size(); ++k) {
+    const auto& r = rep.rows[k];
+    js << "    {\"dataset\": " << r.dataset + 1 << ", \"events_used\": " << r.events_used << ", \"events_dropped\": " << r.events_dropped << ", ";
+    const std::pair<const char*, const ErrorStats*> stats[] = {{"unconstrained", &r.unconstrained},
+                                                               {"mesh", &r.mesh},
+                                                               {"cumulative_unconstrained", &r.cumulative_unconstrained},
+                                                               {"cumulative_mesh", &r.cumulative_mesh}};
+    for (std::size_t j = 0; j < std::size(stats); ++j) {
+      if (j) js << ", ";
+      json_stats(js, stats[j].first, *stats[j].second);
+    }
+    js << "}" << (k + 1 < rep.rows.size() ? "," : "") << "\n";
+  }
+  js << "  ]\n}\n";
+  if (!js) throw EstimationError(path + ": write failed");
+}
+
+void write_csv(const std::string& path, const CalibrationReport& rep) {
+  std::ofstream cs(path);
+  cs << "dataset,events_used,events_dropped,unc_mean_mm,unc_std_mm,unc_max_mm,mesh_mean_mm,mesh_std_mm,mesh_max_mm,"
+        "cum_unc_mean_mm,cum_unc_std_mm,cum_unc_max_mm,cum_mesh_mean_mm,cum_mesh_std_mm,cum_mesh_max_mm\n";
+  for (const auto& r : rep.rows) {
+    cs << r.dataset + 1 << ',' << r.events_used << ',' << r.events_dropped;
+    for (const ErrorStats* s : {&r.unconstrained, &r.mesh, &r.cumulative_unconstrained, &r.cumulative_mesh})
+      if (s->run && s->n > 0) cs << ',' << 1e3 * s->mean << ',' << 1e3 * s->std << ',' << 1e3 * s->max;
+      else cs << ",,,";  // not run, or no estimate
+    cs << '\n';
+  }
+  if (!cs) throw EstimationError(path + ": write failed");
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Skin spatial calibration (thesis ch. 2): taxel positions from poking events, F/T wrenches and joint angles."};
-  std::string dataset, out, reference, layout_path, mesh_path, json, csv, urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
+  std::string dataset, out, reference, layout_path, mesh_path, json, csv, urdf = cli::data_dir("robots") + "/humanoid23.urdf";
   bool use_mesh_output = true, generated_mesh = false;
   CalibrationOptions o;
   app.add_option("dataset", dataset, "poke dataset (skinwbc-skin-dataset)")->required()->check(CLI::ExistingFile);
@@ -96,8 +163,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(skinwbc::cli::non_negative);
   app.add_option("--candidates", o.candidate_triangles, "triangles tried per taxel in (2.9)")->capture_default_str()->check(skinwbc::cli::positive);
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
   try {
     const model::Model m = model::model_from_urdf_file(urdf);
     std::fprintf(stderr, "reading %s ...\n", dataset.c_str());
@@ -133,68 +199,9 @@ int main(int argc, char** argv) {
                      out.c_str());
       std::fprintf(stderr, "wrote %s\n", out.c_str());
     }
-    if (!reference.empty()) {
-      std::printf("%-8s %6s %6s | %-24s | %-24s | %-24s | %-24s\n", "dataset", "used", "drop", "unconstrained mean/std/max", "mesh mean/std/max",
-                  "cumul. unconstrained", "cumul. mesh");
-      auto cell = [](const ErrorStats& s) {
-        char b[64];
-        if (!s.run) return std::string("not run");
-        if (s.n == 0) std::snprintf(b, sizeof b, "no estimate (%d missing)", s.missing);
-        else std::snprintf(b, sizeof b, "%5.1f %5.1f %5.1f mm (%d)", 1e3 * s.mean, 1e3 * s.std, 1e3 * s.max, s.n);
-        return std::string(b);
-      };
-      for (const auto& r : rep.rows)
-        std::printf("%-8d %6d %6d | %-24s | %-24s | %-24s | %-24s\n", r.dataset + 1, r.events_used, r.events_dropped, cell(r.unconstrained).c_str(),
-                    cell(r.mesh).c_str(), cell(r.cumulative_unconstrained).c_str(), cell(r.cumulative_mesh).c_str());
-      std::printf("thesis (Fig. 2.9, all datasets): 7.2 mm unconstrained, 6.6 mm mesh-constrained (max 18.5 / 19.4 mm)\n");
-      std::printf("beyond the thesis, all events in one solve: unconstrained %s, mesh %s; with neighbour spacing and smoothness (2.4): %s\n",
-                  cell(rep.pooled_unconstrained_error).c_str(), cell(rep.pooled_mesh_error).c_str(), cell(rep.neighbour_constrained_error).c_str());
-    }
-    if (!json.empty() && !reference.empty()) {
-      std::ofstream js(json);
-      const auto& last = rep.rows.back();
-      const auto &cu = last.cumulative_unconstrained, &cm = last.cumulative_mesh;
-      js << "{\n  \"mean_error_mm_unconstrained\": " << mm(cu, cu.mean) << ",\n  \"mean_error_mm_mesh\": " << mm(cm, cm.mean)
-         << ",\n  \"max_error_mm_unconstrained\": " << mm(cu, cu.max) << ",\n  \"max_error_mm_mesh\": " << mm(cm, cm.max)
-         << ",\n  \"std_error_mm_unconstrained\": " << mm(cu, cu.std) << ",\n  \"std_error_mm_mesh\": " << mm(cm, cm.std)
-         << ",\n  \"taxels\": " << d.ntaxels << ",\n  ";
-      const std::pair<const char*, const ErrorStats*> pooled[] = {{"pooled_unconstrained", &rep.pooled_unconstrained_error},
-                                                                  {"pooled_mesh", &rep.pooled_mesh_error},
-                                                                  {"neighbour_constrained", &rep.neighbour_constrained_error}};
-      for (std::size_t k = 0; k < std::size(pooled); ++k) {
-        if (k) js << ",\n  ";
-        json_stats(js, pooled[k].first, *pooled[k].second);
-      }
-      js << ",\n  \"thesis\": {\"mean_error_mm_unconstrained\": 7.2, \"mean_error_mm_mesh\": 6.6, \"max_error_mm_unconstrained\": 18.5, \"max_error_mm_mesh\": 19.4},\n  \"datasets\": [\n";
-      for (std::size_t k = 0; k < rep.rows.size(); ++k) {
-        const auto& r = rep.rows[k];
-        js << "    {\"dataset\": " << r.dataset + 1 << ", \"events_used\": " << r.events_used << ", \"events_dropped\": " << r.events_dropped << ", ";
-        const std::pair<const char*, const ErrorStats*> stats[] = {{"unconstrained", &r.unconstrained},
-                                                                   {"mesh", &r.mesh},
-                                                                   {"cumulative_unconstrained", &r.cumulative_unconstrained},
-                                                                   {"cumulative_mesh", &r.cumulative_mesh}};
-        for (std::size_t j = 0; j < std::size(stats); ++j) {
-          if (j) js << ", ";
-          json_stats(js, stats[j].first, *stats[j].second);
-        }
-        js << "}" << (k + 1 < rep.rows.size() ? "," : "") << "\n";
-      }
-      js << "  ]\n}\n";
-      if (!js) throw EstimationError(json + ": write failed");
-    }
-    if (!csv.empty() && !reference.empty()) {
-      std::ofstream cs(csv);
-      cs << "dataset,events_used,events_dropped,unc_mean_mm,unc_std_mm,unc_max_mm,mesh_mean_mm,mesh_std_mm,mesh_max_mm,"
-            "cum_unc_mean_mm,cum_unc_std_mm,cum_unc_max_mm,cum_mesh_mean_mm,cum_mesh_std_mm,cum_mesh_max_mm\n";
-      for (const auto& r : rep.rows) {
-        cs << r.dataset + 1 << ',' << r.events_used << ',' << r.events_dropped;
-        for (const ErrorStats* s : {&r.unconstrained, &r.mesh, &r.cumulative_unconstrained, &r.cumulative_mesh})
-          if (s->run && s->n > 0) cs << ',' << 1e3 * s->mean << ',' << 1e3 * s->std << ',' << 1e3 * s->max;
-          else cs << ",,,";  // not run, or no estimate
-        cs << '\n';
-      }
-      if (!cs) throw EstimationError(csv + ": write failed");
-    }
+    if (!reference.empty()) print_table(rep);
+    if (!json.empty() && !reference.empty()) write_json(json, rep, d.ntaxels);
+    if (!csv.empty() && !reference.empty()) write_csv(csv, rep);
     if (!svg.empty() && !reference.empty()) write_svg(svg, rep);
     if ((!json.empty() || !csv.empty() || !svg.empty()) && reference.empty())
       std::fprintf(stderr, "note: --json, --csv and --svg need --reference\n");

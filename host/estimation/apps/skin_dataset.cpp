@@ -2,6 +2,7 @@
 // its cover's mesh) in the 7 arm poses of Table 2.1 (§2.3) and writes the recording, the true
 // taxel file and the patch's mesh.
 #include "skinwbc/cli.hpp"
+#include "skinwbc/data_dir.hpp"
 #include <cstdio>
 #include <fstream>
 
@@ -12,7 +13,7 @@ using namespace skinwbc;
 
 int main(int argc, char** argv) {
   CLI::App app{"Simulate poking the forearm skin (7 poses of Table 2.1) and write the dataset for skinwbc-calibrate."};
-  std::string out, reference, mesh_out, taxels_in, cover_in, frame = "r_forearm", urdf = std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf";
+  std::string out, reference, mesh_out, taxels_in, cover_in, frame = "r_forearm", urdf = cli::data_dir("robots") + "/humanoid23.urdf";
   estimation::PokeSimulatorOptions o;
   app.add_option("-o,--output", out, "the poke dataset to write")->required();
   app.add_option("--reference", reference, "also write the true taxel positions (taxel file)");
@@ -32,8 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--double-contacts", o.double_contact_rate, "share of events with a second poke")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
   try {
     const model::Model m = model::model_from_urdf_file(urdf);
     estimation::SkinPatch patch;

@@ -80,7 +80,8 @@ void parse_buses(const Parser& p, const YAML::Node& root, ControllerConfig& c) {
       p.keys(boards[k], wk, {"address", "type"}, {"address", "type"});
       BoardConfig bd;
       bd.address = static_cast<std::uint8_t>(p.integer(boards[k]["address"], wk + ".address", 1, 14));
-      bd.kind = p.choice<BoardKind>(boards[k]["type"], wk + ".type", {{"skin", BoardKind::skin}, {"ft", BoardKind::ft}, {"motor", BoardKind::motor}});
+      bd.kind = p.choice<proto::BoardType>(boards[k]["type"], wk + ".type",
+                                           {{"skin", proto::BoardType::skin}, {"ft", proto::BoardType::ft}, {"motor", proto::BoardType::motor}});
       if (!seen.insert(bd.address).second) p.fail(boards[k]["address"], wk + ".address", "two boards at address " + std::to_string(bd.address));
       bc.boards.push_back(bd);
     }
@@ -90,7 +91,7 @@ void parse_buses(const Parser& p, const YAML::Node& root, ControllerConfig& c) {
 
 // A sensor's board: on its bus, at its address, of its kind.
 void check_board(const Parser& p, const ControllerConfig& c, const YAML::Node& n, const std::string& key, const std::string& bus, int address,
-                 BoardKind kind) {
+                 proto::BoardType kind) {
   for (const auto& b : c.buses)
     if (b.interface == bus) {
       for (const auto& bd : b.boards)
@@ -115,7 +116,7 @@ void parse_sensors(const Parser& p, const YAML::Node& root, ControllerConfig& c)
       f.frame = p.nonempty_text(fts[i]["frame"], w + ".frame");
       f.bus = p.nonempty_text(fts[i]["bus"], w + ".bus");
       f.address = static_cast<std::uint8_t>(p.integer(fts[i]["address"], w + ".address", 1, 14));
-      check_board(p, c, fts[i]["address"], w + ".address", f.bus, f.address, BoardKind::ft);
+      check_board(p, c, fts[i]["address"], w + ".address", f.bus, f.address, proto::BoardType::ft);
       if (const YAML::Node fs = fts[i]["full_scale"]) {
         if (!fs.IsSequence() || fs.size() != 6) p.fail(fs, w + ".full_scale", "expected 6 numbers: Fx Fy Fz (N) Tx Ty Tz (N m)");
         for (std::size_t k = 0; k < 6; ++k) f.full_scale[k] = p.number(fs[k], at(w + ".full_scale", k), 0.1, 6553.5);
@@ -138,7 +139,7 @@ void parse_sensors(const Parser& p, const YAML::Node& root, ControllerConfig& c)
       if (!a.IsSequence() || a.size() == 0) p.fail(a, w + ".addresses", "expected a list of board addresses");
       for (std::size_t k = 0; k < a.size(); ++k) {
         const int addr = p.integer(a[k], at(w + ".addresses", k), 1, 14);
-        check_board(p, c, a[k], at(w + ".addresses", k), s.bus, addr, BoardKind::skin);
+        check_board(p, c, a[k], at(w + ".addresses", k), s.bus, addr, proto::BoardType::skin);
         s.addresses.push_back(static_cast<std::uint8_t>(addr));
       }
       if (skin[i]["threshold"]) s.threshold = p.integer(skin[i]["threshold"], w + ".threshold", 1, 255);

@@ -32,7 +32,7 @@ SensorHub::SensorHub(const ControllerConfig& c) : routes_(c.buses.size() * 16) {
   // Motor boards: by bus, then address, as the config lists them.
   for (std::size_t b = 0; b < c.buses.size(); ++b)
     for (const auto& bd : c.buses[b].boards)
-      if (bd.kind == BoardKind::motor) {
+      if (bd.kind == proto::BoardType::motor) {
         route(static_cast<int>(b), bd.address) = {Route::motor, static_cast<int>(motor_.size()), 0};
         motor_.emplace_back();
         motor_addr_.push_back(bd.address);
@@ -62,7 +62,8 @@ void SensorHub::on_frame(int bus, const proto::CanFrame& f, std::int64_t t_ns) {
       if (!a.push(d.msg, s)) return;
       auto& ft = ft_[static_cast<std::size_t>(r.index)];
       const auto& fs = ft_scale_[static_cast<std::size_t>(r.index)];
-      for (int i = 0; i < 6; ++i) ft.wrench[i] = s.q15[static_cast<std::size_t>(i)] / 32768.0 * fs[static_cast<std::size_t>(i)];
+      for (int i = 0; i < 6; ++i)
+        ft.wrench[i] = s.q15[static_cast<std::size_t>(i)] * proto::lsb_of<proto::FtForce>("value") * fs[static_cast<std::size_t>(i)];
       if (lock_step_) ft.cycle = ft.sync.on_sample(s.seq, newest_);
       ft.t_ns = t_ns;
       ft.samples = a.samples();
@@ -91,7 +92,8 @@ void SensorHub::on_frame(int bus, const proto::CanFrame& f, std::int64_t t_ns) {
       used = true;
       const auto i = static_cast<std::size_t>(r.index);
       Eigen::VectorXd& dst = std::is_same_v<M, proto::JointPosition> ? q_ : std::is_same_v<M, proto::JointVelocity> ? v_ : tau_;
-      const double lsb = std::is_same_v<M, proto::JointPosition> ? 1e-4 : std::is_same_v<M, proto::JointVelocity> ? 1e-3 : 1e-2;
+      constexpr double lsb = proto::lsb_of<M>("value");
+      static_assert(lsb > 0.0);
       for (std::size_t j = 0; j < proto::kJointsPerFrame; ++j)
         if (d.msg.valid_mask & (1u << j)) dst[static_cast<Eigen::Index>(i * proto::kJointsPerFrame + j)] = d.msg.value[j] * lsb;
       auto& mo = motor_[i];

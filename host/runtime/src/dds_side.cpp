@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "skinwbc/proto/messages.hpp"
+
 namespace skinwbc::runtime {
 
 namespace dds = io::dds;
@@ -67,8 +69,9 @@ void DdsSide::publish(const Snapshot& s) {
     dds::set_string(w.sensor, fc.name.c_str());
     w.board = fc.address;
     for (int k = 0; k < 6; ++k)
-      w.raw_q15[k] = static_cast<std::int16_t>(
-          std::clamp(std::lround(f.wrench[static_cast<std::size_t>(k)] / fc.full_scale[static_cast<std::size_t>(k)] * 32768.0), -32768L, 32767L));
+      w.raw_q15[k] = static_cast<std::int16_t>(std::clamp(
+          std::lround(f.wrench[static_cast<std::size_t>(k)] / fc.full_scale[static_cast<std::size_t>(k)] / proto::lsb_of<proto::FtForce>("value")),
+          -32768L, 32767L));
     w.saturated = f.saturated ? 0x3F : 0;
     w.seq = f.samples;
     w.lost = f.lost;

@@ -1,6 +1,7 @@
 # balance (§6.4.2, Test 1): static balance while the COM swings, on the floating humanoid.
 name: balance
 section: "§6.4.2, Test 1"
+thesis: "COM RMSE about 0.03 mm"
 summary: >
   FloatingTsid at 1 kHz on our simulator (spring-damper sole corners, 10 kHz); tasks COM xy, posture.
   The COM swings 4 cm side to side, then 3 cm back and forth (feet side by side).

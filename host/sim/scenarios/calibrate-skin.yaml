@@ -3,6 +3,7 @@
 # Direct: `skinwbc-scenario calibrate-skin`; over vcan: `skinwbc-scenario calibrate-skin --mode hil`.
 name: calibrate-skin
 section: "§2.3, Table 2.1"
+thesis: "(Fig. 2.6, 2.9) all datasets 7.2 mm unconstrained, 6.6 mm mesh (max 18.5, 19.4); single datasets 8.1-18.5 mm"
 summary: >
   The generated forearm patch (84 taxels, 7 modules) on the humanoid's right arm. Each poke presses
   2-8 N, tilted up to 35 deg, 8 % with a second simultaneous poke; the F/T sensor in the upper arm

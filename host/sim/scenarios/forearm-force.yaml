@@ -3,6 +3,7 @@
 # over vcan: `skinwbc-scenario forearm-force --mode hil --run skin` (docs/scenarios.md).
 name: forearm-force
 section: "§4.3.2"
+thesis: "feedforward 1.7 N with skin, 4 N without; parallel 1.1 N / 1.5 cm with skin, 1.4 N / 2.3 cm without"
 summary: >
   The humanoid (base fixed) in MuJoCo; the right shoulder pitch and roll and the elbow push on a
   rope (feedforward, (4.4)), a rigid bar or a tripod's irregular head (parallel, (4.10); Fig. 4.7)
@@ -60,24 +61,24 @@ hil:
     - name: skin
       plant: --scene forearm-rope
       boards: [{kind: ft, address: 5, serial: 200}, {kind: skin, address: 2, serial: 100, triangles: 0x007F}]
-      controller: ../../../tests/hil/controller-forearm-force.yaml
+      controller: controllers/controller-forearm-force.yaml
       script: scenario-forearm-force.sh skin 3 feedforward
       timeout_s: 300
     - name: no_skin
       plant: --scene forearm-rope
       boards: [{kind: ft, address: 5, serial: 200}, {kind: skin, address: 2, serial: 100, triangles: 0x007F}]
-      controller: ../../../tests/hil/controller-forearm-force-no-skin.yaml
+      controller: controllers/controller-forearm-force-no-skin.yaml
       script: scenario-forearm-force.sh no_skin 3 feedforward
       timeout_s: 300
     - name: skin_reset             # fault: the skin board killed 1 s into the law and started again
       plant: --scene forearm-rope
       boards: [{kind: ft, address: 5, serial: 200}, {kind: skin, address: 2, serial: 100, triangles: 0x007F}]
-      controller: ../../../tests/hil/controller-forearm-force.yaml
+      controller: controllers/controller-forearm-force.yaml
       script: scenario-forearm-force.sh skin 3 feedforward skin-reset
       timeout_s: 300
     - name: parallel               # (4.10) with the skin on the bar, f_d along the contact normal
       plant: --scene forearm-bar
       boards: [{kind: ft, address: 5, serial: 200}, {kind: skin, address: 2, serial: 100, triangles: 0x007F}]
-      controller: ../../../tests/hil/controller-forearm-force-parallel.yaml
+      controller: controllers/controller-forearm-force-parallel.yaml
       script: scenario-forearm-force.sh skin 6 parallel-normal   # 6 s of the 8 s cycle (ctest's time; direct mode runs 16 s)
       timeout_s: 400

@@ -3,6 +3,7 @@
 # again at 6 s. switch-support.yaml is the same test on our own simulator.
 name: switch-support-mujoco
 section: "§6.4.5, Test 4"
+thesis: "force RMSE 0.01 N, COM 3 mm, no discontinuity"
 summary: >
   FloatingTsid with its inequalities on MuJoCo's floating twin standing on the ground (scene stand).
   Tasks: the right sole's wrench while it is force-controlled, COM xy, posture.
@@ -35,6 +36,6 @@ hil:
   runs:
     - name: nominal
       plant: --scene stand --motor-cutoff-hz 0
-      controller: ../../../tests/hil/controller-switch-support.yaml
+      controller: controllers/controller-switch-support.yaml
       script: scenario-switch-support.sh 12
       timeout_s: 450

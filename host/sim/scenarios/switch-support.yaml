@@ -2,6 +2,7 @@
 # (its wrench to zero in 2 s), then engaged again and becomes a support.
 name: switch-support
 section: "§6.4.5, Test 4"
+thesis: "force RMSE 0.01 N, COM 3 mm, no discontinuity"
 summary: >
   FloatingTsid with its inequalities (unilateral sole corners, friction, torque limits) on our
   simulator; tasks the right foot's wrench, COM xy, posture.

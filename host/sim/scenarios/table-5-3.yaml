@@ -1,6 +1,7 @@
 # table-5-3 (§5.4.1, Test 1): multi-task position/force control with three solvers on the same tasks.
 name: table-5-3
 section: "§5.4.1, Table 5.3"
+thesis: "TSID 0.46 N 0.3 mm 0.7 mm 10.4 deg 298 us; WBCF 0.46 0.1 0.9 10.4 681 us; UF 0.46 139.7 145.2 6.2 316 us"
 summary: >
   The 23-DoF humanoid with its base fixed, on our simulator (0.1 ms steps). Tasks, top first: F (the
   right hand's 3-DoF force on a wall, 10 N), T2 (the left hand on a 5 cm circle), T1 (the neck base

@@ -3,6 +3,7 @@
 # `skinwbc-scenario wall-push`; over vcan: `skinwbc-scenario wall-push --mode hil` (`make demo` runs it too).
 name: wall-push
 section: "§6.4.4, Test 3"
+thesis: "force RMSE 0.01 N, COM 0.6 mm"
 summary: >
   FloatingTsid at 1 kHz on MuJoCo's floating twin, standing on the ground, a frictionless wall at
   its right hand. Tasks, top first: the hand's force along y, the COM's xy, the posture.
@@ -23,7 +24,7 @@ metrics:
   - {key: qp.force_rmse_N, thesis: 0.01, max: 0.02}
   - {key: qp.com_rmse_mm, thesis: 0.6, max: 0.0816}
 # Over vcan: MuJoCo's floating robot as the 8 motor boards, skinwbc-controller with the base from
-# the joints (leg odometry), the script in control.script (tests/hil/controller-wall-push.yaml).
+# the joints (leg odometry), the script in control.script (host/sim/scenarios/controllers/controller-wall-push.yaml).
 hil:
   metrics:                        # over vcan: bounds from our baselines (baselines/wall-push.yaml)
     - {key: nominal.force_rmse_N, thesis: 0.01, max: 0.094}
@@ -43,15 +44,15 @@ hil:
   runs:
     - name: nominal
       plant: --scene wall-push --motor-cutoff-hz 0
-      controller: ../../../tests/hil/controller-wall-push.yaml
+      controller: controllers/controller-wall-push.yaml
       script: scenario-wall-push.sh 9
     - name: lossy                  # fault: the motor boards lose 5 % of the frames they receive
       plant: --scene wall-push --motor-cutoff-hz 0 --drop 0.05
-      controller: ../../../tests/hil/controller-wall-push.yaml
+      controller: controllers/controller-wall-push.yaml
       controller_args: --sync-timeout-ms 20
       script: scenario-wall-push.sh 5   # the push and the COM's shift: the fault runs are short (ctest's time)
     - name: sim-master             # the simulator as the lock step's clock
       plant: --scene wall-push --motor-cutoff-hz 0 --sync-master
-      controller: ../../../tests/hil/controller-wall-push.yaml
+      controller: controllers/controller-wall-push.yaml
       controller_args: --mode follow
       script: scenario-wall-push.sh 5   # the push and the COM's shift: the fault runs are short (ctest's time)

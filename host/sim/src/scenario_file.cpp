@@ -131,6 +131,7 @@ const Experiment& read_header(const Reader& rd, const YAML::Node& root, Scenario
   }
   if (root["section"]) s.section = rd.text(root["section"], "section");
   if (root["summary"]) s.summary = rd.text(root["summary"], "summary");
+  if (root["thesis"]) s.thesis = rd.text(root["thesis"], "thesis");
   if (root["plant"]) s.plant = rd.text(root["plant"], "plant");
   if (!e->plants.count(s.plant)) rd.fail(root["plant"], "plant", s.experiment + " runs on " + joined(e->plants) + ", not " + s.plant);
   s.robot = rd.text(root["robot"], "robot");
@@ -223,11 +224,11 @@ ScenarioBoard read_board(const Reader& rd, const YAML::Node& n, const std::strin
   ScenarioBoard sb;
   const std::string kind = rd.text(n["kind"], bw + ".kind");
   if (kind != "skin" && kind != "ft") rd.fail(n["kind"], bw + ".kind", "'" + kind + "' is not skin or ft");
-  sb.kind = kind == "skin" ? ScenarioBoard::Kind::skin : ScenarioBoard::Kind::ft;
+  sb.kind = kind == "skin" ? proto::BoardType::skin : proto::BoardType::ft;
   sb.address = rd.can_address(n["address"], bw + ".address");
   sb.serial = n["serial"] ? static_cast<int>(rd.number(n["serial"], bw + ".serial")) : 100 * sb.address;
   if (n["triangles"]) {
-    if (sb.kind != ScenarioBoard::Kind::skin) rd.fail(n["triangles"], bw + ".triangles", "only a skin board has triangles");
+    if (sb.kind != proto::BoardType::skin) rd.fail(n["triangles"], bw + ".triangles", "only a skin board has triangles");
     const std::string t = rd.text(n["triangles"], bw + ".triangles");
     std::size_t used = 0;
     unsigned long v = 0;
@@ -310,8 +311,8 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
   const std::string dir = std::filesystem::path(path).parent_path().string();
   try {
     rd.keys(root, "",
-            {"name", "section", "summary", "experiment", "plant", "robot", "floating", "results", "duration_s", "references", "options", "skin",
-             "runs", "metrics", "hil"});
+            {"name", "section", "summary", "thesis", "experiment", "plant", "robot", "floating", "results", "duration_s", "references", "options",
+             "skin", "runs", "metrics", "hil"});
     for (const char* k : {"name", "experiment", "robot", "runs", "metrics"})
       if (!root[k]) rd.fail(root, k, "missing");
     const Experiment& e = read_header(rd, root, s);
@@ -409,8 +410,8 @@ std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilR
   const ScenarioBoard* skin = nullptr;
   const ScenarioBoard* ft = nullptr;
   for (const auto& b : run.boards) {
-    if (b.kind == ScenarioBoard::Kind::skin && !skin) skin = &b;
-    if (b.kind == ScenarioBoard::Kind::ft && !ft) ft = &b;
+    if (b.kind == proto::BoardType::skin && !skin) skin = &b;
+    if (b.kind == proto::BoardType::ft && !ft) ft = &b;
   }
   if (skin || ft) motor += " --sensors /skinwbc-sensors";
   if (skin) motor += " --skin-board " + std::to_string(skin->address);
@@ -419,7 +420,7 @@ std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilR
   if (motors) cmd.insert(cmd.end(), {"--start", motor});
   int n_skin = 0, n_ft = 0;
   for (const auto& b : run.boards) {
-    const bool is_skin = b.kind == ScenarioBoard::Kind::skin;
+    const bool is_skin = b.kind == proto::BoardType::skin;
     const int k = is_skin ? ++n_skin : ++n_ft;
     std::string name = is_skin ? "skin" : "ft";
     if (k > 1) name += std::to_string(k);

@@ -98,7 +98,6 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
             {"mean_force_N", r.mean_force_N},
             {"max_joint_travel_deg", r.max_joint_travel_deg}};
       out.traces[run.name] = r.trace;
-      out.thesis = "thesis: feedforward 1.7 N with skin, 4 N without; parallel 1.1 N / 1.5 cm with skin, 1.4 N / 2.3 cm without";
     } else if (s.experiment == "calibrate-skin") {
       // §2.3: the pokes of Table 2.1's 7 poses, then (a)-(e) over every dataset.
       estimation::PokeSimulatorOptions po;
@@ -129,7 +128,6 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
             {"events", static_cast<double>(d.events.size())}};
       if (last.cumulative_mesh.run)  // no cover mesh: the mesh method did not run, and has no figure
         mt["mean_error_mm_mesh"] = 1e3 * last.cumulative_mesh.mean, mt["max_error_mm_mesh"] = 1e3 * last.cumulative_mesh.max;
-      out.thesis = "thesis (Fig. 2.6, 2.9): all datasets 7.2 mm unconstrained, 6.6 mm mesh (max 18.5, 19.4); single datasets 8.1-18.5 mm";
     } else if (s.experiment == "table-5-3") {
       control::Tsid tsid;
       control::UnifiedFramework uf;
@@ -147,7 +145,6 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
             {"err_T1_mm", r.err_T1_mm},
             {"err_P_deg", r.err_P_deg},
             {"time_us_median", control::percentile(r.time_us, 0.5)}};
-      out.thesis = "thesis: TSID 0.46 N 0.3 mm 0.7 mm 10.4 deg 298 us; WBCF 0.46 0.1 0.9 10.4 681 us; UF 0.46 139.7 145.2 6.2 316 us";
     } else {
       const control::FloatingOptions fo = floating_options(s, run, duration);
       control::FloatingResult r;
@@ -160,12 +157,9 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
       if (!r.finite || r.fell) throw ScenarioError(s.name + " " + run.name + ": the robot fell or the simulation diverged");
       mt = r.metrics;
       if (!r.step_us.empty()) mt["step_us_median"] = control::percentile(r.step_us, 0.5);
-      out.thesis = s.experiment == "wall-push" ? "thesis: force RMSE 0.01 N, COM 0.6 mm"
-                   : s.experiment == "balance" ? "thesis: COM RMSE about 0.03 mm"
-                   : s.experiment == "squat"   ? "thesis: COM xy RMSE 0.03 mm, COM z 0.34 mm"
-                                               : "thesis: force RMSE 0.01 N, COM 3 mm, no discontinuity";
     }
   }
+  if (!s.thesis.empty()) out.thesis = "thesis: " + s.thesis;
   return out;
 }
 

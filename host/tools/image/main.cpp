@@ -22,8 +22,7 @@ int main(int argc, char** argv) {
   app.add_option("--build-id", build_id, "up to 16 characters (e.g. a git hash)");
   app.add_flag("--posix", posix, "the payload is a posix board executable");
   app.add_flag("--info", info, "print the header of an image and check it");
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
   try {
     if (info) {
       auto img = io::read_file(in);

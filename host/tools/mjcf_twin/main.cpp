@@ -18,8 +18,7 @@ int main(int argc, char** argv) {
   app.add_option("mjcf", out, "output MJCF")->required();
   app.add_flag("--floating", floating, "put the robot on a free joint");
   app.add_option("--root", root, "root link for --floating (default: the URDF's first link)");
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
 
   std::ifstream f(in);
   std::stringstream ss;

@@ -237,8 +237,7 @@ int main(int argc, char** argv) {
   app.add_option("--cxx", cxx_out, "write the C++ topic table to this file");
   app.add_option("--idl-header", idl_header, "header that idlc generates, included by --cxx");
   app.add_option("--markdown", md_out, "write docs/protocol.md to this file");
-  skinwbc::cli::require_finite(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
   if (idl_out.empty() && cxx_out.empty() && md_out.empty()) {
     std::cerr << "skinwbc-protogen: nothing to do; give --idl, --cxx or --markdown (see --help)\n";
     return 2;

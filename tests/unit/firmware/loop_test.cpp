@@ -8,43 +8,14 @@
 
 #include "ft/ft_app.hpp"
 #include "skin/skin_app.hpp"
+#include "fake_loop_hal.hpp"
 #include "skinwbc/fw/loop.hpp"
 
 using namespace skinwbc;
 using proto::CanFrame;
 
 namespace {
-struct FakeCan {
-  std::deque<CanFrame> rx;
-  std::vector<CanFrame> tx;
-  std::vector<fw::hal::CanFilter> filters;
-  bool send(const CanFrame& f) { return tx.push_back(f), true; }
-  bool receive(CanFrame& f) {
-    while (!rx.empty()) {
-      f = rx.front();
-      rx.pop_front();
-      bool pass = filters.empty();
-      for (const auto& k : filters) pass = pass || ((f.id ^ k.id) & k.mask) == 0;
-      if (pass) return true;
-    }
-    return false;
-  }
-  bool set_filter(std::size_t i, const fw::hal::CanFilter& f) {
-    if (filters.size() <= i) filters.resize(i + 1);
-    filters[i] = f;
-    return true;
-  }
-  fw::hal::BusState state() { return fw::hal::BusState::active; }
-  std::uint8_t error_count() { return 0; }
-  bool fd_capable() { return false; }
-};
-struct FakeClock {
-  std::uint32_t now_us() { return 0; }
-  void wait_tick(std::uint32_t) {}
-};
-struct NoWatchdog {
-  void kick() {}
-};
+using fwtest::FakeCan, fwtest::FakeClock, fwtest::NoWatchdog;
 
 // Runs the loop over the queued frames (one pass: the loop stops once they are all read).
 template <class App, class Sample>

@@ -222,9 +222,9 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-// control.floating and control.script (tests/hil/controller-wall-push.yaml and its errors).
+// control.floating and control.script (host/sim/scenarios/controllers/controller-wall-push.yaml and its errors).
 TEST(Config, FloatingAndScriptParseAndNameTheirErrors) {
-  const ControllerConfig c = load_config(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  const ControllerConfig c = load_config(SKINWBC_SCENARIOS_DIR "/controllers/controller-wall-push.yaml");
   ASSERT_TRUE(c.floating_base);
   EXPECT_EQ(c.floating.anchor, "l_sole");
   ASSERT_EQ(c.floating.contacts.size(), 3u);
@@ -236,7 +236,7 @@ TEST(Config, FloatingAndScriptParseAndNameTheirErrors) {
   EXPECT_EQ(c.script[0].contact, "r_hand");
   EXPECT_EQ(c.script[0].values, std::vector<double>{-20});
   EXPECT_EQ(c.script[1].values, (std::vector<double>{0, -0.03}));
-  const std::string text = read_file(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  const std::string text = read_file(SKINWBC_SCENARIOS_DIR "/controllers/controller-wall-push.yaml");
   auto err = [&](const std::string& from, const std::string& to) { return error_of(replace(text, from, to)); };
   EXPECT_NE(err("  floating_base: true\n", "").find("control.floating: needs robot.floating_base: true"), std::string::npos);
   EXPECT_NE(err("{at_s: 0.5, contact: r_hand,", "{at_s: 0.5, contact: l_sole,").find("'l_sole' is a support"), std::string::npos);
@@ -250,7 +250,7 @@ TEST(Config, FloatingAndScriptParseAndNameTheirErrors) {
 }
 
 TEST(Config, SupportSwitchesParseInTimeOrderAndNameTheirErrors) {
-  const ControllerConfig c = load_config(SKINWBC_HIL_DIR "/controller-switch-support.yaml");
+  const ControllerConfig c = load_config(SKINWBC_SCENARIOS_DIR "/controllers/controller-switch-support.yaml");
   ASSERT_EQ(c.script.size(), 4u);
   EXPECT_TRUE(c.floating.inequalities);
   EXPECT_EQ(c.script[1].contact, "r_sole");
@@ -258,7 +258,7 @@ TEST(Config, SupportSwitchesParseInTimeOrderAndNameTheirErrors) {
   EXPECT_DOUBLE_EQ(c.script[1].switch_s, 2.0);
   EXPECT_EQ(c.script[2].switch_kind, ScriptStep::Switch::engage);
   EXPECT_TRUE(c.script[2].values.empty());
-  const std::string text = read_file(SKINWBC_HIL_DIR "/controller-switch-support.yaml");
+  const std::string text = read_file(SKINWBC_SCENARIOS_DIR "/controllers/controller-switch-support.yaml");
   auto err = [&](const std::string& from, const std::string& to) { return error_of(replace(text, from, to)); };
   EXPECT_NE(
       err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: r_sole, engage_s: 2.0}").find("is a support then: release it first"),
@@ -281,7 +281,7 @@ TEST(Config, SupportSwitchesParseInTimeOrderAndNameTheirErrors) {
   EXPECT_NE(err("{at_s: 4.0, contact: r_sole, release_s: 2.0}", "{at_s: 4.0, contact: l_sole, release_s: 2.0}").find("holds the base estimate"),
             std::string::npos);
   // A force-controlled contact does not switch.
-  const std::string wall = read_file(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  const std::string wall = read_file(SKINWBC_SCENARIOS_DIR "/controllers/controller-wall-push.yaml");
   EXPECT_NE(error_of(replace(wall, "{at_s: 0.5, contact: r_hand, force: [-20], filter_s: 1.0}", "{at_s: 0.5, contact: r_hand, release_s: 1}"))
                 .find("only a support switches"),
             std::string::npos);

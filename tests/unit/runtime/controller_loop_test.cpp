@@ -14,10 +14,8 @@ using namespace skinwbc;
 using namespace skinwbc::test;
 
 TEST(ControlLoop, NormalSafeAndBackWithoutAllocating) {
-  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-bench.yaml");
-  const model::Model m = model::model_from_urdf_file(cfg.urdf);
-  runtime::ControlLoop loop(cfg, m);
-  const model::VectorX q = control::table53_posture(m);
+  BenchLoop bench(SKINWBC_HIL_DIR "/controller-bench.yaml");
+  auto& [cfg, m, loop, q] = bench;
   constexpr std::int64_t ms = 1'000'000;
   std::int64_t t = 0;
   feed(loop, q, 0, t);
@@ -103,10 +101,8 @@ TEST(ControlLoop, TheFtTareWaitsForTheRobotToStill) {
 // a wrench w_ext = [f; p x f] at the sensor must come back as the force f at p with no moment
 // (one contact: a full wrench, §3.2.1). References change the tasks; no cycle allocates.
 TEST(ControlLoop, ContactWrenchFromSkinAndFtAndReferencesWithoutAllocating) {
-  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-full.yaml");
-  const model::Model m = model::model_from_urdf_file(cfg.urdf);
-  runtime::ControlLoop loop(cfg, m);
-  const model::VectorX q = control::table53_posture(m);
+  BenchLoop bench(SKINWBC_HIL_DIR "/controller-full.yaml");
+  auto& [cfg, m, loop, q] = bench;
   constexpr std::int64_t ms = 1'000'000;
   const model::Vector6 raw0 = (model::Vector6() << 1.5, -2.0, 8.0, 0.1, 0.05, -0.2).finished();  // any resting reading
   std::int64_t t = 0;
@@ -124,7 +120,7 @@ TEST(ControlLoop, ContactWrenchFromSkinAndFtAndReferencesWithoutAllocating) {
   EXPECT_LT(loop.estimator().external_wrench(0).norm(), 0.01);
 
   // The oracle: module 0's taxel centroid and mean normal, in the sensor frame, by kinematics.
-  const auto taxels = estimation::read_taxel_file(SKINWBC_HIL_DIR "/r_forearm.taxels");
+  const auto taxels = estimation::read_taxel_file(SKINWBC_ROBOTS_DIR "/humanoid23_r_forearm.taxels");
   model::Vector3 c = model::Vector3::Zero(), nrm = model::Vector3::Zero();
   for (int i = 0; i < 12; ++i) c += taxels[static_cast<std::size_t>(i)].p / 12.0, nrm += taxels[static_cast<std::size_t>(i)].n;
   nrm.normalize();
@@ -183,11 +179,11 @@ TEST(ControlLoop, ContactWrenchFromSkinAndFtAndReferencesWithoutAllocating) {
   EXPECT_FALSE(snap->tasks[0].enabled);
 }
 
-// robot.floating_base (tests/hil/controller-wall-push.yaml): the base from the joints puts the
+// robot.floating_base (host/sim/scenarios/controllers/controller-wall-push.yaml): the base from the joints puts the
 // anchor sole where the configuration says; control.script drives the hand's force and the COM exactly as
 // direct mode's WallPushReference does, cycle by cycle; FloatingTsid runs; nothing allocates.
 TEST(ControlLoop, FloatingBaseWallPushScriptWithoutAllocating) {
-  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_SCENARIOS_DIR "/controllers/controller-wall-push.yaml");
   model::UrdfOptions uo;
   uo.floating_base = true;
   const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);

@@ -2,10 +2,24 @@
 // (tests/unit/runtime/controller_loop_test.cpp, tests/bench/bench_runtime.cpp).
 #pragma once
 #include <cmath>
+#include <string>
 
+#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/model/urdf.hpp"
+#include "skinwbc/rt/config.hpp"
 #include "skinwbc/runtime/control_loop.hpp"
 
 namespace skinwbc::test {
+
+// A controller config's loop on its robot, in Table 5.3's posture (`auto& [cfg, m, loop, q] = bench;`).
+struct BenchLoop {
+  explicit BenchLoop(const std::string& config)
+      : cfg(rt::load_config(config)), m(model::model_from_urdf_file(cfg.urdf)), loop(cfg, m), q(control::table53_posture(m)) {}
+  const rt::ControllerConfig cfg;
+  const model::Model m;
+  runtime::ControlLoop loop;
+  const model::VectorX q;
+};
 // Joint-state frames of every motor board for cycle k, at q (every joint's velocity v_all, rad/s).
 inline void feed(runtime::ControlLoop& loop, const model::VectorX& q, std::uint32_t k, std::int64_t t, int skip_board = -1, double v_all = 0) {
   auto& hub = loop.hub();

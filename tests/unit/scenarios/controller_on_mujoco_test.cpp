@@ -1,6 +1,6 @@
 // skinwbc-controller's cycle (runtime::ControlLoop) closed on MuJoCo without a bus: the joint states
 // go in as the motor boards' frames (their quantisation), the torque frames come out decoded, as
-// skinwbc-motor-sim applies them. wall-push (tests/hil/controller-wall-push.yaml): the base comes
+// skinwbc-motor-sim applies them. wall-push (host/sim/scenarios/controllers/controller-wall-push.yaml): the base comes
 // from the joints only, and the run must score as direct mode's (run_wall_push_mujoco) does.
 #include <gtest/gtest.h>
 
@@ -52,7 +52,7 @@ void read_torques(const runtime::ControlLoop& loop, int nj, model::VectorX& tau)
 }  // namespace
 
 TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
-  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  const rt::ControllerConfig cfg = rt::load_config(SKINWBC_SCENARIOS_DIR "/controllers/controller-wall-push.yaml");
   model::UrdfOptions uo;
   uo.floating_base = true;
   const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
@@ -108,11 +108,11 @@ TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
 TEST(ControllerOnMujoco, SafeModeStandKeepsTheHumanoidUpWhereGravityDampingFalls) {
   model::UrdfOptions uo;
   uo.floating_base = true;
-  rt::ControllerConfig base_cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-wall-push.yaml");
+  rt::ControllerConfig base_cfg = rt::load_config(SKINWBC_SCENARIOS_DIR "/controllers/controller-wall-push.yaml");
   const model::Model m = model::model_from_urdf_file(base_cfg.urdf, uo);
   const int nj = m.nv - 6;
   const model::VectorX q0 = sim::wall_push_posture(m);
-  base_cfg.buses[0].boards.push_back({5, rt::BoardKind::ft});
+  base_cfg.buses[0].boards.push_back({5, proto::BoardType::ft});
   rt::FtSensorConfig silent;
   silent.name = "r_arm", silent.frame = "r_upper_arm_ft", silent.bus = base_cfg.buses[0].interface, silent.address = 5;
   base_cfg.ft_sensors.push_back(silent);
@@ -169,7 +169,7 @@ TEST(ControllerOnMujoco, SafeModeStandKeepsTheHumanoidUpWhereGravityDampingFalls
 // Test 4's bench without the bus: controller-switch-support.yaml's ControlLoop on MuJoCo's ground
 // (the floating humanoid standing), and the ground's normal force on the right sole.
 struct SwitchSupportBench {
-  rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-switch-support.yaml");
+  rt::ControllerConfig cfg = rt::load_config(SKINWBC_SCENARIOS_DIR "/controllers/controller-switch-support.yaml");
   model::Model m = model::model_from_urdf_file(cfg.urdf, [] {
     model::UrdfOptions uo;
     uo.floating_base = true;
@@ -191,7 +191,7 @@ struct SwitchSupportBench {
   }
 };
 
-// Test 4 (§6.4.5) from the controller's script (tests/hil/controller-switch-support.yaml): the COM
+// Test 4 (§6.4.5) from the controller's script (host/sim/scenarios/controllers/controller-switch-support.yaml): the COM
 // over the left foot, the right foot released at 4 s and engaged again at 6 s, on MuJoCo's ground,
 // with the base from the joints. Oracle: MuJoCo's contact forces on the right sole (about zero
 // once released, a support's share again after the engage), the robot's height, and the COM

@@ -148,7 +148,7 @@ TEST(ScenarioFile, TheHilBenchCommandCarriesTheFilesProcesses) {
       "skin=/B/boards/posix/skinwbc-skin-board --address 2 --serial 100 --triangles 0x007F --sensors /skinwbc-sensors --lock-step",
       "--start",
       "controller=/B/host/apps/controller/skinwbc-controller " +
-          std::filesystem::path(SKINWBC_HIL_DIR "/controller-forearm-force-no-skin.yaml").lexically_normal().string(),
+          std::filesystem::path(SKINWBC_SCENARIOS_DIR "/controllers/controller-forearm-force-no-skin.yaml").lexically_normal().string(),
       "--",
       "/H/scenario-forearm-force.sh",
       "no_skin",

@@ -25,28 +25,21 @@ namespace detail {
 template <class M>
 constexpr bool fields_disjoint(std::array<std::uint8_t, kFdMaxLen>& used, unsigned base, unsigned limit_bits) {
   bool ok = true;
-  for_each_field<M>([&](const auto& f) {
-    using T = std::remove_cvref_t<decltype(std::declval<M>().*(f.member))>;
-    using AT = ArrayTraits<T>;
-    using E = typename AT::elem;
-    for (std::size_t i = 0; i < AT::size; ++i) {
-      if constexpr (Record<E>) {
-        ok = fields_disjoint<E>(used, base + f.bit + static_cast<unsigned>(i * E::kBits), limit_bits) && ok;
-      } else if (f.bit == kIdNibble) {
-        ok = ok && f.width == 4 && f.min >= 0 && f.max <= 15;
-      } else {
-        const unsigned start = base + f.bit + static_cast<unsigned>(i * f.width);
-        if (f.width == 0 || f.width > 32 || start + f.width > limit_bits) {
-          ok = false;
-          continue;
-        }
-        if (get_bits(used.data(), start, f.width) != 0) ok = false;
-        put_bits(used.data(), start, f.width, ~0ull);
-        const std::int64_t lo = f.min < 0 ? -(std::int64_t{1} << (f.width - 1)) : 0;
-        const std::int64_t hi = f.min < 0 ? (std::int64_t{1} << (f.width - 1)) - 1 : (std::int64_t{1} << f.width) - 1;
-        if (f.min < lo || f.max > hi || f.min > f.max) ok = false;
-      }
+  const M probe{};
+  for_each_leaf<M>(probe, base, [&](const auto& f, const auto&, unsigned start) {
+    if (start == kIdNibble) {
+      ok = ok && f.width == 4 && f.min >= 0 && f.max <= 15;
+      return;
     }
+    if (f.width == 0 || f.width > 32 || start + f.width > limit_bits) {
+      ok = false;
+      return;
+    }
+    if (get_bits(used.data(), start, f.width) != 0) ok = false;
+    put_bits(used.data(), start, f.width, ~0ull);
+    const std::int64_t lo = f.min < 0 ? -(std::int64_t{1} << (f.width - 1)) : 0;
+    const std::int64_t hi = f.min < 0 ? (std::int64_t{1} << (f.width - 1)) - 1 : (std::int64_t{1} << f.width) - 1;
+    if (f.min < lo || f.max > hi || f.min > f.max) ok = false;
   });
   return ok;
 }

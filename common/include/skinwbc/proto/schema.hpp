@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <tuple>
+#include <string_view>
 #include <type_traits>
 
 #include "skinwbc/common/expected.hpp"
@@ -160,27 +161,36 @@ constexpr void for_each_field(Fn&& fn) {
   std::apply([&](const auto&... f) { (fn(f), ...); }, M::schema());
 }
 
-template <class M>
-constexpr bool encode_fields(const M& m, Packed& out, unsigned base) {
-  bool ok = true;
+// The one walk over a wire layout: every scalar of `m` (a message or record; const or not), arrays
+// element by element and records field by field, as leaf(field, element, payload bit) — the bit
+// is kIdNibble for the identifier's nibble. The codec's encode, decode and layout checks are leaves.
+template <class M, class Obj, class Leaf>
+constexpr void for_each_leaf(Obj& m, unsigned base, Leaf&& leaf) {
   for_each_field<M>([&](const auto& f) {
     using T = std::remove_cvref_t<decltype(m.*(f.member))>;
     using AT = ArrayTraits<T>;
     using E = typename AT::elem;
     for (std::size_t i = 0; i < AT::size; ++i) {
-      const E* e;
-      if constexpr (AT::is_array) e = &(m.*(f.member))[i];
-      else e = &(m.*(f.member));
-      if constexpr (Record<E>) {
-        ok = encode_fields(*e, out, base + f.bit + static_cast<unsigned>(i * E::kBits)) && ok;
-      } else {
-        const std::int64_t raw = to_raw(*e);
-        if (raw < f.min || raw > f.max) ok = false;
-        const auto u = static_cast<std::uint64_t>(raw) & ((1ull << f.width) - 1ull);
-        if (f.bit == kIdNibble) out.id_low = static_cast<std::uint8_t>(u);
-        else put_bits(out.data.data(), base + f.bit + static_cast<unsigned>(i * f.width), f.width, u);
+      auto& e = [&]() -> auto& {
+        if constexpr (AT::is_array) return (m.*(f.member))[i];
+        else return m.*(f.member);
       }
+      ();
+      if constexpr (Record<E>) for_each_leaf<E>(e, base + f.bit + static_cast<unsigned>(i * E::kBits), leaf);
+      else leaf(f, e, f.bit == kIdNibble ? unsigned{kIdNibble} : base + f.bit + static_cast<unsigned>(i * f.width));
     }
+  });
+}
+
+template <class M>
+constexpr bool encode_fields(const M& m, Packed& out, unsigned base) {
+  bool ok = true;
+  for_each_leaf<M>(m, base, [&](const auto& f, const auto& e, unsigned bit) {
+    const std::int64_t raw = to_raw(e);
+    if (raw < f.min || raw > f.max) ok = false;
+    const auto u = static_cast<std::uint64_t>(raw) & ((1ull << f.width) - 1ull);
+    if (bit == kIdNibble) out.id_low = static_cast<std::uint8_t>(u);
+    else put_bits(out.data.data(), bit, f.width, u);
   });
   return ok;
 }
@@ -188,23 +198,11 @@ constexpr bool encode_fields(const M& m, Packed& out, unsigned base) {
 template <class M>
 constexpr bool decode_fields(M& m, const std::uint8_t* data, std::uint8_t id_low, unsigned base) {
   bool ok = true;
-  for_each_field<M>([&](const auto& f) {
-    using T = std::remove_cvref_t<decltype(m.*(f.member))>;
-    using AT = ArrayTraits<T>;
-    using E = typename AT::elem;
-    for (std::size_t i = 0; i < AT::size; ++i) {
-      E* e;
-      if constexpr (AT::is_array) e = &(m.*(f.member))[i];
-      else e = &(m.*(f.member));
-      if constexpr (Record<E>) {
-        ok = decode_fields(*e, data, id_low, base + f.bit + static_cast<unsigned>(i * E::kBits)) && ok;
-      } else {
-        const std::uint64_t u = f.bit == kIdNibble ? id_low : get_bits(data, base + f.bit + static_cast<unsigned>(i * f.width), f.width);
-        const std::int64_t raw = f.min < 0 ? sign_extend(u, f.width) : static_cast<std::int64_t>(u);
-        if (raw < f.min || raw > f.max) ok = false;
-        *e = from_raw<E>(raw);
-      }
-    }
+  for_each_leaf<M>(m, base, [&](const auto& f, auto& e, unsigned bit) {
+    const std::uint64_t u = bit == kIdNibble ? id_low : get_bits(data, bit, f.width);
+    const std::int64_t raw = f.min < 0 ? sign_extend(u, f.width) : static_cast<std::int64_t>(u);
+    if (raw < f.min || raw > f.max) ok = false;
+    e = from_raw<std::remove_cvref_t<decltype(e)>>(raw);
   });
   return ok;
 }
@@ -212,17 +210,9 @@ constexpr bool decode_fields(M& m, const std::uint8_t* data, std::uint8_t id_low
 // Payload bits that some field (or the discriminator) covers.
 template <class M>
 constexpr void mark_fields(std::array<std::uint8_t, kFdMaxLen>& used, unsigned base) {
-  for_each_field<M>([&](const auto& f) {
-    using T = std::remove_cvref_t<decltype(std::declval<M>().*(f.member))>;
-    using AT = ArrayTraits<T>;
-    using E = typename AT::elem;
-    for (std::size_t i = 0; i < AT::size; ++i) {
-      if constexpr (Record<E>) {
-        mark_fields<E>(used, base + f.bit + static_cast<unsigned>(i * E::kBits));
-      } else if (f.bit != kIdNibble) {
-        put_bits(used.data(), base + f.bit + static_cast<unsigned>(i * f.width), f.width, ~0ull);
-      }
-    }
+  const M probe{};
+  for_each_leaf<M>(probe, base, [&](const auto& f, const auto&, unsigned bit) {
+    if (bit != kIdNibble) put_bits(used.data(), bit, f.width, ~0ull);
   });
 }
 
@@ -249,6 +239,17 @@ constexpr bool extra_valid(const M& m) {
 }
 
 }  // namespace detail
+
+// The physical value of one count of M's field `name`, from its schema (0 when it has none), so
+// that no caller types a unit conversion by hand.
+template <class M>
+constexpr double lsb_of(std::string_view name) {
+  double lsb = 0.0;
+  detail::for_each_field<M>([&](const auto& f) {
+    if (std::string_view(f.name) == name) lsb = f.lsb;
+  });
+  return lsb;
+}
 
 // True when every wire field of a and b is equal (records recursively).
 template <class M>

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "skinwbc/proto/messages.hpp"
+#include "skinwbc/proto/limits.hpp"
 
 namespace skinwbc::proto::idl {
 
@@ -33,7 +34,7 @@ struct Struct {
 inline constexpr std::uint16_t kNameBound = 32;
 inline constexpr std::uint16_t kFrameIdBound = 64;
 inline constexpr std::uint16_t kMaxJoints = 64;
-inline constexpr std::uint16_t kMaxContacts = 32;
+inline constexpr std::uint16_t kMaxContacts = kContactsOnWire;
 inline constexpr std::uint16_t kMaxContactTaxels = 384;
 inline constexpr std::uint16_t kMaxTaskDim = 12;
 inline constexpr std::uint16_t kMaxTasks = 16;

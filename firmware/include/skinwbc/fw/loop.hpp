@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 
+#include "skinwbc/fw/board_app.hpp"
 #include "skinwbc/fw/config_store.hpp"
 #include "skinwbc/fw/frame_queue.hpp"
 #include "skinwbc/fw/hal.hpp"
@@ -37,7 +38,7 @@ bool accept_host_frames(Can& can) {
 // Runs until stop() is true (a real MCU passes a function that never is). `sample(app, out, now_us)`
 // reads the front-end and calls app.process(), at the app time (SYNC time in lock step, where the
 // sample is stamped with the SYNC it answers: app.answer_sync); `save(cfg)` writes NV.
-template <class App, hal::CanPort Can, hal::Clock Clk, hal::Watchdog Wd, class Sample, class Save, class Stop>
+template <BoardApp App, hal::CanPort Can, hal::Clock Clk, hal::Watchdog Wd, class Sample, class Save, class Stop>
 LoopStats run_loop(App& app, Can& can, Clk& clock, Wd& wd, const LoopOptions& opt, Sample&& sample, Save&& save, Stop&& stop) {
   typename App::Out out;
   LoopStats st;

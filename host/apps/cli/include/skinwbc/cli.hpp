@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <csignal>
+#include <optional>
 #include <cstdlib>
 #include <string>
 
@@ -43,5 +45,34 @@ inline CLI::Validator sign_check(bool zero_allowed, const char* name) {
 }
 inline const CLI::Validator positive = sign_check(false, "POSITIVE");
 inline const CLI::Validator non_negative = sign_check(true, "NONNEGATIVE");
+
+// Parses the command line, every floating-point option finite (require_finite). Returns the exit
+// status when the tool stops here (--help: 0; a bad option: CLI11's, with its message), else none.
+inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
+  require_finite(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return std::nullopt;
+}
+
+// A tool's command line into its `o`: a CLI::App described by `about`, with the options of the
+// tool's own add_options(app, o) (found by argument-dependent lookup), parsed as parse() does.
+template <class Options>
+std::optional<int> parse_into(Options& o, const char* about, int argc, char** argv) {
+  CLI::App app{about};
+  add_options(app, o);
+  return parse(app, argc, argv);
+}
+
+// SIGINT and SIGTERM set `flag`, which the tool's loop polls.
+inline volatile std::sig_atomic_t* g_stop_flag = nullptr;
+inline void stop_on_signals(volatile std::sig_atomic_t& flag) {
+  g_stop_flag = &flag;
+  std::signal(SIGINT, [](int) { *g_stop_flag = 1; });
+  std::signal(SIGTERM, [](int) { *g_stop_flag = 1; });
+}
 
 }  // namespace skinwbc::cli

@@ -26,10 +26,11 @@
 #include "skinwbc/control/floating.hpp"
 #include "skinwbc/control/qp.hpp"
 #include "skinwbc/control/tasks.hpp"
+#include "skinwbc/proto/limits.hpp"
 
 namespace skinwbc::control {
 
-inline constexpr int kMaxContacts = 8;
+inline constexpr int kMaxContacts = proto::kSupportContacts;
 inline constexpr int kMaxContactRows = 24;  // all contacts' selected axes together
 using ContactJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMaxDofs>;
 using ContactVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "skinwbc/estimation/skin_geometry.hpp"
+#include "skinwbc/proto/limits.hpp"
 #include "skinwbc/model/algorithms.hpp"
 
 namespace skinwbc::estimation {
@@ -44,7 +45,7 @@ void pick_contact_types(std::span<ContactPoint> contacts);
 
 class ContactWrenchEstimator {
  public:
-  static constexpr int kMaxContacts = 8, kMaxUnknowns = 6 * kMaxContacts, kMaxConeColumns = 64;
+  static constexpr int kMaxContacts = proto::kContactsPerSubchain, kMaxUnknowns = 6 * kMaxContacts, kMaxConeColumns = 64;
 
   explicit ContactWrenchEstimator(WrenchEstimatorOptions o = {}) : o_(o) {}
 

@@ -64,7 +64,7 @@ class PokeRecorder {
           if (src == o_.motor_addresses[b]) {
             motors_seen_ |= 1u << b;
             for (std::size_t j = 0; j < proto::kJointsPerFrame; ++j)
-              if (d.msg.valid_mask & (1u << j)) q_[3 * b + j] = d.msg.value[j] * 1e-4;
+              if (d.msg.valid_mask & (1u << j)) q_[3 * b + j] = d.msg.value[j] * proto::lsb_of<proto::JointPosition>("value");
           }
       } else if constexpr (std::is_same_v<M, proto::FtForce> || std::is_same_v<M, proto::FtTorque>) {
         if (src != o_.ft_address) return;
@@ -73,7 +73,8 @@ class PokeRecorder {
         const std::uint32_t c = ft_sync_.on_sample(s.seq, cycle_);
         auto& h = ft_[c % kHistory];
         h.cycle = c, h.valid = true;
-        for (int i = 0; i < 6; ++i) h.w[i] = s.q15[static_cast<std::size_t>(i)] / 32768.0 * o_.full_scale[static_cast<std::size_t>(i)];
+        for (int i = 0; i < 6; ++i)
+          h.w[i] = s.q15[static_cast<std::size_t>(i)] * proto::lsb_of<proto::FtForce>("value") * o_.full_scale[static_cast<std::size_t>(i)];
         st_.ft_lost = ft_sync_.missed(), st_.ft_late = ft_sync_.late();
       } else if constexpr (std::is_same_v<M, proto::SkinTaxelsLo> || std::is_same_v<M, proto::SkinTaxelsHi>) {
         if (src != o_.skin_address) return;

@@ -8,10 +8,11 @@
 #include <vector>
 
 #include "skinwbc/estimation/skin_geometry.hpp"
+#include "skinwbc/proto/limits.hpp"
 
 namespace skinwbc::estimation {
 
-inline constexpr int kMaxContacts = 16;
+inline constexpr int kMaxContacts = proto::kSkinContacts;
 inline constexpr int kMaxContactTaxels = 64;
 
 struct SkinContact {

@@ -12,13 +12,14 @@
 #include <string_view>
 #include <vector>
 
+#include "skinwbc/proto/message_constants.hpp"
+
 namespace skinwbc::rt {
 
 struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class BoardKind { skin, ft, motor };
 enum class LoopMode { periodic, sync, follow };  // follow: lock step on an outside SYNC master (the simulator)
 // stand (a floating base only): the floating controller keeps running with its references frozen
 // where safe mode began (control.script paused), so that a standing humanoid stays up.
@@ -28,7 +29,7 @@ enum class TaskKind { frame, com, force_rigid, force_soft };
 
 struct BoardConfig {
   std::uint8_t address = 0;
-  BoardKind kind = BoardKind::skin;
+  proto::BoardType kind = proto::BoardType::skin;
 };
 struct BusConfig {
   std::string interface;

@@ -199,7 +199,8 @@ class ControlLoop {
       c.seq = seq_;
       for (int j = 0; j < 3; ++j) {
         const int k = 3 * i + j;
-        if (k < nj_) c.torque[static_cast<std::size_t>(j)] = static_cast<std::int16_t>(std::clamp(std::lround(tau_[k] / 1e-2), -32767L, 32767L));
+        if (k < nj_)
+          c.torque[static_cast<std::size_t>(j)] = static_cast<std::int16_t>(std::clamp(std::lround(tau_[k] / kTorqueLsb), -32767L, 32767L));
       }
       frames_[static_cast<std::size_t>(i)] = *proto::encode(c, proto::kHostAddress, hub_.motor_address(i));
       buses_[static_cast<std::size_t>(i)] = hub_.motor_bus(i);
@@ -207,6 +208,8 @@ class ControlLoop {
   }
 
  private:
+  static constexpr double kTorqueLsb = proto::lsb_of<proto::TorqueCommand>("torque");  // N·m per count
+  static_assert(kTorqueLsb > 0.0);
   const rt::ControllerConfig& cfg_;
   const model::Model& m_;
   Controller ctl_;

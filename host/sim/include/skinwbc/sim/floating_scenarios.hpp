@@ -52,7 +52,7 @@ struct WallPushScore {
 };
 WallPushScore score_wall_push(const std::vector<WallPushTruthRow>& rows, double push_N = 20, double dt = 1e-3);
 
-// A vcan run of Test 4 (tests/hil/controller-switch-support.yaml's script) scored from the
+// A vcan run of Test 4 (host/sim/scenarios/controllers/controller-switch-support.yaml's script) scored from the
 // simulator's truth (rows every 10 ms from the script's start; force: the ground's on the right
 // sole, z): the COM against the script's reference (0.06 m towards the left sole from 0.5 s to
 // 9 s, a 1.5 s minimum-jerk filter), and the right sole's force at the release (4 s), released

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "skinwbc/proto/message_constants.hpp"
+
 namespace skinwbc::sim {
 
 struct ScenarioError : std::runtime_error {
@@ -33,7 +35,7 @@ struct ScenarioMetric {
 
 // A posix board on the bench, sampling the simulator's sensor channel.
 struct ScenarioBoard {
-  enum class Kind { skin, ft } kind = Kind::skin;
+  proto::BoardType kind = proto::BoardType::skin;  // skin or ft
   int address = 0, serial = 0;
   unsigned triangles = 0x007F;  // skin: the modules present
 };
@@ -49,6 +51,7 @@ struct ScenarioHilRun {
 struct Scenario {
   std::string path;  // the file
   std::string name, section, summary;
+  std::string thesis;            // the thesis's figures in words, printed beside ours (the metrics' `thesis` are the checked ones)
   std::string experiment;        // forearm-force, wall-push, table-5-3, balance, squat, switch-support, calibrate-skin
   std::string plant = "mujoco";  // mujoco, ours (our own simulator, host/control) or rig (§2.3's poking rig, kinematic)
   std::string robot;             // the URDF's file name in the robots directory

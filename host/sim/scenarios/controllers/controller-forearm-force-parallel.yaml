@@ -2,7 +2,7 @@
 # forearm-bar: as controller-forearm-force.yaml, with f_d along the contact normal
 # (docs/results.md: the measured direction is unstable with the F/T path's 20 Hz lag).
 robot:
-  urdf: ../../host/model/robots/humanoid23.urdf
+  urdf: ../../../model/robots/humanoid23.urdf
 rt:
   rate_hz: 1000
   priority: 80
@@ -25,7 +25,7 @@ buses:
 ft_sensors:
   - {name: r_arm, frame: r_upper_arm_ft, bus: vcan0, address: 5}
 skin:
-  - {name: r_forearm, frame: r_forearm, taxels: r_forearm.taxels, bus: vcan0, addresses: [2], threshold: 10}
+  - {name: r_forearm, frame: r_forearm, taxels: ../../../model/robots/humanoid23_r_forearm.taxels, bus: vcan0, addresses: [2], threshold: 10}
 control:
   solver: tsid          # holds the posture until the F/T sensor is tared
   posture: {kp: 100, kd: 20}

@@ -1,6 +1,10 @@
-# Scenario forearm-force over vcan, the contact assumed at the end-effector (see controller-forearm-force.yaml).
+# Scenario forearm-force (§4.3.2) over vcan: MuJoCo's robot (skinwbc-motor-sim --plant mujoco
+# --scene forearm-rope) as the 8 motor boards, its skin and F/T physics through the posix skin
+# board 2 (right forearm, 7 modules) and F/T board 5 (right upper arm). Feedforward force control
+# (4.4), the contact located by the skin; controller-forearm-force-no-skin.yaml assumes the
+# end-effector instead (tests/hil/scenario-forearm-force.sh).
 robot:
-  urdf: ../../host/model/robots/humanoid23.urdf
+  urdf: ../../../model/robots/humanoid23.urdf
 rt:
   rate_hz: 1000
   priority: 80
@@ -23,13 +27,14 @@ buses:
 ft_sensors:
   - {name: r_arm, frame: r_upper_arm_ft, bus: vcan0, address: 5}
 skin:
-  - {name: r_forearm, frame: r_forearm, taxels: r_forearm.taxels, bus: vcan0, addresses: [2], threshold: 10}
+  - {name: r_forearm, frame: r_forearm, taxels: ../../../model/robots/humanoid23_r_forearm.taxels, bus: vcan0, addresses: [2], threshold: 10}
 control:
   solver: tsid          # holds the posture until the F/T sensor is tared
   posture: {kp: 100, kd: 20}
   force_law:
     law: feedforward    # §4.3.2.1: 5 N (parallel, §4.3.2.2, is not stable over the bench yet: docs/scenarios.md)
-    contact: end_effector
+    contact: skin
+    skin: r_forearm
     ft: r_arm
 safety:
   motor_watchdog_ms: 500   # the motor boards zero their torques when commands stop this long (longer than a cycle may wait)

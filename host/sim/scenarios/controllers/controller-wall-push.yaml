@@ -1,12 +1,11 @@
-# Scenario switch-support (chapter 6, Test 4, §6.4.5) on MuJoCo's floating robot standing on the
-# ground (skinwbc-motor-sim --plant mujoco --scene stand): FloatingTsid with its inequalities
-# (unilateral sole corners, friction, torque limits: the equality split tips the robot over when a
-# foot unloads, docs/results.md). The COM moves over the left foot; at 4 s the right foot is
-# released (its force to zero in 2 s), at 6 s engaged again (back to a support's share in 2 s);
-# at 9 s the COM returns. The base comes from the joints, the left sole held at the world origin's
-# left (leg odometry).
+# Scenario wall-push (chapter 6, Test 3, §6.4.4) over vcan: MuJoCo's floating robot standing on the
+# ground (skinwbc-motor-sim --plant mujoco --scene wall-push) as the 8 motor boards. FloatingTsid:
+# both soles support, the right hand pushes 20 N on the wall at its right by partial force control
+# (6.29), the COM shifts 3 cm towards the wall and back. The base comes from the joints with the
+# left sole held at the world origin (leg odometry). The script is WallPushReference's
+# (host/sim/floating_scenarios.hpp); tests/hil/scenario-wall-push.sh scores the run.
 robot:
-  urdf: ../../host/model/robots/humanoid23.urdf
+  urdf: ../../../model/robots/humanoid23.urdf
   floating_base: true
 rt:
   rate_hz: 1000
@@ -32,7 +31,6 @@ control:
   floating:
     anchor: l_sole
     anchor_position: [0, 0.07, 0]  # where standing_posture puts it (the world origin between the feet)
-    inequalities: true
     contacts:
       - name: l_sole
         frame: l_sole
@@ -46,15 +44,15 @@ control:
         mode: support
         corners: [[0.1, 0.05, 0], [0.1, -0.05, 0], [-0.1, 0.05, 0], [-0.1, -0.05, 0]]
         mu: 0.8
+      - {name: r_hand, frame: r_hand, axes: [y], mode: force}
   script:
-    - {at_s: 0.5, task: com_xy, offset: [0, 0.06], filter_s: 1.5}   # over the left sole (1 cm inside its centre line)
-    - {at_s: 4.0, contact: r_sole, release_s: 2.0}
-    - {at_s: 6.0, contact: r_sole, engage_s: 2.0}
-    - {at_s: 9.0, task: com_xy, offset: [0, 0], filter_s: 1.5}
+    - {at_s: 0.5, contact: r_hand, force: [-20], filter_s: 1.0}   # the robot on the wall: -y
+    - {at_s: 3.0, task: com_xy, offset: [0, -0.03], filter_s: 1.5}
+    - {at_s: 6.0, task: com_xy, offset: [0, 0], filter_s: 1.5}
 safety:
   motor_watchdog_ms: 500   # the motor boards zero their torques when commands stop this long (longer than a cycle may wait)
   stale_board_ms: 1000
-  safe_mode: stand
+  safe_mode: stand   # the floating controller on, its references frozen (gravity_damping lets a humanoid fall)
   torque_limit: 100
   torque_rate_limit: 20000
 dds:

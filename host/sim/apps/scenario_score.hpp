@@ -1,0 +1,13 @@
+// skinwbc-scenario's scoring of a hil run from the simulator's truth CSV.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace skinwbc::scenario_app {
+
+// score-forearm-force: each KEY=TRUTH_CSV@CYCLE scored as direct mode scores (4.4)/(4.10).
+int score_forearm_force(const std::vector<std::string>& scores, bool parallel, bool fixed_direction, const std::string& out);
+// score-wall-push or score-switch-support: TRUTH_CSV@CYCLE, the cycle the controller's script started.
+int score_floating(const std::string& name, const std::string& truth, const std::string& out);
+
+}  // namespace skinwbc::scenario_app
