@@ -88,9 +88,8 @@ void write_json(const std::string& path, const std::string& js) {
 
 int score_switch_support(const std::vector<WallPushTruthRow>& rows, const std::string& out) {
   const SwitchSupportScore r = sim::score_switch_support(rows);
-  std::printf(
-      "switch-support hil: COM RMSE %.4f mm, right sole %.2f N at the release, %.2f N released, %.2f N engaged, over %.2f s (%d rows)\n",
-      r.com_rmse_mm, r.force_at_release_N, r.force_released_N, r.force_engaged_N, rows.back().t, r.rows);
+  std::printf("switch-support hil: COM RMSE %.4f mm, right sole %.2f N at the release, %.2f N released, %.2f N engaged, over %.2f s (%d rows)\n",
+              r.com_rmse_mm, r.force_at_release_N, r.force_released_N, r.force_engaged_N, rows.back().t, r.rows);
   if (out.empty()) return 0;
   write_json(out + "/switch-support-hil.json", "{\"com_rmse_mm\": " + num(r.com_rmse_mm) + ", \"force_at_release_N\": " + num(r.force_at_release_N) +
                                                    ", \"force_released_N\": " + num(r.force_released_N) + ", \"force_engaged_N\": " +
@@ -107,8 +106,8 @@ int score_switch_support(const std::vector<WallPushTruthRow>& rows, const std::s
 
 int score_wall_push(const std::vector<WallPushTruthRow>& rows, const std::string& out) {
   const WallPushScore r = sim::score_wall_push(rows);
-  std::printf("wall-push hil: force RMSE %.4f N, COM RMSE %.4f mm, final force %.3f N, over %.2f s (%d rows)\n",
-              r.force_rmse_N, r.com_rmse_mm, r.final_force_N, rows.back().t, r.rows);
+  std::printf("wall-push hil: force RMSE %.4f N, COM RMSE %.4f mm, final force %.3f N, over %.2f s (%d rows)\n", r.force_rmse_N, r.com_rmse_mm,
+              r.final_force_N, rows.back().t, r.rows);
   if (out.empty()) return 0;
   write_json(out + "/wall-push-hil.json", "{\"force_rmse_N\": " + num(r.force_rmse_N) + ", \"com_rmse_mm\": " + num(r.com_rmse_mm) +
                                               ", \"final_force_N\": " + num(r.final_force_N) + ", \"seconds\": " + num(rows.back().t) + "}\n");
