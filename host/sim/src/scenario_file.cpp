@@ -129,10 +129,8 @@ const Experiment& read_header(const Reader& rd, const YAML::Node& root, Scenario
     for (const auto& x : ex) known += (known.empty() ? "" : ", ") + std::string(x.name);
     rd.fail(root["experiment"], "experiment", "'" + s.experiment + "' is not one of " + known);
   }
-  if (root["section"]) s.section = rd.text(root["section"], "section");
-  if (root["summary"]) s.summary = rd.text(root["summary"], "summary");
-  if (root["thesis"]) s.thesis = rd.text(root["thesis"], "thesis");
-  if (root["plant"]) s.plant = rd.text(root["plant"], "plant");
+  for (const auto& [key, text] : {std::pair{"section", &s.section}, {"summary", &s.summary}, {"thesis", &s.thesis}, {"plant", &s.plant}})
+    if (root[key]) *text = rd.text(root[key], key);
   if (!e->plants.count(s.plant)) rd.fail(root["plant"], "plant", s.experiment + " runs on " + joined(e->plants) + ", not " + s.plant);
   s.robot = rd.text(root["robot"], "robot");
   if (root["floating"]) s.floating = rd.boolean(root["floating"], "floating");
