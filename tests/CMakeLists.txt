@@ -63,7 +63,7 @@ target_compile_definitions(test_anchored_base PRIVATE SKINWBC_ROBOTS_DIR="${PROJ
 # --- control ----------------------------------------------------------------------------------------
 foreach(t control_test ch4_test no_alloc_test qp_test floating_test floating_tsid_test)
   skinwbc_gtest(test_${t} control unit/control/${t}.cpp)
-  target_link_libraries(test_${t} PRIVATE skinwbc_control)
+  target_link_libraries(test_${t} PRIVATE skinwbc_control skinwbc_sim)  # sim: our simulator as the plant
   target_include_directories(test_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/dynamics)
   target_compile_definitions(test_${t} PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 endforeach()

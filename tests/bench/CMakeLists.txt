@@ -11,9 +11,9 @@ target_link_libraries(bench_estimation PRIVATE skinwbc_estimation benchmark::ben
 target_compile_definitions(bench_estimation PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 
 add_executable(bench_control bench_control.cpp)
-target_link_libraries(bench_control PRIVATE skinwbc_control benchmark::benchmark)
+target_link_libraries(bench_control PRIVATE skinwbc_control skinwbc_sim benchmark::benchmark)
 target_compile_definitions(bench_control PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 
 add_executable(bench_runtime bench_runtime.cpp)
-target_link_libraries(bench_runtime PRIVATE skinwbc_runtime benchmark::benchmark)
+target_link_libraries(bench_runtime PRIVATE skinwbc_runtime skinwbc_sim benchmark::benchmark)
 target_compile_definitions(bench_runtime PRIVATE SKINWBC_HIL_DIR="${PROJECT_SOURCE_DIR}/tests/hil")

@@ -4,15 +4,16 @@
 
 #include <random>
 
-#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/sim/experiments.hpp"
 #include "skinwbc/control/floating.hpp"
-#include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/sim/floating_experiments.hpp"
 #include "skinwbc/control/floating_tsid.hpp"
 #include "skinwbc/control/qp.hpp"
 #include "skinwbc/model/urdf.hpp"
 
 using namespace skinwbc;
 using namespace skinwbc::control;
+using namespace skinwbc::sim;  // our simulator and the thesis's tests
 
 namespace {
 template <class Solver>
@@ -99,7 +100,7 @@ static void BM_FloatingTsidWallPush(benchmark::State& state) {
   model::UrdfOptions o;
   o.floating_base = true;
   static const model::Model m = model::model_from_urdf_file(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf", o);
-  const model::VectorX q = control::standing_posture(m);
+  const model::VectorX q = sim::standing_posture(m);
   model::VectorX v = model::VectorX::Zero(m.nv);
   v.tail(m.nv - 6).setConstant(0.05);
   control::FloatingTsid t(m);

@@ -36,7 +36,7 @@ foreach(t fuzz_skin_files fuzz_urdf)
 endforeach()
 
 # Scenario files (yaml-cpp) and firmware images / Intel HEX (header-only io).
-add_executable(fuzz_scenario fuzz_scenario.cpp ${SKINWBC_ROOT}/host/sim/src/scenario_file.cpp)
+add_executable(fuzz_scenario fuzz_scenario.cpp ${SKINWBC_ROOT}/host/sim/src/scenario_file.cpp ${SKINWBC_ROOT}/host/sim/src/experiment_specs.cpp)
 target_include_directories(fuzz_scenario PRIVATE ${SKINWBC_ROOT}/host/sim/include ${SKINWBC_ROOT}/host/rt/include ${SKINWBC_ROOT}/common/include)
 target_link_libraries(fuzz_scenario PRIVATE yaml-cpp)
 add_executable(fuzz_image fuzz_image.cpp)

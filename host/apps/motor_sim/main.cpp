@@ -16,8 +16,7 @@
 #include <cstdio>
 #include <random>
 
-#include "skinwbc/control/experiments.hpp"
-#include "skinwbc/control/simulator.hpp"
+#include "skinwbc/sim/experiments.hpp"
 #include "skinwbc/io/can_bus.hpp"
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/proto/codec.hpp"
@@ -85,9 +84,9 @@ bool is_floating(const Options& o) { return o.so.scene == "wall-push" || o.so.sc
 
 // The start posture: the scene's, Table 5.3's, or --q0.
 model::VectorX start_posture(const Options& o, const model::Model& m) {
-  model::VectorX q = o.arms_forward ? control::table53_posture(m) : m.neutral();
+  model::VectorX q = o.arms_forward ? sim::table53_posture(m) : m.neutral();
   if (o.plant == "mujoco" && (o.so.scene == "forearm-rope" || o.so.scene == "forearm-bar")) q = sim::forearm_force_posture(m);
-  if (is_floating(o)) q = o.so.scene == "stand" ? control::standing_posture(m) : sim::wall_push_posture(m);
+  if (is_floating(o)) q = o.so.scene == "stand" ? sim::standing_posture(m) : sim::wall_push_posture(m);
   if (!o.q0.empty()) {
     if (static_cast<int>(o.q0.size()) != m.nq) throw std::runtime_error("--q0 needs " + std::to_string(m.nq) + " values");
     for (int i = 0; i < m.nq; ++i) q[i] = o.q0[static_cast<std::size_t>(i)];

@@ -6,7 +6,7 @@
 #include "skinwbc/data_dir.hpp"
 #include <cstdio>
 
-#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/sim/experiments.hpp"
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/rt/periodic.hpp"
 
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     tasks.add(T1, 1);
     tasks.set_posture(P);
     control::Tsid tsid;
-    const model::VectorX q = control::table53_posture(m), v = model::VectorX::Constant(m.nv, 0.05);
+    const model::VectorX q = sim::table53_posture(m), v = model::VectorX::Constant(m.nv, 0.05);
     o.period_ns = static_cast<std::int64_t>(1e9 / rate);
     for (const auto& w : rt::configure_current_thread(o)) std::fprintf(stderr, "warning: %s\n", w.c_str());
     rt::LoopStats s;

@@ -25,12 +25,46 @@ double quintic(double s) {
 
 int Contact::dim() const { return static_cast<int>(std::count(axes.begin(), axes.end(), true)); }
 
+void Contact::update(const model::Model& m, model::Data& d) {
+  const auto& J6 = model::frame_jacobian(m, d, frame, model::ReferenceFrame::local_world_aligned);
+  const Vector6 a6 = model::frame_classical_acceleration(m, d, frame, model::ReferenceFrame::local_world_aligned);
+  J.resize(dim(), m.nv);
+  drift.resize(dim());
+  for (int a = 0, r = 0; a < 6; ++a)
+    if (axes[static_cast<std::size_t>(a)]) J.row(r) = J6.row(a), drift[r++] = a6[a];
+  R = model::frame_placement(m, d, frame).R;
+}
+
+ForceGenerator Contact::force_generator() const {
+  ForceGenerator G = ForceGenerator::Zero(dim(), generator_cols());
+  if (corners.empty()) {
+    G.setIdentity();
+    return G;
+  }
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    Eigen::Matrix<double, 6, 3> W;  // [I; [R r]×]: the corner's force as a wrench at the frame
+    W.topRows<3>().setIdentity();
+    W.bottomRows<3>() = model::skew(R * corners[i]);
+    for (int a = 0, r = 0; a < 6; ++a)
+      if (axes[static_cast<std::size_t>(a)]) G.block<1, 3>(r++, 3 * static_cast<int>(i)) = W.row(a);
+  }
+  return G;
+}
+
+void Contact::friction_pyramid(Eigen::Matrix<double, 5, 3>& A, Eigen::Matrix<double, 5, 1>& b) const {
+  const model::Vector3 n = R.col(2), t1 = R.col(0), t2 = R.col(1);
+  const double mu_in = mu / std::sqrt(2.0);
+  A.row(0) = -n.transpose(), b[0] = min_normal;
+  A.row(1) = (-mu_in * n - t1).transpose(), A.row(2) = (-mu_in * n + t1).transpose();
+  A.row(3) = (-mu_in * n - t2).transpose(), A.row(4) = (-mu_in * n + t2).transpose();
+  b.tail<4>().setZero();
+}
+
 FloatingTsid::~FloatingTsid() = default;
 
-FloatingTsid::FloatingTsid(const model::Model& m) : m_(m), d_(m), n_(m.nv - 6) {
+FloatingTsid::FloatingTsid(const model::Model& m) : m_(m), d_(m), n_(m.nv - 6), tasks_(kMaxLevelRows), posture_(m) {
   if (!m.floating()) throw std::invalid_argument(m.name + ": FloatingTsid needs a floating-base model");
   tau_ = tau_s_ = model::VectorX::Zero(n_);
-  q_r_ = m.neutral();
   if (m.nv > kMaxDofs) throw std::invalid_argument(m.name + ": FloatingTsid: more than 32 DoFs");
 }
 
@@ -61,15 +95,14 @@ Contact& FloatingTsid::contact(const std::string& name) {
 }
 
 void FloatingTsid::add_task(Task& t, int priority) {
-  for (auto& L : levels_)
-    if (L.priority == priority) return L.tasks.push_back(&t);
-  levels_.push_back({priority, {&t}});
-  std::sort(levels_.begin(), levels_.end(), [](const Level& a, const Level& b) { return a.priority > b.priority; });
+  if (t.rigid_contact()) throw std::invalid_argument("FloatingTsid: " + t.name() + ": a rigid force task is a Contact here");
+  tasks_.add(t, priority);
 }
 
 void FloatingTsid::set_posture(const model::VectorX& q_r, double kp, double kd) {
   if (q_r.size() != m_.nq) throw std::invalid_argument("FloatingTsid: the posture needs nq values");
-  q_r_ = q_r, kp_ = kp, kd_ = kd, have_posture_ = true;
+  posture_.q_r = q_r, posture_.kp = kp, posture_.kd = kd;
+  tasks_.set_posture(posture_);
 }
 
 void FloatingTsid::release(const std::string& name, double duration) {
@@ -132,14 +165,7 @@ void FloatingTsid::build_sufficiency_table() {
 }
 
 void FloatingTsid::update_contacts(const model::Model& m) {
-  for (auto& c : contacts_) {
-    const auto& J6 = model::frame_jacobian(m, d_, c.frame, model::ReferenceFrame::local_world_aligned);
-    const Vector6 a6 = model::frame_classical_acceleration(m, d_, c.frame, model::ReferenceFrame::local_world_aligned);
-    c.J.resize(c.dim(), m.nv);
-    c.drift.resize(c.dim());
-    for (int a = 0, r = 0; a < 6; ++a)
-      if (c.axes[static_cast<std::size_t>(a)]) c.J.row(r) = J6.row(a), c.drift[r++] = a6[a];
-  }
+  for (auto& c : contacts_) c.update(m, d_);
 }
 
 // q̈* (6.26): the hierarchy in the null space of J_cf, the posture q̈₀* last; the supports and the
@@ -186,11 +212,10 @@ void FloatingTsid::desired_accelerations(const model::VectorX& q, const model::V
       qdd_ = -(U * (svd.singularValues().head(rk).cwiseInverse().asDiagonal() * (svd.matrixU().leftCols(rk).transpose() * drift)));
     }
   }
-  for (const auto& L : levels_) {
+  for (const auto& L : tasks_.levels()) {
     int rows = 0;
     for (const auto* t : L.tasks) rows += t->enabled ? t->dim() : 0;
     if (rows == 0) continue;
-    if (rows > kMaxLevelRows) throw std::invalid_argument("FloatingTsid: more than 12 task rows at one priority");
     LevelMatrix J(rows, nv);
     LevelVector e(rows);
     r = 0;
@@ -231,15 +256,8 @@ void FloatingTsid::desired_accelerations(const model::VectorX& q, const model::V
     for (int i = 0, j = c0; i < rows; ++i)
       if (lam[i] > 1e-12 * top && lam[i] > 1e-300) U.col(j++).noalias() = A.transpose() * es.eigenvectors().col(i) / std::sqrt(lam[i]);
   }
-  if (have_posture_) {
-    const Eigen::Quaterniond o(q[6], q[3], q[4], q[5]), o_r(q_r_[6], q_r_[3], q_r_[4], q_r_[5]);
-    const model::Matrix3 R = o.normalized().toRotationMatrix(), R_r = o_r.normalized().toRotationMatrix();
-    DofVector e(nv);  // q_r ⊖ q, the base's in its frame (v's)
-    e.head<3>() = R.transpose() * (q_r_.head<3>() - q.head<3>());
-    e.segment<3>(3) = model::log3(R.transpose() * R_r);
-    e.tail(n_) = q_r_.tail(n_) - q.tail(n_);
-    DofVector qdd0(nv);
-    qdd0 = kp_ * e - kd_ * v;
+  if (PostureTask* p = tasks_.posture()) {
+    const DofVector& qdd0 = p->desired(RobotState{q, v});
     qdd_ += qdd0;
     if (U.cols() > 0) {
       DofVector Utq(U.cols());
@@ -254,9 +272,7 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
   const int nv = m_.nv;
   model::forward_kinematics(m_, d_, q, v, d_.zero);
   const RobotState s{q, v};
-  for (auto& L : levels_)
-    for (auto* t : L.tasks)
-      if (t->enabled) t->update(m_, d_, s);
+  tasks_.update_tasks(m_, d_, s);
   update_contacts(m_);
   if (!table_built_) build_sufficiency_table();  // allocates: once
 

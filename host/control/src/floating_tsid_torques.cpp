@@ -86,14 +86,12 @@ void FloatingTsid::distribute(const Indices& support, const DofVector& b, bool q
 // J_c,bᵀ G λ = b_b, each corner in its inner friction pyramid (|λ·t| <= mu/√2 (-λ·n),
 // -λ·n >= min_normal), and |τ| <= the effort limits, with τ = b_j - J_c,jᵀ G λ.
 FloatingTsid::QpStatus FloatingTsid::solve_qp(const Indices& support, const DofVector& b, model::VectorX& tau) {
-  // The generator G: the contact's selected wrench rows from its corner forces.
-  int nl = 0, k = 0, ncone = 0;
+  // λ: each support's generator columns (Contact::force_generator), 5 pyramid rows a corner.
+  int nl = 0, ncone = 0;
   for (int i : support) {
     const auto& c = contacts_[static_cast<std::size_t>(i)];
-    const int corners = c.corners.empty() ? 0 : static_cast<int>(c.corners.size());
-    nl += corners ? 3 * corners : c.dim();
-    ncone += 5 * corners;
-    k += c.dim();
+    nl += c.generator_cols();
+    ncone += 5 * static_cast<int>(c.corners.size());
   }
   int nlim = 0;
   if (inequalities.torque_limits)
@@ -108,30 +106,17 @@ FloatingTsid::QpStatus FloatingTsid::solve_qp(const Indices& support, const DofV
   int col = 0, row = 0;
   for (int i : support) {
     const auto& c = contacts_[static_cast<std::size_t>(i)];
-    if (c.corners.empty()) {
-      JG.middleCols(col, c.dim()) = c.J.transpose();
-      col += c.dim();
-      continue;
+    const int nc = c.generator_cols();
+    JG.middleCols(col, nc).noalias() = c.J.transpose() * c.force_generator();
+    Eigen::Matrix<double, 5, 3> A;
+    Eigen::Matrix<double, 5, 1> bb;
+    c.friction_pyramid(A, bb);
+    for (int j = 0; j < static_cast<int>(c.corners.size()); ++j) {
+      cone.block<5, 3>(row, col + 3 * j) = A;
+      cone_b.segment<5>(row) = bb;
+      row += 5;
     }
-    const model::Matrix3 R = model::frame_placement(m_, d_, c.frame).R;
-    const model::Vector3 nrm = R.col(2), t1 = R.col(0), t2 = R.col(1);
-    const double mu = c.mu / std::sqrt(2.0);
-    for (const auto& corner : c.corners) {
-      Eigen::Matrix<double, 6, 3> W;  // [I; [R r]×]: the corner's force as a wrench at the frame
-      W.topRows<3>().setIdentity();
-      W.bottomRows<3>() = model::skew(R * corner);
-      Eigen::Matrix<double, Dynamic, 3, 0, 6, 3> Gs(c.dim(), 3);
-      for (int a = 0, rr = 0; a < 6; ++a)
-        if (c.axes[static_cast<std::size_t>(a)]) Gs.row(rr++) = W.row(a);
-      JG.middleCols<3>(col) = c.J.transpose() * Gs;
-      cone.block<1, 3>(row, col) = -nrm.transpose();
-      cone_b[row++] = c.min_normal;
-      for (const model::Vector3& t : {t1, t2}) {
-        cone.block<1, 3>(row++, col) = (-mu * nrm - t).transpose();
-        cone.block<1, 3>(row++, col) = (-mu * nrm + t).transpose();
-      }
-      col += 3;
-    }
+    col += nc;
   }
   JG = -JG;  // Sᵀτ = b - J_cᵀ f_env = b + J_cᵀ G λ (λ: robot on environment)
   const CornerCols A = JG.bottomRows(n_);
@@ -163,35 +148,12 @@ FloatingTsid::QpStatus FloatingTsid::solve_qp(const Indices& support, const DofV
   tau = b.tail(n_);
   tau.noalias() -= A * x;
   // Each support's wrench G λ.
-  const RowsVector f_all = [&] {
-    RowsVector f(k);
-    int cc = 0, rr = 0;
-    for (int i : support) {
-      const auto& c = contacts_[static_cast<std::size_t>(i)];
-      if (c.corners.empty()) {
-        f.segment(rr, c.dim()) = x.segment(cc, c.dim());
-        cc += c.dim();
-      } else {
-        const model::Matrix3 R = model::frame_placement(m_, d_, c.frame).R;
-        Vector6 w = Vector6::Zero();
-        for (const auto& corner : c.corners) {
-          const model::Vector3 fi = x.segment<3>(cc);
-          w.head<3>() += fi;
-          w.tail<3>() += (R * corner).cross(fi);
-          cc += 3;
-        }
-        for (int a = 0, s = 0; a < 6; ++a)
-          if (c.axes[static_cast<std::size_t>(a)]) f[rr + s++] = w[a];
-      }
-      rr += c.dim();
-    }
-    return f;
-  }();
-  int rr = 0;
+  col = 0;
   for (int i : support) {
     auto& c = contacts_[static_cast<std::size_t>(i)];
-    c.force = f_all.segment(rr, c.dim());
-    rr += c.dim();
+    const int nc = c.generator_cols();
+    c.force.noalias() = c.force_generator() * x.segment(col, nc);
+    col += nc;
   }
   return QpStatus::optimal;
 }

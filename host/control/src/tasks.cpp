@@ -167,6 +167,23 @@ void ForceTask::update(const model::Model& m, model::Data& d, const RobotState& 
   }
 }
 
+const DofVector& PostureTask::desired(const RobotState& s) {
+  const auto nv = s.v.size();
+  qdd.resize(nv);
+  if (!floating_) {
+    qdd = a_r + kp * (q_r - s.q) - kd * (s.v - v_r);
+    return qdd;
+  }
+  const auto& q = s.q;
+  const Eigen::Quaterniond o(q[6], q[3], q[4], q[5]), o_r(q_r[6], q_r[3], q_r[4], q_r[5]);
+  const Matrix3 R = o.normalized().toRotationMatrix(), R_r = o_r.normalized().toRotationMatrix();
+  qdd.head<3>() = R.transpose() * (q_r.head<3>() - q.head<3>());  // q_r ⊖ q, into qdd first
+  qdd.segment<3>(3) = model::log3(R.transpose() * R_r);
+  qdd.tail(nv - 6) = q_r.tail(nv - 6) - q.tail(nv - 6);
+  qdd = a_r + kp * qdd - kd * (s.v - v_r);
+  return qdd;
+}
+
 void TaskSet::add(Task& t, int priority) {
   const bool rigid = t.rigid_contact();
   auto it = levels_.begin();
@@ -178,19 +195,27 @@ void TaskSet::add(Task& t, int priority) {
   if (it == levels_.end() || it->priority != priority) it = levels_.insert(it, Level{priority, {}, {}, {}, {}, false});
   int rows = t.dim();
   for (auto* o : it->tasks) rows += o->dim();
-  if (rows > kMaxTaskDim) throw std::invalid_argument("priority " + std::to_string(priority) + ": more than 6 rows");
+  if (rows > max_level_rows_)
+    throw std::invalid_argument("priority " + std::to_string(priority) + ": more than " + std::to_string(max_level_rows_) + " rows");
   if (rigid && it != levels_.begin()) throw std::invalid_argument(t.name() + ": a rigid force task must have the top priority");
   if (!rigid && levels_.front().rigid && it == levels_.begin()) throw std::invalid_argument(t.name() + ": the rigid contact's level is its own");
   it->rigid = it->rigid || rigid;
   it->tasks.push_back(&t);
 }
 
+void TaskSet::update_tasks(const model::Model& m, model::Data& d, const RobotState& s) {
+  for (auto& L : levels_)
+    for (auto* t : L.tasks)
+      if (t->enabled) t->update(m, d, s);
+}
+
 void TaskSet::update(const model::Model& m, model::Data& d, const RobotState& s) {
+  if (max_level_rows_ > kMaxTaskDim) throw std::logic_error("TaskSet::update stacks at most 6 rows a level");
   model::forward_kinematics(m, d, s.q, s.v, d.zero);
+  update_tasks(m, d, s);
   for (auto& L : levels_) {
     int rows = 0;
-    for (auto* t : L.tasks)
-      if (t->enabled) t->update(m, d, s), rows += t->dim();
+    for (auto* t : L.tasks) rows += t->enabled ? t->dim() : 0;
     L.J.resize(rows, m.nv);
     L.drift.resize(rows);
     L.xdd.resize(rows);

@@ -11,7 +11,7 @@
 namespace skinwbc::sim {
 
 model::VectorX wall_push_posture(const model::Model& m, double leg_splay) {
-  model::VectorX q0 = control::standing_posture(m, leg_splay);
+  model::VectorX q0 = sim::standing_posture(m, leg_splay);
   q0[m.joint("r_shoulder_roll").idx_q] = -0.7;
   q0[m.joint("r_elbow").idx_q] = -0.4;
   return q0;
@@ -46,20 +46,10 @@ std::string wall_push_scene(const model::Model& m, const std::string& twin_path,
 
 std::string stand_scene(const std::string& twin_path) { return standing_scene(twin_path, "", false); }
 
-WallPushReference::WallPushReference(double push_N, double dt) : push_N_(push_N), fref_(1.0, dt), cref_(1.5, dt) {
-  fref_.reset(Eigen::Matrix<double, 1, 1>(0.0));
-  cref_.reset(Eigen::Vector2d::Zero());
-}
-
-void WallPushReference::step(double t) {
-  fref_.step(Eigen::Matrix<double, 1, 1>(t < 0.5 ? 0.0 : -push_N_));  // robot on the wall: -y
-  cref_.step(Eigen::Vector2d(0.0, t >= 3 && t < 6 ? -0.03 : 0.0));
-}
-
 WallPushScore score_wall_push(const std::vector<WallPushTruthRow>& rows, double push_N, double dt) {
   WallPushScore s;
   if (rows.empty()) return s;
-  WallPushReference ref(push_N, dt);
+  sim::WallPushReference ref(push_N, dt);
   const Vector3 com0 = rows.front().com;
   double ef = 0, ec = 0;
   int nf = 0, k = 0;
@@ -104,7 +94,7 @@ namespace {
 struct StandingController {
   control::FloatingTsid tsid;
   control::ComTask com;
-  StandingController(const model::Model& m, const model::VectorX& q0, const control::FloatingOptions& o)
+  StandingController(const model::Model& m, const model::VectorX& q0, const sim::FloatingOptions& o)
       : tsid(m), com("com_xy", m, {true, true, false}) {
     using control::Contact;
     for (const char* s : {"l_sole", "r_sole"}) {
@@ -122,7 +112,7 @@ struct StandingController {
   }
   // One control period on the plant: τ (its time into res.step_us), then the plant's steps under
   // it. False, with res saying why, when τ is not finite or the robot fell (its base 25 cm off z0).
-  bool step(MujocoPlant& plant, double dt, double z0, control::FloatingResult& res) {
+  bool step(MujocoPlant& plant, double dt, double z0, sim::FloatingResult& res) {
     const auto t0 = std::chrono::steady_clock::now();
     tau = tsid.compute(plant.q(), plant.v(), dt);
     res.step_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
@@ -142,7 +132,7 @@ struct StandingController {
 };
 }  // namespace
 
-control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o) {
+sim::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const sim::FloatingOptions& o) {
   using namespace control;
   model::Data d(m);
   const model::VectorX q0 = wall_push_posture(m, o.leg_splay);
@@ -159,7 +149,7 @@ control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::s
   ComTask& com = sc.com;
   Contact& push = tsid.add_contact("r_hand", hand, {false, true, false, false, false, false}, Contact::Mode::force);
   const Vector3 com0 = com.p_r;
-  WallPushReference ref(o.push_N, o.control_dt);
+  sim::WallPushReference ref(o.push_N, o.control_dt);
   FloatingResult res;
   double ef = 0, ec = 0;
   int nf = 0, nc = 0;
@@ -184,7 +174,7 @@ control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::s
   return res;
 }
 
-control::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o) {
+sim::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::string& twin_path, const sim::FloatingOptions& o) {
   using namespace control;
   model::Data d(m);
   const model::VectorX q0 = standing_posture(m, o.leg_splay);

@@ -1,6 +1,6 @@
 #include "skinwbc/sim/plant.hpp"
 
-#include "skinwbc/control/simulator.hpp"
+#include "skinwbc/sim/simulator.hpp"
 
 namespace skinwbc::sim {
 namespace {
@@ -14,7 +14,7 @@ class OurPlant final : public Plant {
   double time() const override { return sim_.time(); }
 
  private:
-  control::Simulator sim_;
+  sim::Simulator sim_;
 };
 
 class MujocoRobotPlant final : public Plant {

@@ -1,6 +1,7 @@
 #include "skinwbc/sim/scenario_file.hpp"
 
 #include "skinwbc/rt/yaml_reader.hpp"
+#include "skinwbc/sim/experiment_registry.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -14,29 +15,6 @@
 
 namespace skinwbc::sim {
 namespace {
-
-// What each experiment takes: run settings, options, references, plants, single run name.
-struct Experiment {
-  const char* name;
-  std::set<std::string> settings, options, references, plants;
-};
-const std::vector<Experiment>& experiments() {
-  static const std::set<std::string> floating_options = {"com_kp", "com_kd", "posture_kp", "posture_kd", "mu", "leg_splay"};
-  static const std::vector<Experiment> e = {
-      {"forearm-force",
-       {"law", "skin", "scene"},
-       {"k_f", "k_i", "fixed_direction", "force_cutoff_hz", "seed", "motor_cutoff_hz"},
-       {"feedforward_force_N", "parallel_force_N", "amplitude_m", "period_s"},
-       {"mujoco"}},
-      {"wall-push", {"qp"}, floating_options, {"push_N"}, {"mujoco", "ours"}},
-      {"table-5-3", {"solver"}, {}, {}, {"ours"}},
-      {"balance", {"axis", "qp"}, floating_options, {}, {"ours"}},
-      {"squat", {"qp"}, floating_options, {}, {"ours"}},
-      {"switch-support", {"qp"}, floating_options, {}, {"ours", "mujoco"}},
-      {"calibrate-skin", {"pokes_per_minute", "rest_samples"}, {"seed", "force_noise", "torque_noise", "double_contacts"}, {}, {"rig"}},
-  };
-  return e;
-}
 
 // Setting values that each key may take (anything else is an error).
 const std::map<std::string, std::set<std::string>>& setting_values() {
@@ -122,11 +100,10 @@ namespace {
 const Experiment& read_header(const Reader& rd, const YAML::Node& root, Scenario& s) {
   s.name = rd.text(root["name"], "name");
   s.experiment = rd.text(root["experiment"], "experiment");
-  const auto& ex = experiments();
-  const auto e = std::find_if(ex.begin(), ex.end(), [&](const Experiment& x) { return s.experiment == x.name; });
-  if (e == ex.end()) {
+  const Experiment* e = find_experiment(s.experiment);
+  if (!e) {
     std::string known;
-    for (const auto& x : ex) known += (known.empty() ? "" : ", ") + std::string(x.name);
+    for (const auto& x : experiments()) known += (known.empty() ? "" : ", ") + std::string(x.name);
     rd.fail(root["experiment"], "experiment", "'" + s.experiment + "' is not one of " + known);
   }
   for (const auto& [key, text] : {std::pair{"section", &s.section}, {"summary", &s.summary}, {"thesis", &s.thesis}, {"plant", &s.plant}})

@@ -1,57 +1,12 @@
 #include "skinwbc/sim/scenario_run.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 
-#include "skinwbc/control/experiments.hpp"
-#include "skinwbc/control/floating_experiments.hpp"
-#include "skinwbc/control/percentile.hpp"
-#include "skinwbc/control/solvers.hpp"
-#include "skinwbc/estimation/poke_dataset.hpp"
-#include "skinwbc/estimation/skin_calibration.hpp"
-#include "skinwbc/estimation/skin_geometry.hpp"
 #include "skinwbc/model/urdf.hpp"
-#include "skinwbc/sim/floating_scenarios.hpp"
-#include "skinwbc/sim/forearm_force.hpp"
+#include "skinwbc/sim/experiment_registry.hpp"
 
 namespace skinwbc::sim {
-namespace {
-
-// A run's setting as a number in [lo, hi], or a ScenarioError naming the file, run and key.
-double number_setting(const Scenario& s, const ScenarioRun& r, const std::string& key, double fallback, double lo, double hi) {
-  const std::string text = r.setting(key, "");
-  if (text.empty()) return fallback;
-  std::size_t used = 0;
-  double v = std::nan("");
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::logic_error&) {
-    used = 0;
-  }
-  if (used != text.size() || !(v >= lo && v <= hi))
-    throw ScenarioError(s.path + ": run " + r.name + ": " + key + " '" + text + "' is not a number in [" + std::to_string(lo) + ", " +
-                        std::to_string(hi) + "]");
-  return v;
-}
-std::string twin_of(const Scenario& s) {
-  const auto dot = s.robot.rfind('.');
-  return s.robot.substr(0, dot) + (s.floating ? "_floating" : "") + ".xml";
-}
-
-control::FloatingOptions floating_options(const Scenario& s, const ScenarioRun& r, double duration) {
-  control::FloatingOptions o;
-  o.inequalities = r.setting("qp", "false") == "true";  // the loader checked every setting's value
-  o.swing_axis = r.setting("axis", "y")[0];
-  o.com_kp = s.option("com_kp", o.com_kp), o.com_kd = s.option("com_kd", o.com_kd);
-  o.posture_kp = s.option("posture_kp", o.posture_kp), o.posture_kd = s.option("posture_kd", o.posture_kd);
-  o.mu = s.option("mu", o.mu), o.leg_splay = s.option("leg_splay", o.leg_splay);
-  o.push_N = s.reference("push_N", o.push_N);
-  o.duration_s = duration;
-  return o;
-}
-
-}  // namespace
 
 static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
   for (const auto& k : o.only)
@@ -71,93 +26,11 @@ static DirectResult run_direct_runs(const Scenario& s, const DirectOptions& o) {
                  s.plant == "mujoco" ? "MuJoCo"
                  : s.plant == "rig"  ? "the poking rig"
                                      : "our simulator");
-    auto& mt = out.metrics[run.name];
-    if (s.experiment == "forearm-force") {
-      ForearmForceOptions fo;
-      const bool parallel = run.setting("law", "feedforward") == "parallel";
-      fo.mode = parallel ? ForearmForceOptions::Mode::parallel : ForearmForceOptions::Mode::feedforward;
-      fo.use_skin = run.setting("skin", "true") == "true";
-      const std::string scene = run.setting("scene", parallel ? "forearm-bar" : "forearm-rope");
-      fo.object = scene == "forearm-bar"      ? ForearmForceOptions::Object::bar
-                  : scene == "forearm-tripod" ? ForearmForceOptions::Object::tripod
-                                              : ForearmForceOptions::Object::rope;
-      fo.duration = duration;
-      fo.twin = o.robots_dir + "/" + twin_of(s);
-      fo.k_f = s.option("k_f", fo.k_f), fo.k_i = s.option("k_i", fo.k_i);
-      fo.fixed_direction = s.option("fixed_direction", 0) != 0;
-      fo.force_cutoff_hz = s.option("force_cutoff_hz", 0);
-      fo.seed = static_cast<unsigned>(s.option("seed", fo.seed));
-      fo.motor_cutoff_hz = s.option("motor_cutoff_hz", fo.motor_cutoff_hz);
-      fo.force_N = s.reference(parallel ? "parallel_force_N" : "feedforward_force_N", 0);
-      fo.amplitude_m = s.reference("amplitude_m", fo.amplitude_m), fo.period_s = s.reference("period_s", fo.period_s);
-      const ForearmForceResult r = run_forearm_force(m, fo);
-      if (!r.finite) throw ScenarioError(s.name + " " + run.name + ": the simulation diverged");
-      mt = {{"force_error_N", r.force_error_N},
-            {"position_error_cm", r.position_error_cm},
-            {"localisation_error_mm", r.localisation_error_mm},
-            {"mean_force_N", r.mean_force_N},
-            {"max_joint_travel_deg", r.max_joint_travel_deg}};
-      out.traces[run.name] = r.trace;
-    } else if (s.experiment == "calibrate-skin") {
-      // §2.3: the pokes of Table 2.1's 7 poses, then (a)-(e) over every dataset.
-      estimation::PokeSimulatorOptions po;
-      po.pokes_per_minute = number_setting(s, run, "pokes_per_minute", 60, 1, estimation::kMaxPokesPerMinute);
-      po.rest_samples = static_cast<int>(number_setting(s, run, "rest_samples", 40, 1, 10000));
-      po.seed = static_cast<std::uint32_t>(s.option("seed", po.seed));
-      po.force_noise = s.option("force_noise", po.force_noise), po.torque_noise = s.option("torque_noise", po.torque_noise);
-      po.double_contact_rate = s.option("double_contacts", po.double_contact_rate);
-      estimation::SkinPatch patch;
-      if (s.skin_taxels.empty()) {
-        patch = estimation::make_forearm_patch();
-      } else {
-        std::vector<std::string> warnings;
-        patch = estimation::read_skin_patch(s.skin_taxels, s.skin_cover, s.skin_frame, &warnings);
-        for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-      }
-      const estimation::PokeDataset d = estimation::simulate_pokes(m, patch, po);
-      const estimation::CalibrationReport rep = estimation::run_calibration(m, d, patch.mesh, &patch.taxels);
-      if (rep.rows.empty()) throw ScenarioError(s.name + " " + run.name + ": no dataset calibrated");
-      double lo = 1e9, hi = 0;
-      for (const auto& row : rep.rows) lo = std::min(lo, row.unconstrained.mean), hi = std::max(hi, row.unconstrained.mean);
-      const auto& last = rep.rows.back();
-      mt = {{"mean_error_mm_unconstrained", 1e3 * last.cumulative_unconstrained.mean},
-            {"max_error_mm_unconstrained", 1e3 * last.cumulative_unconstrained.max},
-            {"single_dataset_mean_mm_min", 1e3 * lo},
-            {"single_dataset_mean_mm_max", 1e3 * hi},
-            {"datasets", static_cast<double>(rep.rows.size())},
-            {"events", static_cast<double>(d.events.size())}};
-      if (last.cumulative_mesh.run)  // no cover mesh: the mesh method did not run, and has no figure
-        mt["mean_error_mm_mesh"] = 1e3 * last.cumulative_mesh.mean, mt["max_error_mm_mesh"] = 1e3 * last.cumulative_mesh.max;
-    } else if (s.experiment == "table-5-3") {
-      control::Tsid tsid;
-      control::UnifiedFramework uf;
-      control::Wbcf wbcf;
-      const std::string solver = run.setting("solver", "tsid");
-      control::TaskSolver& ts = solver == "uf"     ? static_cast<control::TaskSolver&>(uf)
-                                : solver == "wbcf" ? static_cast<control::TaskSolver&>(wbcf)
-                                                   : tsid;
-      control::Table53Options to;
-      if (duration > 0) to.duration = duration;
-      const control::Table53Result r = control::run_table_5_3(m, ts, to);
-      if (!r.finite) throw ScenarioError(s.name + " " + run.name + ": the simulation diverged");
-      mt = {{"err_F_N", r.err_F_N},
-            {"err_T2_mm", r.err_T2_mm},
-            {"err_T1_mm", r.err_T1_mm},
-            {"err_P_deg", r.err_P_deg},
-            {"time_us_median", control::percentile(r.time_us, 0.5)}};
-    } else {
-      const control::FloatingOptions fo = floating_options(s, run, duration);
-      control::FloatingResult r;
-      if (s.experiment == "wall-push" && s.plant == "mujoco") r = run_wall_push_mujoco(m, o.robots_dir + "/" + twin_of(s), fo);
-      else if (s.experiment == "wall-push") r = control::run_wall_push(m, fo);
-      else if (s.experiment == "balance") r = control::run_balance(m, fo);
-      else if (s.experiment == "squat") r = control::run_squat(m, fo);
-      else if (s.plant == "mujoco") r = run_switch_support_mujoco(m, o.robots_dir + "/" + twin_of(s), fo);
-      else r = control::run_switch_support(m, fo);
-      if (!r.finite || r.fell) throw ScenarioError(s.name + " " + run.name + ": the robot fell or the simulation diverged");
-      mt = r.metrics;
-      if (!r.step_us.empty()) mt["step_us_median"] = control::percentile(r.step_us, 0.5);
-    }
+    const ExperimentRunner runner = find_runner(s.experiment, s.plant);
+    if (!runner) throw ScenarioError(s.path + ": " + s.experiment + " does not run on " + s.plant);
+    RunOutput r = runner(s, run, RunContext{m, o.robots_dir, duration});
+    out.metrics[run.name] = std::move(r.metrics);
+    if (!r.trace.empty()) out.traces[run.name] = std::move(r.trace);
   }
   if (!s.thesis.empty()) out.thesis = "thesis: " + s.thesis;
   return out;

@@ -9,11 +9,12 @@
 #include "robots.hpp"
 #include "skinwbc/control/contact_force_law.hpp"
 #include "skinwbc/control/force_control.hpp"
-#include "skinwbc/control/simulator.hpp"
+#include "skinwbc/sim/simulator.hpp"
 #include "skinwbc/model/urdf.hpp"
 
 using namespace skinwbc;
 using namespace skinwbc::control;
+using namespace skinwbc::sim;  // our simulator and the thesis's tests
 
 namespace {
 // The Robotics Toolbox's PUMA, which the thesis simulated, includes the motors' reflected inertia

@@ -7,12 +7,13 @@
 #include <random>
 
 #include "robots.hpp"
-#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/sim/experiments.hpp"
 #include "skinwbc/control/trajectory.hpp"
 #include "skinwbc/model/urdf.hpp"
 
 using namespace skinwbc;
 using namespace skinwbc::control;
+using namespace skinwbc::sim;  // our simulator and the thesis's tests
 
 namespace {
 const model::Model& humanoid() {

@@ -3,12 +3,13 @@
 // switching's continuity, and the chapter 6 tests in simulation with the thesis's figures.
 #include <gtest/gtest.h>
 
-#include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/sim/floating_experiments.hpp"
 #include "skinwbc/control/floating_tsid.hpp"
 #include "skinwbc/model/urdf.hpp"
 
 using namespace skinwbc;
 using namespace skinwbc::control;
+using namespace skinwbc::sim;  // our simulator and the thesis's tests
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
@@ -336,4 +337,61 @@ TEST(ChapterSix, TheQpKeepsTheFeetFromSlipping) {
   EXPECT_LT(qp.max_foot_travel_m, 1e-4);
   EXPECT_LE(qp.max_foot_ratio, o.mu + 1e-6);
   EXPECT_LT(qp.metrics.at("com_rmse_mm"), 0.128);
+}
+
+// A contact's generator (closed form): G λ is Σ f_i and Σ (R r_i) × f_i on the selected axes; a
+// point contact's is I. Each corner's pyramid holds a force inside the cone and refuses one outside.
+TEST(FloatingTsidContact, ForceGeneratorIsTheCornersWrench) {
+  Stand s;
+  model::forward_kinematics(s.m, s.d, s.q, s.v, s.d.zero);
+  Contact c;
+  c.frame = s.m.frame_id("l_sole"), c.axes = {true, false, true, true, true, false}, c.corners = kCorners, c.mu = 0.6;
+  c.update(s.m, s.d);
+  EXPECT_TRUE(c.R.isApprox(model::frame_placement(s.m, s.d, c.frame).R));
+  const ForceGenerator G = c.force_generator();
+  ASSERT_EQ(G.rows(), 4);
+  ASSERT_EQ(G.cols(), 12);
+  const VectorXd lambda = VectorXd::Random(12);
+  Vector6 w = Vector6::Zero();
+  for (int i = 0; i < 4; ++i) {
+    const model::Vector3 f = lambda.segment<3>(3 * i);
+    w.head<3>() += f, w.tail<3>() += (c.R * kCorners[static_cast<std::size_t>(i)]).cross(f);
+  }
+  const VectorXd Gl = G * lambda;
+  EXPECT_NEAR(Gl[0], w[0], 1e-12);
+  EXPECT_NEAR(Gl[1], w[2], 1e-12);
+  EXPECT_NEAR(Gl[2], w[3], 1e-12);
+  EXPECT_NEAR(Gl[3], w[4], 1e-12);
+  Contact point;
+  point.frame = c.frame, point.axes = {false, true, false, false, false, false};
+  point.update(s.m, s.d);
+  EXPECT_TRUE(point.force_generator().isApprox(MatrixXd::Identity(1, 1)));
+  Eigen::Matrix<double, 5, 3> A;
+  Eigen::Matrix<double, 5, 1> b;
+  c.friction_pyramid(A, b);
+  const model::Vector3 n = c.R.col(2), t = c.R.col(0);
+  const model::Vector3 inside = -10 * n + 3 * t, outside = -10 * n + 6 * t;  // robot on the ground: -n; μ/√2 = 0.42
+  EXPECT_TRUE(((A * inside).array() >= b.array() - 1e-12).all());            // A λ >= b: QpSolver's sense
+  EXPECT_FALSE(((A * outside).array() >= b.array() - 1e-12).all());
+}
+
+// The posture on a floating base (closed form): the free flyer's error in the base frame, a
+// rotation's as its rotation vector, and the joints' as q_r - q; a rigid force task is refused.
+TEST(FloatingTsidPosture, FreeFlyerErrorInTheBaseFrame) {
+  const model::Model& m = humanoid();
+  PostureTask p(m);
+  p.kp = 2, p.kd = 0;
+  VectorXd q = m.neutral(), v = VectorXd::Zero(m.nv);
+  const double th = 0.3;  // the base turned about z by th, moved 0.1 m along world x
+  q.segment<4>(3) << 0, 0, std::sin(th / 2), std::cos(th / 2);
+  q[0] = 0.1;
+  q[m.nq - 1] = 0.2;
+  const DofVector& a = p.desired(RobotState{q, v});
+  EXPECT_NEAR(a[0], 2 * -0.1 * std::cos(th), 1e-12);
+  EXPECT_NEAR(a[1], 2 * 0.1 * std::sin(th), 1e-12);
+  EXPECT_NEAR(a[5], 2 * -th, 1e-12);
+  EXPECT_NEAR(a[m.nv - 1], 2 * -0.2, 1e-12);
+  FloatingTsid t(m);
+  ForceTask rigid("wall", m, m.frame_id("r_hand"), ForceTask::Kind::rigid);
+  EXPECT_THROW(t.add_task(rigid, 3), std::invalid_argument);
 }

@@ -10,12 +10,13 @@
 
 #include "robots.hpp"
 #include "skinwbc/control/contact_force_law.hpp"
-#include "skinwbc/control/experiments.hpp"
-#include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/sim/experiments.hpp"
+#include "skinwbc/sim/floating_experiments.hpp"
 #include "skinwbc/model/urdf.hpp"
 
 using namespace skinwbc;
 using namespace skinwbc::control;
+using namespace skinwbc::sim;  // our simulator and the thesis's tests
 
 // The counter itself: it must see Eigen's heap (malloc), not only operator new.
 TEST(ControlNoAlloc, TheCounterSeesEigensHeapAndOperatorNew) {

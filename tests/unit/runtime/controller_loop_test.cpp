@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "../count_allocations.hpp"
-#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/sim/experiments.hpp"
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/runtime/control_loop.hpp"
 #include "feed.hpp"
@@ -64,7 +64,7 @@ TEST(ControlLoop, NormalSafeAndBackWithoutAllocating) {
 TEST(ControlLoop, TheFtTareWaitsForTheRobotToStill) {
   const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-full.yaml");
   const model::Model m = model::model_from_urdf_file(cfg.urdf);
-  const model::VectorX q = control::table53_posture(m);
+  const model::VectorX q = sim::table53_posture(m);
   constexpr std::int64_t ms = 1'000'000;
   const model::Vector6 moving = (model::Vector6() << 3.0, -1.0, 9.5, 0.2, 0.0, -0.1).finished();
   const model::Vector6 still = (model::Vector6() << 1.5, -2.0, 8.0, 0.1, 0.05, -0.2).finished();

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/sim/experiments.hpp"
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/rt/config.hpp"
 #include "skinwbc/runtime/control_loop.hpp"
@@ -14,7 +14,7 @@ namespace skinwbc::test {
 // A controller config's loop on its robot, in Table 5.3's posture (`auto& [cfg, m, loop, q] = bench;`).
 struct BenchLoop {
   explicit BenchLoop(const std::string& config)
-      : cfg(rt::load_config(config)), m(model::model_from_urdf_file(cfg.urdf)), loop(cfg, m), q(control::table53_posture(m)) {}
+      : cfg(rt::load_config(config)), m(model::model_from_urdf_file(cfg.urdf)), loop(cfg, m), q(sim::table53_posture(m)) {}
   const rt::ControllerConfig cfg;
   const model::Model m;
   runtime::ControlLoop loop;

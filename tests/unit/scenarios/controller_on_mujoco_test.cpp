@@ -8,7 +8,7 @@
 
 #include "../count_allocations.hpp"
 #include "skinwbc/runtime/control_loop.hpp"
-#include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/sim/floating_experiments.hpp"
 #include "skinwbc/control/trajectory.hpp"
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/sim/floating_scenarios.hpp"
@@ -87,7 +87,7 @@ TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
   }
   const sim::WallPushScore s = sim::score_wall_push(rows);
   const double est_com = sim::score_wall_push(est_rows).com_rmse_mm;
-  control::FloatingOptions o;
+  sim::FloatingOptions o;
   const auto direct = sim::run_wall_push_mujoco(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", o);
   const double df = direct.metrics.at("force_rmse_N"), dc = direct.metrics.at("com_rmse_mm");
   std::printf(
@@ -176,7 +176,7 @@ struct SwitchSupportBench {
     return uo;
   }());
   int nj = m.nv - 6;
-  model::VectorX q0 = control::standing_posture(m);
+  model::VectorX q0 = sim::standing_posture(m);
   sim::MujocoPlant plant{sim::stand_scene(SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml"), m, [] {
                            sim::PlantOptions po;
                            po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
@@ -236,8 +236,8 @@ TEST(ControllerOnMujoco, TheScriptSwitchesTheSupportingLeg) {
     if (ts >= 7.95 && ts < 8.0) f_engaged = f;
   }
   const double com_rmse_mm = 1e3 * std::sqrt(ec / nc);
-  const auto ours = control::run_switch_support(m, [] {
-    control::FloatingOptions o;
+  const auto ours = sim::run_switch_support(m, [] {
+    sim::FloatingOptions o;
     o.inequalities = true;
     return o;
   }());

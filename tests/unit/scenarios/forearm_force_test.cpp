@@ -125,9 +125,9 @@ TEST(WallPushOnMujoco, ForceAndComTrackWithAndWithoutTheQp) {
   uo.floating_base = true;
   const model::Model m = model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/humanoid23.urdf", uo);
   for (const bool qp : {false, true}) {
-    control::FloatingOptions o;
+    sim::FloatingOptions o;
     o.inequalities = qp;
-    const control::FloatingResult r = run_wall_push_mujoco(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", o);
+    const sim::FloatingResult r = run_wall_push_mujoco(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", o);
     ASSERT_TRUE(r.finite && !r.fell) << qp;
     EXPECT_LT(r.metrics.at("force_rmse_N"), 0.02) << qp;
     EXPECT_LT(r.metrics.at("com_rmse_mm"), 1.2) << qp;

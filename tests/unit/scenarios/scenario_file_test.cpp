@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "skinwbc/sim/experiment_registry.hpp"
 #include "skinwbc/sim/scenario_file.hpp"
 
 using namespace skinwbc::sim;
@@ -172,4 +173,30 @@ TEST(ScenarioFile, TheHilBenchCommandCarriesTheFilesProcesses) {
   EXPECT_TRUE(motor.starts_with("motor=/B/host/apps/motor_sim/skinwbc-motor-sim --addresses 3,4 --watchdog-ms 50 --plant mujoco ")) << motor;
   const Scenario b = load_scenario(SKINWBC_SCENARIOS_DIR "/balance.yaml");
   EXPECT_TRUE(b.hil_runs.empty());
+}
+
+// The registry (docs/architecture.md, "A scenario", step 2): every experiment runs on one plant at
+// least; each (experiment, plant) the loader accepts has a runner, and every runner is for one
+// the loader accepts; none is found for a plant an experiment lacks.
+TEST(ExperimentRegistry, EachPlantOfAnExperimentHasItsRunner) {
+  ASSERT_FALSE(experiments().empty());
+  std::size_t pairs = 0;
+  for (const auto& e : experiments()) {
+    EXPECT_FALSE(e.plants.empty()) << e.name;
+    EXPECT_EQ(find_experiment(e.name), &e);
+    for (const auto& p : e.plants) {
+      EXPECT_TRUE(p == "mujoco" || p == "ours" || p == "rig") << e.name << " on " << p;
+      EXPECT_NE(find_runner(e.name, p), nullptr) << e.name << " on " << p;
+      ++pairs;
+    }
+  }
+  for (const auto& [name, plant] : runner_keys()) {
+    const Experiment* e = find_experiment(name);
+    ASSERT_NE(e, nullptr) << "a runner for an unknown experiment " << name;
+    EXPECT_TRUE(e->plants.count(plant)) << name << " has a runner on " << plant << " that no file can ask for";
+  }
+  EXPECT_EQ(runner_keys().size(), pairs);
+  EXPECT_EQ(find_runner("squat", "mujoco"), nullptr);
+  EXPECT_EQ(find_runner("sqat", "ours"), nullptr);
+  EXPECT_EQ(find_experiment("sqat"), nullptr);
 }

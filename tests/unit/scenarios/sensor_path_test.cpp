@@ -17,7 +17,7 @@
 #include "skinwbc/estimation/skin_contacts.hpp"
 #include "skinwbc/proto/assemble.hpp"
 #include "skinwbc/proto/codec.hpp"
-#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/sim/experiments.hpp"
 #include "skinwbc/model/algorithms.hpp"
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/sim/forearm_force.hpp"
@@ -272,7 +272,7 @@ TEST(SimRobot, ThePressReachesTheSensorChannel) {
   model::Data d(m);
   sim::SimRobotOptions o = sim_robot_options("forearm-press");
   o.press_at = 0.05;
-  const model::VectorX q0 = control::table53_posture(m);
+  const model::VectorX q0 = sim::table53_posture(m);
   sim::SimRobot robot(m, q0, o);
   posix::ShmSensors ch(channel_name());
   simshm::Reading before, rest, after;

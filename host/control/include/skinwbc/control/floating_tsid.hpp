@@ -35,6 +35,7 @@ inline constexpr int kMaxContactRows = 24;  // all contacts' selected axes toget
 using ContactJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMaxDofs>;
 using ContactVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 using CornerForces = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 32, 1>;
+using ForceGenerator = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 32>;
 
 struct Contact {
   enum class Mode { support, force, off };
@@ -49,10 +50,21 @@ struct Contact {
   double mu = 0.5, min_normal = 0.0;
 
   int dim() const;
+  // Its rows at d (after forward_kinematics(q, v, 0)): J and drift on the selected axes, and the
+  // frame's orientation.
+  void update(const model::Model& m, model::Data& d);
+  // The force generator G (dim x generator_cols()): the selected wrench rows from its corners'
+  // forces (3 each, world axes, robot on environment); a point contact's is I on its own rows.
+  int generator_cols() const { return corners.empty() ? dim() : 3 * static_cast<int>(corners.size()); }
+  ForceGenerator force_generator() const;  // at most 32 columns (10 corners): solve_qp checks
+  // Each corner's inner friction pyramid, A λ_i >= b (the QP's sense): -λ_i·n >= min_normal, |λ_i·t| <= mu/√2 (-λ_i·n)
+  // (n, t: the frame's z, x and y).
+  void friction_pyramid(Eigen::Matrix<double, 5, 3>& A, Eigen::Matrix<double, 5, 1>& b) const;
   // After compute(): the rows of the selected axes, and the contact's force on them (support: from
   // the dynamics; force mode: f*).
   ContactJacobian J;
   ContactVector drift, force;
+  model::Matrix3 R = model::Matrix3::Identity();  // the frame's orientation, after update
 };
 
 class FloatingTsid {
@@ -110,10 +122,6 @@ class FloatingTsid {
   double damping = kDamping;  // of the task pseudoinverses; the projectors are undamped (§6.4.1)
 
  private:
-  struct Level {
-    int priority;
-    std::vector<Task*> tasks;
-  };
   struct Ramp {
     enum class Kind { none, release, engage } kind = Kind::none;
     double t = 0, duration = 0;
@@ -141,10 +149,8 @@ class FloatingTsid {
   int n_;
   std::vector<Contact> contacts_;
   std::vector<Ramp> ramps_;
-  std::vector<Level> levels_;
-  model::VectorX q_r_;
-  double kp_ = 10, kd_ = 5;
-  bool have_posture_ = false;
+  TaskSet tasks_;  // the levels, 12 rows at most each, and the posture once set
+  PostureTask posture_;
   model::VectorX tau_, tau_s_;
   DofVector qdd_;
   CornerForces lambda_;

@@ -96,18 +96,20 @@ class ComTask : public Task {
   Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs> Jc_;
 };
 
-// The lowest-priority stabiliser (§5.4.3): q̈_0* = q̈_r + K_p (q_r - q) - K_d (q̇ - q̇_r), J = I.
+// The lowest-priority stabiliser (§5.4.3): q̈_0* = q̈_r + K_p (q_r ⊖ q) - K_d (q̇ - q̇_r), J = I. On a
+// floating base it holds all n + 6 DoFs (§6.4.2): the free flyer's error is its pose's, in the
+// base frame (v's axes); on a fixed base q_r ⊖ q = q_r - q.
 class PostureTask {
  public:
-  explicit PostureTask(const model::Model& m) : q_r(m.neutral()), v_r(model::VectorX::Zero(m.nv)), a_r(model::VectorX::Zero(m.nv)) {}
-  const DofVector& desired(const RobotState& s) {
-    qdd.resize(s.v.size());
-    qdd = a_r + kp * (q_r - s.q) - kd * (s.v - v_r);  // fixed base: q and v have the same size
-    return qdd;
-  }
+  explicit PostureTask(const model::Model& m)
+      : q_r(m.neutral()), v_r(model::VectorX::Zero(m.nv)), a_r(model::VectorX::Zero(m.nv)), floating_(m.floating()) {}
+  const DofVector& desired(const RobotState& s);
   model::VectorX q_r, v_r, a_r;
   double kp = 10, kd = 5;
   DofVector qdd;
+
+ private:
+  bool floating_;
 };
 
 // Force tasks on a contact point (a frame, linear, world axes; `force` is what the robot exerts on
@@ -142,9 +144,12 @@ class ForceTask : public Task {
   Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs> Jc_;
 };
 
-// Tasks at priority levels (larger = higher), plus the posture. At most kMaxTaskDim rows a level.
+// Tasks at priority levels (larger = higher), plus the posture: the one ordering of the fixed-base
+// solvers and of FloatingTsid. At most max_level_rows rows a level (update() stacks at most
+// kMaxTaskDim; FloatingTsid stacks its larger levels itself).
 class TaskSet {
  public:
+  explicit TaskSet(int max_level_rows = kMaxTaskDim) : max_level_rows_(max_level_rows) {}
   void add(Task& t, int priority);
   void set_posture(PostureTask& p) { posture_ = &p; }
   // Levels from the highest priority down; filled by update().
@@ -157,7 +162,10 @@ class TaskSet {
   };
   // Updates every task (forward_kinematics(q, v, 0) first) and stacks each level.
   void update(const model::Model& m, model::Data& d, const RobotState& s);
+  // Only the enabled tasks' terms; d holds forward_kinematics(q, v, 0).
+  void update_tasks(const model::Model& m, model::Data& d, const RobotState& s);
   std::vector<Level>& levels() { return levels_; }
+  const std::vector<Level>& levels() const { return levels_; }
   PostureTask* posture() const { return posture_; }
   // τ's contact terms: J_c^T f_d for the rigid contact (5.21), J_c^T f for soft ones (the measured
   // force the spring takes, (5.20)).
@@ -166,6 +174,7 @@ class TaskSet {
  private:
   std::vector<Level> levels_;
   PostureTask* posture_ = nullptr;
+  int max_level_rows_;
 };
 
 }  // namespace skinwbc::control

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/sim/floating_experiments.hpp"
 #include "skinwbc/control/trajectory.hpp"
 
 namespace skinwbc::sim {
@@ -20,23 +20,6 @@ std::string wall_push_scene(const model::Model& m, const std::string& twin_path,
 // The floating twin standing on the ground alone (switch-support): the same ground and soles, the
 // soles' boxes named l_foot and r_foot.
 std::string stand_scene(const std::string& twin_path);
-// Test 3's references at t from the start (the same in direct mode, in control.script and in the
-// scorer of a vcan run): the hand's force on the wall (y, robot on the wall) through a 1 s
-// minimum-jerk filter, and the COM's xy offset from where it started through a 1.5 s one.
-struct WallPushReference {
-  explicit WallPushReference(double push_N = 20, double dt = 1e-3);
-  void step(double t);  // the references at t (call once per dt, t = 0, dt, 2 dt, ...)
-  double force() const { return fref_.x()[0]; }
-  Eigen::Vector2d com_offset() const { return cref_.x(); }
-  Eigen::Vector2d com_velocity() const { return cref_.v(); }
-  Eigen::Vector2d com_acceleration() const { return cref_.a(); }
-
- private:
-  double push_N_;
-  control::MinJerkFilter<1> fref_;
-  control::MinJerkFilter<2> cref_;
-};
-
 // A vcan run of Test 3 scored from the simulator's truth as run_wall_push_mujoco scores itself:
 // rows every 10 ms, t from the start of control; the COM's error against its start plus the
 // reference offset, the force's from 1.5 s on.
@@ -66,10 +49,10 @@ SwitchSupportScore score_switch_support(const std::vector<WallPushTruthRow>& row
 
 // Test 3 (§6.4.4) on MuJoCo: the right hand pushes push_N on a frictionless wall at its right
 // while the COM shifts 3 cm towards it and back. Metrics as run_wall_push's.
-control::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o = {});
+sim::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const sim::FloatingOptions& o = {});
 
-// Test 4 (§6.4.5) on MuJoCo (stand_scene): as control::run_switch_support, the right sole's force
+// Test 4 (§6.4.5) on MuJoCo (stand_scene): as sim::run_switch_support, the right sole's force
 // from MuJoCo's contacts. Use the inequalities (the equality split tips the robot over).
-control::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::string& twin_path, const control::FloatingOptions& o = {});
+sim::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::string& twin_path, const sim::FloatingOptions& o = {});
 
 }  // namespace skinwbc::sim

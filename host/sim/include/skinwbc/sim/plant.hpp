@@ -1,4 +1,4 @@
-// The plant the bench's simulator drives, one face over two: our own dynamics (control::Simulator,
+// The plant the bench's simulator drives, one face over two: our own dynamics (sim::Simulator,
 // fixed base, no sensors) or MuJoCo's robot in a scene (SimRobot: the sensors' physics and the
 // truth too). One control period is 1 ms under the commanded torques.
 #pragma once

@@ -1,11 +1,12 @@
-#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/sim/experiments.hpp"
 
 #include <chrono>
 #include <cmath>
 
 #include "skinwbc/control/trajectory.hpp"
 
-namespace skinwbc::control {
+namespace skinwbc::sim {
+using namespace control;  // the controllers under test
 
 namespace {
 int joint_q(const model::Model& m, const char* name) {
@@ -136,4 +137,4 @@ SoftForceResult run_soft_force(const model::Model& m, double k_s_estimate, doubl
   return r;
 }
 
-}  // namespace skinwbc::control
+}  // namespace skinwbc::sim

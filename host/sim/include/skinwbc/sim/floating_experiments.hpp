@@ -10,9 +10,10 @@
 #include <vector>
 
 #include "skinwbc/control/floating_tsid.hpp"
-#include "skinwbc/control/simulator.hpp"
+#include "skinwbc/sim/simulator.hpp"
+#include "skinwbc/control/trajectory.hpp"
 
-namespace skinwbc::control {
+namespace skinwbc::sim {
 
 struct FloatingOptions {
   double control_dt = 1e-3, sim_dt = 1e-4;
@@ -42,11 +43,28 @@ struct FloatingResult {
 // placed to match, the world origin between the feet).
 model::VectorX standing_posture(const model::Model& m, double splay = 0);
 
-FloatingResult run_balance(const model::Model& m, const FloatingOptions& o = {});    // Test 1 (§6.4.2)
-FloatingResult run_squat(const model::Model& m, const FloatingOptions& o = {});      // Test 2 (§6.4.3)
+FloatingResult run_balance(const model::Model& m, const FloatingOptions& o = {});  // Test 1 (§6.4.2)
+FloatingResult run_squat(const model::Model& m, const FloatingOptions& o = {});    // Test 2 (§6.4.3)
+// Test 3's references at t from the start (the same in direct mode, in control.script and in the
+// scorer of a vcan run): the hand's force on the wall (y, robot on the wall) through a 1 s
+// minimum-jerk filter, and the COM's xy offset from where it started through a 1.5 s one.
+struct WallPushReference {
+  explicit WallPushReference(double push_N = 20, double dt = 1e-3);
+  void step(double t);  // the references at t (call once per dt, t = 0, dt, 2 dt, ...)
+  double force() const { return fref_.x()[0]; }
+  Eigen::Vector2d com_offset() const { return cref_.x(); }
+  Eigen::Vector2d com_velocity() const { return cref_.v(); }
+  Eigen::Vector2d com_acceleration() const { return cref_.a(); }
+
+ private:
+  double push_N_;
+  control::MinJerkFilter<1> fref_;
+  control::MinJerkFilter<2> cref_;
+};
+
 FloatingResult run_wall_push(const model::Model& m, const FloatingOptions& o = {});  // Test 3 (§6.4.4)
 // Test 4 (§6.4.5). On these unilateral feet it needs o.inequalities: with the equality-only split
 // (min ||τ||) the unloading foot is asked to pull and the robot tips over.
 FloatingResult run_switch_support(const model::Model& m, const FloatingOptions& o = {});
 
-}  // namespace skinwbc::control
+}  // namespace skinwbc::sim

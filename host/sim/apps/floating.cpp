@@ -11,12 +11,13 @@
 #include <cstdio>
 #include <fstream>
 
-#include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/sim/floating_experiments.hpp"
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/sim/svg_plot.hpp"  // header only: our SVG writer
 
 using namespace skinwbc;
 using namespace skinwbc::control;
+using namespace skinwbc::sim;  // our simulator and the thesis's tests
 
 namespace {
 void write(const std::string& dir, const std::string& name, const std::map<std::string, double>& metrics, const FloatingResult& r) {

@@ -8,11 +8,12 @@
 #include <cstdio>
 #include <fstream>
 
-#include "skinwbc/control/experiments.hpp"
+#include "skinwbc/sim/experiments.hpp"
 #include "skinwbc/model/urdf.hpp"
 
 using namespace skinwbc;
 using namespace skinwbc::control;
+using namespace skinwbc::sim;  // our simulator and the thesis's tests
 
 int main(int argc, char** argv) {
   CLI::App app{"Reproduce Table 5.3 (TSID vs UF vs WBCF) and Fig. 5.4 (soft force vs estimated stiffness)."};

@@ -1,4 +1,4 @@
-#include "skinwbc/control/floating_experiments.hpp"
+#include "skinwbc/sim/floating_experiments.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -7,7 +7,8 @@
 
 #include "skinwbc/control/trajectory.hpp"
 
-namespace skinwbc::control {
+namespace skinwbc::sim {
+using namespace control;  // the controllers under test
 
 namespace {
 const std::array<model::Vector3, 4> kSoleCorners = {model::Vector3(0.1, 0.05, 0), model::Vector3(0.1, -0.05, 0), model::Vector3(-0.1, 0.05, 0),
@@ -177,6 +178,16 @@ FloatingResult run_squat(const model::Model& m, const FloatingOptions& o) {
 
 // Test 3: the right hand on a wall at its right (normal +y, frictionless) pushes push_N along y by
 // partial force control (6.29), top priority; the COM shifts 3 cm towards the wall and back.
+WallPushReference::WallPushReference(double push_N, double dt) : push_N_(push_N), fref_(1.0, dt), cref_(1.5, dt) {
+  fref_.reset(Eigen::Matrix<double, 1, 1>(0.0));
+  cref_.reset(Eigen::Vector2d::Zero());
+}
+
+void WallPushReference::step(double t) {
+  fref_.step(Eigen::Matrix<double, 1, 1>(t < 0.5 ? 0.0 : -push_N_));  // robot on the wall: -y
+  cref_.step(Eigen::Vector2d(0.0, t >= 3 && t < 6 ? -0.03 : 0.0));
+}
+
 FloatingResult run_wall_push(const model::Model& m, const FloatingOptions& o) {
   model::VectorX q = standing_posture(m, o.leg_splay);
   q[m.joint("r_shoulder_roll").idx_q] = -0.7;
@@ -186,10 +197,7 @@ FloatingResult run_wall_push(const model::Model& m, const FloatingOptions& o) {
   rig.sim.add_surface_contact(hand, Vector3::Zero(), Vector3::UnitY(), 0.0).active = false;  // placed after the settling
   Contact& c = rig.tsid.add_contact("r_hand", hand, {false, true, false, false, false, false}, Contact::Mode::force);
   rig.tsid.add_task(rig.com_xy, 2);
-  MinJerkFilter<1> fref(1.0, o.control_dt);
-  MinJerkFilter<2> cref(1.5, o.control_dt);
-  fref.reset(Eigen::Matrix<double, 1, 1>(0.0));
-  cref.reset(rig.com0.head<2>());
+  WallPushReference ref(o.push_N, o.control_dt);
   const std::size_t wall_i = rig.sim.contacts.size() - 1;
   double ef = 0, ec = 0;
   int nf = 0;
@@ -199,18 +207,16 @@ FloatingResult run_wall_push(const model::Model& m, const FloatingOptions& o) {
       rig.sim.contacts[wall_i].anchor = model::frame_placement(m, rig.d, hand).p;
       rig.sim.contacts[wall_i].active = true;
     }
-    fref.step(Eigen::Matrix<double, 1, 1>(t < 0.5 ? 0.0 : -o.push_N));  // robot on the wall: -y
-    Eigen::Vector2d xd = rig.com0.head<2>();
-    xd.y() += t >= 3 && t < 6 ? -0.03 : 0.0;
-    cref.step(xd);
-    c.f_desired[0] = fref.x()[0];
-    rig.com_xy.p_r.head<2>() = cref.x(), rig.com_xy.v_r.head<2>() = cref.v(), rig.com_xy.a_r.head<2>() = cref.a();
+    ref.step(t);
+    c.f_desired[0] = ref.force();
+    auto& com = rig.com_xy;
+    com.p_r.head<2>() = rig.com0.head<2>() + ref.com_offset(), com.v_r.head<2>() = ref.com_velocity(), com.a_r.head<2>() = ref.com_acceleration();
     if (!rig.cycle(t)) break;
     const double f = rig.sim.contacts[wall_i].force.y();
     const Vector3 cm = rig.com();
-    ec += (cm.head<2>() - cref.x()).squaredNorm(), ++rig.samples;
-    if (t >= 0.5) ef += std::pow(f - fref.x()[0], 2), ++nf;
-    rig.record(t, cm, Vector3(cref.x().x(), cref.x().y(), rig.com0.z()), f, fref.x()[0]);
+    ec += (cm.head<2>() - com.p_r.head<2>()).squaredNorm(), ++rig.samples;
+    if (t >= 0.5) ef += std::pow(f - ref.force(), 2), ++nf;
+    rig.record(t, cm, Vector3(com.p_r.x(), com.p_r.y(), rig.com0.z()), f, ref.force());
   }
   rig.res.metrics["force_rmse_N"] = rms(ef, nf);
   rig.res.metrics["com_rmse_mm"] = 1e3 * rms(ec, rig.samples);
@@ -258,4 +264,4 @@ FloatingResult run_switch_support(const model::Model& m, const FloatingOptions& 
   return rig.done();
 }
 
-}  // namespace skinwbc::control
+}  // namespace skinwbc::sim

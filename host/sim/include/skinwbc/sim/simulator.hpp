@@ -12,7 +12,7 @@
 
 #include "skinwbc/model/algorithms.hpp"
 
-namespace skinwbc::control {
+namespace skinwbc::sim {
 
 struct SpringContact {
   int frame = -1;
@@ -65,4 +65,4 @@ class Simulator {
   Eigen::LDLT<model::MatrixX> ldlt_;
 };
 
-}  // namespace skinwbc::control
+}  // namespace skinwbc::sim

@@ -1,9 +1,9 @@
-#include "skinwbc/control/simulator.hpp"
+#include "skinwbc/sim/simulator.hpp"
 
 #include <Eigen/Geometry>
 #include <stdexcept>
 
-namespace skinwbc::control {
+namespace skinwbc::sim {
 
 Simulator::Simulator(const model::Model& m, double dt) : m_(m), d_(m), dt_(dt) {
   if (!(dt > 0)) throw std::invalid_argument("Simulator: the step must be > 0");
@@ -113,4 +113,4 @@ void Simulator::integrate() {
   q_.tail(m_.nq - 7) += dt_ * v_.tail(m_.nv - 6);
 }
 
-}  // namespace skinwbc::control
+}  // namespace skinwbc::sim

@@ -3,10 +3,10 @@
 #pragma once
 #include <vector>
 
-#include "skinwbc/control/simulator.hpp"
+#include "skinwbc/sim/simulator.hpp"
 #include "skinwbc/control/solvers.hpp"
 
-namespace skinwbc::control {
+namespace skinwbc::sim {
 
 // Table 5.3 (Test 1, §5.6.3). Highest priority first:
 //   F   3-DoF force of the right hand on a wall in front of it (rigid force task; the wall is the
@@ -25,7 +25,7 @@ struct Table53Result {
 };
 // The initial posture: arms forward and bent, legs straight.
 model::VectorX table53_posture(const model::Model& m);
-Table53Result run_table_5_3(const model::Model& m, TaskSolver& solver, const Table53Options& o = {});
+Table53Result run_table_5_3(const model::Model& m, control::TaskSolver& solver, const Table53Options& o = {});
 
 // Fig. 5.4 (Test 2, §5.6.4): soft force control of the right hand on an elastic surface (true
 // k_s = 1e3 N/m) with an estimated k_s; the desired force steps 0 -> 10 N through the filter.
@@ -36,4 +36,4 @@ struct SoftForceResult {
 };
 SoftForceResult run_soft_force(const model::Model& m, double k_s_estimate, double duration = 4.0);
 
-}  // namespace skinwbc::control
+}  // namespace skinwbc::sim
