@@ -32,7 +32,7 @@ foreach(t fuzz_skin_files fuzz_urdf)
                                       ${urdfdom_INCLUDE_DIRS})
   target_compile_options(${t} PRIVATE ${flags})
   target_link_options(${t} PRIVATE ${flags})
-  target_link_libraries(${t} PRIVATE Eigen3::Eigen ${urdfdom_LIBRARIES})
+  target_link_libraries(${t} PRIVATE Eigen3::Eigen ${urdfdom_LIBRARIES} tinyxml)
 endforeach()
 
 # Scenario files (yaml-cpp) and firmware images / Intel HEX (header-only io).

@@ -22,6 +22,18 @@ const Joint& Model::joint(const std::string& n) const {
   throw ModelError("model '" + name + "' has no joint '" + n + "'");
 }
 
+const Sensor& Model::sensor(const std::string& n) const {
+  for (const auto& s : sensors)
+    if (s.name == n) return s;
+  throw ModelError("model '" + name + "' has no sensor '" + n + "'");
+}
+
+const Sensor& Model::ft_sensor(const std::string& n) const {
+  for (const auto& s : sensors)
+    if (s.type == SensorType::force_torque && (s.name == n || s.joint == n)) return s;
+  throw ModelError("model '" + name + "' has no force_torque sensor named '" + n + "' (by its name or its joint's)");
+}
+
 double Model::total_mass() const {
   double m = 0;
   for (const auto& in : inertias) m += in.mass;  // [0]: what is welded to the world

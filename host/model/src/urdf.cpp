@@ -4,6 +4,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -73,6 +74,69 @@ std::size_t first_bad_utf8(const std::string& t) {
   }
   return std::string::npos;
 }
+
+// "a b c" as three finite numbers, or a ModelError.
+Vector3 three_numbers(const char* text, const std::string& where) {
+  Vector3 v = Vector3::Zero();
+  if (!text) return v;
+  std::istringstream in(text);
+  in >> v[0] >> v[1] >> v[2];
+  std::string rest;
+  if (in.fail() || (in >> rest) || !v.allFinite()) throw ModelError(where + ": '" + text + "' is not three finite numbers");
+  return v;
+}
+
+// The top-level <sensor> elements (iDynTree's): force_torque on a fixed joint, accelerometer and
+// gyroscope on a link. Other types (cameras, ...) are left out; Gazebo's copies inside <gazebo>
+// are not read.
+void read_sensors(const std::string& xml, Model& m, const std::string& where0) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return;  // urdfdom accepted it: nothing more to read
+  for (const TiXmlElement* e = robot->FirstChildElement("sensor"); e; e = e->NextSiblingElement("sensor")) {
+    const char* name = e->Attribute("name");
+    const char* type = e->Attribute("type");
+    if (!name || !*name) throw ModelError(where0 + "a <sensor> without a name");
+    const std::string w = where0 + "sensor '" + std::string(name) + "'";
+    if (!type) throw ModelError(w + ": no type");
+    Sensor s;
+    s.name = name;
+    const std::string t = type;
+    if (t == "force_torque") s.type = SensorType::force_torque;
+    else if (t == "accelerometer") s.type = SensorType::accelerometer;
+    else if (t == "gyroscope") s.type = SensorType::gyroscope;
+    else continue;
+    for (const auto& o : m.sensors)
+      if (o.name == s.name) throw ModelError(w + ": declared twice");
+    const TiXmlElement* parent = e->FirstChildElement("parent");
+    const char* joint = parent ? parent->Attribute("joint") : nullptr;
+    const char* link = parent ? parent->Attribute("link") : nullptr;
+    if (s.type == SensorType::force_torque) {
+      if (!joint) throw ModelError(w + ": a force_torque sensor needs <parent joint=\"...\"/> (the fixed joint that splits its link)");
+      s.joint = joint;
+      for (std::size_t f = 0; f < m.frames.size() && s.frame < 0; ++f)
+        if (m.frames[f].joint == s.joint) s.frame = static_cast<int>(f);
+      if (s.frame < 0) {
+        for (int j = 1; j <= m.nbodies(); ++j)
+          if (m.joints[static_cast<std::size_t>(j)].name == s.joint) throw ModelError(w + ": joint '" + s.joint + "' moves; a force_torque sensor's is fixed");
+        throw ModelError(w + ": no joint '" + s.joint + "'");
+      }
+    } else {
+      if (!link) throw ModelError(w + ": needs <parent link=\"...\"/>");
+      for (std::size_t f = 0; f < m.frames.size() && s.frame < 0; ++f)
+        if (m.frames[f].name == link) s.frame = static_cast<int>(f);
+      if (s.frame < 0) throw ModelError(w + ": no link '" + std::string(link) + "'");
+    }
+    if (const TiXmlElement* o = e->FirstChildElement("origin")) {
+      s.placement.p = three_numbers(o->Attribute("xyz"), w + ": origin xyz");
+      const Vector3 rpy = three_numbers(o->Attribute("rpy"), w + ": origin rpy");
+      s.placement.R = (Eigen::AngleAxisd(rpy[2], Vector3::UnitZ()) * Eigen::AngleAxisd(rpy[1], Vector3::UnitY()) * Eigen::AngleAxisd(rpy[0], Vector3::UnitX()))
+                          .toRotationMatrix();
+    }
+    m.sensors.push_back(std::move(s));
+  }
+}
 }  // namespace
 
 Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, const std::string& origin) {
@@ -127,7 +191,7 @@ Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, con
           world_or_body_inertia(at.body) = world_or_body_inertia(at.body) + distal;
         }
         const std::size_t frame = m.frames.size();
-        m.add_frame({child->name, at.body, origin_M, FrameKind::fixed, {}, {}});
+        m.add_frame({child->name, at.body, origin_M, FrameKind::fixed, {}, {}, joint->name});
         const int first_new_body = m.nbodies() + 1;
         distal = distal + visit(child, {at.body, origin_M});
         m.frames[frame].distal = distal;
@@ -167,7 +231,7 @@ Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, con
       if (!(in.mass > 0) || Eigen::SelfAdjointEigenSolver<Matrix3>(in.I).eigenvalues().minCoeff() < -1e-12)
         throw ModelError(where0 + "link '" + child->name + "' moves but its mass is not positive or its inertia not positive semi-definite");
       const int b = m.add_body(j, in, child->name);
-      m.add_frame({child->name, b, SE3::identity(), FrameKind::body, {}, {}});
+      m.add_frame({child->name, b, SE3::identity(), FrameKind::body, {}, {}, {}});
       visit(child, {b, SE3::identity()});
     }
     return merged;
@@ -179,16 +243,17 @@ Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, con
     ff.name = "root_joint";
     ff.type = JointType::free_flyer;
     const int b = m.add_body(ff, to_inertia(*root->inertial, where0 + "link '" + root->name + "'"), root->name);
-    m.add_frame({root->name, b, SE3::identity(), FrameKind::body, {}, {}});
+    m.add_frame({root->name, b, SE3::identity(), FrameKind::body, {}, {}, {}});
     visit(root, {b, SE3::identity()});
   } else {
-    m.add_frame({root->name, 0, SE3::identity(), FrameKind::fixed, {}, {}});
+    m.add_frame({root->name, 0, SE3::identity(), FrameKind::fixed, {}, {}, {}});
     if (root->inertial) world_inertia = to_inertia(*root->inertial, where0 + "link '" + root->name + "'");
     visit(root, {0, SE3::identity()});
   }
   if (m.nbodies() <= 0) throw ModelError(where0 + "the robot has no moving joint");  // -1: no body added at all
   m.inertias[0] = world_inertia;
   m.finalize();
+  read_sensors(xml, m, where0);
   return m;
 }
 

@@ -136,12 +136,12 @@ class MujocoOracle : public ::testing::TestWithParam<Case> {};
 
 TEST_P(MujocoOracle, RneaMassMatrixJacobiansCom) {
   const Case c = GetParam();
-  std::string urdf = read_text(robot_path(c.robot));
+  std::string urdf = mujoco_ready(read_text(robot_path(c.robot)));
   ASSERT_FALSE(urdf.empty());
   if (c.floating) urdf = floating_variant(urdf, c.root);
   const Model model = model_from_urdf_string(urdf, {}, c.robot);
   Data data(model);
-  auto mjm = load_mujoco(urdf);
+  auto mjm = load_mujoco(principal_inertias(urdf));
   ASSERT_TRUE(mjm);
   ASSERT_EQ(mjm->nv, model.nv);
   ASSERT_EQ(mjm->nq, model.nq);
@@ -179,6 +179,11 @@ TEST(MjcfTwin, CommittedTwinsMatchTheUrdf) {
 INSTANTIATE_TEST_SUITE_P(AllRobots, MujocoOracle,
                          ::testing::Values(Case{"planar2", "base_link", false}, Case{"planar2", "base_link", true},
                                            Case{"puma560", "base_link", false}, Case{"puma560", "base_link", true},
-                                           Case{"humanoid23", "pelvis", false}, Case{"humanoid23", "pelvis", true}),
-                         [](const auto& info) { return std::string(info.param.robot) + (info.param.floating ? "_floating" : "_fixed"); });
+                                           Case{"humanoid23", "pelvis", false}, Case{"humanoid23", "pelvis", true},
+                                           Case{"icub/iCubGazeboV2_7", "root_link", false}, Case{"icub/iCubGazeboV2_7", "root_link", true}),
+                         [](const auto& info) {
+                           std::string name = info.param.robot;
+                           if (name.rfind("icub/", 0) == 0) name = "icub";  // the real iCub v2.7 (host/model/robots/icub)
+                           return name + (info.param.floating ? "_floating" : "_fixed");
+                         });
 }  // namespace

@@ -47,6 +47,21 @@ struct Frame {
   // of the links merged into `body` below it (in the body frame) and the bodies that hang from them.
   Inertia distal;
   std::vector<int> distal_bodies;
+  std::string joint;  // a fixed-joint frame: the URDF's fixed joint that made it (e.g. r_arm_ft_sensor)
+};
+
+// A sensor the URDF declares at its top level (iDynTree's <sensor> elements; those inside
+// <gazebo> are Gazebo's copies). A force_torque sensor sits on a fixed joint that splits a link:
+// `frame` is that joint's child-link frame (the cut) and `joint` the joint's name. An
+// accelerometer or gyroscope sits on a link: `frame` is the link's. `placement`: the sensor's
+// frame in `frame`'s.
+enum class SensorType { force_torque, accelerometer, gyroscope };
+struct Sensor {
+  std::string name;
+  SensorType type = SensorType::force_torque;
+  std::string joint;
+  int frame = -1;
+  SE3 placement;
 };
 
 // Body i (1..nbodies) moves with joint i; index 0 is the world.
@@ -58,15 +73,20 @@ class Model {
   std::vector<Inertia> inertias;  // per body, in the body frame (fixed children merged)
   std::vector<std::string> body_names;
   std::vector<Frame> frames;
+  std::vector<Sensor> sensors;
   std::vector<int> subtree_end;           // bodies i..subtree_end[i]-1 are i's subtree (depth-first order)
   std::vector<int> parents, idx_vs, nvs;  // compact copies of joints[i].parent/idx_v/nv for the hot loops
   Vector3 gravity{0, 0, -9.81};
 
   int nbodies() const { return static_cast<int>(joints.size()) - 1; }
   bool floating() const { return nbodies() > 0 && joints[1].type == JointType::free_flyer; }
-  int frame_id(const std::string& n) const;        // throws ModelError when absent
-  int body_id(const std::string& n) const;         // throws ModelError when absent
-  const Joint& joint(const std::string& n) const;  // throws ModelError when absent
+  int frame_id(const std::string& n) const;          // throws ModelError when absent
+  int body_id(const std::string& n) const;           // throws ModelError when absent
+  const Joint& joint(const std::string& n) const;    // throws ModelError when absent
+  const Sensor& sensor(const std::string& n) const;  // throws ModelError when absent
+  // An F/T sensor by its name (r_arm_ft) or its joint's (r_arm_ft_sensor), as iCub's tools name it
+  // both ways; throws ModelError when neither names one.
+  const Sensor& ft_sensor(const std::string& name_or_joint) const;
   double total_mass() const;
   VectorX neutral() const;  // q with identity base orientation and zero joints
 
