@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string>
 
+#include "skinwbc/model/urdf.hpp"
+
 inline std::string robot_path(const std::string& name) { return std::string(SKINWBC_ROBOTS_DIR) + "/" + name + ".urdf"; }
 
 inline std::string read_text(const std::string& path) {
@@ -94,4 +96,14 @@ inline std::string floating_variant(std::string urdf, const std::string& root) {
   urdf.insert(at, "\n  <link name=\"world\"/>\n  <joint name=\"root_joint\" type=\"floating\"><parent link=\"world\"/><child link=\"" + root +
                       "\"/></joint>");
   return urdf;
+}
+
+// The loader's error for a URDF text ("test.urdf" in it), or "" when it loads.
+inline std::string error_of(const std::string& xml) {
+  try {
+    skinwbc::model::model_from_urdf_string(xml, {}, "test.urdf");
+  } catch (const skinwbc::model::ModelError& e) {
+    return e.what();
+  }
+  return "";
 }

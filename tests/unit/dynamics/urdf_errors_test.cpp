@@ -7,14 +7,6 @@
 using namespace skinwbc::model;
 
 namespace {
-std::string error_of(const std::string& xml) {
-  try {
-    model_from_urdf_string(xml, {}, "test.urdf");
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "";
-}
 const char* kArm = R"(<robot name="arm"><link name="base"/>
   <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
     <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>

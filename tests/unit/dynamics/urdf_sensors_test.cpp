@@ -22,15 +22,6 @@ Model icub(bool floating = false) {
   return model_from_urdf_file(robot_path(kIcub), o);
 }
 
-std::string error_of(const std::string& xml) {
-  try {
-    model_from_urdf_string(xml, {}, "test.urdf");
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 // An arm whose link l1 is split by the fixed joint l1_ft_sensor into l1 and l1b.
 std::string arm(const std::string& sensors) {
   const char* in = R"(<inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial>)";
