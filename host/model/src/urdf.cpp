@@ -119,7 +119,8 @@ void read_sensors(const std::string& xml, Model& m, const std::string& where0) {
         if (m.frames[f].joint == s.joint) s.frame = static_cast<int>(f);
       if (s.frame < 0) {
         for (int j = 1; j <= m.nbodies(); ++j)
-          if (m.joints[static_cast<std::size_t>(j)].name == s.joint) throw ModelError(w + ": joint '" + s.joint + "' moves; a force_torque sensor's is fixed");
+          if (m.joints[static_cast<std::size_t>(j)].name == s.joint)
+            throw ModelError(w + ": joint '" + s.joint + "' moves; a force_torque sensor's is fixed");
         throw ModelError(w + ": no joint '" + s.joint + "'");
       }
     } else {
@@ -131,8 +132,9 @@ void read_sensors(const std::string& xml, Model& m, const std::string& where0) {
     if (const TiXmlElement* o = e->FirstChildElement("origin")) {
       s.placement.p = three_numbers(o->Attribute("xyz"), w + ": origin xyz");
       const Vector3 rpy = three_numbers(o->Attribute("rpy"), w + ": origin rpy");
-      s.placement.R = (Eigen::AngleAxisd(rpy[2], Vector3::UnitZ()) * Eigen::AngleAxisd(rpy[1], Vector3::UnitY()) * Eigen::AngleAxisd(rpy[0], Vector3::UnitX()))
-                          .toRotationMatrix();
+      s.placement.R =
+          (Eigen::AngleAxisd(rpy[2], Vector3::UnitZ()) * Eigen::AngleAxisd(rpy[1], Vector3::UnitY()) * Eigen::AngleAxisd(rpy[0], Vector3::UnitX()))
+              .toRotationMatrix();
     }
     m.sensors.push_back(std::move(s));
   }
