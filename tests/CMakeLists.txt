@@ -44,11 +44,11 @@ skinwbc_strict(test_firmware)
 
 # --- estimation -------------------------------------------------------------------------------------
 skinwbc_gtest(test_estimation estimation unit/estimation/geometry_test.cpp unit/estimation/calibration_test.cpp
-              unit/estimation/contacts_test.cpp unit/estimation/wrench_test.cpp unit/estimation/input_test.cpp)
+              unit/estimation/contacts_test.cpp unit/estimation/wrench_test.cpp unit/estimation/input_test.cpp
+              unit/estimation/skin_files_test.cpp)
 target_link_libraries(test_estimation PRIVATE skinwbc_estimation)
 target_include_directories(test_estimation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/dynamics)
-target_compile_definitions(test_estimation PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots"
-                           SKINWBC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(test_estimation PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 skinwbc_gtest(test_poke_recorder estimation unit/estimation/poke_recorder_test.cpp)
 target_link_libraries(test_poke_recorder PRIVATE skinwbc_estimation skinwbc_common)
 skinwbc_gtest(test_estimation_no_alloc estimation unit/estimation/no_alloc_test.cpp)
@@ -123,7 +123,7 @@ find_package(mujoco REQUIRED)
 skinwbc_gtest(test_dynamics dynamics unit/dynamics/mujoco_oracle_test.cpp unit/dynamics/identities_test.cpp
               unit/dynamics/urdf_errors_test.cpp unit/dynamics/no_alloc_test.cpp
               unit/dynamics/wrench_propagation_test.cpp unit/dynamics/urdf_sensors_test.cpp)
-target_link_libraries(test_dynamics PRIVATE skinwbc_model mujoco::mujoco)
+target_link_libraries(test_dynamics PRIVATE skinwbc_model mujoco::mujoco tinyxml)  # tinyxml: the oracle's own read of the URDF
 target_compile_definitions(test_dynamics PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 
 # --- install + downstream find_package(skinwbc) -----------------------------------------------------

@@ -1,5 +1,6 @@
 // Controller step on Table 5.3's tasks (F rigid 3-DoF, T2 3-DoF, T1 1-DoF, posture) on the 23-DoF
 // humanoid: TSID, UF and WBCF in one run (the TSID/WBCF ratio is read off the same output).
+#include <algorithm>
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -119,5 +120,34 @@ static void BM_FloatingTsidWallPush(benchmark::State& state) {
   if (t.inequalities.enabled && t.qp_status() != control::FloatingTsid::QpStatus::optimal) state.SkipWithError("the QP failed");
 }
 BENCHMARK(BM_FloatingTsidWallPush)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// [icub]'s target: FloatingTsid on the full iCub v2.7 (nv = 38), standing on both soles (6D, 4
+// corners each), the COM xy and the posture; <= 15 us a step without the QP (arg 0), <= 30 us
+// with it (arg 1: friction pyramids, unilateral normals, torque limits).
+static void BM_FloatingTsidIcubStand(benchmark::State& state) {
+  model::UrdfOptions o;
+  o.floating_base = true;
+  static const model::Model m = model::model_from_urdf_file(std::string(SKINWBC_ROBOTS_DIR) + "/icub/iCubGazeboV2_7.urdf", o);
+  model::VectorX q = m.neutral();
+  for (int i = 2; i <= m.nbodies(); ++i) {  // zero, or the nearest limit
+    const auto& j = m.joints[static_cast<std::size_t>(i)];
+    if (j.lower < j.upper) q[j.idx_q] = std::clamp(0.0, j.lower, j.upper);
+  }
+  model::VectorX v = model::VectorX::Zero(m.nv);
+  v.tail(m.nv - 6).setConstant(0.05);
+  control::FloatingTsid t(m);
+  for (const char* s : {"l_sole", "r_sole"}) {
+    auto& c = t.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, control::Contact::Mode::support);
+    c.corners = {{0.08, 0.03, 0}, {0.08, -0.03, 0}, {-0.04, 0.03, 0}, {-0.04, -0.03, 0}};
+    c.mu = 0.8;
+  }
+  control::ComTask com("com", m, {true, true, false});
+  t.add_task(com, 1);
+  t.set_posture(q);
+  t.inequalities.enabled = state.range(0) != 0;
+  for (auto _ : state) benchmark::DoNotOptimize(t.compute(q, v, 1e-3).data());
+  if (t.inequalities.enabled && t.qp_status() != control::FloatingTsid::QpStatus::optimal) state.SkipWithError("the QP failed");
+}
+BENCHMARK(BM_FloatingTsidIcubStand)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -63,9 +63,9 @@ void Contact::friction_pyramid(Eigen::Matrix<double, 5, 3>& A, Eigen::Matrix<dou
 FloatingTsid::~FloatingTsid() = default;
 
 FloatingTsid::FloatingTsid(const model::Model& m) : m_(m), d_(m), n_(m.nv - 6), tasks_(kMaxLevelRows), posture_(m) {
+  require_dofs(m, "FloatingTsid");
   if (!m.floating()) throw std::invalid_argument(m.name + ": FloatingTsid needs a floating-base model");
   tau_ = tau_s_ = model::VectorX::Zero(n_);
-  if (m.nv > kMaxDofs) throw std::invalid_argument(m.name + ": FloatingTsid: more than 32 DoFs");
 }
 
 Contact& FloatingTsid::add_contact(const std::string& name, int frame, std::array<bool, 6> axes, Contact::Mode mode) {

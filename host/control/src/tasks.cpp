@@ -30,6 +30,7 @@ using model::log3;
 
 FrameTask::FrameTask(std::string name, const model::Model& m, int frame, std::array<bool, 6> axes) : Task(std::move(name)), frame_(frame) {
   n_ = select_axes(axes, rows_, this->name());
+  require_dofs(m, this->name().c_str());
   size_rows(n_, m.nv);
 }
 
@@ -81,6 +82,7 @@ void FrameTask::hold_here(const model::Model& m, model::Data& d) {
 
 ComTask::ComTask(std::string name, const model::Model& m, std::array<bool, 3> axes) : Task(std::move(name)) {
   n_ = select_axes(axes, rows_, this->name());
+  require_dofs(m, this->name().c_str());
   size_rows(n_, m.nv);
   Jc_.resize(3, m.nv);
 }
@@ -126,6 +128,7 @@ void ComTask::hold_here(const model::Model& m, model::Data& d) { p_r = model::ce
 ForceTask::ForceTask(std::string name, const model::Model& m, int frame, Kind kind, std::array<bool, 3> axes)
     : Task(std::move(name)), frame_(frame), kind_(kind) {
   n_ = select_axes(axes, rows_, this->name());
+  require_dofs(m, this->name().c_str());
   size_rows(n_, m.nv);
   Jc_.resize(3, m.nv);
   kp = 50, kd = 25;  // §5.6.4

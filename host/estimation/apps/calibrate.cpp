@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "skinwbc/estimation/skin_calibration.hpp"
+#include "skinwbc/estimation/skin_files.hpp"
 #include "skinwbc/model/urdf.hpp"
 
 using namespace skinwbc;
@@ -139,7 +140,9 @@ int main(int argc, char** argv) {
   bool use_mesh_output = true, generated_mesh = false;
   CalibrationOptions o;
   app.add_option("dataset", dataset, "poke dataset (skinwbc-skin-dataset)")->required()->check(CLI::ExistingFile);
-  app.add_option("-o,--output", out, "taxel file to write (mesh-constrained estimates, or unconstrained without a mesh)");
+  app.add_option("-o,--output", out,
+                 "positions file to write, in iCub's format (mesh-constrained estimates, or unconstrained without a mesh; the header "
+                 "from --reference or --layout when they have one)");
   app.add_option("--reference", reference, "true taxel file: print the error table")->check(CLI::ExistingFile);
   app.add_option("--layout", layout_path,
                  "nominal taxel file (the design): §2.4's neighbours and their distances, for the neighbour-constrained method")
@@ -173,8 +176,13 @@ int main(int argc, char** argv) {
     else if (generated_mesh) mesh = make_forearm_patch().mesh;
     std::vector<std::string> warnings;
     std::vector<Taxel> ref, layout;
-    if (!reference.empty()) ref = read_taxel_file(reference, &warnings);
-    if (!layout_path.empty()) layout = read_taxel_file(layout_path, &warnings);
+    SkinPositions header;  // iCub's header (name, spatial_sampling, taxel2Repr), from the reference or the layout
+    for (const auto& [path, taxels] : {std::pair{layout_path, &layout}, std::pair{reference, &ref}}) {
+      if (path.empty()) continue;
+      SkinPositions p = read_skin_positions(path, &warnings);
+      *taxels = std::move(p.taxels);
+      if (!p.name.empty()) header = std::move(p);
+    }
     for (const auto& [path, taxels] : {std::pair{reference, &ref}, std::pair{layout_path, &layout}})
       if (!path.empty() && taxels->size() != static_cast<std::size_t>(d.ntaxels))
         throw EstimationError(path + ": " + std::to_string(taxels->size()) + " taxels, the dataset " + dataset + " " + std::to_string(d.ntaxels));
@@ -193,7 +201,9 @@ int main(int argc, char** argv) {
       const auto& est = use_mesh_output && !mesh.empty() ? rep.mesh : rep.unconstrained;
       const auto located = std::count_if(est.begin(), est.end(), [](const TaxelEstimate& e) { return e.valid; });
       if (located == 0) throw EstimationError(dataset + ": no taxel could be located (too few usable events); " + out + " not written");
-      write_taxel_file(out, estimated_taxels(est, mesh));
+      if (header.name.empty()) header.name = d.skin_frame;
+      header.taxels = estimated_taxels(est, mesh);
+      write_skin_positions_file(out, header);  // iCub's format: skinManager and skinGui read it
       if (located < static_cast<long>(est.size()))
         std::fprintf(stderr, "warning: %ld of %zu taxels not located: zero lines in %s\n", static_cast<long>(est.size()) - located, est.size(),
                      out.c_str());

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "skinwbc/estimation/poke_dataset.hpp"
+#include "skinwbc/estimation/skin_files.hpp"
 #include "skinwbc/model/urdf.hpp"
 
 using namespace skinwbc;
@@ -33,7 +34,14 @@ int main(int argc, char** argv) {
   app.add_option("--double-contacts", o.double_contact_rate, "share of events with a second poke")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--sensor", o.sensor_frame, "the arm's F/T sensor: its frame (the cut, or a frame welded to it)")->capture_default_str();
+  std::vector<std::string> joints;
+  std::vector<double> signs;
+  app.add_option("--joints", joints, "the model's joints for Table 2.1's j0-j3 (shoulder pitch, roll, yaw, elbow)")->expected(4);
+  app.add_option("--signs", signs, "their signs, 1 or -1: Table 2.1's angles to the model's (default 1 1 1 -1)")->expected(4);
   if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
+  for (std::size_t k = 0; k < joints.size(); ++k) o.joints[k] = joints[k];
+  for (std::size_t k = 0; k < signs.size(); ++k) o.joint_signs[k] = signs[k];
   try {
     const model::Model m = model::model_from_urdf_file(urdf);
     estimation::SkinPatch patch;
@@ -48,7 +56,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "simulating %zu poses on %zu taxels ...\n", estimation::kTable21Poses.size(), patch.taxels.size());
     const estimation::PokeDataset d = estimation::simulate_pokes(m, patch, o);
     estimation::write_dataset_file(out, d);
-    if (!reference.empty()) estimation::write_taxel_file(reference, patch.taxels);
+    if (!reference.empty()) {  // iCub's format, with the input's header when it has one
+      estimation::SkinPositions p;
+      if (!taxels_in.empty()) p = estimation::read_skin_positions(taxels_in);
+      if (p.name.empty()) p.name = frame;
+      p.taxels = patch.taxels;
+      estimation::write_skin_positions_file(reference, p);
+    }
     if (!mesh_out.empty()) estimation::write_mesh_file(mesh_out, patch.mesh);
     std::fprintf(stderr, "wrote %zu events (%d datasets) to %s\n", d.events.size(), d.datasets(), out.c_str());
   } catch (const std::exception& e) {

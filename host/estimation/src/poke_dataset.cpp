@@ -190,6 +190,8 @@ void check_options(const PokeSimulatorOptions& o) {
   in("torque_offset", o.torque_offset, 0, 100);
   in("encoder_noise_deg", o.encoder_noise_deg, 0, 90);
   in("double_contact_rate", o.double_contact_rate, 0, 1);
+  for (double sign : o.joint_signs)
+    if (sign != 1 && sign != -1) throw EstimationError("poke simulator: a joint's sign is 1 or -1, not " + std::to_string(sign));
 }
 
 PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const PokeSimulatorOptions& o, std::vector<PokeTruth>* truth) {
@@ -200,8 +202,10 @@ PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const 
   d.robot = m.name;
   d.skin_frame = patch.frame;
   d.ntaxels = static_cast<int>(patch.taxels.size());
-  d.joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"};  // j0..j3; j4 (pronation) is not in the model
+  d.sensor_frame = o.sensor_frame;
+  d.joints.assign(o.joints.begin(), o.joints.end());  // j0..j3; j4 (pronation) is not played
   const int sensor = m.frame_id(d.sensor_frame);
+  model::require_transmitted_wrench(m, sensor);
   const auto& skin = m.frames[static_cast<std::size_t>(m.frame_id(d.skin_frame))];
   model::Data data(m);
   std::vector<Vector6> fext(static_cast<std::size_t>(m.nbodies() + 1), Vector6::Zero());
@@ -246,7 +250,8 @@ PokeDataset simulate_pokes(const model::Model& m, const SkinPatch& patch, const 
   for (std::size_t pose = 0; pose < kTable21Poses.size(); ++pose) {
     const ArmPose& P = kTable21Poses[pose];
     Eigen::VectorXd q = m.neutral();
-    const double joints[4] = {P.j[0] * deg, P.j[1] * deg, P.j[2] * deg, -P.j[3] * deg};  // our elbow flexes negative
+    double joints[4];
+    for (int k = 0; k < 4; ++k) joints[k] = o.joint_signs[static_cast<std::size_t>(k)] * P.j[k] * deg;
     for (int k = 0; k < 4; ++k) q[joint_index_q(m, d.joints[static_cast<std::size_t>(k)])] = joints[k];
     Vector6 offset;
     for (int i = 0; i < 6; ++i) offset[i] = (2 * U(rng) - 1) * (i < 3 ? o.force_offset : o.torque_offset);

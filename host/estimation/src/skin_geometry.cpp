@@ -6,16 +6,12 @@
 #include <sstream>
 #include <cstdio>
 
+#include "text_lines.hpp"
+
 namespace skinwbc::estimation {
 
-namespace {
-// A text line without its comment and a CR of a CRLF file.
-void clean_line(std::string& line) {
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
-}
-std::string at(const std::string& origin, int no) { return origin + ":" + std::to_string(no) + ": "; }
-}  // namespace
+using text::at;
+using text::clean_line;
 
 std::vector<Taxel> parse_taxels(std::istream& in, const std::string& origin, std::vector<std::string>* warnings) {
   std::vector<Taxel> out;
@@ -57,7 +53,7 @@ std::vector<Taxel> parse_taxels(std::istream& in, const std::string& origin, std
     const double len = t.n.norm();
     if (len < 0.1) throw EstimationError(at(origin, no) + "the normal has length " + std::to_string(len) + ": no direction");
     if (std::abs(len - 1.0) > 0.01) ++rescaled, shortest = std::min(shortest, len), longest = std::max(longest, len);
-    t.n /= len;
+    if (std::abs(len - 1.0) > 1e-12) t.n /= len;  // a unit normal as it is: read back exactly
     out.push_back(t);
   }
   if (out.empty()) throw EstimationError(origin + ": no taxels (an empty taxel file)");

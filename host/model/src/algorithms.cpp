@@ -201,15 +201,24 @@ Vector6 frame_classical_acceleration(const Model& m, const Data& d, int frame, R
   return d.oMi[u(fr.body)].act_motion(d.a[u(fr.body)]);  // world: spatial acceleration
 }
 
+void require_transmitted_wrench(const Model& m, int frame) {
+  const Frame& fr = m.frames[u(frame)];
+  if (fr.cut >= 0) return;
+  throw ModelError("frame '" + fr.name + "': no wrench crosses it (" +
+                   (fr.body == 0 ? "it is welded to the world" : "a massless leaf on the moving link '" + m.body_names[u(fr.body)] + "'") +
+                   "); name an F/T sensor's cut, a frame welded to it, or a moving link");
+}
+
 Vector6 frame_transmitted_wrench(const Model& m, const Data& d, int frame) {
   const Frame& fr = m.frames[u(frame)];
+  if (fr.cut < 0) require_transmitted_wrench(m, frame);  // throws
   if (fr.kind == FrameKind::body) return d.f[u(fr.body)];
-  if (fr.body == 0) return Vector6::Zero();
-  // Newton-Euler of the distal part of the body (d.a includes gravity), plus what its child
-  // bodies draw through their joints, all in the body frame.
+  // Newton-Euler of the distal part of the body beyond the cut (d.a includes gravity), plus what
+  // its child bodies draw through their joints, all in the body frame; then in this frame.
+  const Frame& cut = m.frames[u(fr.cut)];
   const Vector6& v = d.v[u(fr.body)];
-  Vector6 w = fr.distal.apply(d.a[u(fr.body)]) + cross_force(v, fr.distal.apply(v));
-  for (int c : fr.distal_bodies) w += d.liMi[u(c)].act_force(d.f[u(c)]);
+  Vector6 w = cut.distal.apply(d.a[u(fr.body)]) + cross_force(v, cut.distal.apply(v));
+  for (int c : cut.distal_bodies) w += d.liMi[u(c)].act_force(d.f[u(c)]);
   return fr.placement.act_inv_force(w);
 }
 

@@ -255,6 +255,27 @@ Model model_from_urdf_string(const std::string& xml, const UrdfOptions& opt, con
   if (m.nbodies() <= 0) throw ModelError(where0 + "the robot has no moving joint");  // -1: no body added at all
   m.inertias[0] = world_inertia;
   m.finalize();
+  // Frame::cut: a moving link and a cut with something beyond it report their own joint's wrench.
+  // A massless leaf reports a cut's when it is welded to the cut's child link (iCub's l_leg_ft on
+  // l_hip_3) or stands exactly at the cut on its parent's side (l_arm_ft beside l_upper_arm);
+  // a frame welded to the world, or any other leaf, none.
+  const auto is_cut = [](const Frame& f) { return f.kind == FrameKind::body || (f.body != 0 && (f.distal.mass > 0 || !f.distal_bodies.empty())); };
+  for (std::size_t f = 0; f < m.frames.size(); ++f)
+    if (is_cut(m.frames[f])) m.frames[f].cut = static_cast<int>(f);
+  for (Frame& fr : m.frames) {  // parents come before their children
+    if (fr.cut >= 0 || fr.body == 0) continue;
+    const Frame& parent = m.frames[static_cast<std::size_t>(m.frame_id(urdf->getJoint(fr.joint)->parent_link_name))];
+    if (parent.kind == FrameKind::fixed && parent.cut >= 0) {
+      fr.cut = parent.cut;
+      continue;
+    }
+    for (std::size_t c = 0; c < m.frames.size(); ++c) {
+      const Frame& cut = m.frames[c];
+      if (cut.kind == FrameKind::fixed && cut.cut == static_cast<int>(c) && cut.body == fr.body &&
+          (cut.placement.p - fr.placement.p).norm() < 1e-12 && (cut.placement.R - fr.placement.R).norm() < 1e-12)
+        fr.cut = static_cast<int>(c);
+    }
+  }
   read_sensors(xml, m, where0);
   return m;
 }

@@ -55,7 +55,7 @@ model::Model load_model(const rt::ControllerConfig& cfg) {
     if (Eigen::LLT<Eigen::MatrixXd>(model::crba(m, d, m.neutral())).info() != Eigen::Success)
       throw model::ModelError(cfg.urdf + ": the mass matrix at the neutral posture is not positive definite (a joint that moves no inertia?)");
   }
-  for (const auto& f : cfg.ft_sensors) m.frame_id(f.frame);
+  for (const auto& f : cfg.ft_sensors) model::require_transmitted_wrench(m, m.frame_id(f.frame));
   for (const auto& s : cfg.skin) m.frame_id(s.frame);
   return m;
 }

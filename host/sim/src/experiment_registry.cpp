@@ -90,6 +90,9 @@ RunOutput calibrate_skin(const Scenario& s, const ScenarioRun& run, const RunCon
   po.seed = static_cast<std::uint32_t>(s.option("seed", po.seed));
   po.force_noise = s.option("force_noise", po.force_noise), po.torque_noise = s.option("torque_noise", po.torque_noise);
   po.double_contact_rate = s.option("double_contacts", po.double_contact_rate);
+  if (!s.skin_sensor.empty()) po.sensor_frame = s.skin_sensor;
+  for (std::size_t k = 0; k < s.skin_joints.size(); ++k) po.joints[k] = s.skin_joints[k];
+  for (std::size_t k = 0; k < s.skin_signs.size(); ++k) po.joint_signs[k] = s.skin_signs[k];
   estimation::SkinPatch patch;
   if (s.skin_taxels.empty()) {
     patch = estimation::make_forearm_patch();

@@ -122,7 +122,7 @@ const Experiment& read_header(const Reader& rd, const YAML::Node& root, Scenario
 // skin (calibrate-skin): the patch as files, in place of the generated forearm.
 void read_skin(const Reader& rd, const YAML::Node& skin, const std::string& dir, Scenario& s) {
   if (s.experiment != "calibrate-skin") rd.fail(skin, "skin", "only calibrate-skin takes a skin patch");
-  rd.keys(skin, "skin", {"taxels", "cover", "frame"});
+  rd.keys(skin, "skin", {"taxels", "cover", "frame", "sensor", "joints", "signs"});
   if (!skin["taxels"]) rd.fail(skin, "skin.taxels", "missing");
   for (const char* k : {"taxels", "cover"})
     if (skin[k]) {
@@ -131,6 +131,24 @@ void read_skin(const Reader& rd, const YAML::Node& skin, const std::string& dir,
       if (!std::filesystem::is_regular_file(f)) rd.fail(skin[k], std::string("skin.") + k, f + ": no such file");
     }
   if (skin["frame"]) s.skin_frame = rd.text(skin["frame"], "skin.frame");
+  if (skin["sensor"]) s.skin_sensor = rd.nonempty_text(skin["sensor"], "skin.sensor");
+  // Table 2.1's j0-j3 on this robot: four joints, and four signs of 1 or -1.
+  for (const char* k : {"joints", "signs"}) {
+    const YAML::Node n = skin[k];
+    if (!n) continue;
+    const std::string key = std::string("skin.") + k;
+    if (!n.IsSequence() || n.size() != 4) rd.fail(n, key, "a list of four (Table 2.1's j0-j3: shoulder pitch, roll, yaw, elbow)");
+    for (std::size_t i = 0; i < 4; ++i) {
+      const std::string ki = key + "[" + std::to_string(i) + "]";
+      if (std::string(k) == "joints") {
+        s.skin_joints.push_back(rd.nonempty_text(n[i], ki));
+      } else {
+        const double v = rd.number(n[i], ki);
+        if (v != 1 && v != -1) rd.fail(n[i], ki, "1 or -1");
+        s.skin_signs.push_back(v);
+      }
+    }
+  }
 }
 
 // runs: each named once, its settings among the experiment's, with their values.

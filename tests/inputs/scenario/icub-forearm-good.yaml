@@ -5,7 +5,7 @@ summary: iCub's forearm geometry poked on the humanoid's forearm
 experiment: calibrate-skin
 plant: rig
 robot: humanoid23.urdf
-skin: {taxels: ../../data/icub/right_forearm_mesh.txt, frame: r_forearm}
+skin: {taxels: ../../../host/model/robots/icub/skin/positions/right_forearm_mesh.txt, frame: r_forearm}
 runs:
   - {name: quick, pokes_per_minute: 5, rest_samples: 5}
 metrics:

@@ -3,6 +3,9 @@
 // switching's continuity, and the chapter 6 tests in simulation with the thesis's figures.
 #include <gtest/gtest.h>
 
+#include <memory>
+
+#include "robots.hpp"
 #include "skinwbc/sim/floating_experiments.hpp"
 #include "skinwbc/control/floating_tsid.hpp"
 #include "skinwbc/model/urdf.hpp"
@@ -24,6 +27,32 @@ const model::Model& humanoid() {
 }
 const std::vector<model::Vector3> kCorners = {{0.1, 0.05, 0}, {0.1, -0.05, 0}, {-0.1, 0.05, 0}, {-0.1, -0.05, 0}};
 
+// [M -J_cᵀ; J_c 0] [q̈; f] = [Sᵀτ - h; -J̇_c q̇] for the non-off contacts of t (f: on the robot).
+VectorXd kkt_oracle(const model::Model& m, model::Data& d, FloatingTsid& t, const VectorXd& q, const VectorXd& v, const VectorXd& tau,
+                    VectorXd* f = nullptr) {
+  model::crba(m, d, q);
+  const MatrixXd M = d.M;
+  const VectorXd h = model::nonlinear_effects(m, d, q, v);
+  int k = 0;
+  for (const auto& c : t.contacts()) k += c.mode == Contact::Mode::off ? 0 : c.dim();
+  MatrixXd K = MatrixXd::Zero(m.nv + k, m.nv + k);
+  VectorXd rhs = VectorXd::Zero(m.nv + k);
+  K.topLeftCorner(m.nv, m.nv) = M;
+  rhs.head(m.nv) = -h;
+  rhs.segment(6, m.nv - 6) += tau;
+  int r = m.nv;
+  for (const auto& c : t.contacts()) {
+    if (c.mode == Contact::Mode::off) continue;
+    K.block(0, r, m.nv, c.dim()) = -c.J.transpose();
+    K.block(r, 0, c.dim(), m.nv) = c.J;
+    rhs.segment(r, c.dim()) = -c.drift;
+    r += c.dim();
+  }
+  const VectorXd x = K.fullPivLu().solve(rhs);
+  if (f) *f = x.tail(k);
+  return x.head(m.nv);
+}
+
 // The robot standing (legs splayed by `splay`), moving: a state away from rest.
 struct Stand {
   const model::Model& m = humanoid();
@@ -37,30 +66,7 @@ struct Stand {
       c.mu = mu;
     }
   }
-  // [M -J_cᵀ; J_c 0] [q̈; f] = [Sᵀτ - h; -J̇_c q̇] for the non-off contacts of t (f: on the robot).
-  VectorXd kkt(FloatingTsid& t, const VectorXd& tau, VectorXd* f = nullptr) {
-    model::crba(m, d, q);
-    const MatrixXd M = d.M;
-    const VectorXd h = model::nonlinear_effects(m, d, q, v);
-    int k = 0;
-    for (const auto& c : t.contacts()) k += c.mode == Contact::Mode::off ? 0 : c.dim();
-    MatrixXd K = MatrixXd::Zero(m.nv + k, m.nv + k);
-    VectorXd rhs = VectorXd::Zero(m.nv + k);
-    K.topLeftCorner(m.nv, m.nv) = M;
-    rhs.head(m.nv) = -h;
-    rhs.segment(6, m.nv - 6) += tau;
-    int r = m.nv;
-    for (const auto& c : t.contacts()) {
-      if (c.mode == Contact::Mode::off) continue;
-      K.block(0, r, m.nv, c.dim()) = -c.J.transpose();
-      K.block(r, 0, c.dim(), m.nv) = c.J;
-      rhs.segment(r, c.dim()) = -c.drift;
-      r += c.dim();
-    }
-    const VectorXd x = K.fullPivLu().solve(rhs);
-    if (f) *f = x.tail(k);
-    return x.head(m.nv);
-  }
+  VectorXd kkt(FloatingTsid& t, const VectorXd& tau, VectorXd* f = nullptr) { return kkt_oracle(m, d, t, q, v, tau, f); }
 };
 }  // namespace
 
@@ -88,6 +94,52 @@ TEST(FloatingTsid, TorquesGiveTheHierarchyAndTheHandForceByTheKktOracle) {
   // The supports' forces as reported are the oracle's, as the robot's on the ground.
   EXPECT_LT((t.contact("l_sole").force + f.head<6>()).norm(), 1e-6 * (1 + f.norm()));
   EXPECT_LT((t.contact("r_sole").force + f.segment<6>(6)).norm(), 1e-6 * (1 + f.norm()));
+}
+
+// Sized for robots with hands and eyes: on a 96-DoF robot (15 limbs of 6 links), two soles, the
+// COM and the posture, with and without the QP, the KKT dynamics under τ give q̈*. One more limb
+// (102 DoFs) is refused with the cap in the message.
+TEST(FloatingTsid, A96DofRobotByTheKktOracleAndABiggerOneRefused) {
+  model::UrdfOptions o;
+  o.floating_base = true;
+  const model::Model m = model::model_from_urdf_string(many_limbed_robot(15, 6), o);
+  ASSERT_EQ(m.nv, kMaxDofs);
+  ASSERT_EQ(kMaxDofs, 96);
+  model::Data d(m);
+  VectorXd q = m.neutral(), v = VectorXd::Zero(m.nv);
+  q.tail(m.nv - 6) = 0.3 * VectorXd::Random(m.nv - 6);
+  v.tail(m.nv - 6) = 0.2 * VectorXd::Random(m.nv - 6);
+  for (const bool qp : {false, true}) {
+    SCOPED_TRACE(qp ? "QP" : "equality law");
+    auto t = std::make_unique<FloatingTsid>(m);
+    for (const char* s : {"c0_sole", "c7_sole"}) {
+      Contact& c = t->add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, Contact::Mode::support);
+      c.corners = {{0.03, 0.02, 0}, {0.03, -0.02, 0}, {-0.03, 0.02, 0}, {-0.03, -0.02, 0}};
+      c.mu = 10;  // the QP's cones inactive: the same q̈* either way
+    }
+    t->inequalities.enabled = qp;
+    ComTask com("com", m, {true, true, false});
+    model::forward_kinematics(m, d, q);
+    com.p_r = model::center_of_mass(m, d) + Vector3(0.01, -0.01, 0);
+    t->add_task(com, 1);
+    t->set_posture(q);
+    t->damping = 0;
+    const VectorXd tau = t->compute(q, v, 1e-3);
+    ASSERT_EQ(tau.size(), 90);
+    ASSERT_TRUE(tau.allFinite());
+    const VectorXd qdd = kkt_oracle(m, d, *t, q, v, tau);
+    EXPECT_LT((qdd - t->qdd()).norm(), 1e-6 * (1 + qdd.norm()));
+    EXPECT_LT((com.J * qdd + com.drift - com.xdd).norm(), 1e-6);
+  }
+  const model::Model big = model::model_from_urdf_string(many_limbed_robot(17, 6), o);
+  try {
+    FloatingTsid t(big);
+    ADD_FAILURE() << "a 108-DoF robot was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("108 DoFs, more than the controllers' 96"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ComTask("com", big), std::invalid_argument);
+  EXPECT_THROW(PostureTask{big}, std::invalid_argument);
 }
 
 // With every inequality inactive, the QP (min ||τ||² + ε||λ||², ε tiny) is the equality law's

@@ -107,3 +107,32 @@ inline std::string error_of(const std::string& xml) {
   }
   return "";
 }
+
+// A generated many-limbed robot, for sizes: a 10 kg base with `chains` chains of `links` revolute
+// links (0.5 kg, 0.1 m, axes x, y, z in turn) hanging from it, each ending in a welded frame
+// "c<i>_sole". Floating, it has 6 + chains x links DoFs.
+inline std::string many_limbed_robot(int chains, int links) {
+  const auto inertial = [](double mass, double I) {
+    return "<inertial><origin xyz=\"0 0 -0.05\"/><mass value=\"" + std::to_string(mass) + "\"/><inertia ixx=\"" + std::to_string(I) + "\" iyy=\"" +
+           std::to_string(I) + "\" izz=\"" + std::to_string(I / 2) + "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
+  };
+  std::string u =
+      "<robot name=\"limbs" + std::to_string(chains) + "x" + std::to_string(links) + "\"><link name=\"base\">" + inertial(10, 0.2) + "</link>";
+  const char* axes[] = {"1 0 0", "0 1 0", "0 0 1"};
+  for (int c = 0; c < chains; ++c) {
+    std::string parent = "base";
+    const double angle = 2 * M_PI * c / chains;
+    for (int k = 0; k < links; ++k) {
+      const std::string link = "c" + std::to_string(c) + "_l" + std::to_string(k);
+      const std::string at = k == 0 ? std::to_string(0.15 * std::cos(angle)) + " " + std::to_string(0.15 * std::sin(angle)) + " 0" : "0 0 -0.1";
+      u += "<joint name=\"" + link + "_j\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" + link + "\"/><origin xyz=\"" + at +
+           "\"/><axis xyz=\"" + axes[k % 3] + "\"/><limit lower=\"-2\" upper=\"2\" effort=\"100\" velocity=\"10\"/></joint><link name=\"" + link +
+           "\">" + inertial(0.5, 0.002) + "</link>";
+      parent = link;
+    }
+    const std::string sole = "c" + std::to_string(c) + "_sole";
+    u += "<joint name=\"" + sole + "_fixed\" type=\"fixed\"><parent link=\"" + parent + "\"/><child link=\"" + sole +
+         "\"/><origin xyz=\"0 0 -0.1\"/></joint><link name=\"" + sole + "\"/>";
+  }
+  return u + "</robot>";
+}

@@ -290,7 +290,7 @@ TEST(NeighbourConstrained, RenumberingTheTaxelsRenumbersTheEstimates) {
   EXPECT_GT(moved / n, 1e-4);  // the constraint did something
 }
 
-// iCub's real forearm (tests/data/icub): its 23 modules' geometry, not our generated one. The
+// iCub's real forearm (host/model/robots/icub/skin): its 23 modules' geometry, not our generated one. The
 // neighbours come from a nominal layout, here the true positions with each module moved by about
 // 1.5 mm and turned by about 2 degrees (a design that knows the modules, not their placement).
 TEST(NeighbourConstrained, OnIcubsRealForearmGeometryIsNoWorseThanWithout) {
@@ -298,7 +298,7 @@ TEST(NeighbourConstrained, OnIcubsRealForearmGeometryIsNoWorseThanWithout) {
   std::vector<std::string> warnings;
   SkinPatch patch;
   patch.frame = "r_forearm";
-  patch.taxels = read_taxel_file(SKINWBC_TEST_DATA "/icub/right_forearm_mesh.txt", &warnings);
+  patch.taxels = read_taxel_file(SKINWBC_ROBOTS_DIR "/icub/skin/positions/right_forearm_mesh.txt", &warnings);
   ASSERT_EQ(patch.taxels.size(), 384u);
   ASSERT_EQ(warnings.size(), 1u);  // its normals are 0.61-1.0 long
   // Our humanoid's forearm frame is not iCub's DH frame: put the patch where our forearm is (a

@@ -102,7 +102,9 @@ class ComTask : public Task {
 class PostureTask {
  public:
   explicit PostureTask(const model::Model& m)
-      : q_r(m.neutral()), v_r(model::VectorX::Zero(m.nv)), a_r(model::VectorX::Zero(m.nv)), floating_(m.floating()) {}
+      : q_r(m.neutral()), v_r(model::VectorX::Zero(m.nv)), a_r(model::VectorX::Zero(m.nv)), floating_(m.floating()) {
+    require_dofs(m, "posture");
+  }
   const DofVector& desired(const RobotState& s);
   model::VectorX q_r, v_r, a_r;
   double kp = 10, kd = 5;

@@ -10,7 +10,7 @@ namespace skinwbc::estimation {
 
 class FtCompensator {
  public:
-  FtCompensator(const model::Model& m, int sensor_frame) : m_(m), sensor_(sensor_frame) {}
+  FtCompensator(const model::Model& m, int sensor_frame) : m_(m), sensor_(sensor_frame) { model::require_transmitted_wrench(m, sensor_frame); }
 
   // The sensor's no-contact wrench; runs rnea on d (no allocation).
   Vector6 model_wrench(model::Data& d, model::ConstRefVector q, model::ConstRefVector v, model::ConstRefVector a) const {

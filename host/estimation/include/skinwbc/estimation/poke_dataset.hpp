@@ -1,6 +1,7 @@
 // Poking datasets for the skin spatial calibration (§2.2-2.3): per event the raw F/T wrench, the
 // active taxels and the joint positions; and a simulator that generates them (§2.3's set-up).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -66,6 +67,12 @@ struct PokeSimulatorOptions {
   double force_noise = 0.3, torque_noise = 0.015, force_offset = 2.0, torque_offset = 0.1;
   double encoder_noise_deg = 0.1;     // recorded joint angles
   double double_contact_rate = 0.08;  // a second simultaneous poke, >= 25 mm away
+  // The arm: its F/T sensor (a frame: the cut, or a frame welded to it), and the model joints that
+  // play Table 2.1's j0-j3 (shoulder pitch, roll, yaw, elbow), each with the sign that takes the
+  // table's (iCub's) angles to the model's.
+  std::string sensor_frame = "r_upper_arm_ft";
+  std::array<std::string, 4> joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"};
+  std::array<double, 4> joint_signs = {1, 1, 1, -1};  // humanoid23's elbow flexes negative
 };
 
 // Throws EstimationError naming the first option outside its sane range (a NaN, a negative noise,

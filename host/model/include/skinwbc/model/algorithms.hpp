@@ -46,7 +46,11 @@ Vector6 frame_classical_acceleration(const Model& m, const Data& d, int frame, R
 // in the frame's axes at its origin: what an F/T sensor at that frame measures (ch. 3, w_0). For a
 // body frame it is the wrench its joint transmits. Reads d.v, d.a, d.f: call rnea (with any
 // external wrenches) first. External wrenches on a merged link beyond the cut are not seen.
+// A massless leaf welded to a cut's child link (iCub's l_leg_ft) gives that cut's wrench, in its
+// own frame. A frame that no wrench crosses (Frame::cut < 0) throws ModelError: check it once
+// with require_transmitted_wrench where the frame is configured.
 Vector6 frame_transmitted_wrench(const Model& m, const Data& d, int frame);
+void require_transmitted_wrench(const Model& m, int frame);  // throws ModelError, with the reason
 
 // Centre of mass (world) and its Jacobian (3 x nv, world axes), after forward_kinematics(q).
 const Vector3& center_of_mass(const Model& m, Data& d);

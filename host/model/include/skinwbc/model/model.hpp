@@ -48,6 +48,10 @@ struct Frame {
   Inertia distal;
   std::vector<int> distal_bodies;
   std::string joint;  // a fixed-joint frame: the URDF's fixed joint that made it (e.g. r_arm_ft_sensor)
+  // The frame whose joint's wrench frame_transmitted_wrench reports here: itself for a moving link
+  // or a cut with something beyond it; the cut, for a massless leaf welded to a cut's child link
+  // (iCub's l_leg_ft on l_hip_3); -1 when no wrench crosses the frame (refused).
+  int cut = -1;
 };
 
 // A sensor the URDF declares at its top level (iDynTree's <sensor> elements; those inside

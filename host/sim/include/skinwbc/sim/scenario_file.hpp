@@ -61,6 +61,10 @@ struct Scenario {
   std::map<std::string, double> references, options;
   // calibrate-skin's patch (skin.taxels, skin.cover, skin.frame): files, or the generated forearm.
   std::string skin_taxels, skin_cover, skin_frame = "r_forearm";
+  // ... and the arm that holds it (skin.sensor, skin.joints, skin.signs): empty, the simulator's.
+  std::string skin_sensor;
+  std::vector<std::string> skin_joints;
+  std::vector<double> skin_signs;
   std::vector<ScenarioRun> runs;
   std::vector<ScenarioMetric> metrics;
   std::vector<ScenarioMetric> hil_metrics;  // HILRUN.METRIC: what the hil scripts assert (skinwbc-scenario --check-hil)
