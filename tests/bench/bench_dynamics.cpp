@@ -52,8 +52,8 @@ void BM_icub_com(benchmark::State& s) {
   auto& f = icub();
   for (auto _ : s) {
     forward_kinematics(f.m, f.d, f.q);
-    benchmark::DoNotOptimize(center_of_mass(f.m, f.d).data());
-    benchmark::DoNotOptimize(com_jacobian(f.m, f.d).data());
+    benchmark::DoNotOptimize(com_jacobian(f.m, f.d).data());  // computes the COM (d.com) on its way
+    benchmark::DoNotOptimize(f.d.com.data());
   }
   s.counters["nv"] = f.m.nv;
 }

@@ -1,7 +1,8 @@
 // iCub's skin files read natively: the real positions files and skinGui layouts of the right arm,
 // forearm and hand, against golden values counted from the files by Python (its own split of the
 // lines, not our reader); a positions file written and read back exactly; the patch's slots mapped
-// to the boards' CAN addresses; bad files refused with file and line.
+// to the boards' CAN addresses; bad files refused with file and line. And the DH frame checked
+// against the geometry of another source: icub-models' URDF puts a frame at each skin triangle.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "skinwbc/estimation/skin_files.hpp"
+#include "skinwbc/model/urdf.hpp"
 
 using namespace skinwbc::estimation;
 
@@ -152,4 +154,49 @@ TEST(IcubSkinFiles, BadFilesAreRefusedWithFileAndLine) {
   EXPECT_NE(error_of("cardid 3 3\n", true).find("t.ini:1: cardid: address 3 twice"), std::string::npos);
   EXPECT_NE(error_of("[SENSORS]\n", true).find("t.ini:1: [SENSORS] before 'cardid'"), std::string::npos);
   EXPECT_NE(error_of("robotPart x\n", true).find("t.ini: no 'cardid' line"), std::string::npos);
+}
+
+// iCub's tools give the taxels in r_forearm_dh_frame. Taken through the URDF's placement of that
+// frame, each triangle's centroid (its 10 taxels, from icub-main's positions file) lands on the
+// frame r_forearm_skin_K that icub-models' URDF puts at triangle K, with K's normal along that
+// frame's z: the same 24 triangles, each within 2.6 mm (under half a taxel pitch). Read in the
+// forearm link's own frame instead, they miss by centimetres.
+TEST(IcubSkinFiles, TheForearmsTaxelsSitOnTheUrdfsSkinFrames) {
+  const skinwbc::model::Model m = skinwbc::model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/icub/iCubGazeboV2_7.urdf");
+  const SkinPositions p = read_skin_positions(kSkin + "positions/right_forearm_V2.txt");
+  const auto miss = [&](const std::string& frame) {
+    const auto& dh = m.frames[static_cast<std::size_t>(m.frame_id(frame))];
+    double worst = 0;
+    int triangles = 0;
+    for (int k = 0; k < static_cast<int>(p.taxels.size()) / kTaxelsPerModule; ++k) {
+      Vector3 c = Vector3::Zero(), n = Vector3::Zero();
+      int count = 0;
+      for (int s = k * kTaxelsPerModule; s < (k + 1) * kTaxelsPerModule; ++s)
+        if (const Taxel& t = p.taxels[static_cast<std::size_t>(s)]; !SkinPositions::absent(t)) c += t.p, n += t.n, ++count;
+      const std::string name = "r_forearm_skin_" + std::to_string(k);
+      const bool framed = std::any_of(m.frames.begin(), m.frames.end(), [&](const auto& f) { return f.name == name; });
+      EXPECT_EQ(framed, count > 0) << name;
+      if (!framed || count == 0) continue;
+      const auto& f = m.frames[static_cast<std::size_t>(m.frame_id(name))];
+      EXPECT_EQ(f.body, dh.body) << name;
+      worst = std::max(worst, (dh.placement.act(c / count) - f.placement.p).norm());
+      EXPECT_GT((f.placement.R.transpose() * dh.placement.R * n.normalized()).z(), 0.99) << name << " in " << frame;
+      ++triangles;
+    }
+    EXPECT_EQ(triangles, 24);
+    return worst;
+  };
+  EXPECT_LT(miss("r_forearm_dh_frame"), 0.0027);  // 2.60 mm measured
+}
+
+TEST(IcubSkinFiles, InTheWrongFrameTheyMiss) {  // the check above can fail
+  const skinwbc::model::Model m = skinwbc::model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/icub/iCubGazeboV2_7.urdf");
+  const SkinPositions p = read_skin_positions(kSkin + "positions/right_forearm_V2.txt");
+  const auto& f = m.frames[static_cast<std::size_t>(m.frame_id("r_forearm_skin_0"))];
+  Vector3 c = Vector3::Zero();
+  int n = 0;
+  for (int s = 0; s < kTaxelsPerModule; ++s)  // triangle 0's taxels, read as if in the forearm link's frame
+    if (!SkinPositions::absent(p.taxels[static_cast<std::size_t>(s)])) c += p.taxels[static_cast<std::size_t>(s)].p, ++n;
+  ASSERT_EQ(n, 10);
+  EXPECT_GT((c / n - f.placement.p).norm(), 0.02);
 }
