@@ -75,9 +75,11 @@ target_compile_definitions(test_forearm_force PRIVATE SKINWBC_ROBOTS_DIR="${PROJ
 skinwbc_gtest(test_controller_on_mujoco scenarios unit/scenarios/controller_on_mujoco_test.cpp)
 target_link_libraries(test_controller_on_mujoco PRIVATE skinwbc_sim skinwbc_runtime)
 target_compile_definitions(test_controller_on_mujoco PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots" SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios")
-skinwbc_gtest(test_scenario_file scenarios unit/scenarios/scenario_file_test.cpp unit/scenarios/scenario_baseline_test.cpp)
+skinwbc_gtest(test_scenario_file scenarios unit/scenarios/scenario_file_test.cpp unit/scenarios/scenario_baseline_test.cpp
+              unit/scenarios/stance_test.cpp)
 target_link_libraries(test_scenario_file PRIVATE skinwbc_sim)
-target_compile_definitions(test_scenario_file PRIVATE SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios" SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil")
+target_compile_definitions(test_scenario_file PRIVATE SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios" SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil"
+                           SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 # skinwbc-sim is skinwbc-motor-sim as the plant simulator: MuJoCo unless told otherwise.
 add_test(NAME sim_is_the_mujoco_plant COMMAND $<TARGET_FILE_DIR:skinwbc-motor-sim>/skinwbc-sim --help)
 set_tests_properties(sim_is_the_mujoco_plant PROPERTIES LABELS scenarios PASS_REGULAR_EXPRESSION "The plant simulator.*--plant TEXT:\\{ours,mujoco\\}=mujoco")

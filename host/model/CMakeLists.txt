@@ -9,4 +9,4 @@ target_include_directories(skinwbc_model PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_options(skinwbc_model PRIVATE -Wall -Wextra)
 install(TARGETS skinwbc_model EXPORT skinwbcTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/skinwbc/robots FILES_MATCHING PATTERN "*.urdf" PATTERN "LICENSE" PATTERN "README.md" PATTERN "*.txt" PATTERN "*.ini")  # icub/: its licences and provenance beside the files
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/skinwbc/robots FILES_MATCHING PATTERN "*.urdf" PATTERN "*.stance.yaml" PATTERN "LICENSE" PATTERN "README.md" PATTERN "*.txt" PATTERN "*.ini")  # icub/: its licences and provenance beside the files

@@ -101,7 +101,7 @@ static void BM_FloatingTsidWallPush(benchmark::State& state) {
   model::UrdfOptions o;
   o.floating_base = true;
   static const model::Model m = model::model_from_urdf_file(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf", o);
-  const model::VectorX q = sim::standing_posture(m);
+  const model::VectorX q = sim::standing_posture(m, sim::stance_for(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf"));
   model::VectorX v = model::VectorX::Zero(m.nv);
   v.tail(m.nv - 6).setConstant(0.05);
   control::FloatingTsid t(m);

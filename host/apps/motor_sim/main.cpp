@@ -86,7 +86,7 @@ bool is_floating(const Options& o) { return o.so.scene == "wall-push" || o.so.sc
 model::VectorX start_posture(const Options& o, const model::Model& m) {
   model::VectorX q = o.arms_forward ? sim::table53_posture(m) : m.neutral();
   if (o.plant == "mujoco" && (o.so.scene == "forearm-rope" || o.so.scene == "forearm-bar")) q = sim::forearm_force_posture(m);
-  if (is_floating(o)) q = o.so.scene == "stand" ? sim::standing_posture(m) : sim::wall_push_posture(m);
+  if (is_floating(o)) q = sim::standing_posture(m, sim::stance_for(o.urdf), 0, o.so.scene == "wall-push");  // ROBOT.stance.yaml
   if (!o.q0.empty()) {
     if (static_cast<int>(o.q0.size()) != m.nq) throw std::runtime_error("--q0 needs " + std::to_string(m.nq) + " values");
     for (int i = 0; i < m.nq; ++i) q[i] = o.q0[static_cast<std::size_t>(i)];

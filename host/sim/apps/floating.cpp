@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
     for (const auto& t : tests) {
       std::fprintf(stderr, "running %s ...\n", t.c_str());
       FloatingOptions o;
+      o.stance = stance_for(urdf);  // ROBOT.stance.yaml beside the URDF
       if (t == "balance") {
         o.swing_axis = 'y';
         const FloatingResult side = run_balance(m, o);

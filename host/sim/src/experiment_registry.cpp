@@ -38,9 +38,10 @@ std::string twin_of(const Scenario& s) {
   return s.robot.substr(0, dot) + (s.floating ? "_floating" : "") + ".xml";
 }
 
-sim::FloatingOptions floating_options(const Scenario& s, const ScenarioRun& r, double duration) {
+sim::FloatingOptions floating_options(const Scenario& s, const ScenarioRun& r, double duration, const std::string& robots_dir) {
   sim::FloatingOptions o;
-  o.inequalities = r.setting("qp", "false") == "true";  // the loader checked every setting's value
+  o.stance = sim::stance_for(robots_dir + "/" + s.robot);  // ROBOT.stance.yaml beside the URDF
+  o.inequalities = r.setting("qp", "false") == "true";     // the loader checked every setting's value
   o.swing_axis = r.setting("axis", "y")[0];
   o.com_kp = s.option("com_kp", o.com_kp), o.com_kd = s.option("com_kd", o.com_kd);
   o.posture_kp = s.option("posture_kp", o.posture_kp), o.posture_kd = s.option("posture_kd", o.posture_kd);
@@ -152,11 +153,11 @@ RunOutput floating_output(const Scenario& s, const ScenarioRun& run, const sim::
 }
 template <OursTest F>
 RunOutput on_ours(const Scenario& s, const ScenarioRun& run, const RunContext& c) {
-  return floating_output(s, run, F(c.model, floating_options(s, run, c.duration_s)));
+  return floating_output(s, run, F(c.model, floating_options(s, run, c.duration_s, c.robots_dir)));
 }
 template <MujocoTest F>
 RunOutput on_mujoco(const Scenario& s, const ScenarioRun& run, const RunContext& c) {
-  return floating_output(s, run, F(c.model, c.robots_dir + "/" + twin_of(s), floating_options(s, run, c.duration_s)));
+  return floating_output(s, run, F(c.model, c.robots_dir + "/" + twin_of(s), floating_options(s, run, c.duration_s, c.robots_dir)));
 }
 
 }  // namespace

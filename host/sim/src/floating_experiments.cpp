@@ -11,8 +11,6 @@ namespace skinwbc::sim {
 using namespace control;  // the controllers under test
 
 namespace {
-const std::array<model::Vector3, 4> kSoleCorners = {model::Vector3(0.1, 0.05, 0), model::Vector3(0.1, -0.05, 0), model::Vector3(-0.1, 0.05, 0),
-                                                    model::Vector3(-0.1, -0.05, 0)};
 
 // The robot on the ground with its controller: both soles supporting (6D, with their corners), a
 // COM task, the posture.
@@ -45,15 +43,15 @@ struct Rig {
         tsid(mm),
         com_xy("com_xy", mm, {true, true, false}),
         com_z("com_z", mm, {false, false, true}),
-        l_sole(mm.frame_id("l_sole")),
-        r_sole(mm.frame_id("r_sole")),
+        l_sole(mm.frame_id(oo.stance.soles[0])),
+        r_sole(mm.frame_id(oo.stance.soles[1])),
         q0(q_start) {
     sim.reset(q0, model::VectorX::Zero(m.nv));
     for (int f : {l_sole, r_sole})
-      for (const auto& c : kSoleCorners) sim.add_surface_contact(f, c, Vector3::UnitZ(), o.mu);
-    for (auto [name, f] : {std::pair{"l_sole", l_sole}, std::pair{"r_sole", r_sole}}) {
-      Contact& c = tsid.add_contact(name, f, {true, true, true, true, true, true}, Contact::Mode::support);
-      c.corners.assign(kSoleCorners.begin(), kSoleCorners.end());
+      for (const auto& c : o.stance.corners) sim.add_surface_contact(f, c, Vector3::UnitZ(), o.mu);
+    for (std::size_t k = 0; k < 2; ++k) {
+      Contact& c = tsid.add_contact(o.stance.soles[k], k ? r_sole : l_sole, {true, true, true, true, true, true}, Contact::Mode::support);
+      c.corners = o.stance.corners;
       c.mu = o.mu > 0 ? o.mu : 1.0;
     }
     tsid.inequalities.enabled = o.inequalities;
@@ -109,30 +107,9 @@ struct Rig {
 double rms(double sum_sq, int n) { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; }
 }  // namespace
 
-model::VectorX standing_posture(const model::Model& m, double splay) {
-  model::VectorX q = m.neutral();
-  for (const std::string s : {"l", "r"}) {
-    q[m.joint(s + "_hip_pitch").idx_q] = -0.3;
-    q[m.joint(s + "_knee").idx_q] = 0.6;
-    q[m.joint(s + "_ankle_pitch").idx_q] = -0.3;  // hip + knee + ankle = 0: the sole stays flat
-    q[m.joint(s + "_hip_roll").idx_q] = s == "l" ? splay : -splay;
-    q[m.joint(s + "_ankle_roll").idx_q] = s == "l" ? -splay : splay;
-    q[m.joint(s + "_shoulder_pitch").idx_q] = -0.3;
-    q[m.joint(s + "_shoulder_roll").idx_q] = s == "l" ? 0.3 : -0.3;
-    q[m.joint(s + "_elbow").idx_q] = -0.6;
-  }
-  model::Data d(m);
-  model::forward_kinematics(m, d, q);
-  const Vector3 l = model::frame_placement(m, d, m.frame_id("l_sole")).p, r = model::frame_placement(m, d, m.frame_id("r_sole")).p;
-  q[0] -= 0.5 * (l.x() + r.x());  // the world origin between the feet, on the ground
-  q[1] -= 0.5 * (l.y() + r.y());
-  q[2] -= 0.5 * (l.z() + r.z());
-  return q;
-}
-
 // Test 1: the COM's ground projection (2 DoF) swings left-right (or back-forth); posture below.
 FloatingResult run_balance(const model::Model& m, const FloatingOptions& o) {
-  Rig rig(m, o, standing_posture(m, o.leg_splay));
+  Rig rig(m, o, standing_posture(m, o.stance, o.leg_splay));
   rig.tsid.add_task(rig.com_xy, 2);
   MinJerkFilter<2> ref(1.5, o.control_dt);
   ref.reset(rig.com0.head<2>());
@@ -154,7 +131,7 @@ FloatingResult run_balance(const model::Model& m, const FloatingOptions& o) {
 
 // Test 2: COM xy held (priority 2), COM z a 12 cm, 6 s squat below it (priority 1), posture last.
 FloatingResult run_squat(const model::Model& m, const FloatingOptions& o) {
-  Rig rig(m, o, standing_posture(m, o.leg_splay));
+  Rig rig(m, o, standing_posture(m, o.stance, o.leg_splay));
   rig.tsid.add_task(rig.com_xy, 2);
   rig.tsid.add_task(rig.com_z, 1);
   MinJerkFilter<1> ref(1.0, o.control_dt);
@@ -189,13 +166,10 @@ void WallPushReference::step(double t) {
 }
 
 FloatingResult run_wall_push(const model::Model& m, const FloatingOptions& o) {
-  model::VectorX q = standing_posture(m, o.leg_splay);
-  q[m.joint("r_shoulder_roll").idx_q] = -0.7;
-  q[m.joint("r_elbow").idx_q] = -0.4;
-  Rig rig(m, o, q);
-  const int hand = m.frame_id("r_hand");
+  Rig rig(m, o, standing_posture(m, o.stance, o.leg_splay, true));
+  const int hand = m.frame_id(o.stance.hand);
   rig.sim.add_surface_contact(hand, Vector3::Zero(), Vector3::UnitY(), 0.0).active = false;  // placed after the settling
-  Contact& c = rig.tsid.add_contact("r_hand", hand, {false, true, false, false, false, false}, Contact::Mode::force);
+  Contact& c = rig.tsid.add_contact(o.stance.hand, hand, {false, true, false, false, false, false}, Contact::Mode::force);
   rig.tsid.add_task(rig.com_xy, 2);
   WallPushReference ref(o.push_N, o.control_dt);
   const std::size_t wall_i = rig.sim.contacts.size() - 1;
@@ -227,13 +201,13 @@ FloatingResult run_wall_push(const model::Model& m, const FloatingOptions& o) {
 // force to zero, §6.4.5), then engaged again (to the force it takes as a support) and supports
 // once more; the COM returns to the middle.
 FloatingResult run_switch_support(const model::Model& m, const FloatingOptions& o) {
-  Rig rig(m, o, standing_posture(m, o.leg_splay));
+  Rig rig(m, o, standing_posture(m, o.stance, o.leg_splay));
   rig.tsid.add_task(rig.com_xy, 2);
   MinJerkFilter<2> cref(1.5, o.control_dt);
   cref.reset(rig.com0.head<2>());
   model::forward_kinematics(m, rig.d, rig.q0);
   const double y_left = model::frame_placement(m, rig.d, rig.l_sole).p.y();
-  Contact& rf = rig.tsid.contact("r_sole");
+  Contact& rf = rig.tsid.contact(o.stance.soles[1]);
   double ef = 0, ec = 0;
   int nf = 0;
   bool released = false, engaged = false;
@@ -243,8 +217,8 @@ FloatingResult run_switch_support(const model::Model& m, const FloatingOptions& 
     if (t >= 0.5 && t < 9) xd.y() = y_left - 0.01;
     cref.step(xd);
     rig.com_xy.p_r.head<2>() = cref.x(), rig.com_xy.v_r.head<2>() = cref.v(), rig.com_xy.a_r.head<2>() = cref.a();
-    if (!released && t >= 4) rig.tsid.release("r_sole", 2.0), released = true, f_start = rf.force[2];
-    if (!engaged && t >= 6) rig.tsid.engage("r_sole", 2.0), engaged = true;
+    if (!released && t >= 4) rig.tsid.release(o.stance.soles[1], 2.0), released = true, f_start = rf.force[2];
+    if (!engaged && t >= 6) rig.tsid.engage(o.stance.soles[1], 2.0), engaged = true;
     const bool force_mode = rf.mode == Contact::Mode::force;
     if (!rig.cycle(t)) break;
     if (engaged && rf.mode == Contact::Mode::support && f_end == 0) f_end = rf.force[2];

@@ -10,13 +10,6 @@
 
 namespace skinwbc::sim {
 
-model::VectorX wall_push_posture(const model::Model& m, double leg_splay) {
-  model::VectorX q0 = sim::standing_posture(m, leg_splay);
-  q0[m.joint("r_shoulder_roll").idx_q] = -0.7;
-  q0[m.joint("r_elbow").idx_q] = -0.4;
-  return q0;
-}
-
 namespace {
 // The floating twin on a ground plane, a box under each sole (l_foot, r_foot); `extra` geoms in the world, `hand`
 // a 1 cm sphere on the right hand.
@@ -97,9 +90,9 @@ struct StandingController {
   StandingController(const model::Model& m, const model::VectorX& q0, const sim::FloatingOptions& o)
       : tsid(m), com("com_xy", m, {true, true, false}) {
     using control::Contact;
-    for (const char* s : {"l_sole", "r_sole"}) {
+    for (const std::string& s : o.stance.soles) {
       Contact& c = tsid.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, Contact::Mode::support);
-      c.corners = {{0.1, 0.05, 0}, {0.1, -0.05, 0}, {-0.1, 0.05, 0}, {-0.1, -0.05, 0}};
+      c.corners = o.stance.corners;
       c.mu = 0.8;
     }
     tsid.inequalities.enabled = o.inequalities;
@@ -135,7 +128,7 @@ struct StandingController {
 sim::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const sim::FloatingOptions& o) {
   using namespace control;
   model::Data d(m);
-  const model::VectorX q0 = wall_push_posture(m, o.leg_splay);
+  const model::VectorX q0 = standing_posture(m, o.stance, o.leg_splay, true);
   const int hand = m.frame_id("r_hand");
   model::forward_kinematics(m, d, q0);
   PlantOptions po;
@@ -177,9 +170,9 @@ sim::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::strin
 sim::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::string& twin_path, const sim::FloatingOptions& o) {
   using namespace control;
   model::Data d(m);
-  const model::VectorX q0 = standing_posture(m, o.leg_splay);
+  const model::VectorX q0 = standing_posture(m, o.stance, o.leg_splay);
   model::forward_kinematics(m, d, q0);
-  const double y_left = model::frame_placement(m, d, m.frame_id("l_sole")).p.y();
+  const double y_left = model::frame_placement(m, d, m.frame_id(o.stance.soles[0])).p.y();
   PlantOptions po;
   po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
   MujocoPlant plant(stand_scene(twin_path), m, po);
@@ -187,7 +180,7 @@ sim::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::
   StandingController sc(m, q0, o);
   FloatingTsid& tsid = sc.tsid;
   ComTask& com = sc.com;
-  Contact& rf = tsid.contact("r_sole");
+  Contact& rf = tsid.contact(o.stance.soles[1]);
   const Vector3 com0 = com.p_r;
   MinJerkFilter<2> cref(1.5, o.control_dt);
   cref.reset(com0.head<2>());
@@ -202,8 +195,8 @@ sim::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::
     if (t >= 0.5 && t < 9) xd.y() = y_left - 0.01;  // over the left sole, as run_switch_support
     cref.step(xd);
     com.p_r.head<2>() = cref.x(), com.v_r.head<2>() = cref.v(), com.a_r.head<2>() = cref.a();
-    if (!released && t >= 4) tsid.release("r_sole", 2.0), released = true, f_start = rf.force[2];
-    if (!engaged && t >= 6) tsid.engage("r_sole", 2.0), engaged = true;
+    if (!released && t >= 4) tsid.release(o.stance.soles[1], 2.0), released = true, f_start = rf.force[2];
+    if (!engaged && t >= 6) tsid.engage(o.stance.soles[1], 2.0), engaged = true;
     const bool force_mode = rf.mode == Contact::Mode::force;
     if (!sc.step(plant, o.control_dt, q0[2], res)) break;
     if (tau_prev.size()) jump = std::max(jump, (sc.tau - tau_prev).cwiseAbs().maxCoeff());

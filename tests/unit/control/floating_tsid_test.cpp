@@ -25,6 +25,10 @@ const model::Model& humanoid() {
   }();
   return m;
 }
+const sim::Stance& humanoid_stance() {
+  static const sim::Stance s = sim::stance_for(SKINWBC_ROBOTS_DIR "/humanoid23.urdf");  // humanoid23.stance.yaml
+  return s;
+}
 const std::vector<model::Vector3> kCorners = {{0.1, 0.05, 0}, {0.1, -0.05, 0}, {-0.1, 0.05, 0}, {-0.1, -0.05, 0}};
 
 // [M -J_cᵀ; J_c 0] [q̈; f] = [Sᵀτ - h; -J̇_c q̇] for the non-off contacts of t (f: on the robot).
@@ -58,7 +62,9 @@ struct Stand {
   const model::Model& m = humanoid();
   model::Data d{m};
   VectorXd q, v;
-  explicit Stand(double splay = 0) : q(standing_posture(m, splay)), v(VectorXd::Zero(m.nv)) { v.tail(m.nv - 6) = 0.2 * VectorXd::Random(m.nv - 6); }
+  explicit Stand(double splay = 0) : q(standing_posture(m, humanoid_stance(), splay)), v(VectorXd::Zero(m.nv)) {
+    v.tail(m.nv - 6) = 0.2 * VectorXd::Random(m.nv - 6);
+  }
   void feet(FloatingTsid& t, double mu = 0.5) {
     for (const char* s : {"l_sole", "r_sole"}) {
       Contact& c = t.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, Contact::Mode::support);
@@ -326,6 +332,7 @@ TEST(FloatingTsid, BadInputIsAClearError) {
 TEST(ChapterSix, Test1StaticBalance) {  // thesis: COM RMSE ≈ 0.03 mm; ours 0.043 (y), 0.030 (x)
   for (const char axis : {'y', 'x'}) {
     FloatingOptions o;
+    o.stance = humanoid_stance();
     o.swing_axis = axis;
     const FloatingResult r = run_balance(humanoid(), o);
     ASSERT_FALSE(r.fell);
@@ -335,7 +342,11 @@ TEST(ChapterSix, Test1StaticBalance) {  // thesis: COM RMSE ≈ 0.03 mm; ours 0.
 }
 
 TEST(ChapterSix, Test2Squat) {  // thesis: COM xy 0.03 mm, z 0.34 mm; ours 0.034, 0.117
-  const FloatingResult r = run_squat(humanoid());
+  const FloatingResult r = run_squat(humanoid(), [] {
+    FloatingOptions o;
+    o.stance = humanoid_stance();
+    return o;
+  }());
   ASSERT_FALSE(r.fell);
   EXPECT_LT(r.metrics.at("com_xy_rmse_mm"), 0.102);
   EXPECT_LT(r.metrics.at("com_z_rmse_mm"), 0.349);
@@ -348,6 +359,7 @@ TEST(ChapterSix, Test2Squat) {  // thesis: COM xy 0.03 mm, z 0.34 mm; ours 0.034
 TEST(ChapterSix, Test3PartialForceControl) {  // thesis: force RMSE 0.01 N, COM 0.6 mm; ours 0.0026 N, 0.020 mm
   for (const bool ineq : {false, true}) {
     FloatingOptions o;
+    o.stance = humanoid_stance();
     o.inequalities = ineq;
     const FloatingResult r = run_wall_push(humanoid(), o);
     ASSERT_FALSE(r.fell);
@@ -360,6 +372,7 @@ TEST(ChapterSix, Test3PartialForceControl) {  // thesis: force RMSE 0.01 N, COM 
 
 TEST(ChapterSix, Test4SwitchingSupportingLegIsContinuous) {  // thesis: force 0.01 N, COM 3 mm; ours 0.020 N, 0.034 mm
   FloatingOptions o;
+  o.stance = humanoid_stance();
   o.inequalities = true;
   const FloatingResult r = run_switch_support(humanoid(), o);
   ASSERT_FALSE(r.fell);
@@ -379,6 +392,7 @@ TEST(ChapterSix, Test4SwitchingSupportingLegIsContinuous) {  // thesis: force 0.
 // outwards beyond the cone and they slide (the robot falls); with the QP they stay put.
 TEST(ChapterSix, TheQpKeepsTheFeetFromSlipping) {
   FloatingOptions o;
+  o.stance = humanoid_stance();
   o.leg_splay = 0.2;
   o.mu = 0.15;
   const FloatingResult eq = run_balance(humanoid(), o);

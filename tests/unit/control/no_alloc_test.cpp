@@ -106,7 +106,7 @@ TEST(ControlNoAlloc, FloatingTsidAllocatesNothingPerCycle) {
     t.inequalities.enabled = qp;
     ComTask com("com", m, {true, true, false});
     t.add_task(com, 2);
-    const model::VectorX q = standing_posture(m);
+    const model::VectorX q = standing_posture(m, stance_for(robot_path("humanoid23")));
     model::VectorX v = model::VectorX::Zero(m.nv);
     v.tail(m.nv - 6).setConstant(0.05);
     t.set_posture(q);

@@ -188,7 +188,7 @@ TEST(ControlLoop, FloatingBaseWallPushScriptWithoutAllocating) {
   uo.floating_base = true;
   const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
   runtime::ControlLoop loop(cfg, m);
-  const model::VectorX qf = sim::wall_push_posture(m);
+  const model::VectorX qf = sim::standing_posture(m, sim::stance_for(SKINWBC_ROBOTS_DIR "/humanoid23.urdf"), 0, true);
   const model::VectorX qj = qf.tail(m.nv - 6);
   constexpr std::int64_t ms = 1'000'000;
   std::int64_t t = 0;

@@ -17,6 +17,10 @@
 using namespace skinwbc;
 
 namespace {
+const sim::Stance& humanoid_stance() {
+  static const sim::Stance s = sim::stance_for(SKINWBC_ROBOTS_DIR "/humanoid23.urdf");  // humanoid23.stance.yaml
+  return s;
+}
 // The motor boards' frames of cycle k at the plant's state (joints only).
 // Every motor board's states for cycle k, but board `silent`'s (-1: none).
 void feed(runtime::ControlLoop& loop, const model::VectorX& q, const model::VectorX& v, int nq0, int nv0, int nj, std::uint32_t k, std::int64_t t,
@@ -57,7 +61,7 @@ TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
   uo.floating_base = true;
   const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
   const int nj = m.nv - 6;
-  const model::VectorX q0 = sim::wall_push_posture(m);
+  const model::VectorX q0 = sim::standing_posture(m, humanoid_stance(), 0, true);
   sim::PlantOptions po;
   po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
   sim::MujocoPlant plant(sim::wall_push_scene(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", q0), m, po);
@@ -88,6 +92,7 @@ TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
   const sim::WallPushScore s = sim::score_wall_push(rows);
   const double est_com = sim::score_wall_push(est_rows).com_rmse_mm;
   sim::FloatingOptions o;
+  o.stance = humanoid_stance();
   const auto direct = sim::run_wall_push_mujoco(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", o);
   const double df = direct.metrics.at("force_rmse_N"), dc = direct.metrics.at("com_rmse_mm");
   std::printf(
@@ -111,7 +116,7 @@ TEST(ControllerOnMujoco, SafeModeStandKeepsTheHumanoidUpWhereGravityDampingFalls
   rt::ControllerConfig base_cfg = rt::load_config(SKINWBC_SCENARIOS_DIR "/controllers/controller-wall-push.yaml");
   const model::Model m = model::model_from_urdf_file(base_cfg.urdf, uo);
   const int nj = m.nv - 6;
-  const model::VectorX q0 = sim::wall_push_posture(m);
+  const model::VectorX q0 = sim::standing_posture(m, humanoid_stance(), 0, true);
   base_cfg.buses[0].boards.push_back({5, proto::BoardType::ft});
   rt::FtSensorConfig silent;
   silent.name = "r_arm", silent.frame = "r_upper_arm_ft", silent.bus = base_cfg.buses[0].interface, silent.address = 5;
@@ -176,7 +181,7 @@ struct SwitchSupportBench {
     return uo;
   }());
   int nj = m.nv - 6;
-  model::VectorX q0 = sim::standing_posture(m);
+  model::VectorX q0 = sim::standing_posture(m, humanoid_stance());
   sim::MujocoPlant plant{sim::stand_scene(SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml"), m, [] {
                            sim::PlantOptions po;
                            po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
@@ -238,6 +243,7 @@ TEST(ControllerOnMujoco, TheScriptSwitchesTheSupportingLeg) {
   const double com_rmse_mm = 1e3 * std::sqrt(ec / nc);
   const auto ours = sim::run_switch_support(m, [] {
     sim::FloatingOptions o;
+    o.stance = humanoid_stance();
     o.inequalities = true;
     return o;
   }());

@@ -126,6 +126,7 @@ TEST(WallPushOnMujoco, ForceAndComTrackWithAndWithoutTheQp) {
   const model::Model m = model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/humanoid23.urdf", uo);
   for (const bool qp : {false, true}) {
     sim::FloatingOptions o;
+    o.stance = sim::stance_for(SKINWBC_ROBOTS_DIR "/humanoid23.urdf");
     o.inequalities = qp;
     const sim::FloatingResult r = run_wall_push_mujoco(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", o);
     ASSERT_TRUE(r.finite && !r.fell) << qp;

@@ -48,7 +48,8 @@ TEST(ScenarioFile, EveryShippedScenarioLoadsWithItsRunsAndBounds) {
     EXPECT_FALSE(s.runs.empty()) << e.path();
     EXPECT_FALSE(s.metrics.empty()) << e.path();
   }
-  EXPECT_EQ(files, 9);  // forearm-force, wall-push, table-5-3, balance, squat, switch-support (ours and MuJoCo), calibrate-skin (ours, iCub's)
+  EXPECT_EQ(files, 10);  // forearm-force, wall-push, table-5-3, balance, squat, switch-support (ours and MuJoCo), calibrate-skin; iCub's balance and
+                         // calibrate-skin
   const Scenario ff = load_scenario(SKINWBC_SCENARIOS_DIR "/forearm-force.yaml");
   EXPECT_EQ(ff.results, "forearm-force");
   EXPECT_DOUBLE_EQ(ff.reference("parallel_force_N", 0), 3);

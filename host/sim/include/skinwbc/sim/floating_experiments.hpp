@@ -1,4 +1,4 @@
-// The thesis's chapter 6 tests (§6.4) on the 23-DoF humanoid with a floating base, standing on
+// The thesis's chapter 6 tests (§6.4) on a floating-base robot (its stance: stance.hpp), standing on
 // spring-damper ground contacts (k = 2e5 N/m, d = 1e3 N s/m at the 4 corners of each sole,
 // unilateral, with Coulomb friction): library calls shared by the tests, the benchmarks and
 // `skinwbc-floating-tests`. Control at 1 kHz (FloatingTsid), simulation at 10 kHz; references by
@@ -11,6 +11,7 @@
 
 #include "skinwbc/control/floating_tsid.hpp"
 #include "skinwbc/sim/simulator.hpp"
+#include "skinwbc/sim/stance.hpp"
 #include "skinwbc/control/trajectory.hpp"
 
 namespace skinwbc::sim {
@@ -24,6 +25,7 @@ struct FloatingOptions {
   char swing_axis = 'y';  // balance: 'y' side swing, 'x' back-forth (feet side by side in both)
   double leg_splay = 0;   // rad: the hips' roll outwards (the ankles keep the soles flat): a wide stance
   double duration_s = 0;  // 0: the test's own length
+  Stance stance;          // the robot's posture and soles (stance_for(urdf)); required
 };
 
 struct FloatingResult {
@@ -38,10 +40,6 @@ struct FloatingResult {
   double max_foot_ratio = 0;     // the largest |f_t| / f_n of a supporting sole's force, as the controller set it
   bool finite = true, fell = false;
 };
-
-// The standing posture: knees bent, the legs splayed by `splay` rad, soles flat on z = 0 (the base
-// placed to match, the world origin between the feet).
-model::VectorX standing_posture(const model::Model& m, double splay = 0);
 
 FloatingResult run_balance(const model::Model& m, const FloatingOptions& o = {});  // Test 1 (§6.4.2)
 FloatingResult run_squat(const model::Model& m, const FloatingOptions& o = {});    // Test 2 (§6.4.3)

@@ -12,8 +12,8 @@
 
 namespace skinwbc::sim {
 
-// Test 3's start: standing, the right arm out to the side with the hand where the wall will be.
-model::VectorX wall_push_posture(const model::Model& m, double leg_splay = 0);
+// Test 3's start is standing_posture(m, stance, splay, true): the arm out with the hand where the
+// wall will be.
 // Its MuJoCo scene for the floating twin at q0: a ground plane, a box under each sole, a 1 cm
 // sphere on the right hand ("hand") and a frictionless wall just touching it, at its right.
 std::string wall_push_scene(const model::Model& m, const std::string& twin_path, const model::VectorX& q0);

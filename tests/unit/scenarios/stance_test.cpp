@@ -1,0 +1,88 @@
+// A robot's stance (sim/stance.hpp) from its file: iCub's and the humanoid's stand with both soles
+// flat on z = 0, the world origin between them and the COM above the support (closed form: the
+// soles' placements by forward kinematics); a stance outside the URDF's limits, naming a joint the
+// model lacks, or a bad file is refused with file, line and key.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "skinwbc/model/algorithms.hpp"
+#include "skinwbc/model/urdf.hpp"
+#include "skinwbc/sim/scenario_file.hpp"
+#include "skinwbc/sim/stance.hpp"
+
+using namespace skinwbc;
+
+namespace {
+const std::string kRobots = SKINWBC_ROBOTS_DIR;
+
+model::Model floating(const std::string& urdf) {
+  model::UrdfOptions o;
+  o.floating_base = true;
+  return model::model_from_urdf_file(urdf, o);
+}
+std::string error_of(const std::string& yaml) {
+  const std::string path = testing::TempDir() + "/bad.stance.yaml";
+  std::ofstream(path) << yaml;
+  try {
+    sim::read_stance(path);
+  } catch (const sim::ScenarioError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST(Stance, IcubAndTheHumanoidStandOnFlatSoles) {
+  for (const char* robot : {"icub/iCubGazeboV2_7.urdf", "humanoid23.urdf"}) {
+    SCOPED_TRACE(robot);
+    const model::Model m = floating(kRobots + "/" + robot);
+    const sim::Stance s = sim::stance_for(kRobots + "/" + robot);
+    ASSERT_EQ(s.corners.size(), 4u);
+    for (const double splay : {0.0, 0.1}) {
+      const model::VectorX q = sim::standing_posture(m, s, splay);
+      model::Data d(m);
+      model::forward_kinematics(m, d, q);
+      const model::SE3 l = model::frame_placement(m, d, m.frame_id(s.soles[0])), r = model::frame_placement(m, d, m.frame_id(s.soles[1]));
+      EXPECT_NEAR(l.p.z(), 0, 5e-5);  // iCub's two legs differ by 16 um in its file
+      EXPECT_NEAR(r.p.z(), 0, 5e-5);
+      EXPECT_LT((l.p + r.p).norm(), 1e-12);  // the origin between them
+      EXPECT_GT(l.R(2, 2), 0.9999);          // flat, z up
+      EXPECT_GT(r.R(2, 2), 0.9999);
+      const model::Vector3 c = model::center_of_mass(m, d);
+      EXPECT_LT(std::abs(c.x()), 0.05);  // above the soles (their corners reach 5 cm back, 10 cm forward)
+      EXPECT_GT(c.z(), 0.3);
+      if (splay > 0) EXPECT_GT(std::abs(l.p.y() - r.p.y()), 0.14);  // wider
+    }
+  }
+}
+
+TEST(Stance, OutsideTheLimitsOrOffTheModelIsRefused) {
+  const model::Model m = floating(kRobots + "/icub/iCubGazeboV2_7.urdf");
+  sim::Stance s = sim::stance_for(kRobots + "/icub/iCubGazeboV2_7.urdf");
+  s.posture["r_knee"] = 0.6;  // the humanoid's sign: iCub's knee flexes negative
+  try {
+    sim::standing_posture(m, s);
+    ADD_FAILURE() << "accepted";
+  } catch (const sim::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 'r_knee' at 0.600000 rad, outside its limits"), std::string::npos) << e.what();
+  }
+  s = sim::stance_for(kRobots + "/icub/iCubGazeboV2_7.urdf");
+  s.posture["pelvis_roll"] = 0.1;
+  EXPECT_THROW(sim::standing_posture(m, s), sim::ScenarioError);
+  EXPECT_THROW(sim::standing_posture(m, s, 0, true), sim::ScenarioError);  // no wall_push in iCub's file
+  EXPECT_THROW(sim::standing_posture(m, sim::Stance{}), sim::ScenarioError);
+  EXPECT_THROW(sim::stance_for(kRobots + "/planar2.urdf"), sim::ScenarioError);  // no stance file
+}
+
+TEST(Stance, BadFilesNameLineAndKey) {
+  const std::string good = "soles: [a, b]\ncorners: [[0.1, 0.05], [0.1, -0.05], [-0.1, 0]]\nposture: {j: 0.1}\nsplay: {j: 1}\n";
+  EXPECT_EQ(error_of(good), "no error");
+  EXPECT_NE(error_of("soles: [a]\n" + good.substr(good.find("corners"))).find("bad.stance.yaml:1: soles: expected [LEFT, RIGHT]"), std::string::npos);
+  EXPECT_NE(error_of(good + "splay: {k: 1}\n").find("bad.stance.yaml"), std::string::npos);  // a key twice
+  EXPECT_NE(error_of("soles: [a, b]\ncorners: [[0.1, 0.05], [0.1]]\nposture: {}\nsplay: {}\n").find("expected 3 to 8 corners"), std::string::npos);
+  EXPECT_NE(error_of(good.substr(0, good.find("splay"))).find("splay"), std::string::npos);  // required
+  EXPECT_NE(error_of("soles: [a, b]\ncorners: [[0.1, 0.05], [0.1, -0.05], [-0.1, 0]]\nposture: {j: 0.1}\nsplay: {j: 2}\n").find("splay.j"),
+            std::string::npos);
+  EXPECT_NE(error_of(good + "wall_push: {posture: {j: 1}}\n").find("wall_push"), std::string::npos);  // no hand
+}
