@@ -1,6 +1,5 @@
 // Controller step on Table 5.3's tasks (F rigid 3-DoF, T2 3-DoF, T1 1-DoF, posture) on the 23-DoF
 // humanoid: TSID, UF and WBCF in one run (the TSID/WBCF ratio is read off the same output).
-#include <algorithm>
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -93,60 +92,58 @@ static void BM_WallPushStepPartialForceControl(benchmark::State& state) {
 }
 BENCHMARK(BM_WallPushStepPartialForceControl)->Unit(benchmark::kMicrosecond);
 
-// The same tasks through FloatingTsid, as Test 3 runs them (skinwbc-floating-tests wall-push):
-// soles supporting (6D, 4 corners each), the hand force-controlled on y (20 N), the COM xy, the
-// posture of all 29 DoFs; arg 1 adds the QP (friction pyramids at the 8 corners, unilateral
-// normals, the 23 torque limits).
-static void BM_FloatingTsidWallPush(benchmark::State& state) {
-  model::UrdfOptions o;
-  o.floating_base = true;
-  static const model::Model m = model::model_from_urdf_file(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf", o);
-  const model::VectorX q = sim::standing_posture(m, sim::stance_for(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf"));
-  model::VectorX v = model::VectorX::Zero(m.nv);
-  v.tail(m.nv - 6).setConstant(0.05);
-  control::FloatingTsid t(m);
-  for (const char* s : {"l_sole", "r_sole"}) {
-    auto& c = t.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, control::Contact::Mode::support);
-    c.corners = {{0.1, 0.05, 0}, {0.1, -0.05, 0}, {-0.1, 0.05, 0}, {-0.1, -0.05, 0}};
-    c.mu = 0.8;
+// FloatingTsid standing as the robot's stance file says (ROBOT.stance.yaml: posture, soles 6D with
+// their corners, mu 0.8), moving (v = 0.05 rad/s on every joint), with the COM xy task; arg 1 adds
+// the QP (friction pyramids at the corners, unilateral normals, torque limits).
+struct Standing {
+  model::Model m;
+  sim::Stance stance;
+  model::VectorX q, v;
+  control::FloatingTsid t;
+  control::ComTask com;
+  Standing(const std::string& urdf, bool qp)
+      : m(model::model_from_urdf_file(urdf,
+                                      [] {
+                                        model::UrdfOptions o;
+                                        o.floating_base = true;
+                                        return o;
+                                      }())),
+        stance(sim::stance_for(urdf)),
+        q(sim::standing_posture(m, stance, 0, !stance.hand.empty())),
+        v(model::VectorX::Zero(m.nv)),
+        t(m),
+        com("com", m, {true, true, false}) {
+    v.tail(m.nv - 6).setConstant(0.05);
+    for (const std::string& s : stance.soles) {
+      auto& c = t.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, control::Contact::Mode::support);
+      c.corners = stance.corners;
+      c.mu = 0.8;
+    }
+    t.add_task(com, 1);
+    t.set_posture(q);
+    t.inequalities.enabled = qp;
   }
-  auto& hand = t.add_contact("r_hand", m.frame_id("r_hand"), {false, true, false, false, false, false}, control::Contact::Mode::force);
+  void run(benchmark::State& state) {
+    for (auto _ : state) benchmark::DoNotOptimize(t.compute(q, v, 1e-3).data());
+    if (t.inequalities.enabled && t.qp_status() != control::FloatingTsid::QpStatus::optimal) state.SkipWithError("the QP failed");
+  }
+};
+
+// Test 3's tasks, as skinwbc-floating-tests wall-push runs them: the humanoid's soles, its hand
+// force-controlled on y (20 N), the COM xy, the posture of all 29 DoFs.
+static void BM_FloatingTsidWallPush(benchmark::State& state) {
+  Standing s(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf", state.range(0) != 0);
+  auto& hand = s.t.add_contact(s.stance.hand, s.m.frame_id(s.stance.hand), {false, true, false, false, false, false}, control::Contact::Mode::force);
   hand.f_desired[0] = -20;
-  control::ComTask com("com", m, {true, true, false});
-  t.add_task(com, 1);
-  t.set_posture(q);
-  t.inequalities.enabled = state.range(0) != 0;
-  for (auto _ : state) benchmark::DoNotOptimize(t.compute(q, v, 1e-3).data());
-  if (t.inequalities.enabled && t.qp_status() != control::FloatingTsid::QpStatus::optimal) state.SkipWithError("the QP failed");
+  s.run(state);
 }
 BENCHMARK(BM_FloatingTsidWallPush)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-// [icub]'s target: FloatingTsid on the full iCub v2.7 (nv = 38), standing on both soles (6D, 4
-// corners each), the COM xy and the posture; <= 15 us a step without the QP (arg 0), <= 30 us
-// with it (arg 1: friction pyramids, unilateral normals, torque limits).
+// [icub]'s target: FloatingTsid on the full iCub v2.7 (nv = 38) standing, the COM xy and the
+// posture; <= 15 us a step without the QP (arg 0), <= 30 us with it (arg 1).
 static void BM_FloatingTsidIcubStand(benchmark::State& state) {
-  model::UrdfOptions o;
-  o.floating_base = true;
-  static const model::Model m = model::model_from_urdf_file(std::string(SKINWBC_ROBOTS_DIR) + "/icub/iCubGazeboV2_7.urdf", o);
-  model::VectorX q = m.neutral();
-  for (int i = 2; i <= m.nbodies(); ++i) {  // zero, or the nearest limit
-    const auto& j = m.joints[static_cast<std::size_t>(i)];
-    if (j.lower < j.upper) q[j.idx_q] = std::clamp(0.0, j.lower, j.upper);
-  }
-  model::VectorX v = model::VectorX::Zero(m.nv);
-  v.tail(m.nv - 6).setConstant(0.05);
-  control::FloatingTsid t(m);
-  for (const char* s : {"l_sole", "r_sole"}) {
-    auto& c = t.add_contact(s, m.frame_id(s), {true, true, true, true, true, true}, control::Contact::Mode::support);
-    c.corners = {{0.08, 0.03, 0}, {0.08, -0.03, 0}, {-0.04, 0.03, 0}, {-0.04, -0.03, 0}};
-    c.mu = 0.8;
-  }
-  control::ComTask com("com", m, {true, true, false});
-  t.add_task(com, 1);
-  t.set_posture(q);
-  t.inequalities.enabled = state.range(0) != 0;
-  for (auto _ : state) benchmark::DoNotOptimize(t.compute(q, v, 1e-3).data());
-  if (t.inequalities.enabled && t.qp_status() != control::FloatingTsid::QpStatus::optimal) state.SkipWithError("the QP failed");
+  Standing s(std::string(SKINWBC_ROBOTS_DIR) + "/icub/iCubGazeboV2_7.urdf", state.range(0) != 0);
+  s.run(state);
 }
 BENCHMARK(BM_FloatingTsidIcubStand)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
