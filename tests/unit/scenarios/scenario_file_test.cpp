@@ -48,8 +48,9 @@ TEST(ScenarioFile, EveryShippedScenarioLoadsWithItsRunsAndBounds) {
     EXPECT_FALSE(s.runs.empty()) << e.path();
     EXPECT_FALSE(s.metrics.empty()) << e.path();
   }
-  EXPECT_EQ(files, 10);  // forearm-force, wall-push, table-5-3, balance, squat, switch-support (ours and MuJoCo), calibrate-skin; iCub's balance and
-                         // calibrate-skin
+  // forearm-force, wall-push, table-5-3, balance, squat, switch-support (ours and MuJoCo), calibrate-skin; iCub's balance,
+  // wall-push and calibrate-skin
+  EXPECT_EQ(files, 11);
   const Scenario ff = load_scenario(SKINWBC_SCENARIOS_DIR "/forearm-force.yaml");
   EXPECT_EQ(ff.results, "forearm-force");
   EXPECT_DOUBLE_EQ(ff.reference("parallel_force_N", 0), 3);

@@ -18,3 +18,6 @@ posture:                                # knees bent forward, soles flat (hip + 
   r_shoulder_roll: 0.4
   r_elbow: 0.6
 splay: {l_hip_roll: 1, l_ankle_roll: -1, r_hip_roll: 1, r_ankle_roll: -1}
+wall_push:                              # Test 3: the left hand out to the wall (-y: iCub's left, in this base's axes)
+  hand: l_hand
+  posture: {l_shoulder_roll: 1.2, l_elbow: 0.3}
