@@ -207,6 +207,7 @@ FloatingResult run_switch_support(const model::Model& m, const FloatingOptions& 
   cref.reset(rig.com0.head<2>());
   model::forward_kinematics(m, rig.d, rig.q0);
   const double y_left = model::frame_placement(m, rig.d, rig.l_sole).p.y();
+  const double inward = model::frame_placement(m, rig.d, rig.r_sole).p.y() > y_left ? 1 : -1;  // towards the right sole
   Contact& rf = rig.tsid.contact(o.stance.soles[1]);
   double ef = 0, ec = 0;
   int nf = 0;
@@ -214,7 +215,7 @@ FloatingResult run_switch_support(const model::Model& m, const FloatingOptions& 
   double f_start = 0, f_end = 0;
   for (double t = 0; t < 12 - 1e-9; t += o.control_dt) {
     Eigen::Vector2d xd = rig.com0.head<2>();
-    if (t >= 0.5 && t < 9) xd.y() = y_left - 0.01;
+    if (t >= 0.5 && t < 9) xd.y() = y_left + 0.01 * inward;  // over the left sole, 1 cm inside its centre
     cref.step(xd);
     rig.com_xy.p_r.head<2>() = cref.x(), rig.com_xy.v_r.head<2>() = cref.v(), rig.com_xy.a_r.head<2>() = cref.a();
     if (!released && t >= 4) rig.tsid.release(o.stance.soles[1], 2.0), released = true, f_start = rf.force[2];

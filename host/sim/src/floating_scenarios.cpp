@@ -173,6 +173,7 @@ sim::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::
   const model::VectorX q0 = standing_posture(m, o.stance, o.leg_splay);
   model::forward_kinematics(m, d, q0);
   const double y_left = model::frame_placement(m, d, m.frame_id(o.stance.soles[0])).p.y();
+  const double inward = model::frame_placement(m, d, m.frame_id(o.stance.soles[1])).p.y() > y_left ? 1 : -1;  // towards the right sole
   PlantOptions po;
   po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
   MujocoPlant plant(stand_scene(twin_path), m, po);
@@ -192,7 +193,7 @@ sim::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::
   const double T = o.duration_s > 0 ? o.duration_s : 12;
   for (double t = 0; t < T - 1e-9; t += o.control_dt) {
     Eigen::Vector2d xd = com0.head<2>();
-    if (t >= 0.5 && t < 9) xd.y() = y_left - 0.01;  // over the left sole, as run_switch_support
+    if (t >= 0.5 && t < 9) xd.y() = y_left + 0.01 * inward;  // over the left sole, as run_switch_support
     cref.step(xd);
     com.p_r.head<2>() = cref.x(), com.v_r.head<2>() = cref.v(), com.a_r.head<2>() = cref.a();
     if (!released && t >= 4) tsid.release(o.stance.soles[1], 2.0), released = true, f_start = rf.force[2];
