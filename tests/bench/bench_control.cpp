@@ -101,7 +101,7 @@ struct Standing {
   model::VectorX q, v;
   control::FloatingTsid t;
   control::ComTask com;
-  Standing(const std::string& urdf, bool qp)
+  Standing(const std::string& urdf, bool qp, bool wall_push = false)
       : m(model::model_from_urdf_file(urdf,
                                       [] {
                                         model::UrdfOptions o;
@@ -109,7 +109,7 @@ struct Standing {
                                         return o;
                                       }())),
         stance(sim::stance_for(urdf)),
-        q(sim::standing_posture(m, stance, 0, !stance.hand.empty())),
+        q(sim::standing_posture(m, stance, 0, wall_push)),
         v(model::VectorX::Zero(m.nv)),
         t(m),
         com("com", m, {true, true, false}) {
@@ -132,7 +132,7 @@ struct Standing {
 // Test 3's tasks, as skinwbc-floating-tests wall-push runs them: the humanoid's soles, its hand
 // force-controlled on y (20 N), the COM xy, the posture of all 29 DoFs.
 static void BM_FloatingTsidWallPush(benchmark::State& state) {
-  Standing s(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf", state.range(0) != 0);
+  Standing s(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf", state.range(0) != 0, true);
   auto& hand = s.t.add_contact(s.stance.hand, s.m.frame_id(s.stance.hand), {false, true, false, false, false, false}, control::Contact::Mode::force);
   hand.f_desired[0] = -20;
   s.run(state);
