@@ -83,6 +83,8 @@ ROBOTS := host/model/robots
 twins: build
 	@for r in planar2 puma560 humanoid23; do $(HOST)/host/tools/mjcf_twin/skinwbc-mjcf-twin $(ROBOTS)/$$r.urdf $(ROBOTS)/$$r.xml || exit 1; done
 	@$(HOST)/host/tools/mjcf_twin/skinwbc-mjcf-twin --floating --root pelvis $(ROBOTS)/humanoid23.urdf $(ROBOTS)/humanoid23_floating.xml
+	@$(HOST)/host/tools/mjcf_twin/skinwbc-mjcf-twin --bare $(ROBOTS)/icub/iCubGazeboV2_7.urdf $(ROBOTS)/icub/iCubGazeboV2_7.xml
+	@$(HOST)/host/tools/mjcf_twin/skinwbc-mjcf-twin --bare --floating --root root_link $(ROBOTS)/icub/iCubGazeboV2_7.urdf $(ROBOTS)/icub/iCubGazeboV2_7_floating.xml
 
 asan: deps
 	@cmake --preset host-asan > /dev/null && cmake --build --preset host-asan -j $(JOBS) && ctest --preset host-asan

@@ -20,7 +20,8 @@ inline void joint_placement(const Joint& j, ConstRefVector q, SE3& out) {
         out.R.col(b) = c * j.placement.R.col(b) - s * j.placement.R.col(a);
         return;
       }
-      out.R.noalias() = j.placement.R * Eigen::AngleAxisd(q[j.idx_q], j.axis).toRotationMatrix();
+      const double s = std::sin(q[j.idx_q]), c = std::cos(q[j.idx_q]);
+      out.R = j.placement.R + s * j.R_axis + (1 - c) * j.R_axis2;
       out.p = j.placement.p;
       return;
     }
@@ -75,6 +76,20 @@ void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVec
         }
         continue;
       }
+      if (j.type == JointType::revolute) {  // any axis: S = [0; axis]
+        const Vector3 w = j.axis * v[j.idx_v];
+        Vector6& vi = d.v[u(i)];
+        vi = d.liMi[u(i)].act_inv_motion(d.v[u(p)]);
+        vi.tail<3>() += w;
+        if constexpr (Level >= 2) {
+          Vector6& ai = d.a[u(i)];
+          ai = d.liMi[u(i)].act_inv_motion(d.a[u(p)]);
+          ai.tail<3>() += j.axis * a[j.idx_v];
+          ai.head<3>() += vi.head<3>().cross(w);  // v_i x [0; w]
+          ai.tail<3>() += vi.tail<3>().cross(w);
+        }
+        continue;
+      }
       const Vector6 vj = motion(j, d.S[u(i)], v);
       d.v[u(i)] = d.liMi[u(i)].act_inv_motion(d.v[u(p)]) + vj;
       if constexpr (Level >= 2) d.a[u(i)] = d.liMi[u(i)].act_inv_motion(d.a[u(p)]) + motion(j, d.S[u(i)], a) + cross_motion(d.v[u(i)], vj);
@@ -95,6 +110,7 @@ const VectorX& rnea_impl(const Model& m, Data& d, ConstRefVector q, ConstRefVect
   for (int i = m.nbodies(); i >= 1; --i) {
     const Joint& j = m.joints[u(i)];
     if (j.principal_axis >= 0 && j.type == JointType::revolute) d.tau[j.idx_v] = j.axis_sign * d.f[u(i)][3 + j.principal_axis];
+    else if (j.type == JointType::revolute) d.tau[j.idx_v] = j.axis.dot(d.f[u(i)].tail<3>());
     else if (j.nv == 1) d.tau[j.idx_v] = d.S[u(i)].col(0).dot(d.f[u(i)]);
     else d.tau.segment<6>(j.idx_v) = d.f[u(i)];
     if (j.parent > 0) d.f[u(j.parent)] += d.liMi[u(i)].act_force(d.f[u(i)]);

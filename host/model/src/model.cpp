@@ -55,6 +55,10 @@ int Model::add_body(const Joint& j, const Inertia& inertia, const std::string& b
   if (j.parent < 0 || j.parent >= static_cast<int>(joints.size())) throw ModelError("body '" + body_name + "': parent must be added first");
   if (j.type == JointType::free_flyer && j.parent != 0) throw ModelError("body '" + body_name + "': a free flyer must be the root");
   Joint jj = j;
+  if (jj.axis.norm() > 0) jj.axis.normalize();
+  const Matrix3 K = skew(jj.axis);
+  jj.R_axis = j.placement.R * K;
+  jj.R_axis2 = jj.R_axis * K;
   jj.principal_axis = -1;
   for (int k = 0; k < 3; ++k)
     if (std::abs(std::abs(j.axis[k]) - 1.0) < 1e-15 && j.axis.norm() < 1.0 + 1e-15) {

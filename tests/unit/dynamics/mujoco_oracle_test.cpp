@@ -157,9 +157,10 @@ TEST_P(MujocoOracle, RneaMassMatrixJacobiansCom) {
 // The committed MJCF twins (make twins) describe the same robots. MuJoCo writes 6 significant
 // digits, hence the looser tolerance.
 TEST(MjcfTwin, CommittedTwinsMatchTheUrdf) {
-  for (const Case c : {Case{"planar2", "", false}, Case{"puma560", "", false}, Case{"humanoid23", "", false}, Case{"humanoid23", "pelvis", true}}) {
+  for (const Case c : {Case{"planar2", "", false}, Case{"puma560", "", false}, Case{"humanoid23", "", false}, Case{"humanoid23", "pelvis", true},
+                       Case{"icub/iCubGazeboV2_7", "", false}, Case{"icub/iCubGazeboV2_7", "root_link", true}}) {
     SCOPED_TRACE(std::string(c.robot) + (c.floating ? " floating" : ""));
-    std::string urdf = read_text(robot_path(c.robot));
+    std::string urdf = mujoco_ready(read_text(robot_path(c.robot)));  // as skinwbc-mjcf-twin --bare reads iCub's
     if (c.floating) urdf = floating_variant(urdf, c.root);
     const Model model = model_from_urdf_string(urdf);
     Data data(model);

@@ -30,8 +30,10 @@ struct Joint {
   Vector3 axis = Vector3::UnitZ();  // in the joint frame
   int principal_axis = -1;          // 0/1/2 when axis is +-x/y/z (fast path), else -1
   double axis_sign = 1.0;
-  int parent = 0;  // parent body (0 = world)
-  SE3 placement;   // joint frame in the parent body frame, at q = 0
+  // Rodrigues, for a revolute joint about any axis: R(q) = placement.R (I + sin q [axis]x + (1 - cos q) [axis]x^2).
+  Matrix3 R_axis = Matrix3::Zero(), R_axis2 = Matrix3::Zero();  // placement.R [axis]x, placement.R [axis]x^2
+  int parent = 0;                                               // parent body (0 = world)
+  SE3 placement;                                                // joint frame in the parent body frame, at q = 0
   int idx_q = 0, idx_v = 0, nq = 1, nv = 1;
   double lower = -1e30, upper = 1e30, velocity_limit = 1e30, effort_limit = 1e30;
 };
