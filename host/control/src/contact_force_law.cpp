@@ -8,8 +8,9 @@ namespace skinwbc::control {
 ContactForceLaw::ContactForceLaw(const model::Model& m, const ContactForceLawOptions& o)
     : m_(m), o_(o), contact_(m.frame_id(o.contact_frame)), hand_(m.frame_id(o.end_effector)), is_controlled_(static_cast<std::size_t>(m.nv)) {
   if (o.joints.empty()) throw std::invalid_argument("contact force law: no joints to control");
-  if (!(o.force_N > 0) || !(o.period_s > 0) || !std::isfinite(o.amplitude_m) || o.push_local.norm() < 1e-9)
-    throw std::invalid_argument("contact force law: force_N and period_s must be positive, push_local non-zero");
+  if (!(o.force_N > 0) || !(o.period_s > 0) || !std::isfinite(o.amplitude_m) || o.push_local.norm() < 1e-9 || !(o.path.norm() > 1e-9))
+    throw std::invalid_argument("contact force law: force_N and period_s must be positive, push_local and path non-zero");
+  path_ = o.path.normalized();
   for (const auto& j : o.joints) {
     const int i = m.joint(j).idx_v;
     controlled_.push_back(i);
@@ -38,7 +39,7 @@ const model::VectorX& ContactForceLaw::update(model::Data& d, const model::Vecto
   const Vector3 push = Xc.R * o_.push_local.normalized();
   if (o_.law == ContactForceLawOptions::Law::parallel) {
     x_d_ = x0_;
-    x_d_.x() -= 0.5 * o_.amplitude_m * (1 - std::cos(2 * M_PI * t_ / o_.period_s));
+    x_d_ += 0.5 * o_.amplitude_m * (1 - std::cos(2 * M_PI * t_ / o_.period_s)) * path_;
     const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs> Je =
         model::frame_jacobian(m_, d, hand_, model::ReferenceFrame::local_world_aligned).topRows<3>();
     const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDofs> Jc3 = Jc.topRows<3>();

@@ -31,13 +31,13 @@ using namespace skinwbc::sim;
 
 namespace {
 
-// forearm-force's CSV and its plots in the style of Fig. 4.4-4.6.
-void write_forearm_force_files(const std::string& out, const DirectResult& r) {
-  std::ofstream cs(out + "/forearm-force.csv");
+// forearm-force's CSV and its plots in the style of Fig. 4.4-4.6: OUT/NAME.csv and NAME-*.svg.
+void write_forearm_force_files(const std::string& out, const std::string& name, const DirectResult& r) {
+  std::ofstream cs(out + "/" + name + ".csv");
   cs << "run,t,force_N,force_ref_N,position_error_m,localisation_error_m\n";
   for (const auto& [run, trace] : r.traces)
     for (const auto& row : trace) cs << run << ',' << row[0] << ',' << row[1] << ',' << row[2] << ',' << row[3] << ',' << row[4] << '\n';
-  if (!cs) throw std::runtime_error(out + "/forearm-force.csv: write failed");
+  if (!cs) throw std::runtime_error(out + "/" + name + ".csv: write failed");
   auto series = [&](const char* key, int col, const char* label, const char* color) {
     PlotSeries p{label, color, {}, {}};
     const auto it = r.traces.find(key);
@@ -52,14 +52,14 @@ void write_forearm_force_files(const std::string& out, const DirectResult& r) {
     write_svg_plot(out + "/" + file, title, "time (s)", ylabel, s);
     plots.push_back(file);
   };
-  plot("forearm-force-feedforward.svg", "forearm-force, feedforward (4.4): |f| (Fig. 4.4)", "contact force (N)",
+  plot(name + "-feedforward.svg", name + ", feedforward (4.4): |f| (Fig. 4.4)", "contact force (N)",
        {series("feedforward_skin", 1, "with skin", "#1f77b4"), series("feedforward_no_skin", 1, "end-effector", "#d62728"),
         series("feedforward_skin", 2, "desired", "#555555")});
-  plot("forearm-force-parallel.svg", "forearm-force, parallel (4.10): |f| (Fig. 4.5)", "contact force (N)",
+  plot(name + "-parallel.svg", name + ", parallel (4.10): |f| (Fig. 4.5)", "contact force (N)",
        {series("skin", 1, "with skin", "#1f77b4"), series("no_skin", 1, "end-effector", "#d62728"), series("skin", 2, "desired", "#555555")});
-  plot("forearm-force-parallel-position.svg", "forearm-force, parallel: |x_d - x| (Fig. 4.6)", "position error (cm)",
+  plot(name + "-parallel-position.svg", name + ", parallel: |x_d - x| (Fig. 4.6)", "position error (cm)",
        {series("skin", 3, "with skin", "#1f77b4"), series("no_skin", 3, "end-effector", "#d62728")});
-  std::fprintf(stderr, "wrote %s/forearm-force.csv", out.c_str());
+  std::fprintf(stderr, "wrote %s/%s.csv", out.c_str(), name.c_str());
   for (const auto& p : plots) std::fprintf(stderr, ", %s", p.c_str());
   std::fprintf(stderr, "\n");
 }
@@ -302,7 +302,7 @@ int direct_cmd(const Scenario& sc, ScenarioBaselines& base, const Options& o) {
     js << metrics_json(r.metrics);
     if (!js) throw std::runtime_error(path + ".json: write failed");
     std::fprintf(stderr, "wrote %s.json\n", path.c_str());
-    if (!r.traces.empty()) write_forearm_force_files(o.out, r);
+    if (!r.traces.empty()) write_forearm_force_files(o.out, sc.results, r);
   }
   return failed ? 1 : 0;
 }

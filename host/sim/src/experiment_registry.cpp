@@ -71,6 +71,12 @@ RunOutput forearm_force(const Scenario& s, const ScenarioRun& run, const RunCont
   fo.motor_cutoff_hz = s.option("motor_cutoff_hz", fo.motor_cutoff_hz);
   fo.force_N = s.reference(parallel ? "parallel_force_N" : "feedforward_force_N", 0);
   fo.amplitude_m = s.reference("amplitude_m", fo.amplitude_m), fo.period_s = s.reference("period_s", fo.period_s);
+  if (!s.skin_taxels.empty()) {  // a patch from files, on the arm the file names
+    std::vector<std::string> warnings;
+    fo.arm.patch = estimation::read_skin_patch(s.skin_taxels, "", s.skin_frame, &warnings);
+    for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    fo.arm.joints = s.skin_joints, fo.arm.hand = s.skin_hand, fo.arm.posture = s.skin_posture;
+  }
   const ForearmForceResult r = run_forearm_force(c.model, fo);
   if (!r.finite) throw ScenarioError(s.name + " " + run.name + ": the simulation diverged");
   out.metrics = {{"force_error_N", r.force_error_N},

@@ -1,8 +1,10 @@
 #include "skinwbc/sim/forearm_force.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <stdexcept>
 
 #include "skinwbc/control/contact_force_law.hpp"
 #include "skinwbc/estimation/skin_contacts.hpp"
@@ -25,20 +27,16 @@ model::VectorX forearm_force_posture(const model::Model& m) {
   return q0;
 }
 
-std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, ForearmForceOptions::Object object) {
+namespace {
+// The object's geoms touching the skin at `touch` (world): `up` the skin's outward normal there,
+// `along` the forearm towards the hand; the rope and the bar lie along `across`.
+std::string object_geoms(const Vector3& touch, const Vector3& up, const Vector3& along, const Vector3& across, ForearmForceOptions::Object object) {
   using Object = ForearmForceOptions::Object;
-  model::Data d(m);
-  model::forward_kinematics(m, d, q0);
-  const model::SE3 Xf = model::frame_placement(m, d, m.frame_id("r_forearm"));
-  const Vector3 up = Xf.R.col(0);  // the patch's side
-  // The object touches the skin's surface at 10 cm from the elbow, 9 cm from the end-effector.
-  const Vector3 touch = Xf.p + Xf.R * Vector3(kForearmRadius, 0, -0.10);
   char g[1200];
   if (object == Object::tripod) {
-    const Vector3 along = -Xf.R.col(2);  // towards the hand
-    const Vector3 across = up.cross(along).normalized();
+    const Vector3 side = up.cross(along).normalized();
     const double r = 0.01, half = 0.05, slant = 30 * M_PI / 180, tilt = 10 * M_PI / 180;
-    const Vector3 dir = std::cos(tilt) * (std::cos(slant) * across + std::sin(slant) * along) + std::sin(tilt) * up;
+    const Vector3 dir = std::cos(tilt) * (std::cos(slant) * side + std::sin(slant) * along) + std::sin(tilt) * up;
     const Vector3 c = touch + r * up;  // the pan bar, touching the skin at its middle
     const Vector3 a = c - half * dir, b = c + half * dir;
     const double rk = 0.008;
@@ -47,17 +45,71 @@ std::string forearm_force_object(const model::Model& m, const model::VectorX& q0
                   "<geom name=\"object\" type=\"capsule\" size=\"%.4f\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\" friction=\"0.3 0.005 0.0001\"/>\n"
                   "<geom name=\"object_knob\" type=\"sphere\" size=\"%.4f\" pos=\"%.6f %.6f %.6f\" friction=\"0.3 0.005 0.0001\"/>",
                   r, a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), rk, k.x(), k.y(), k.z());
-  } else if (object != Object::rope) {
-    const Vector3 c = touch + 0.01 * up;  // a rigid bar across the forearm, the forearm slides under it
-    std::snprintf(g, sizeof g,
-                  "<geom name=\"object\" type=\"capsule\" size=\"0.01\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\" friction=\"0.3 0.005 0.0001\"/>",
-                  c.x(), c.y() - 0.06, c.z(), c.x(), c.y() + 0.06, c.z());
-  } else {
-    const Vector3 c = touch + 0.004 * up;  // a rope across the forearm
-    std::snprintf(g, sizeof g, "<geom name=\"object\" type=\"capsule\" size=\"0.004\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\"/>", c.x(),
-                  c.y() - 0.06, c.z(), c.x(), c.y() + 0.06, c.z());
+    return g;
   }
+  const bool bar = object != Object::rope;  // a rigid bar the forearm slides under, or a rope
+  const double r = bar ? 0.01 : 0.004;
+  const Vector3 c = touch + r * up, a = c - 0.06 * across, b = c + 0.06 * across;
+  std::snprintf(g, sizeof g, "<geom name=\"object\" type=\"capsule\" size=\"%.4g\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\"%s/>", r, a.x(), a.y(),
+                a.z(), b.x(), b.y(), b.z(), bar ? " friction=\"0.3 0.005 0.0001\"" : "");
   return g;
+}
+}  // namespace
+
+std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, ForearmForceOptions::Object object) {
+  model::Data d(m);
+  model::forward_kinematics(m, d, q0);
+  const model::SE3 Xf = model::frame_placement(m, d, m.frame_id("r_forearm"));
+  // The object touches the skin's surface at 10 cm from the elbow, 9 cm from the end-effector; the
+  // rope and the bar lie along the world's y, across the forearm pointing forward.
+  const Vector3 touch = Xf.p + Xf.R * Vector3(kForearmRadius, 0, -0.10);
+  return object_geoms(touch, Xf.R.col(0), -Xf.R.col(2), Vector3::UnitY(), object);
+}
+
+SkinCover fit_skin_cover(const estimation::SkinPatch& patch, const Vector3& side, const Vector3& toward, double shift) {
+  std::vector<int> in;
+  for (std::size_t i = 0; i < patch.taxels.size(); ++i)
+    if (patch.taxels[i].n.norm() > 0.5) in.push_back(static_cast<int>(i));
+  const std::string who = "skin cover of '" + patch.name + "'";
+  if (in.size() < 3) throw std::invalid_argument(who + ": fewer than 3 taxels");
+  model::Matrix3 N = model::Matrix3::Zero();
+  for (int i : in) N += patch.taxels[static_cast<std::size_t>(i)].n * patch.taxels[static_cast<std::size_t>(i)].n.transpose();
+  const Eigen::SelfAdjointEigenSolver<model::Matrix3> es(N);
+  if (es.eigenvalues()[1] < 0.05 * static_cast<double>(in.size()))
+    throw std::invalid_argument(who + ": its normals do not turn about an axis (a flat patch), so no cylinder fits it");
+  SkinCover c;
+  c.axis = es.eigenvectors().col(0);
+  // The circle across the axis, least squares (Kasa): 2 a x + 2 b y + k = x^2 + y^2, r^2 = k + a^2 + b^2.
+  const Vector3 u = c.axis.unitOrthogonal(), w = c.axis.cross(u);
+  Eigen::MatrixX3d A(static_cast<long>(in.size()), 3);
+  Eigen::VectorXd rhs(static_cast<long>(in.size()));
+  double smin = 1e30, smax = -1e30;
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    const Vector3& p = patch.taxels[static_cast<std::size_t>(in[k])].p;
+    const double x = p.dot(u), y = p.dot(w), s = p.dot(c.axis);
+    A.row(static_cast<long>(k)) << 2 * x, 2 * y, 1;
+    rhs[static_cast<long>(k)] = x * x + y * y;
+    smin = std::min(smin, s), smax = std::max(smax, s);
+  }
+  const Eigen::Vector3d abk = A.colPivHouseholderQr().solve(rhs);
+  const double r2 = abk[2] + abk[0] * abk[0] + abk[1] * abk[1];
+  if (!(r2 > 1e-6)) throw std::invalid_argument(who + ": no circle fits its taxels across the axis");
+  c.radius = std::sqrt(r2);
+  // The touch taxel: facing `side` (within 0.15 of the best), nearest the middle (+ shift) along the axis.
+  double top = -2;
+  for (int i : in) top = std::max(top, side.dot(patch.taxels[static_cast<std::size_t>(i)].n));
+  const double mid = (smin + smax) / 2 + (c.axis.dot(toward) < 0 ? -shift : shift);
+  double best = 1e30;
+  for (int i : in) {
+    const auto& t = patch.taxels[static_cast<std::size_t>(i)];
+    const double off = std::abs(t.p.dot(c.axis) - mid);
+    if (side.dot(t.n) >= top - 0.15 && off < best) best = off, c.touch = i;
+  }
+  const auto& t = patch.taxels[static_cast<std::size_t>(c.touch)];
+  const Vector3 line = t.p - c.radius * t.n;  // on the capsule's axis, under the touch taxel
+  const double st = t.p.dot(c.axis);
+  c.from = line + (smin - 0.02 - st) * c.axis, c.to = line + (smax + 0.02 - st) * c.axis;
+  return c;
 }
 
 ForearmScore score_forearm_force(const std::vector<ForearmTruthRow>& rows, bool parallel, double amplitude_m, double period_s, double force_N,
@@ -85,21 +137,48 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   using Mode = ForearmForceOptions::Mode;
   const bool parallel = o.mode == Mode::parallel;
   model::Data d(m);
-  const model::VectorX q0 = forearm_force_posture(m);
-  const int forearm = m.frame_id("r_forearm");
-  std::string scene = edit_mjcf(read_text(o.twin), {{"r_forearm", kForearmSkinGeom}},
-                                forearm_force_object(m, q0,
-                                                     o.object != ForearmForceOptions::Object::by_law ? o.object
-                                                     : parallel                                      ? ForearmForceOptions::Object::bar
-                                                                                                     : ForearmForceOptions::Object::rope),
-                                "");
-  scene.insert(scene.find("<size"), "<option timestep=\"0.0005\"/>\n");
+  const ForearmArm& arm = o.arm;
+  const bool generated = arm.patch.taxels.empty();  // the humanoid's right forearm
+  model::VectorX q0 = generated || arm.posture.empty() ? forearm_force_posture(m) : m.neutral();
+  if (!generated)
+    for (const auto& [joint, angle] : arm.posture) q0[m.joint(joint).idx_q] = angle;
+  const estimation::SkinPatch patch = generated ? estimation::make_forearm_patch() : arm.patch;
+  const int forearm = m.frame_id(generated ? "r_forearm" : patch.frame);
+  const auto object = o.object != ForearmForceOptions::Object::by_law ? o.object
+                      : parallel                                      ? ForearmForceOptions::Object::bar
+                                                                      : ForearmForceOptions::Object::rope;
+  std::string cover_geom = kForearmSkinGeom, object_xml;
+  Vector3 push_local = Vector3::UnitX(), path = -Vector3::UnitX();
+  if (generated) {
+    object_xml = forearm_force_object(m, q0, object);
+  } else {
+    model::forward_kinematics(m, d, q0);
+    const model::SE3 X = model::frame_placement(m, d, forearm);
+    // The touch faces up (against gravity); parallel: half the path towards the elbow from the
+    // patch's middle, so that the contact runs over the patch as the forearm slides back.
+    const Vector3 to_hand = X.R.transpose() * (model::frame_placement(m, d, m.frame_id(arm.hand)).p - X.p);
+    const SkinCover cover = fit_skin_cover(patch, X.R.transpose() * -m.gravity.normalized(), -to_hand, parallel ? o.amplitude_m / 2 : 0);
+    const estimation::Taxel& t = patch.taxels[static_cast<std::size_t>(cover.touch)];
+    const Vector3 touch = X.act(t.p), up = X.R * t.n, hand = model::frame_placement(m, d, m.frame_id(arm.hand)).p;
+    Vector3 along = X.R * cover.axis;
+    if ((hand - touch).dot(along) < 0) along = -along;
+    object_xml = object_geoms(touch, up, along, up.cross(along).normalized(), object);
+    char g[400];
+    std::snprintf(g, sizeof g,
+                  "<geom name=\"forearm_skin\" type=\"capsule\" size=\"%.5f\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\" mass=\"0\" contype=\"1\" "
+                  "conaffinity=\"1\"/>",
+                  cover.radius, cover.from.x(), cover.from.y(), cover.from.z(), cover.to.x(), cover.to.y(), cover.to.z());
+    cover_geom = g;
+    push_local = t.n, path = -along;  // pushing out of the skin; parallel: the hand goes back towards the elbow
+  }
+  std::string scene = edit_mjcf(read_text(o.twin), {{m.frames[static_cast<std::size_t>(forearm)].name, cover_geom}}, object_xml, "");
+  const auto size_at = scene.find("<size");
+  scene.insert(size_at != std::string::npos ? size_at : scene.find("<worldbody"), "<option timestep=\"0.0005\"/>\n");
   PlantOptions po;
   po.motor_cutoff_hz = o.motor_cutoff_hz;
   MujocoPlant plant(scene, m, po);
   plant.reset(q0, model::VectorX::Zero(m.nv));
 
-  const estimation::SkinPatch patch = estimation::make_forearm_patch();
   estimation::SkinContactDetector detector(patch, forearm, 10);
   estimation::ContactList contacts;
   std::vector<std::uint8_t> act(patch.taxels.size());
@@ -112,6 +191,8 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   lo.amplitude_m = o.amplitude_m, lo.period_s = o.period_s;
   lo.hold_kp = o.hold_kp, lo.hold_kd = o.hold_kd;
   lo.use_skin = o.use_skin;
+  if (!generated) lo.joints = arm.joints, lo.contact_frame = patch.frame, lo.end_effector = arm.hand;
+  lo.push_local = push_local, lo.path = path;
   lo.k_f = o.k_f, lo.k_i = o.k_i, lo.fixed_direction = o.fixed_direction;
   control::ContactForceLaw law(m, lo);
   law.start(d, q0);
@@ -134,6 +215,10 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
     model::forward_kinematics(m, d, q);
     const model::SE3 X = model::frame_placement(m, d, forearm);
     for (std::size_t i = 0; i < act.size(); ++i) {
+      if (patch.taxels[i].n.norm() < 0.5) {  // a slot with no taxel (iCub's all-zero lines)
+        act[i] = 0;
+        continue;
+      }
       double a = noise(rng);
       for (const auto& c : truth) {
         const Vector3 cl = X.R.transpose() * (c.position - X.p);

@@ -119,10 +119,12 @@ const Experiment& read_header(const Reader& rd, const YAML::Node& root, Scenario
   return *e;
 }
 
-// skin (calibrate-skin): the patch as files, in place of the generated forearm.
+// skin (calibrate-skin, forearm-force): the patch as files, in place of the generated forearm.
 void read_skin(const Reader& rd, const YAML::Node& skin, const std::string& dir, Scenario& s) {
-  if (s.experiment != "calibrate-skin") rd.fail(skin, "skin", "only calibrate-skin takes a skin patch");
-  rd.keys(skin, "skin", {"taxels", "cover", "frame", "sensor", "joints", "signs"});
+  const bool forearm = s.experiment == "forearm-force";
+  if (s.experiment != "calibrate-skin" && !forearm) rd.fail(skin, "skin", "only calibrate-skin and forearm-force take a skin patch");
+  if (forearm) rd.keys(skin, "skin", {"taxels", "frame", "joints", "hand", "posture"});
+  else rd.keys(skin, "skin", {"taxels", "cover", "frame", "sensor", "joints", "signs"});
   if (!skin["taxels"]) rd.fail(skin, "skin.taxels", "missing");
   for (const char* k : {"taxels", "cover"})
     if (skin[k]) {
@@ -132,6 +134,20 @@ void read_skin(const Reader& rd, const YAML::Node& skin, const std::string& dir,
     }
   if (skin["frame"]) s.skin_frame = rd.text(skin["frame"], "skin.frame");
   if (skin["sensor"]) s.skin_sensor = rd.nonempty_text(skin["sensor"], "skin.sensor");
+  if (forearm) {  // §4.3.2's arm: the force-controlled joints, the end-effector, the posture held
+    for (const char* k : {"frame", "joints", "hand", "posture"})
+      if (!skin[k]) rd.fail(skin, std::string("skin.") + k, "missing (a patch other than the generated forearm names its arm)");
+    const YAML::Node j = skin["joints"], p = skin["posture"];
+    if (!j.IsSequence() || j.size() == 0) rd.fail(j, "skin.joints", "a list of the force-controlled joints");
+    for (std::size_t i = 0; i < j.size(); ++i) s.skin_joints.push_back(rd.nonempty_text(j[i], "skin.joints[" + std::to_string(i) + "]"));
+    s.skin_hand = rd.nonempty_text(skin["hand"], "skin.hand");
+    if (!p.IsMap() || p.size() == 0) rd.fail(p, "skin.posture", "a map of joint: angle (rad)");
+    for (const auto& kv : p) {
+      const std::string name = kv.first.as<std::string>();
+      s.skin_posture.emplace_back(name, rd.number(kv.second, "skin.posture." + name));
+    }
+    return;
+  }
   // Table 2.1's j0-j3 on this robot: four joints, and four signs of 1 or -1.
   for (const char* k : {"joints", "signs"}) {
     const YAML::Node n = skin[k];

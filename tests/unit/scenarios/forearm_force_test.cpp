@@ -190,3 +190,52 @@ TEST(SvgPlot, EveryPointLandsInsideTheAxes) {
   EXPECT_NEAR(xy[1].second, 350 - (10 + pad) / span * 310, 0.1);
   EXPECT_THROW(write_svg_plot(path, "t", "x", "y", {{"a", "#000", {}, {}}}), std::invalid_argument);
 }
+
+// The cover fitted to a patch (fit_skin_cover) against the cylinder its taxels were put on: a 40 mm
+// radius, 200 degrees of arc, 8 cm long, about an axis tilted in the patch frame (closed form).
+TEST(SkinCover, FitsTheCylinderTheTaxelsLieOn) {
+  const model::Vector3 axis = model::Vector3(0.2, 1, -0.3).normalized(), centre(0.01, -0.02, 0.03);
+  const model::Vector3 u = axis.unitOrthogonal(), w = axis.cross(u);
+  const double radius = 0.04;
+  estimation::SkinPatch patch;
+  patch.name = "test";
+  for (int k = 0; k < 20; ++k)
+    for (int a = 0; a < 12; ++a) {
+      const double th = (-100 + 200.0 * a / 11) * M_PI / 180, s = -0.04 + 0.08 * k / 19;
+      const model::Vector3 n = std::cos(th) * u + std::sin(th) * w;
+      patch.taxels.push_back({centre + s * axis + radius * n, n});
+    }
+  patch.taxels.push_back({model::Vector3::Zero(), model::Vector3::Zero()});  // an empty slot, skipped
+  const SkinCover c = fit_skin_cover(patch, model::Vector3::UnitZ());
+  EXPECT_NEAR(std::abs(c.axis.dot(axis)), 1, 1e-12);
+  EXPECT_NEAR(c.radius, radius, 1e-9);
+  // The capsule's segment runs along the axis over the patch and 2 cm beyond each end, `radius`
+  // under the touch taxel.
+  EXPECT_NEAR((c.to - c.from).norm(), 0.12, 1e-9);
+  const auto& t = patch.taxels[static_cast<std::size_t>(c.touch)];
+  const model::Vector3 foot = c.from + (t.p - c.from).dot(c.axis) * c.axis;
+  EXPECT_NEAR((t.p - foot).norm(), radius, 1e-9);
+  // The touch taxel faces the side asked (+z, its cosine within 0.15 of the best) and is near the middle.
+  double top = -2;
+  for (const auto& x : patch.taxels) top = std::max(top, x.n.z());
+  EXPECT_GE(t.n.z(), top - 0.15);
+  EXPECT_LE(std::abs((t.p - centre).dot(axis)), 0.08 / 19 / 2 + 1e-12);
+  // Shifted 2 cm along -axis: the touch moves there (to the nearest row, 4.2 mm apart).
+  const SkinCover s = fit_skin_cover(patch, model::Vector3::UnitZ(), -axis, 0.02);
+  EXPECT_NEAR((patch.taxels[static_cast<std::size_t>(s.touch)].p - centre).dot(axis), -0.02, 0.08 / 19 / 2 + 1e-12);
+}
+
+TEST(SkinCover, AFlatPatchOrTooFewTaxelsIsAClearError) {
+  estimation::SkinPatch flat;
+  flat.name = "palm";
+  for (int k = 0; k < 30; ++k) flat.taxels.push_back({model::Vector3(0.005 * (k % 6), 0.005 * (k / 6), 0), model::Vector3::UnitZ()});
+  try {
+    fit_skin_cover(flat, model::Vector3::UnitZ());
+    FAIL() << "a flat patch was fitted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'palm'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("flat"), std::string::npos) << e.what();
+  }
+  flat.taxels.resize(2);
+  EXPECT_THROW(fit_skin_cover(flat, model::Vector3::UnitZ()), std::invalid_argument);
+}

@@ -20,7 +20,8 @@ struct ContactForceLawOptions {
   Vector3 push_local = Vector3::UnitX();    // feedforward: the robot pushes along this axis of the contact frame
   double force_N = 5;                       // feedforward |f_d| (§4.3.2.1: 5 N); parallel f_N (§4.3.2.2: 3 N)
   double k_d = 0.5;                         // feedforward joint damping
-  double amplitude_m = 0.05, period_s = 8;  // parallel: the end-effector goes amplitude_m back (-x, world) and forth
+  double amplitude_m = 0.05, period_s = 8;  // parallel: the end-effector goes amplitude_m along `path` and back
+  Vector3 path = -Vector3::UnitX();         // parallel: world; the humanoid's forearm points along +x
   double hold_kp = 100, hold_kd = 20;       // the held joints: 1/s², 1/s
   bool use_skin = true;                     // false: the contact is assumed at the end-effector
   double k_f = 0.5, k_i = 0.02;             // parallel: §4.3.2.2's force gains
@@ -50,7 +51,7 @@ class ContactForceLaw {
   std::vector<bool> is_controlled_;
   ParallelForcePositionControl pc_;
   model::VectorX q_hold_, tau_, a_, th_;
-  Vector3 cop_local_ = Vector3::Zero(), p_c_ = Vector3::Zero();
+  Vector3 cop_local_ = Vector3::Zero(), p_c_ = Vector3::Zero(), path_ = -Vector3::UnitX();
   bool skin_seen_ = false;
   Vector3 x0_ = Vector3::Zero(), x_d_ = Vector3::Zero(), x_hand_ = Vector3::Zero(), f_d_ = Vector3::Zero();
   double t_ = 0;

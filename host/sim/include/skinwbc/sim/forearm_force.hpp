@@ -11,10 +11,37 @@
 #include <string>
 #include <vector>
 
+#include "skinwbc/estimation/skin_geometry.hpp"
 #include "skinwbc/model/model.hpp"
 #include "skinwbc/model/spatial.hpp"
 
 namespace skinwbc::sim {
+
+// The arm of a robot other than the humanoid: its skin patch (iCub's positions file, say), the
+// force-controlled joints, the end-effector and the posture held. Empty: the humanoid's.
+struct ForearmArm {
+  estimation::SkinPatch patch;  // in patch.frame, the contact frame; absent taxels (no normal) are skipped
+  std::vector<std::string> joints;
+  std::string hand;
+  std::vector<std::pair<std::string, double>> posture;  // rad; the other joints at 0
+};
+
+// The patch's cover as MuJoCo touches it, fitted to the taxels (patch frame): a capsule along the
+// axis the taxels' normals turn about, its radius the least-squares circle of their positions
+// across it, placed so that its surface passes through the touch taxel, and 2 cm longer than the
+// patch at each end (the cover goes on where the taxels stop). The touch taxel faces `side`
+// (patch frame; its normal's cosine to `side` within 0.15 of the best) and is the nearest such to
+// the patch's middle moved by `shift` (m) along `toward` (patch frame). A flat patch, or fewer
+// than 3 taxels, throws std::invalid_argument.
+using model::Vector3;
+
+struct SkinCover {
+  Vector3 axis = Vector3::UnitZ();  // patch frame, unit
+  double radius = 0;
+  Vector3 from = Vector3::Zero(), to = Vector3::Zero();  // the capsule's segment, patch frame
+  int touch = -1;                                        // the touch taxel's index in the patch
+};
+SkinCover fit_skin_cover(const estimation::SkinPatch& patch, const Vector3& side, const Vector3& toward = Vector3::Zero(), double shift = 0);
 
 struct ForearmForceOptions {
   enum class Mode { feedforward, parallel } mode = Mode::feedforward;
@@ -29,6 +56,7 @@ struct ForearmForceOptions {
   double force_N = 0;                                        // |f_d| (feedforward) or f_N (parallel); 0: §4.3.2's 5 N and 3 N
   double amplitude_m = 0.05, period_s = 8;                   // parallel: the end-effector's path back and forth
   enum class Object { by_law, rope, bar, tripod } object = Object::by_law;  // by_law: the rope for feedforward, the bar for parallel
+  ForearmArm arm;                                                           // empty: the humanoid's right forearm
 };
 
 struct ForearmTruthRow {

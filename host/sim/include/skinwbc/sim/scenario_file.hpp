@@ -59,12 +59,15 @@ struct Scenario {
   std::string results;    // OUT/RESULTS.json (default scenario-NAME)
   double duration_s = 0;  // 0: the experiment's own length
   std::map<std::string, double> references, options;
-  // calibrate-skin's patch (skin.taxels, skin.cover, skin.frame): files, or the generated forearm.
+  // calibrate-skin's and forearm-force's patch (skin.taxels, skin.cover, skin.frame): files, or the generated forearm.
   std::string skin_taxels, skin_cover, skin_frame = "r_forearm";
   // ... and the arm that holds it (skin.sensor, skin.joints, skin.signs): empty, the simulator's.
   std::string skin_sensor;
   std::vector<std::string> skin_joints;
   std::vector<double> skin_signs;
+  // forearm-force's arm for a patch from files (skin.joints, skin.hand, skin.posture in rad).
+  std::string skin_hand;
+  std::vector<std::pair<std::string, double>> skin_posture;
   std::vector<ScenarioRun> runs;
   std::vector<ScenarioMetric> metrics;
   std::vector<ScenarioMetric> hil_metrics;  // HILRUN.METRIC: what the hil scripts assert (skinwbc-scenario --check-hil)
