@@ -323,6 +323,7 @@ int main(int argc, char** argv) {
     model::UrdfOptions uo;
     uo.floating_base = floating;
     const model::Model m = model::model_from_urdf_file(o.urdf, uo);
+    if (floating) o.so.stance = sim::stance_for(o.urdf);  // its soles and hand: ROBOT.stance.yaml
     MotorBoards boards(o, m, start_posture(o, m));
     if (o.sync_master) boards.run_sync_master();
     else boards.run_on_sync_or_free();

@@ -176,6 +176,7 @@ static const std::map<std::pair<std::string, std::string>, ExperimentRunner>& ru
       {{"wall-push", "ours"}, on_ours<sim::run_wall_push>},
       {{"table-5-3", "ours"}, table_5_3},
       {{"balance", "ours"}, on_ours<sim::run_balance>},
+      {{"balance", "mujoco"}, on_mujoco<run_balance_mujoco>},
       {{"squat", "ours"}, on_ours<sim::run_squat>},
       {{"switch-support", "ours"}, on_ours<sim::run_switch_support>},
       {{"switch-support", "mujoco"}, on_mujoco<run_switch_support_mujoco>},

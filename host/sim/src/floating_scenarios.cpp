@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "skinwbc/control/trajectory.hpp"
 #include "skinwbc/model/algorithms.hpp"
@@ -11,33 +12,45 @@
 namespace skinwbc::sim {
 
 namespace {
-// The floating twin on a ground plane, a box under each sole (l_foot, r_foot); `extra` geoms in the world, `hand`
-// a 1 cm sphere on the right hand.
-std::string standing_scene(const std::string& twin_path, const std::string& extra, bool hand) {
-  auto sole = [](const char* name) {
-    return std::string("<geom name=\"") + name +
-           "\" type=\"box\" size=\"0.1 0.05 0.005\" pos=\"0 0 0.005\" friction=\"1 0.005 0.0001\" solref=\"0.002 1\"/>";
+// The floating twin on a ground plane, a box under each of the stance's soles (its corners'
+// rectangle, 1 cm thick, its bottom face on the sole frame; geoms kLeftSoleGeom and
+// kRightSoleGeom); `extra` geoms in the world; `hand` a 1 cm sphere on the stance's hand.
+std::string standing_scene(const std::string& twin_path, const Stance& st, const std::string& extra, bool hand) {
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (const auto& c : st.corners) lo = lo.cwiseMin(c.head<2>()), hi = hi.cwiseMax(c.head<2>());
+  const Eigen::Vector2d mid = (lo + hi) / 2, half = (hi - lo) / 2;
+  auto sole = [&](const char* name) {
+    char g[300];
+    std::snprintf(g, sizeof g,
+                  "<geom name=\"%s\" type=\"box\" size=\"%.4f %.4f 0.005\" pos=\"%.4f %.4f 0.005\" friction=\"1 0.005 0.0001\" solref=\"0.002 1\"/>",
+                  name, half.x(), half.y(), mid.x(), mid.y());
+    return std::string(g);
   };
-  std::vector<std::pair<std::string, std::string>> bodies = {{"l_sole", sole("l_foot")}, {"r_sole", sole("r_foot")}};
-  if (hand) bodies.push_back({"r_hand", "<geom name=\"hand\" type=\"sphere\" size=\"0.01\" condim=\"1\"/>"});
+  std::vector<std::pair<std::string, std::string>> bodies = {{st.soles[0], sole(kLeftSoleGeom)}, {st.soles[1], sole(kRightSoleGeom)}};
+  if (hand) {
+    if (st.hand.empty()) throw std::invalid_argument("wall-push scene: the stance has no wall_push hand");
+    bodies.push_back({st.hand, "<geom name=\"hand\" type=\"sphere\" size=\"0.01\" condim=\"1\"/>"});
+  }
   std::string sc = edit_mjcf(read_text(twin_path), bodies, std::string("<geom name=\"ground\" type=\"plane\" size=\"5 5 0.1\"/>") + extra, "");
-  sc.insert(sc.find("<size"), "<option timestep=\"0.0005\" noslip_iterations=\"20\"/>\n");
+  const auto size_at = sc.find("<size");
+  sc.insert(size_at != std::string::npos ? size_at : sc.find("<worldbody"), "<option timestep=\"0.0005\" noslip_iterations=\"20\"/>\n");
   return sc;
 }
 }  // namespace
 
-std::string wall_push_scene(const model::Model& m, const std::string& twin_path, const model::VectorX& q0) {
+std::string wall_push_scene(const model::Model& m, const std::string& twin_path, const model::VectorX& q0, const Stance& st) {
   model::Data d(m);
   model::forward_kinematics(m, d, q0);
-  const Vector3 ph = model::frame_placement(m, d, m.frame_id("r_hand")).p;
+  if (st.hand.empty()) throw std::invalid_argument("wall-push scene: the stance has no wall_push hand");
+  const Vector3 ph = model::frame_placement(m, d, m.frame_id(st.hand)).p;
   const double r_hand = 0.01;
-  char wall[300];  // its face just touching the hand's sphere
+  char wall[300];  // its face just touching the hand's sphere, on the hand's -y side
   std::snprintf(wall, sizeof wall, "<geom name=\"wall\" type=\"box\" size=\"0.3 0.02 0.4\" pos=\"%.6f %.6f %.6f\" condim=\"1\"/>", ph.x(),
                 ph.y() - r_hand - 0.02, ph.z());
-  return standing_scene(twin_path, wall, true);
+  return standing_scene(twin_path, st, wall, true);
 }
 
-std::string stand_scene(const std::string& twin_path) { return standing_scene(twin_path, "", false); }
+std::string stand_scene(const std::string& twin_path, const Stance& st) { return standing_scene(twin_path, st, "", false); }
 
 WallPushScore score_wall_push(const std::vector<WallPushTruthRow>& rows, double push_N, double dt) {
   WallPushScore s;
@@ -129,18 +142,18 @@ sim::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::strin
   using namespace control;
   model::Data d(m);
   const model::VectorX q0 = standing_posture(m, o.stance, o.leg_splay, true);
-  const int hand = m.frame_id("r_hand");
+  const int hand = m.frame_id(o.stance.hand);
   model::forward_kinematics(m, d, q0);
   PlantOptions po;
   po.motor_cutoff_hz = 0;  // ideal motors, as the chapter 6 runs on our simulator
   po.ft_cutoff_hz = 0;
-  MujocoPlant plant(wall_push_scene(m, twin_path, q0), m, po);
+  MujocoPlant plant(wall_push_scene(m, twin_path, q0, o.stance), m, po);
   plant.reset(q0, model::VectorX::Zero(m.nv));
 
   StandingController sc(m, q0, o);
   FloatingTsid& tsid = sc.tsid;
   ComTask& com = sc.com;
-  Contact& push = tsid.add_contact("r_hand", hand, {false, true, false, false, false, false}, Contact::Mode::force);
+  Contact& push = tsid.add_contact(o.stance.hand, hand, {false, true, false, false, false, false}, Contact::Mode::force);
   const Vector3 com0 = com.p_r;
   sim::WallPushReference ref(o.push_N, o.control_dt);
   FloatingResult res;
@@ -167,6 +180,37 @@ sim::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::strin
   return res;
 }
 
+sim::FloatingResult run_balance_mujoco(const model::Model& m, const std::string& twin_path, const sim::FloatingOptions& o) {
+  using namespace control;
+  model::Data d(m);
+  const model::VectorX q0 = standing_posture(m, o.stance, o.leg_splay);
+  PlantOptions po;
+  po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
+  MujocoPlant plant(stand_scene(twin_path, o.stance), m, po);
+  plant.reset(q0, model::VectorX::Zero(m.nv));
+  StandingController sc(m, q0, o);
+  ComTask& com = sc.com;
+  const Vector3 com0 = com.p_r;
+  MinJerkFilter<2> ref(1.5, o.control_dt);
+  ref.reset(com0.head<2>());
+  FloatingResult res;
+  double ec = 0;
+  int nc = 0;
+  const double T = o.duration_s > 0 ? o.duration_s : 10;
+  for (double t = 0; t < T - 1e-9; t += o.control_dt) {
+    ref.step(Eigen::Vector2d(com0.head<2>() + balance_swing(t, o.swing_axis)));
+    com.p_r.head<2>() = ref.x(), com.v_r.head<2>() = ref.v(), com.a_r.head<2>() = ref.a();
+    if (!sc.step(plant, o.control_dt, q0[2], res)) break;
+    model::forward_kinematics(m, d, plant.q());
+    const Vector3 cm = model::center_of_mass(m, d);
+    ec += (cm.head<2>() - ref.x()).squaredNorm(), ++nc;
+    if (std::fmod(t + 1e-9, 0.01) < o.control_dt) res.trace.push_back({t, cm.x(), cm.y(), cm.z(), ref.x().x(), ref.x().y(), com0.z(), 0, 0});
+  }
+  res.metrics["com_rmse_mm"] = nc ? 1e3 * std::sqrt(ec / nc) : 0;
+  if (o.inequalities) res.metrics["qp_fallbacks"] = static_cast<double>(sc.tsid.qp_fallbacks().total());
+  return res;
+}
+
 sim::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::string& twin_path, const sim::FloatingOptions& o) {
   using namespace control;
   model::Data d(m);
@@ -176,7 +220,7 @@ sim::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::
   const double inward = model::frame_placement(m, d, m.frame_id(o.stance.soles[1])).p.y() > y_left ? 1 : -1;  // towards the right sole
   PlantOptions po;
   po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
-  MujocoPlant plant(stand_scene(twin_path), m, po);
+  MujocoPlant plant(stand_scene(twin_path, o.stance), m, po);
   plant.reset(q0, model::VectorX::Zero(m.nv));
   StandingController sc(m, q0, o);
   FloatingTsid& tsid = sc.tsid;
@@ -204,7 +248,7 @@ sim::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::
     tau_prev = sc.tau;
     if (engaged && rf.mode == Contact::Mode::support && f_end == 0) f_end = rf.force[2];
     Vector3 f = Vector3::Zero();  // the right sole on the ground (robot on environment)
-    for (const auto& c : plant.contacts("r_foot")) f -= c.force;
+    for (const auto& c : plant.contacts(kRightSoleGeom)) f -= c.force;
     if (force_mode) ef += (f - rf.f_desired.head<3>()).squaredNorm(), ++nf;
     model::forward_kinematics(m, d, plant.q());
     const Vector3 cm = model::center_of_mass(m, d);

@@ -13,7 +13,7 @@ namespace skinwbc::sim {
 std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobotOptions& o) {
   if (o.scene == "wall-push" || o.scene == "stand") {
     if (!m.floating()) throw std::invalid_argument("scene " + o.scene + ": needs the floating-base model");
-    return o.scene == "stand" ? stand_scene(o.twin) : wall_push_scene(m, o.twin, q0);
+    return o.scene == "stand" ? stand_scene(o.twin, o.stance) : wall_push_scene(m, o.twin, q0, o.stance);
   }
   std::string world, opt = "<option timestep=\"0.0005\"/>\n";
   std::vector<std::pair<std::string, std::string>> bodies = {{"r_upper_arm_ft", "<site name=\"r_arm_ft\"/>"}};
@@ -101,7 +101,7 @@ void SimRobot::step(const VectorX& tau, std::uint32_t sync_cycle) {
       if (wall_)
         for (const auto& c : plant_.contacts("hand")) f -= c.force.y();
       else
-        for (const auto& c : plant_.contacts("r_foot")) f += c.force.z();
+        for (const auto& c : plant_.contacts(kRightSoleGeom)) f += c.force.z();
       model::forward_kinematics(m_, d_, plant_.q());
       const Vector3 c = model::center_of_mass(m_, d_);
       truth_ << plant_.time() << ',' << c.x() << ',' << c.y() << ',' << c.z() << ',' << f << ',' << plant_.q()[2] << '\n';

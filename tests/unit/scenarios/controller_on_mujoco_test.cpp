@@ -64,7 +64,7 @@ TEST(ControllerOnMujoco, WallPushWithTheBaseFromTheJointsScoresAsDirectMode) {
   const model::VectorX q0 = sim::standing_posture(m, humanoid_stance(), 0, true);
   sim::PlantOptions po;
   po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
-  sim::MujocoPlant plant(sim::wall_push_scene(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", q0), m, po);
+  sim::MujocoPlant plant(sim::wall_push_scene(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", q0, humanoid_stance()), m, po);
   plant.reset(q0, model::VectorX::Zero(m.nv));
   runtime::ControlLoop loop(cfg, m);
   std::vector<sim::WallPushTruthRow> rows, est_rows;
@@ -130,7 +130,7 @@ TEST(ControllerOnMujoco, SafeModeStandKeepsTheHumanoidUpWhereGravityDampingFalls
     cfg.safety.safe_mode = mode;
     sim::PlantOptions po;
     po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
-    sim::MujocoPlant plant(sim::wall_push_scene(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", q0), m, po);
+    sim::MujocoPlant plant(sim::wall_push_scene(m, SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", q0, humanoid_stance()), m, po);
     plant.reset(q0, model::VectorX::Zero(m.nv));
     runtime::ControlLoop loop(cfg, m);
     model::Data d(m);
@@ -182,7 +182,7 @@ struct SwitchSupportBench {
   }());
   int nj = m.nv - 6;
   model::VectorX q0 = sim::standing_posture(m, humanoid_stance());
-  sim::MujocoPlant plant{sim::stand_scene(SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml"), m, [] {
+  sim::MujocoPlant plant{sim::stand_scene(SKINWBC_ROBOTS_DIR "/humanoid23_floating.xml", humanoid_stance()), m, [] {
                            sim::PlantOptions po;
                            po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
                            return po;
@@ -191,7 +191,7 @@ struct SwitchSupportBench {
   SwitchSupportBench() { plant.reset(q0, model::VectorX::Zero(m.nv)); }
   double right_force() const {
     double f = 0;
-    for (const auto& c : plant.contacts("r_foot")) f += c.normal_force;
+    for (const auto& c : plant.contacts(sim::kRightSoleGeom)) f += c.normal_force;
     return f;
   }
 };

@@ -50,7 +50,7 @@ TEST(ScenarioFile, EveryShippedScenarioLoadsWithItsRunsAndBounds) {
   }
   // forearm-force, wall-push, table-5-3, balance, squat, switch-support (ours and MuJoCo), calibrate-skin; iCub's balance,
   // squat, wall-push and calibrate-skin
-  EXPECT_EQ(files, 13);
+  EXPECT_EQ(files, 15);
   const Scenario ff = load_scenario(SKINWBC_SCENARIOS_DIR "/forearm-force.yaml");
   EXPECT_EQ(ff.results, "forearm-force");
   EXPECT_DOUBLE_EQ(ff.reference("parallel_force_N", 0), 3);

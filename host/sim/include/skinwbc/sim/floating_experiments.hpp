@@ -42,7 +42,10 @@ struct FloatingResult {
 };
 
 FloatingResult run_balance(const model::Model& m, const FloatingOptions& o = {});  // Test 1 (§6.4.2)
-FloatingResult run_squat(const model::Model& m, const FloatingOptions& o = {});    // Test 2 (§6.4.3)
+// Test 1's COM target at t: from the start, 4 cm along y (3 cm along x) from 0.5 s, the other way
+// from 3.5 s, back from 6.5 s; 10 s in all (a 1.5 s minimum-jerk filter follows it).
+Eigen::Vector2d balance_swing(double t, char axis);
+FloatingResult run_squat(const model::Model& m, const FloatingOptions& o = {});  // Test 2 (§6.4.3)
 // Test 3's references at t from the start (the same in direct mode, in control.script and in the
 // scorer of a vcan run): the hand's force on the wall (y, robot on the wall) through a 1 s
 // minimum-jerk filter, and the COM's xy offset from where it started through a 1.5 s one.

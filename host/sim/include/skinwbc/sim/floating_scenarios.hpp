@@ -8,18 +8,21 @@
 #include <vector>
 
 #include "skinwbc/sim/floating_experiments.hpp"
+#include "skinwbc/sim/stance.hpp"
 #include "skinwbc/control/trajectory.hpp"
 
 namespace skinwbc::sim {
 
 // Test 3's start is standing_posture(m, stance, splay, true): the arm out with the hand where the
 // wall will be.
-// Its MuJoCo scene for the floating twin at q0: a ground plane, a box under each sole, a 1 cm
-// sphere on the right hand ("hand") and a frictionless wall just touching it, at its right.
-std::string wall_push_scene(const model::Model& m, const std::string& twin_path, const model::VectorX& q0);
-// The floating twin standing on the ground alone (switch-support): the same ground and soles, the
-// soles' boxes named l_foot and r_foot.
-std::string stand_scene(const std::string& twin_path);
+// Its MuJoCo scene for the floating twin at q0: a ground plane, a box under each of the stance's
+// soles (kLeftSoleGeom, kRightSoleGeom: the rectangle of its corners), a 1 cm sphere on the
+// stance's hand ("hand") and a frictionless wall just touching it, on its -y side.
+inline constexpr const char* kLeftSoleGeom = "left_sole";
+inline constexpr const char* kRightSoleGeom = "right_sole";
+std::string wall_push_scene(const model::Model& m, const std::string& twin_path, const model::VectorX& q0, const Stance& stance);
+// The floating twin standing on the ground alone (switch-support): the same ground and soles.
+std::string stand_scene(const std::string& twin_path, const Stance& stance);
 // A vcan run of Test 3 scored from the simulator's truth as run_wall_push_mujoco scores itself:
 // rows every 10 ms, t from the start of control; the COM's error against its start plus the
 // reference offset, the force's from 1.5 s on.
@@ -47,9 +50,14 @@ struct SwitchSupportScore {
 };
 SwitchSupportScore score_switch_support(const std::vector<WallPushTruthRow>& rows, double dt = 1e-3);
 
-// Test 3 (§6.4.4) on MuJoCo: the right hand pushes push_N on a frictionless wall at its right
-// while the COM shifts 3 cm towards it and back. Metrics as run_wall_push's.
+// Test 3 (§6.4.4) on MuJoCo: the hand pushes push_N on a frictionless wall at its right
+// while the COM shifts 3 cm towards it and back (the stance's hand, the wall on its -y side).
+// Metrics as run_wall_push's.
 sim::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const sim::FloatingOptions& o = {});
+
+// Test 1 (§6.4.2) on MuJoCo (stand_scene): the COM's ground projection swings as
+// sim::run_balance's (balance_swing), 10 s; metric com_rmse_mm.
+sim::FloatingResult run_balance_mujoco(const model::Model& m, const std::string& twin_path, const sim::FloatingOptions& o = {});
 
 // Test 4 (§6.4.5) on MuJoCo (stand_scene): as sim::run_switch_support, the right sole's force
 // from MuJoCo's contacts. Use the inequalities (the equality split tips the robot over).

@@ -12,11 +12,13 @@
 
 #include "skinwbc/sim/mujoco_plant.hpp"
 #include "skinwbc/sim/sensors.hpp"
+#include "skinwbc/sim/stance.hpp"
 
 namespace skinwbc::sim {
 
 struct SimRobotOptions {
   std::string twin;                     // the MJCF twin (the floating one for wall-push)
+  Stance stance;                        // wall-push and stand: the robot's soles and hand (ROBOT.stance.yaml)
   std::string scene = "forearm-press";  // empty, forearm-press, forearm-rope, forearm-bar, forearm-tripod; floating: wall-push, stand
   double press_depth = 0.003;           // m
   double press_at = 0.5;                // s: the bar arrives then, at the forearm (after the skin baselines and the F/T tare)
