@@ -2,7 +2,7 @@
 find_package(mujoco REQUIRED)
 find_package(yaml-cpp REQUIRED)
 add_library(skinwbc_sim STATIC src/mujoco_plant.cpp src/forearm_force.cpp src/floating_scenarios.cpp src/sensors.cpp src/sim_robot.cpp src/plant.cpp
-            src/scenario_file.cpp src/scenario_baseline.cpp src/scenario_run.cpp src/experiment_specs.cpp src/experiment_registry.cpp
+            src/scenario_file.cpp src/scenario_metrics.cpp src/scenario_baseline.cpp src/scenario_run.cpp src/experiment_specs.cpp src/experiment_registry.cpp
             src/simulator.cpp src/experiments.cpp src/floating_experiments.cpp src/stance.cpp)
 target_include_directories(skinwbc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(skinwbc_sim PUBLIC skinwbc_model skinwbc_control skinwbc_estimation skinwbc_common PRIVATE skinwbc_rt mujoco::mujoco yaml-cpp)  # rt: the YAML reader

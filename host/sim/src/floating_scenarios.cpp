@@ -136,6 +136,22 @@ struct StandingController {
   }
   model::VectorX tau;  // the last step's
 };
+
+// The floating twin in `scene`, at rest at q0 with ideal motors and F/T (as chapter 6's runs on our
+// simulator), and the standing controller for it.
+struct StandingRun {
+  static PlantOptions ideal() {
+    PlantOptions po;
+    po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
+    return po;
+  }
+  MujocoPlant plant;
+  StandingController sc;
+  StandingRun(const model::Model& m, const std::string& scene, const model::VectorX& q0, const sim::FloatingOptions& o)
+      : plant(scene, m, ideal()), sc(m, q0, o) {
+    plant.reset(q0, model::VectorX::Zero(m.nv));
+  }
+};
 }  // namespace
 
 sim::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::string& twin_path, const sim::FloatingOptions& o) {
@@ -143,14 +159,9 @@ sim::FloatingResult run_wall_push_mujoco(const model::Model& m, const std::strin
   model::Data d(m);
   const model::VectorX q0 = standing_posture(m, o.stance, o.leg_splay, true);
   const int hand = m.frame_id(o.stance.hand);
-  model::forward_kinematics(m, d, q0);
-  PlantOptions po;
-  po.motor_cutoff_hz = 0;  // ideal motors, as the chapter 6 runs on our simulator
-  po.ft_cutoff_hz = 0;
-  MujocoPlant plant(wall_push_scene(m, twin_path, q0, o.stance), m, po);
-  plant.reset(q0, model::VectorX::Zero(m.nv));
-
-  StandingController sc(m, q0, o);
+  StandingRun run(m, wall_push_scene(m, twin_path, q0, o.stance), q0, o);
+  MujocoPlant& plant = run.plant;
+  StandingController& sc = run.sc;
   FloatingTsid& tsid = sc.tsid;
   ComTask& com = sc.com;
   Contact& push = tsid.add_contact(o.stance.hand, hand, {false, true, false, false, false, false}, Contact::Mode::force);
@@ -184,11 +195,9 @@ sim::FloatingResult run_balance_mujoco(const model::Model& m, const std::string&
   using namespace control;
   model::Data d(m);
   const model::VectorX q0 = standing_posture(m, o.stance, o.leg_splay);
-  PlantOptions po;
-  po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
-  MujocoPlant plant(stand_scene(twin_path, o.stance), m, po);
-  plant.reset(q0, model::VectorX::Zero(m.nv));
-  StandingController sc(m, q0, o);
+  StandingRun run(m, stand_scene(twin_path, o.stance), q0, o);
+  MujocoPlant& plant = run.plant;
+  StandingController& sc = run.sc;
   ComTask& com = sc.com;
   const Vector3 com0 = com.p_r;
   MinJerkFilter<2> ref(1.5, o.control_dt);
@@ -218,11 +227,9 @@ sim::FloatingResult run_switch_support_mujoco(const model::Model& m, const std::
   model::forward_kinematics(m, d, q0);
   const double y_left = model::frame_placement(m, d, m.frame_id(o.stance.soles[0])).p.y();
   const double inward = model::frame_placement(m, d, m.frame_id(o.stance.soles[1])).p.y() > y_left ? 1 : -1;  // towards the right sole
-  PlantOptions po;
-  po.motor_cutoff_hz = 0, po.ft_cutoff_hz = 0;
-  MujocoPlant plant(stand_scene(twin_path, o.stance), m, po);
-  plant.reset(q0, model::VectorX::Zero(m.nv));
-  StandingController sc(m, q0, o);
+  StandingRun run(m, stand_scene(twin_path, o.stance), q0, o);
+  MujocoPlant& plant = run.plant;
+  StandingController& sc = run.sc;
   FloatingTsid& tsid = sc.tsid;
   ComTask& com = sc.com;
   Contact& rf = tsid.contact(o.stance.soles[1]);
