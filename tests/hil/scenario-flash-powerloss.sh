@@ -36,12 +36,26 @@ for cut in "${cuts[@]}"; do
   restart "$cut"
   wait_version 4 1.0.0 || echo "cut $cut: the armed board did not come up on 1.0.0"
   lines=$(wc -l < "$L/boot4.log")
-  $flash "$L/b.bin" --board 4 -q --timeout-ms 1500 > /dev/null 2>&1 &
-  fl=$!
+  # The flash, and again if it gives up before the cut (an ack timed out on the slow bench; the
+  # board stays armed): at most 3 times. Its output goes to flash-cuts.log.
+  tries=0
+  start_flash() {
+    $flash "$L/b.bin" --board 4 -q --timeout-ms 1500 >> "$L/flash-cuts.log" 2>&1 &
+    fl=$! tries=$((tries + 1))
+  }
+  start_flash
   # The cut, as the board says it, and not the end of the run: inside this transfer.
   said() { tail -n +"$((lines + 1))" "$L/boot4.log" | grep 'power cut:' | head -n 1; }
   cut_said() { [ -n "$(said)" ]; }
-  wait_for 30 cut_said || echo "cut $cut: the board said no cut in 30 s"
+  cut_or_again() {
+    cut_said && return 0
+    if ! kill -0 "$fl" 2> /dev/null && ((tries < 3)); then
+      echo "cut $cut: the flash ended before the cut (try $tries: $(tail -n 1 "$L/flash-cuts.log")); flashing again"
+      start_flash
+    fi
+    return 1
+  }
+  wait_for 30 cut_or_again || echo "cut $cut: the board said no cut in 30 s"
   kill "$fl" 2> /dev/null || echo "cut $cut: the flash had ended"
   if wait "$fl" 2> /dev/null; then echo "cut $cut: the flash completed"; fi
   s=$(said)

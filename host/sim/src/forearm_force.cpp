@@ -141,7 +141,13 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   const bool generated = arm.patch.taxels.empty();  // the humanoid's right forearm
   model::VectorX q0 = generated || arm.posture.empty() ? forearm_force_posture(m) : m.neutral();
   if (!generated)
-    for (const auto& [joint, angle] : arm.posture) q0[m.joint(joint).idx_q] = angle;
+    for (const auto& [joint, angle] : arm.posture) {
+      const model::Joint& j = m.joint(joint);  // throws ModelError for a joint the model lacks
+      if (!(angle >= j.lower && angle <= j.upper))
+        throw std::invalid_argument("forearm-force posture: " + joint + " = " + std::to_string(angle) + " is outside its limits [" +
+                                    std::to_string(j.lower) + ", " + std::to_string(j.upper) + "]");
+      q0[j.idx_q] = angle;
+    }
   const estimation::SkinPatch patch = generated ? estimation::make_forearm_patch() : arm.patch;
   const int forearm = m.frame_id(generated ? "r_forearm" : patch.frame);
   const auto object = o.object != ForearmForceOptions::Object::by_law ? o.object

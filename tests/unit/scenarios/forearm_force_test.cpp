@@ -239,3 +239,22 @@ TEST(SkinCover, AFlatPatchOrTooFewTaxelsIsAClearError) {
   flat.taxels.resize(2);
   EXPECT_THROW(fit_skin_cover(flat, model::Vector3::UnitZ()), std::invalid_argument);
 }
+
+// A posture for another robot's arm is checked against the URDF's limits before anything runs.
+TEST(ForearmForce, AnArmPostureOutsideItsLimitsIsAClearError) {
+  const model::Model& m = humanoid();
+  ForearmForceOptions o;
+  o.twin = SKINWBC_ROBOTS_DIR "/humanoid23.xml";
+  o.arm.patch = estimation::make_forearm_patch();
+  o.arm.joints = {"r_elbow"}, o.arm.hand = "r_hand";
+  o.arm.posture = {{"r_elbow", m.joint("r_elbow").upper + 0.1}};
+  try {
+    run_forearm_force(m, o);
+    FAIL() << "the posture was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("r_elbow"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("limits"), std::string::npos) << e.what();
+  }
+  o.arm.posture = {{"no_such_joint", 0}};
+  EXPECT_THROW(run_forearm_force(m, o), model::ModelError);
+}
