@@ -160,12 +160,13 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   } else {
     model::forward_kinematics(m, d, q0);
     const model::SE3 X = model::frame_placement(m, d, forearm);
+    const Vector3 hand = model::frame_placement(m, d, m.frame_id(arm.hand)).p;
     // The touch faces up (against gravity); parallel: half the path towards the elbow from the
     // patch's middle, so that the contact runs over the patch as the forearm slides back.
-    const Vector3 to_hand = X.R.transpose() * (model::frame_placement(m, d, m.frame_id(arm.hand)).p - X.p);
+    const Vector3 to_hand = X.R.transpose() * (hand - X.p);
     const SkinCover cover = fit_skin_cover(patch, X.R.transpose() * -m.gravity.normalized(), -to_hand, parallel ? o.amplitude_m / 2 : 0);
     const estimation::Taxel& t = patch.taxels[static_cast<std::size_t>(cover.touch)];
-    const Vector3 touch = X.act(t.p), up = X.R * t.n, hand = model::frame_placement(m, d, m.frame_id(arm.hand)).p;
+    const Vector3 touch = X.act(t.p), up = X.R * t.n;
     Vector3 along = X.R * cover.axis;
     if ((hand - touch).dot(along) < 0) along = -along;
     object_xml = object_geoms(touch, up, along, up.cross(along).normalized(), object);
