@@ -86,6 +86,9 @@ set_tests_properties(sim_is_the_mujoco_plant PROPERTIES LABELS scenarios PASS_RE
 # Every asserted bound of every scenario file within the rule of its committed baseline (3x, or 4 sigma).
 add_test(NAME scenario_bounds_hold_baselines COMMAND skinwbc-scenario --check-bounds)
 set_tests_properties(scenario_bounds_hold_baselines PROPERTIES LABELS scenarios)
+# No robot's link or joint names in library code (the robots' URDFs give the names).
+add_test(NAME no_robot_names_in_libraries COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_robot_names.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(no_robot_names_in_libraries PROPERTIES LABELS runtime)
 # docs/architecture.md's checklist "A scenario", walked with a new file.
 add_test(NAME checklist_scenario COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checklist_scenario.sh $<TARGET_FILE:skinwbc-scenario> ${PROJECT_SOURCE_DIR}/host/sim/scenarios)
 set_tests_properties(checklist_scenario PROPERTIES LABELS scenarios)
@@ -104,7 +107,7 @@ target_compile_definitions(test_sensor_path PRIVATE SKINWBC_ROBOTS_DIR="${PROJEC
 # --- runtime ----------------------------------------------------------------------------------------
 skinwbc_gtest(test_rt runtime unit/runtime/rt_test.cpp)
 target_link_libraries(test_rt PRIVATE skinwbc_rt)
-skinwbc_gtest(test_controller_loop runtime unit/runtime/controller_loop_test.cpp)
+skinwbc_gtest(test_controller_loop runtime unit/runtime/controller_loop_test.cpp unit/runtime/config_schema_test.cpp)
 target_link_libraries(test_controller_loop PRIVATE skinwbc_runtime skinwbc_sim)
 target_compile_definitions(test_controller_loop PRIVATE SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil" SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots" SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios")
 # Every shipped controller configuration passes --check (the model, the boards, the taxel files).

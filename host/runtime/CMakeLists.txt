@@ -3,7 +3,7 @@
 # over the buses and the whole run (run_controller). Above control, estimation, rt and io;
 # skinwbc-controller, the tests and the benchmarks link it.
 find_package(Threads REQUIRED)
-add_library(skinwbc_runtime STATIC src/controller.cpp src/task_factory.cpp src/read_mode.cpp src/dds_side.cpp src/runner.cpp)
+add_library(skinwbc_runtime STATIC src/controller.cpp src/model_binding.cpp src/task_factory.cpp src/read_mode.cpp src/dds_side.cpp src/runner.cpp)
 set_target_properties(skinwbc_runtime PROPERTIES EXPORT_NAME runtime POSITION_INDEPENDENT_CODE ON)
 target_include_directories(skinwbc_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

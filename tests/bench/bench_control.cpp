@@ -19,17 +19,18 @@ namespace {
 template <class Solver>
 void step(benchmark::State& st) {
   static const model::Model m = model::model_from_urdf_file(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf");
+  static const ArmsForward arms = stance_for(std::string(SKINWBC_ROBOTS_DIR) + "/humanoid23.urdf").arms_forward;
   model::Data d(m);
-  ForceTask F("F", m, m.frame_id("r_hand"), ForceTask::Kind::rigid);
+  ForceTask F("F", m, m.frame_id(arms.wall), ForceTask::Kind::rigid);
   F.f_d = Vector3(10, 0, 0);
-  FrameTask T2("T2", m, m.frame_id("l_hand")), T1("T1", m, m.frame_id("neck_base"), {true, false, false, false, false, false});
+  FrameTask T2("T2", m, m.frame_id(arms.circle)), T1("T1", m, m.frame_id(arms.head), {true, false, false, false, false, false});
   PostureTask P(m);
   TaskSet tasks;
   tasks.add(F, 3);
   tasks.add(T2, 2);
   tasks.add(T1, 1);
   tasks.set_posture(P);
-  const model::VectorX q = table53_posture(m), v = model::VectorX::Constant(m.nv, 0.05);
+  const model::VectorX q = table53_posture(m, arms), v = model::VectorX::Constant(m.nv, 0.05);
   P.q_r = q;
   T2.set_reference(Vector3(0.2, 0.2, 0.3));
   Solver solver;

@@ -19,7 +19,7 @@ const model::Model& humanoid() {
 void step(benchmark::State& st, WrenchSolver solver) {
   const model::Model& m = humanoid();
   model::Data d(m);
-  const SkinPatch patch = make_forearm_patch();
+  const SkinPatch patch = make_forearm_patch("r_forearm");
   SkinContactDetector det(patch, m.frame_id("r_forearm"));
   FtCompensator ft(m, m.frame_id("r_upper_arm_ft"));
   ContactWrenchEstimator est;
@@ -59,10 +59,12 @@ BENCHMARK(BM_EstimationStepCone)->DenseRange(1, 4)->Unit(benchmark::kMicrosecond
 void BM_Calibration1500Taxels(benchmark::State& st) {
   const model::Model& m = humanoid();
   CylinderPatchSpec spec;
+  spec.name = spec.frame = "r_forearm";
   spec.radius = 0.07;
   spec.modules_per_strip = {25, 25, 25, 25, 25};
   const SkinPatch patch = make_cylinder_patch(spec);
   PokeSimulatorOptions o;
+  o.sensor_frame = "r_upper_arm_ft", o.joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"}, o.joint_signs = {1, 1, 1, -1};
   o.pokes_per_minute = 400;  // ~ as many events per taxel as the forearm's 60
   const PokeDataset d = simulate_pokes(m, patch, o);
   CalibrationReport rep;

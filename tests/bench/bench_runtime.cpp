@@ -16,7 +16,7 @@ struct Bench {
   rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-full.yaml");
   model::Model m = model::model_from_urdf_file(cfg.urdf);
   runtime::ControlLoop loop{cfg, m};
-  model::VectorX q = sim::table53_posture(m);
+  model::VectorX q = sim::table53_posture(m, sim::stance_for(cfg.urdf).arms_forward);
   std::unique_ptr<runtime::Snapshot> snap = std::make_unique<runtime::Snapshot>();
   std::int64_t t = 0;
   std::uint32_t k = 0;

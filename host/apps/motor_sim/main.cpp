@@ -59,7 +59,8 @@ void add_options(CLI::App& app, Options& o) {
          "--scene", o.so.scene,
          "mujoco: empty, forearm-press, forearm-rope, forearm-bar or forearm-tripod (forearm-force's objects; the robot starts in its pose); floating: wall-push, stand (switch-support)")
       ->capture_default_str();
-  app.add_option("--twin", o.so.twin, "mujoco: the robot's MJCF twin")->capture_default_str()->check(CLI::ExistingFile);
+  app.add_option("--twin", o.so.twin, "mujoco: the robot's MJCF twin (default: ROBOT.xml, or ROBOT_floating.xml, beside --urdf)")
+      ->check(CLI::ExistingFile);
   app.add_option("--press-depth", o.so.press_depth, "forearm-press: how deep the bar is pressed into the skin (m)")->capture_default_str();
   app.add_option("--sensors", o.so.sensors, "mujoco: write the boards' sensor channel (e.g. /skinwbc-sensors)");
   app.add_option("--skin-board", o.so.skin_board, "mujoco: the forearm skin board's address")->check(CLI::Range(1, 14));
@@ -84,8 +85,9 @@ bool is_floating(const Options& o) { return o.so.scene == "wall-push" || o.so.sc
 
 // The start posture: the scene's, Table 5.3's, or --q0.
 model::VectorX start_posture(const Options& o, const model::Model& m) {
-  model::VectorX q = o.arms_forward ? sim::table53_posture(m) : m.neutral();
-  if (o.plant == "mujoco" && (o.so.scene == "forearm-rope" || o.so.scene == "forearm-bar")) q = sim::forearm_force_posture(m);
+  model::VectorX q = o.arms_forward ? sim::table53_posture(m, sim::stance_for(o.urdf).arms_forward) : m.neutral();
+  if (o.plant == "mujoco" && (o.so.scene == "forearm-rope" || o.so.scene == "forearm-bar" || o.so.scene == "forearm-tripod"))
+    q = sim::skin_arm_posture(m, o.so.stance.forearm);                                                      // forearm-force's pose
   if (is_floating(o)) q = sim::standing_posture(m, sim::stance_for(o.urdf), 0, o.so.scene == "wall-push");  // ROBOT.stance.yaml
   if (!o.q0.empty()) {
     if (static_cast<int>(o.q0.size()) != m.nq) throw std::runtime_error("--q0 needs " + std::to_string(m.nq) + " values");
@@ -311,7 +313,6 @@ int main(int argc, char** argv) {
                       : "Simulated motor boards on CAN: torque commands in, joint states out, with a torque watchdog."};
   Options o;
   o.plant = as_sim ? "mujoco" : "ours";
-  o.so.twin = cli::data_dir("robots") + "/humanoid23.xml";
   add_options(app, o);
   if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
   skinwbc::cli::stop_on_signals(g_stop);
@@ -319,11 +320,14 @@ int main(int argc, char** argv) {
     if (o.sync_master && o.free_hz > 0) throw std::runtime_error("--sync-master and --free-run-hz: one clock or the other");
     const bool floating = is_floating(o);
     if (floating && o.plant != "mujoco") throw std::runtime_error("--scene " + o.so.scene + " needs --plant mujoco");
-    if (floating && !app.count("--twin")) o.so.twin = cli::data_dir("robots") + "/humanoid23_floating.xml";
+    if (o.so.twin.empty()) {  // beside the URDF
+      const auto dot = o.urdf.rfind(".urdf");
+      o.so.twin = (dot == std::string::npos ? o.urdf : o.urdf.substr(0, dot)) + (floating ? "_floating" : "") + ".xml";
+    }
     model::UrdfOptions uo;
     uo.floating_base = floating;
     const model::Model m = model::model_from_urdf_file(o.urdf, uo);
-    if (floating) o.so.stance = sim::stance_for(o.urdf);  // its soles and hand: ROBOT.stance.yaml
+    if (o.plant == "mujoco") o.so.stance = sim::stance_for(o.urdf);  // its arm with the skin, soles and hand: ROBOT.stance.yaml
     MotorBoards boards(o, m, start_posture(o, m));
     if (o.sync_master) boards.run_sync_master();
     else boards.run_on_sync_or_free();

@@ -18,6 +18,7 @@
 #include "skinwbc/rt/periodic.hpp"
 #include "skinwbc/rt/sensor_hub.hpp"
 #include "skinwbc/sim/sensors.hpp"
+#include "skinwbc/sim/stance.hpp"
 
 using namespace skinwbc;
 
@@ -26,7 +27,7 @@ volatile std::sig_atomic_t g_stop = 0;
 
 struct Options {
   std::string can = "vcan0", sensors = simshm::kDefaultName, urdf = cli::data_dir("robots") + "/humanoid23.urdf";
-  std::string direct_out, reference, mesh_out, json, taxels_in, cover_in, frame = "r_forearm";
+  std::string direct_out, reference, mesh_out, json, taxels_in, cover_in, frame;
   std::vector<int> motors = {6, 7, 8, 9, 10, 11, 12, 13};
   int skin_addr = 2, ft_addr = 5, hold = 20;
   double stall_s = 10, warmup_s = 30, ft_noise = 0.3, rate_hz = 250;
@@ -75,7 +76,7 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--cover", o.cover_in, "the patch's cover: a mesh file (without it, each taxel's tangent plane)")
       ->check(CLI::ExistingFile)
       ->needs("--taxels");
-  app.add_option("--frame", o.frame, "the model frame of --taxels' coordinates")->capture_default_str()->needs("--taxels");
+  app.add_option("--frame", o.frame, "the patch's model frame (--taxels' coordinates; default: the stance file's forearm.frame)");
   app.add_option("--direct", o.direct_out, "also write the same pokes through direct mode's sensor model (a poke dataset)");
   app.add_option("--reference", o.reference, "also write the true taxel positions (taxel file)");
   app.add_option("--mesh", o.mesh_out, "also write the patch's surface mesh");
@@ -89,7 +90,7 @@ estimation::SkinPatch load_patch(const Options& o, const model::Model& m) {
   if (o.skin_addr == o.ft_addr) throw std::runtime_error("--skin-board and --ft-board: the same address");
   if (m.nv > 3 * static_cast<int>(o.motors.size()))
     throw std::runtime_error("--motors: " + std::to_string(o.motors.size()) + " boards cannot report " + std::to_string(m.nv) + " joints");
-  if (o.taxels_in.empty()) return estimation::make_forearm_patch();
+  if (o.taxels_in.empty()) return estimation::make_forearm_patch(o.frame);
   std::vector<std::string> warnings;
   estimation::SkinPatch patch = estimation::read_skin_patch(o.taxels_in, o.cover_in, o.frame, &warnings);
   for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -294,6 +295,9 @@ int main(int argc, char** argv) {
   skinwbc::cli::stop_on_signals(g_stop);
   try {
     const model::Model m = model::model_from_urdf_file(o.urdf);
+    const sim::SkinArm arm = sim::skin_arm_for(o.urdf, "its F/T sensor and Table 2.1's joints");  // ROBOT.stance.yaml
+    if (o.frame.empty()) o.frame = arm.frame;
+    o.po.sensor_frame = arm.ft, o.po.joints = arm.poke_joints, o.po.joint_signs = arm.poke_signs;
     const estimation::SkinPatch patch = load_patch(o, m);
     std::vector<estimation::PokeTruth> truth;
     const estimation::PokeDataset direct = estimation::simulate_pokes(m, patch, o.po, &truth);

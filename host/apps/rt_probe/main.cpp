@@ -26,8 +26,10 @@ int main(int argc, char** argv) {
   try {
     const model::Model m = model::model_from_urdf_file(urdf);
     model::Data d(m);
-    control::ForceTask F("F", m, m.frame_id("r_hand"), control::ForceTask::Kind::rigid);
-    control::FrameTask T2("T2", m, m.frame_id("l_hand")), T1("T1", m, m.frame_id("neck_base"), {true, false, false, false, false, false});
+    const sim::ArmsForward arms = sim::stance_for(urdf).arms_forward;  // Table 5.3's frames (ROBOT.stance.yaml)
+    const model::VectorX q = sim::table53_posture(m, arms), v = model::VectorX::Constant(m.nv, 0.05);
+    control::ForceTask F("F", m, m.frame_id(arms.wall), control::ForceTask::Kind::rigid);
+    control::FrameTask T2("T2", m, m.frame_id(arms.circle)), T1("T1", m, m.frame_id(arms.head), {true, false, false, false, false, false});
     control::PostureTask P(m);
     control::TaskSet tasks;
     tasks.add(F, 3);
@@ -35,7 +37,6 @@ int main(int argc, char** argv) {
     tasks.add(T1, 1);
     tasks.set_posture(P);
     control::Tsid tsid;
-    const model::VectorX q = sim::table53_posture(m), v = model::VectorX::Constant(m.nv, 0.05);
     o.period_ns = static_cast<std::int64_t>(1e9 / rate);
     for (const auto& w : rt::configure_current_thread(o)) std::fprintf(stderr, "warning: %s\n", w.c_str());
     rt::LoopStats s;

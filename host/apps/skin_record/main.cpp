@@ -1,6 +1,8 @@
 // skinwbc-skin-record: records a poke dataset (§2.3) from a CAN bus for skinwbc-calibrate: the
 // skin board's samples, the F/T board's and the arm's joints (PokeRecorder). Stops on SIGINT /
-// SIGTERM or after --idle-s without a frame, then writes the dataset.
+// SIGTERM or after --idle-s without a frame, then writes the dataset. The arm's names (its F/T
+// sensor, the patch's frame, Table 2.1's joints) come from the robot's stance file (ROBOT.stance.yaml:
+// forearm) where the flags do not give them.
 #include "skinwbc/cli.hpp"
 #include "skinwbc/data_dir.hpp"
 #include <csignal>
@@ -11,6 +13,7 @@
 #include "skinwbc/io/can_bus.hpp"
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/rt/periodic.hpp"
+#include "skinwbc/sim/stance.hpp"
 
 using namespace skinwbc;
 
@@ -22,7 +25,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Record a poke dataset (skin + F/T + joints) from a CAN bus for skinwbc-calibrate."};
   std::string can = "can0", out, urdf = cli::data_dir("robots") + "/humanoid23.urdf";
   std::vector<int> motors = {6, 7, 8, 9, 10, 11, 12, 13};
-  std::vector<std::string> joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"};
+  std::vector<std::string> joints;
   int skin = 2, ft = 5, taxels = 84;
   double idle_s = 0;
   std::string json;
@@ -36,7 +39,7 @@ int main(int argc, char** argv) {
   app.add_option("--motors", motors, "the motor boards' addresses, 3 joints each in the model's order")
       ->capture_default_str()
       ->check(CLI::Range(0, 15));
-  app.add_option("--joints", joints, "the joints to record")->capture_default_str();
+  app.add_option("--joints", joints, "the joints to record (default: the stance file's forearm.poke_joints)");
   app.add_option("--urdf", urdf, "robot model")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--taxels", taxels, "taxels of the patch (triangle-major, 12 a triangle)")->capture_default_str()->check(CLI::Range(1, 192));
   app.add_option("--threshold", o.threshold, "a taxel is active at or above this")->capture_default_str()->check(CLI::Range(1, 255));
@@ -44,8 +47,8 @@ int main(int argc, char** argv) {
   app.add_option("--pose-change-deg", o.pose_change_deg, "a new dataset when a joint moves this much")
       ->capture_default_str()
       ->check(skinwbc::cli::positive);
-  app.add_option("--sensor-frame", header.sensor_frame, "the F/T sensor's frame in the model")->capture_default_str();
-  app.add_option("--skin-frame", header.skin_frame, "the skin patch's frame in the model")->capture_default_str();
+  app.add_option("--sensor-frame", header.sensor_frame, "the F/T sensor's frame in the model (default: forearm.ft)");
+  app.add_option("--skin-frame", header.skin_frame, "the skin patch's frame in the model (default: forearm.frame)");
   app.add_option("--json", json, "also write the recording's counts (events, unpaired, lost, late, the sync digests) as JSON");
   app.add_option("--idle-s", idle_s, "stop after this long without a frame, once recording (0: only on a signal)")->check(skinwbc::cli::non_negative);
   if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
@@ -53,6 +56,12 @@ int main(int argc, char** argv) {
   try {
     if (skin == ft) throw std::runtime_error("--skin and --ft: the same address");
     const model::Model m = model::model_from_urdf_file(urdf);
+    if (joints.empty() || header.sensor_frame.empty() || header.skin_frame.empty()) {
+      const sim::SkinArm a = sim::skin_arm_for(urdf, "or give --joints, --sensor-frame and --skin-frame");  // ROBOT.stance.yaml
+      if (joints.empty()) joints.assign(a.poke_joints.begin(), a.poke_joints.end());
+      if (header.sensor_frame.empty()) header.sensor_frame = a.ft;
+      if (header.skin_frame.empty()) header.skin_frame = a.frame;
+    }
     header.robot = m.name, header.ntaxels = taxels, header.joints = joints;
     for (const auto& name : joints) {
       int idx = -1;

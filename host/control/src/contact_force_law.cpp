@@ -5,9 +5,16 @@
 
 namespace skinwbc::control {
 
-ContactForceLaw::ContactForceLaw(const model::Model& m, const ContactForceLawOptions& o)
-    : m_(m), o_(o), contact_(m.frame_id(o.contact_frame)), hand_(m.frame_id(o.end_effector)), is_controlled_(static_cast<std::size_t>(m.nv)) {
+namespace {
+const ContactForceLawOptions& named(const ContactForceLawOptions& o) {
   if (o.joints.empty()) throw std::invalid_argument("contact force law: no joints to control");
+  if (o.contact_frame.empty() || o.end_effector.empty()) throw std::invalid_argument("contact force law: name its contact frame and end-effector");
+  return o;
+}
+}  // namespace
+
+ContactForceLaw::ContactForceLaw(const model::Model& m, const ContactForceLawOptions& o)
+    : m_(m), o_(named(o)), contact_(m.frame_id(o.contact_frame)), hand_(m.frame_id(o.end_effector)), is_controlled_(static_cast<std::size_t>(m.nv)) {
   if (!(o.force_N > 0) || !(o.period_s > 0) || !std::isfinite(o.amplitude_m) || o.push_local.norm() < 1e-9 || !(o.path.norm() > 1e-9))
     throw std::invalid_argument("contact force law: force_N and period_s must be positive, push_local and path non-zero");
   path_ = o.path.normalized();

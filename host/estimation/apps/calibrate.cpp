@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
     const PokeDataset d = read_dataset_file(dataset);
     std::vector<MeshTriangle> mesh;
     if (!mesh_path.empty()) mesh = read_mesh_file(mesh_path);
-    else if (generated_mesh) mesh = make_forearm_patch().mesh;
+    else if (generated_mesh) mesh = make_forearm_patch(d.skin_frame).mesh;  // the generated patch, in the dataset's skin frame
     std::vector<std::string> warnings;
     std::vector<Taxel> ref, layout;
     SkinPositions header;  // iCub's header (name, spatial_sampling, taxel2Repr), from the reference or the layout

@@ -23,6 +23,7 @@ const std::vector<ArmPose> kTable21Poses = {
 };
 
 void write_dataset(std::ostream& out, const PokeDataset& d) {
+  if (d.robot.empty() || d.sensor_frame.empty() || d.skin_frame.empty()) throw EstimationError("a dataset needs its robot, sensor and skin names");
   out << "skinwbc-pokes 1\nrobot " << d.robot << "\nsensor " << d.sensor_frame << "\nskin " << d.skin_frame << "\ntaxels " << d.ntaxels << "\njoints "
       << d.joints.size();
   for (const auto& j : d.joints) out << ' ' << j;
@@ -190,6 +191,9 @@ void check_options(const PokeSimulatorOptions& o) {
   in("torque_offset", o.torque_offset, 0, 100);
   in("encoder_noise_deg", o.encoder_noise_deg, 0, 90);
   in("double_contact_rate", o.double_contact_rate, 0, 1);
+  if (o.sensor_frame.empty()) throw EstimationError("poke simulator: name the arm's F/T sensor frame (sensor_frame)");
+  for (const auto& j : o.joints)
+    if (j.empty()) throw EstimationError("poke simulator: name the four joints that play Table 2.1's j0-j3 (joints)");
   for (double sign : o.joint_signs)
     if (sign != 1 && sign != -1) throw EstimationError("poke simulator: a joint's sign is 1 or -1, not " + std::to_string(sign));
 }

@@ -7,10 +7,12 @@ namespace skinwbc::estimation {
 SkinContactDetector::SkinContactDetector(const SkinPatch& patch, int frame, std::vector<std::uint8_t> thresholds, double radius)
     : taxels_(patch.taxels), frame_(frame), threshold_(std::move(thresholds)) {
   if (threshold_.size() != taxels_.size()) throw EstimationError("one threshold per taxel expected");
+  present_.resize(taxels_.size());
+  for (std::size_t i = 0; i < taxels_.size(); ++i) present_[i] = taxels_[i].n.norm() > 0.5;  // iCub's all-zero slots: no taxel
   nbr_start_.push_back(0);
   for (std::size_t i = 0; i < taxels_.size(); ++i) {
-    for (std::size_t j = 0; j < taxels_.size(); ++j)
-      if (i != j && (taxels_[i].p - taxels_[j].p).norm() <= radius) nbr_.push_back(static_cast<int>(j));
+    for (std::size_t j = 0; j < taxels_.size() && present_[i]; ++j)
+      if (i != j && present_[j] && (taxels_[i].p - taxels_[j].p).norm() <= radius) nbr_.push_back(static_cast<int>(j));
     nbr_start_.push_back(static_cast<int>(nbr_.size()));
   }
   stack_.resize(taxels_.size());
@@ -21,7 +23,9 @@ void SkinContactDetector::detect(std::span<const std::uint8_t> act, ContactList&
   const int n = static_cast<int>(std::min(act.size(), taxels_.size()));
   std::fill(label_.begin(), label_.end(), 0);
   for (int seed = 0; seed < n; ++seed) {
-    if (label_[static_cast<std::size_t>(seed)] || act[static_cast<std::size_t>(seed)] < threshold_[static_cast<std::size_t>(seed)]) continue;
+    if (label_[static_cast<std::size_t>(seed)] || !present_[static_cast<std::size_t>(seed)] ||
+        act[static_cast<std::size_t>(seed)] < threshold_[static_cast<std::size_t>(seed)])
+      continue;
     // Flood the cluster from this taxel.
     SkinContact c;
     c.frame = frame_;

@@ -177,7 +177,11 @@ Vector3 project_to_mesh(const std::vector<MeshTriangle>& mesh, const Vector3& x,
   return best;
 }
 
-SkinPatch make_forearm_patch() { return make_cylinder_patch({}); }
+SkinPatch make_forearm_patch(const std::string& frame) {
+  CylinderPatchSpec spec;
+  spec.name = spec.frame = frame;
+  return make_cylinder_patch(spec);
+}
 
 SkinPatch read_skin_patch(const std::string& taxels, const std::string& cover, const std::string& frame, std::vector<std::string>* warnings) {
   SkinPatch patch;

@@ -110,10 +110,16 @@ void parse_sensors(const Parser& p, const YAML::Node& root, ControllerConfig& c)
     if (!fts.IsSequence()) p.fail(fts, "ft_sensors", "expected a list");
     for (std::size_t i = 0; i < fts.size(); ++i) {
       const std::string w = at("ft_sensors", i);
-      p.keys(fts[i], w, {"name", "frame", "bus", "address", "full_scale"}, {"name", "frame", "bus", "address"});
+      p.keys(fts[i], w, {"name", "frame", "sensor", "bus", "address", "full_scale"}, {"bus", "address"});
       FtSensorConfig f;
-      f.name = p.nonempty_text(fts[i]["name"], w + ".name");
-      f.frame = p.nonempty_text(fts[i]["frame"], w + ".frame");
+      // The frame, or the URDF's sensor (its name or its joint's; the frame from the model).
+      if (!fts[i]["frame"] == !fts[i]["sensor"]) p.fail(fts[i], w, "give the frame or the URDF's sensor, one of the two");
+      if (fts[i]["sensor"]) f.sensor = f.name = p.nonempty_text(fts[i]["sensor"], w + ".sensor");
+      else f.frame = p.nonempty_text(fts[i]["frame"], w + ".frame");
+      if (!fts[i]["name"] && f.sensor.empty()) p.fail(fts[i], w + ".name", "missing (with a frame; a sensor gives its own)");
+      if (fts[i]["name"]) f.name = p.nonempty_text(fts[i]["name"], w + ".name");
+      for (const auto& o : c.ft_sensors)
+        if (o.name == f.name) p.fail(fts[i], w + ".name", "a second F/T sensor named '" + f.name + "'");
       f.bus = p.nonempty_text(fts[i]["bus"], w + ".bus");
       f.address = static_cast<std::uint8_t>(p.integer(fts[i]["address"], w + ".address", 1, 14));
       check_board(p, c, fts[i]["address"], w + ".address", f.bus, f.address, proto::BoardType::ft);
@@ -128,16 +134,19 @@ void parse_sensors(const Parser& p, const YAML::Node& root, ControllerConfig& c)
     if (!skin.IsSequence()) p.fail(skin, "skin", "expected a list");
     for (std::size_t i = 0; i < skin.size(); ++i) {
       const std::string w = at("skin", i);
-      p.keys(skin[i], w, {"name", "frame", "taxels", "bus", "addresses", "threshold", "cluster_radius"},
-             {"name", "frame", "taxels", "bus", "addresses"});
+      p.keys(skin[i], w, {"name", "frame", "taxels", "bus", "addresses", "layout", "threshold", "cluster_radius"},
+             {"name", "frame", "taxels", "bus"});
       SkinPatchConfig s;
       s.name = p.nonempty_text(skin[i]["name"], w + ".name");
       s.frame = p.nonempty_text(skin[i]["frame"], w + ".frame");
       s.taxels = p.file(skin[i]["taxels"], w + ".taxels");
       s.bus = p.nonempty_text(skin[i]["bus"], w + ".bus");
+      // The boards: listed, or skinGui's layout's (its cardid, bound to the model's config later).
+      if (!skin[i]["addresses"] == !skin[i]["layout"]) p.fail(skin[i], w, "give the addresses or skinGui's layout (.ini), one of the two");
+      if (skin[i]["layout"]) s.layout = p.file(skin[i]["layout"], w + ".layout");
       const YAML::Node a = skin[i]["addresses"];
-      if (!a.IsSequence() || a.size() == 0) p.fail(a, w + ".addresses", "expected a list of board addresses");
-      for (std::size_t k = 0; k < a.size(); ++k) {
+      if (a && (!a.IsSequence() || a.size() == 0)) p.fail(a, w + ".addresses", "expected a list of board addresses");
+      for (std::size_t k = 0; a && k < a.size(); ++k) {
         const int addr = p.integer(a[k], at(w + ".addresses", k), 1, 14);
         check_board(p, c, a[k], at(w + ".addresses", k), s.bus, addr, proto::BoardType::skin);
         s.addresses.push_back(static_cast<std::uint8_t>(addr));

@@ -12,7 +12,7 @@ void parse_force_law(const Parser& p, const YAML::Node& fl, ControllerConfig& c)
   p.keys(fl, w,
          {"law", "contact", "skin", "ft", "joints", "contact_frame", "end_effector", "push_axis", "force_N", "k_d", "amplitude_m", "period_s", "hold",
           "k_f", "k_i", "direction"},
-         {"law", "contact", "ft"});
+         {"law", "contact", "ft", "joints", "end_effector"});
   ForceLawConfig& f = c.force_law;
   f.enabled = true;
   f.parallel = p.choice<bool>(fl["law"], w + ".law", {{"feedforward", false}, {"parallel", true}});
@@ -30,8 +30,12 @@ void parse_force_law(const Parser& p, const YAML::Node& fl, ControllerConfig& c)
     f.joints.clear();
     for (std::size_t k = 0; k < j.size(); ++k) f.joints.push_back(p.nonempty_text(j[k], at(w + ".joints", k)));
   }
+  // The contact frame: the skin patch's, unless named; the end-effector and the joints are the robot's to name.
+  for (const auto& x : c.skin)
+    if (x.name == f.skin) f.contact_frame = x.frame;
   if (fl["contact_frame"]) f.contact_frame = p.nonempty_text(fl["contact_frame"], w + ".contact_frame");
-  if (fl["end_effector"]) f.end_effector = p.nonempty_text(fl["end_effector"], w + ".end_effector");
+  if (f.contact_frame.empty()) p.fail(fl, w + ".contact_frame", "contact: end_effector without a skin patch needs the contact frame");
+  f.end_effector = p.nonempty_text(fl["end_effector"], w + ".end_effector");
   if (const YAML::Node a = fl["push_axis"]) {
     if (!a.IsSequence() || a.size() != 3) p.fail(a, w + ".push_axis", "expected [x, y, z]");
     for (std::size_t k = 0; k < 3; ++k) f.push_axis[k] = p.number(a[k], at(w + ".push_axis", k), -1, 1);
@@ -170,6 +174,11 @@ void parse_floating(const Parser& p, const YAML::Node& root, ControllerConfig& c
       f.contacts.push_back(cc);
     }
     if (rows > 24) p.fail(cs, w + ".contacts", "more than 24 constrained axes in all");
+    if (f.anchor.empty()) {  // the first support's frame holds the base estimate
+      for (const auto& cc : f.contacts)
+        if (cc.support && f.anchor.empty()) f.anchor = cc.frame;
+      if (f.anchor.empty()) p.fail(cs, w + ".anchor", "no support among the contacts to hold the base estimate: name its frame");
+    }
   } else if (c.floating_base) {
     p.fail(root["robot"], "control.floating", "a floating base needs its contacts (control.floating)");
   }

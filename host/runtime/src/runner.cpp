@@ -14,6 +14,7 @@
 #include "skinwbc/rt/spsc_queue.hpp"
 #include "skinwbc/runtime/control_loop.hpp"
 #include "skinwbc/runtime/dds_side.hpp"
+#include "skinwbc/runtime/model_binding.hpp"
 #include "skinwbc/runtime/read_mode.hpp"
 
 namespace skinwbc::runtime {
@@ -44,9 +45,9 @@ rt::ControllerConfig load(const RunOptions& o) {
   return cfg;
 }
 
-// The model, physical (the URDF loader) and moving inertia at every joint, with every frame the
-// configuration names.
-model::Model load_model(const rt::ControllerConfig& cfg) {
+// The model, physical (the URDF loader) and moving inertia at every joint; the configuration bound
+// to it (the URDF's sensors, skinGui's layouts, every frame it names).
+model::Model load_model(rt::ControllerConfig& cfg) {
   model::UrdfOptions uo;
   uo.floating_base = cfg.floating_base;
   model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
@@ -55,8 +56,7 @@ model::Model load_model(const rt::ControllerConfig& cfg) {
     if (Eigen::LLT<Eigen::MatrixXd>(model::crba(m, d, m.neutral())).info() != Eigen::Success)
       throw model::ModelError(cfg.urdf + ": the mass matrix at the neutral posture is not positive definite (a joint that moves no inertia?)");
   }
-  for (const auto& f : cfg.ft_sensors) model::require_transmitted_wrench(m, m.frame_id(f.frame));
-  for (const auto& s : cfg.skin) m.frame_id(s.frame);
+  bind_to_model(cfg, m);
   return m;
 }
 
@@ -211,7 +211,7 @@ void run_loop(const rt::ControllerConfig& cfg, ControlLoop& loop, CanBuses& buse
 
 int run_controller(const RunOptions& o, const volatile std::sig_atomic_t& stop) {
   try {
-    const rt::ControllerConfig cfg = load(o);
+    rt::ControllerConfig cfg = load(o);
     const model::Model m = load_model(cfg);
     ControlLoop loop(cfg, m);
     if (o.check) {

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
   try {
     const model::Model m = model::model_from_urdf_file(urdf);
+    o.arms = stance_for(urdf).arms_forward;  // Table 5.3's frames and posture (ROBOT.stance.yaml)
     Tsid tsid;
     UnifiedFramework uf;
     Wbcf wbcf;
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
       fs << "k_s_estimate,mean_error_N,final_force_N\n";
       std::printf("Fig. 5.4: true k_s = 1e3 N/m, desired 10 N\n%-12s %14s %14s\n", "k_s estimate", "mean err (N)", "final f (N)");
       for (double ks : {1e2, 3.16e2, 1e3, 3.16e3, 1e4}) {
-        const SoftForceResult r = run_soft_force(m, ks);
+        const SoftForceResult r = run_soft_force(m, o.arms, ks);
         fs << ks << ',' << r.mean_error_N << ',' << r.final_force_N << '\n';
         std::printf("%-12g %14.3f %14.3f\n", ks, r.mean_error_N, r.final_force_N);
       }

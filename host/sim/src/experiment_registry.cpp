@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "skinwbc/sim/experiments.hpp"
 #include "skinwbc/sim/floating_experiments.hpp"
@@ -33,6 +34,25 @@ double number_setting(const Scenario& s, const ScenarioRun& r, const std::string
                         std::to_string(hi) + "]");
   return v;
 }
+// The arm with the skin: the robot's stance file's forearm (when it has one), with what the
+// scenario's skin section names on top.
+SkinArm skin_arm(const Scenario& s, const RunContext& c) {
+  const std::string urdf = c.robots_dir + "/" + s.robot;
+  SkinArm a;
+  if (std::filesystem::exists(stance_path(urdf))) a = stance_for(urdf).forearm;
+  if (!s.skin_frame.empty()) a.frame = s.skin_frame;
+  if (!s.skin_sensor.empty()) a.ft = s.skin_sensor;
+  if (!s.skin_hand.empty()) a.hand = s.skin_hand;
+  if (!s.skin_posture.empty()) a.posture = s.skin_posture;
+  if (s.skin_joints.size() == 4 && s.experiment == "calibrate-skin")
+    for (std::size_t k = 0; k < 4; ++k) a.poke_joints[k] = s.skin_joints[k];
+  else if (!s.skin_joints.empty()) a.joints = s.skin_joints;
+  for (std::size_t k = 0; k < s.skin_signs.size() && k < 4; ++k) a.poke_signs[k] = s.skin_signs[k];
+  if (a.frame.empty())
+    throw ScenarioError(s.path + ": the arm with the skin is not named: give skin.frame (and its arm), or a forearm: in " + stance_path(urdf));
+  return a;
+}
+
 std::string twin_of(const Scenario& s) {
   const auto dot = s.robot.rfind('.');
   return s.robot.substr(0, dot) + (s.floating ? "_floating" : "") + ".xml";
@@ -71,11 +91,11 @@ RunOutput forearm_force(const Scenario& s, const ScenarioRun& run, const RunCont
   fo.motor_cutoff_hz = s.option("motor_cutoff_hz", fo.motor_cutoff_hz);
   fo.force_N = s.reference(parallel ? "parallel_force_N" : "feedforward_force_N", 0);
   fo.amplitude_m = s.reference("amplitude_m", fo.amplitude_m), fo.period_s = s.reference("period_s", fo.period_s);
-  if (!s.skin_taxels.empty()) {  // a patch from files, on the arm the file names
+  fo.arm = skin_arm(s, c);
+  if (!s.skin_taxels.empty()) {  // a patch from files (else the generated forearm)
     std::vector<std::string> warnings;
-    fo.arm.patch = estimation::read_skin_patch(s.skin_taxels, "", s.skin_frame, &warnings);
+    fo.patch = estimation::read_skin_patch(s.skin_taxels, "", fo.arm.frame, &warnings);
     for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-    fo.arm.joints = s.skin_joints, fo.arm.hand = s.skin_hand, fo.arm.posture = s.skin_posture;
   }
   const ForearmForceResult r = run_forearm_force(c.model, fo);
   if (!r.finite) throw ScenarioError(s.name + " " + run.name + ": the simulation diverged");
@@ -97,15 +117,14 @@ RunOutput calibrate_skin(const Scenario& s, const ScenarioRun& run, const RunCon
   po.seed = static_cast<std::uint32_t>(s.option("seed", po.seed));
   po.force_noise = s.option("force_noise", po.force_noise), po.torque_noise = s.option("torque_noise", po.torque_noise);
   po.double_contact_rate = s.option("double_contacts", po.double_contact_rate);
-  if (!s.skin_sensor.empty()) po.sensor_frame = s.skin_sensor;
-  for (std::size_t k = 0; k < s.skin_joints.size(); ++k) po.joints[k] = s.skin_joints[k];
-  for (std::size_t k = 0; k < s.skin_signs.size(); ++k) po.joint_signs[k] = s.skin_signs[k];
+  const SkinArm arm = skin_arm(s, c);
+  po.sensor_frame = arm.ft, po.joints = arm.poke_joints, po.joint_signs = arm.poke_signs;
   estimation::SkinPatch patch;
   if (s.skin_taxels.empty()) {
-    patch = estimation::make_forearm_patch();
+    patch = estimation::make_forearm_patch(arm.frame);
   } else {
     std::vector<std::string> warnings;
-    patch = estimation::read_skin_patch(s.skin_taxels, s.skin_cover, s.skin_frame, &warnings);
+    patch = estimation::read_skin_patch(s.skin_taxels, s.skin_cover, arm.frame, &warnings);
     for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   }
   const estimation::PokeDataset d = estimation::simulate_pokes(c.model, patch, po);
@@ -136,6 +155,7 @@ RunOutput table_5_3(const Scenario& s, const ScenarioRun& run, const RunContext&
                             : solver == "wbcf" ? static_cast<control::TaskSolver&>(wbcf)
                                                : tsid;
   sim::Table53Options to;
+  to.arms = sim::stance_for(c.robots_dir + "/" + s.robot).arms_forward;  // ROBOT.stance.yaml beside the URDF
   if (c.duration_s > 0) to.duration = c.duration_s;
   const sim::Table53Result r = sim::run_table_5_3(c.model, ts, to);
   if (!r.finite) throw ScenarioError(s.name + " " + run.name + ": the simulation diverged");

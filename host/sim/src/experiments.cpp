@@ -4,41 +4,28 @@
 #include <cmath>
 
 #include "skinwbc/control/trajectory.hpp"
+#include "skinwbc/sim/scenario_file.hpp"
 
 namespace skinwbc::sim {
 using namespace control;  // the controllers under test
 
-namespace {
-int joint_q(const model::Model& m, const char* name) {
-  for (const auto& j : m.joints)
-    if (j.name == name) return j.idx_q;
-  throw std::invalid_argument(std::string("no joint ") + name);
-}
-}  // namespace
-
-model::VectorX table53_posture(const model::Model& m) {
-  model::VectorX q = m.neutral();
-  for (const char* side : {"l", "r"}) {
-    const std::string s(side);
-    q[joint_q(m, (s + "_shoulder_pitch").c_str())] = -0.6;
-    q[joint_q(m, (s + "_shoulder_roll").c_str())] = s == "l" ? 0.3 : -0.3;
-    q[joint_q(m, (s + "_elbow").c_str())] = -1.2;
-  }
-  return q;
+model::VectorX table53_posture(const model::Model& m, const ArmsForward& a) {
+  if (a.wall.empty()) throw ScenarioError(m.name + ": its stance has no arms_forward (Table 5.3's frames and posture)");
+  return posture_on_neutral(m, a.posture, "arms_forward.posture");
 }
 
 Table53Result run_table_5_3(const model::Model& m, TaskSolver& solver, const Table53Options& o) {
   model::Data d(m);
   Simulator sim(m, o.sim_dt);
-  const model::VectorX q0 = table53_posture(m);
+  const model::VectorX q0 = table53_posture(m, o.arms);
   sim.reset(q0, model::VectorX::Zero(m.nv));
-  const int r_hand = m.frame_id("r_hand"), l_hand = m.frame_id("l_hand"), neck = m.frame_id("neck_base");
-  sim.add_contact_here(r_hand);  // the wall: the hand touches it at the start
+  const int wall = m.frame_id(o.arms.wall), circle = m.frame_id(o.arms.circle), head = m.frame_id(o.arms.head);
+  sim.add_contact_here(wall);  // the wall: the hand touches it at the start
   model::forward_kinematics(m, d, q0);
-  const Vector3 l0 = model::frame_placement(m, d, l_hand).p, n0 = model::frame_placement(m, d, neck).p;
+  const Vector3 l0 = model::frame_placement(m, d, circle).p, n0 = model::frame_placement(m, d, head).p;
 
-  ForceTask F("F", m, r_hand, ForceTask::Kind::rigid);
-  FrameTask T2("T2", m, l_hand), T1("T1", m, neck, {true, false, false, false, false, false});
+  ForceTask F("F", m, wall, ForceTask::Kind::rigid);
+  FrameTask T2("T2", m, circle), T1("T1", m, head, {true, false, false, false, false, false});
   PostureTask P(m);
   P.q_r = q0;
   TaskSet tasks;
@@ -91,21 +78,21 @@ Table53Result run_table_5_3(const model::Model& m, TaskSolver& solver, const Tab
   return res;
 }
 
-SoftForceResult run_soft_force(const model::Model& m, double k_s_estimate, double duration) {
+SoftForceResult run_soft_force(const model::Model& m, const ArmsForward& a, double k_s_estimate, double duration) {
   model::Data d(m);
   Simulator sim(m, 1e-4);
-  const model::VectorX q0 = table53_posture(m);
+  const model::VectorX q0 = table53_posture(m, a);
   sim.reset(q0, model::VectorX::Zero(m.nv));
-  const int r_hand = m.frame_id("r_hand");
-  auto& wall = sim.add_contact_here(r_hand, {true, false, false});  // elastic along x only
+  const int hand = m.frame_id(a.wall);
+  auto& wall = sim.add_contact_here(hand, {true, false, false});  // elastic along x only
   wall.k = 1e3;
   wall.d = 0;
-  ForceTask F("F", m, r_hand, ForceTask::Kind::soft, {true, false, false});
+  ForceTask F("F", m, hand, ForceTask::Kind::soft, {true, false, false});
   F.k_s = k_s_estimate;
   F.kp = 50, F.kd = 25;  // §5.6.4
-  FrameTask hold("hold", m, r_hand, {false, true, true, false, false, false});
+  FrameTask hold("hold", m, hand, {false, true, true, false, false, false});
   model::forward_kinematics(m, d, q0);
-  hold.set_reference(model::frame_placement(m, d, r_hand).p);
+  hold.set_reference(model::frame_placement(m, d, hand).p);
   PostureTask P(m);
   P.q_r = q0;
   TaskSet tasks;

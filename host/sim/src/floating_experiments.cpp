@@ -21,7 +21,7 @@ struct Rig {
   Simulator sim;
   FloatingTsid tsid;
   ComTask com_xy, com_z;
-  int l_sole, r_sole;
+  int left_sole, right_sole;
   model::VectorX q0;
   Vector3 com0;
   std::array<Vector3, 2> sole0;
@@ -43,14 +43,14 @@ struct Rig {
         tsid(mm),
         com_xy("com_xy", mm, {true, true, false}),
         com_z("com_z", mm, {false, false, true}),
-        l_sole(mm.frame_id(oo.stance.soles[0])),
-        r_sole(mm.frame_id(oo.stance.soles[1])),
+        left_sole(mm.frame_id(oo.stance.soles[0])),
+        right_sole(mm.frame_id(oo.stance.soles[1])),
         q0(q_start) {
     sim.reset(q0, model::VectorX::Zero(m.nv));
-    for (int f : {l_sole, r_sole})
+    for (int f : {left_sole, right_sole})
       for (const auto& c : o.stance.corners) sim.add_surface_contact(f, c, Vector3::UnitZ(), o.mu);
     for (std::size_t k = 0; k < 2; ++k) {
-      Contact& c = tsid.add_contact(o.stance.soles[k], k ? r_sole : l_sole, {true, true, true, true, true, true}, Contact::Mode::support);
+      Contact& c = tsid.add_contact(o.stance.soles[k], k ? right_sole : left_sole, {true, true, true, true, true, true}, Contact::Mode::support);
       c.corners = o.stance.corners;
       c.mu = o.mu > 0 ? o.mu : 1.0;
     }
@@ -60,7 +60,7 @@ struct Rig {
     com_xy.kd = com_z.kd = o.com_kd;
     model::forward_kinematics(m, d, q0);
     com0 = model::center_of_mass(m, d);
-    sole0 = {model::frame_placement(m, d, l_sole).p, model::frame_placement(m, d, r_sole).p};
+    sole0 = {model::frame_placement(m, d, left_sole).p, model::frame_placement(m, d, right_sole).p};
     com_xy.p_r = com_z.p_r = com0;
     tau_prev = model::VectorX::Zero(m.nv - 6);
   }
@@ -93,7 +93,8 @@ struct Rig {
     if (!sim.q().allFinite() || std::abs(sim.q()[2] - q0[2]) > 0.25) return !(res.fell = true);
     model::forward_kinematics(m, d, sim.q());
     for (int k = 0; k < 2; ++k)
-      res.max_foot_travel_m = std::max(res.max_foot_travel_m, (model::frame_placement(m, d, k ? r_sole : l_sole).p - sole0[k]).head<2>().norm());
+      res.max_foot_travel_m =
+          std::max(res.max_foot_travel_m, (model::frame_placement(m, d, k ? right_sole : left_sole).p - sole0[k]).head<2>().norm());
     return true;
   }
   Vector3 com() {
@@ -210,8 +211,8 @@ FloatingResult run_switch_support(const model::Model& m, const FloatingOptions& 
   MinJerkFilter<2> cref(1.5, o.control_dt);
   cref.reset(rig.com0.head<2>());
   model::forward_kinematics(m, rig.d, rig.q0);
-  const double y_left = model::frame_placement(m, rig.d, rig.l_sole).p.y();
-  const double inward = model::frame_placement(m, rig.d, rig.r_sole).p.y() > y_left ? 1 : -1;  // towards the right sole
+  const double y_left = model::frame_placement(m, rig.d, rig.left_sole).p.y();
+  const double inward = model::frame_placement(m, rig.d, rig.right_sole).p.y() > y_left ? 1 : -1;  // towards the right sole
   Contact& rf = rig.tsid.contact(o.stance.soles[1]);
   double ef = 0, ec = 0;
   int nf = 0;
@@ -227,7 +228,7 @@ FloatingResult run_switch_support(const model::Model& m, const FloatingOptions& 
     const bool force_mode = rf.mode == Contact::Mode::force;
     if (!rig.cycle(t)) break;
     if (engaged && rf.mode == Contact::Mode::support && f_end == 0) f_end = rf.force[2];
-    const Vector3 f = rig.sole_force(rig.r_sole);
+    const Vector3 f = rig.sole_force(rig.right_sole);
     if (force_mode) ef += (f - rf.f_desired.head<3>()).squaredNorm(), ++nf;
     const Vector3 cm = rig.com();
     ec += (cm.head<2>() - cref.x()).squaredNorm(), ++rig.samples;

@@ -43,10 +43,10 @@ std::string wall_push_scene(const model::Model& m, const std::string& twin_path,
   model::forward_kinematics(m, d, q0);
   if (st.hand.empty()) throw std::invalid_argument("wall-push scene: the stance has no wall_push hand");
   const Vector3 ph = model::frame_placement(m, d, m.frame_id(st.hand)).p;
-  const double r_hand = 0.01;
+  const double hand_radius = 0.01;
   char wall[300];  // its face just touching the hand's sphere, on the hand's -y side
   std::snprintf(wall, sizeof wall, "<geom name=\"wall\" type=\"box\" size=\"0.3 0.02 0.4\" pos=\"%.6f %.6f %.6f\" condim=\"1\"/>", ph.x(),
-                ph.y() - r_hand - 0.02, ph.z());
+                ph.y() - hand_radius - 0.02, ph.z());
   return standing_scene(twin_path, st, wall, true);
 }
 

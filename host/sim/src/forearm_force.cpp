@@ -14,18 +14,9 @@
 namespace skinwbc::sim {
 
 namespace {
-constexpr double kForearmRadius = 0.032;  // the skin's cylinder (make_forearm_patch)
-constexpr double kSigma = 0.005;          // m: the pressure kernel of one contact on the taxels
-constexpr double kGain = 40;              // counts per N at the contact's centre
+constexpr double kSigma = 0.005;  // m: the pressure kernel of one contact on the taxels
+constexpr double kGain = 40;      // counts per N at the contact's centre
 }  // namespace
-
-model::VectorX forearm_force_posture(const model::Model& m) {
-  model::VectorX q0 = m.neutral();
-  q0[m.joint("r_shoulder_pitch").idx_v] = -0.6;
-  q0[m.joint("r_shoulder_roll").idx_v] = -0.2;
-  q0[m.joint("r_elbow").idx_v] = -1.0;
-  return q0;
-}
 
 namespace {
 // The object's geoms touching the skin at `touch` (world): `up` the skin's outward normal there,
@@ -56,14 +47,25 @@ std::string object_geoms(const Vector3& touch, const Vector3& up, const Vector3&
 }
 }  // namespace
 
-std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, ForearmForceOptions::Object object) {
+std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, const std::string& frame, ForearmForceOptions::Object object) {
   model::Data d(m);
   model::forward_kinematics(m, d, q0);
-  const model::SE3 Xf = model::frame_placement(m, d, m.frame_id("r_forearm"));
-  // The object touches the skin's surface at 10 cm from the elbow, 9 cm from the end-effector; the
-  // rope and the bar lie along the world's y, across the forearm pointing forward.
-  const Vector3 touch = Xf.p + Xf.R * Vector3(kForearmRadius, 0, -0.10);
+  const model::SE3 Xf = model::frame_placement(m, d, m.frame_id(frame));
+  // The object touches the cylinder at its centre, on +x; the rope and the bar lie along the
+  // world's y, across the forearm pointing forward.
+  const estimation::CylinderPatchSpec spec;  // the generated patch's cylinder
+  const Vector3 touch = Xf.p + Xf.R * Vector3(spec.radius, 0, spec.z_centre);
   return object_geoms(touch, Xf.R.col(0), -Xf.R.col(2), Vector3::UnitY(), object);
+}
+
+std::string generated_cover_geom() {
+  const estimation::CylinderPatchSpec spec;
+  char g[300];
+  std::snprintf(
+      g, sizeof g,
+      "<geom name=\"forearm_skin\" type=\"capsule\" size=\"%.6g\" fromto=\"0 0 %.6g 0 0 %.6g\" mass=\"0\" contype=\"1\" conaffinity=\"1\"/>",
+      spec.radius, spec.z_centre + 0.07, spec.z_centre - 0.07);
+  return g;
 }
 
 SkinCover fit_skin_cover(const estimation::SkinPatch& patch, const Vector3& side, const Vector3& toward, double shift) {
@@ -137,26 +139,21 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   using Mode = ForearmForceOptions::Mode;
   const bool parallel = o.mode == Mode::parallel;
   model::Data d(m);
-  const ForearmArm& arm = o.arm;
-  const bool generated = arm.patch.taxels.empty();  // the humanoid's right forearm
-  model::VectorX q0 = generated || arm.posture.empty() ? forearm_force_posture(m) : m.neutral();
-  if (!generated)
-    for (const auto& [joint, angle] : arm.posture) {
-      const model::Joint& j = m.joint(joint);  // throws ModelError for a joint the model lacks
-      if (!(angle >= j.lower && angle <= j.upper))
-        throw std::invalid_argument("forearm-force posture: " + joint + " = " + std::to_string(angle) + " is outside its limits [" +
-                                    std::to_string(j.lower) + ", " + std::to_string(j.upper) + "]");
-      q0[j.idx_q] = angle;
-    }
-  const estimation::SkinPatch patch = generated ? estimation::make_forearm_patch() : arm.patch;
-  const int forearm = m.frame_id(generated ? "r_forearm" : patch.frame);
+  const SkinArm& arm = o.arm;
+  const bool generated = o.patch.taxels.empty();  // the generated forearm in arm.frame
+  if (arm.joints.empty() || arm.hand.empty() || (generated && arm.frame.empty()))
+    throw std::invalid_argument(
+        "forearm-force: name the arm: its patch's frame, the force-controlled joints and the hand (ROBOT.stance.yaml: forearm)");
+  model::VectorX q0 = posture_on_neutral(m, arm.posture, "the forearm-force posture");
+  const estimation::SkinPatch patch = generated ? estimation::make_forearm_patch(arm.frame) : o.patch;
+  const int forearm = m.frame_id(patch.frame);
   const auto object = o.object != ForearmForceOptions::Object::by_law ? o.object
                       : parallel                                      ? ForearmForceOptions::Object::bar
                                                                       : ForearmForceOptions::Object::rope;
-  std::string cover_geom = kForearmSkinGeom, object_xml;
+  std::string cover_geom = generated_cover_geom(), object_xml;
   Vector3 push_local = Vector3::UnitX(), path = -Vector3::UnitX();
   if (generated) {
-    object_xml = forearm_force_object(m, q0, object);
+    object_xml = forearm_force_object(m, q0, patch.frame, object);
   } else {
     model::forward_kinematics(m, d, q0);
     const model::SE3 X = model::frame_placement(m, d, forearm);
@@ -198,7 +195,7 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   lo.amplitude_m = o.amplitude_m, lo.period_s = o.period_s;
   lo.hold_kp = o.hold_kp, lo.hold_kd = o.hold_kd;
   lo.use_skin = o.use_skin;
-  if (!generated) lo.joints = arm.joints, lo.contact_frame = patch.frame, lo.end_effector = arm.hand;
+  lo.joints = arm.joints, lo.contact_frame = patch.frame, lo.end_effector = arm.hand;
   lo.push_local = push_local, lo.path = path;
   lo.k_f = o.k_f, lo.k_i = o.k_i, lo.fixed_direction = o.fixed_direction;
   control::ContactForceLaw law(m, lo);

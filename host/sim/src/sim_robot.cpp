@@ -15,25 +15,35 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
     if (!m.floating()) throw std::invalid_argument("scene " + o.scene + ": needs the floating-base model");
     return o.scene == "stand" ? stand_scene(o.twin, o.stance) : wall_push_scene(m, o.twin, q0, o.stance);
   }
-  std::string world, opt = "<option timestep=\"0.0005\"/>\n";
-  std::vector<std::pair<std::string, std::string>> bodies = {{"r_upper_arm_ft", "<site name=\"r_arm_ft\"/>"}};
-  const std::string sensors = "<force name=\"r_arm_ft_force\" site=\"r_arm_ft\"/><torque name=\"r_arm_ft_torque\" site=\"r_arm_ft\"/>";
+  std::string world, opt = "<option timestep=\"0.0005\"/>\n", sensors;
+  const SkinArm& arm = o.stance.forearm;
+  std::vector<std::pair<std::string, std::string>> bodies;
+  if (!arm.ft.empty()) {  // the F/T site on the sensor's frame
+    bodies.push_back({arm.ft, "<site name=\"ft\"/>"});
+    sensors = "<force name=\"ft_force\" site=\"ft\"/><torque name=\"ft_torque\" site=\"ft\"/>";
+  }
+  const bool forearm = o.scene.rfind("forearm-", 0) == 0;
+  if (forearm && arm.frame.empty()) throw std::invalid_argument("scene " + o.scene + ": the stance has no forearm (the arm with the skin)");
   if (o.scene == "forearm-press") {
     model::Data d(m);
     model::forward_kinematics(m, d, q0);
-    const model::SE3 X = model::frame_placement(m, d, m.frame_id("r_forearm"));
+    const model::SE3 X = model::frame_placement(m, d, m.frame_id(arm.frame));
     const Vector3 up = X.R.col(0), along = X.R.col(2), across = up.cross(along).normalized();
-    const Vector3 c = X.p + X.R * Vector3(0.032, 0, -0.10) + (0.01 - o.press_depth) * up;  // a 1 cm bar, pressed in
+    const estimation::CylinderPatchSpec spec;  // the generated patch's cylinder: the bar at its centre
+    const Vector3 c = X.p + X.R * Vector3(spec.radius, 0, spec.z_centre) + (0.01 - o.press_depth) * up;  // a 1 cm bar, pressed in
     char g[400];
     std::snprintf(g, sizeof g, "<geom name=\"object\" type=\"capsule\" size=\"0.01\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\"/>",
                   c.x() - 0.06 * across.x(), c.y() - 0.06 * across.y(), c.z() - 0.06 * across.z(), c.x() + 0.06 * across.x(),
                   c.y() + 0.06 * across.y(), c.z() + 0.06 * across.z());
     world = g;
-    bodies.push_back({"r_forearm", kForearmSkinGeom});
+    bodies.push_back({arm.frame, generated_cover_geom()});
   } else if (o.scene == "forearm-rope" || o.scene == "forearm-bar" || o.scene == "forearm-tripod") {  // forearm-force's objects, there from the start
     using Object = ForearmForceOptions::Object;
-    world = forearm_force_object(m, q0, o.scene == "forearm-bar" ? Object::bar : o.scene == "forearm-tripod" ? Object::tripod : Object::rope);
-    bodies.push_back({"r_forearm", kForearmSkinGeom});
+    world = forearm_force_object(m, q0, arm.frame,
+                                 o.scene == "forearm-bar"      ? Object::bar
+                                 : o.scene == "forearm-tripod" ? Object::tripod
+                                                               : Object::rope);
+    bodies.push_back({arm.frame, generated_cover_geom()});
   } else if (o.scene != "empty") {
     throw std::invalid_argument("unknown scene '" + o.scene +
                                 "' (empty, forearm-press, forearm-rope, forearm-bar, forearm-tripod, wall-push, stand)");
@@ -44,21 +54,21 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
 }
 
 SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptions& o)
-    : m_(m),
-      d_(m),
-      o_(o),
-      plant_(build_scene(m, q0, o), m, o.plant),
-      skin_(estimation::make_forearm_patch()),
-      forearm_(m.frame_id("r_forearm")),
-      hand_(m.frame_id("r_hand")) {
+    : m_(m), d_(m), o_(o), plant_(build_scene(m, q0, o), m, o.plant), skin_(estimation::make_forearm_patch(o.stance.forearm.frame)) {
   wall_ = o.scene == "wall-push", stand_ = o.scene == "stand";
   has_object_ = o.scene != "empty" && !wall_ && !stand_;
+  const SkinArm& arm = o.stance.forearm;
+  if (!wall_ && !stand_) {
+    if (arm.frame.empty() || arm.ft.empty())
+      throw std::invalid_argument("scene " + o.scene + ": the stance has no forearm (its skin's frame and F/T sensor)");
+    forearm_ = m.frame_id(arm.frame), hand_ = m.frame_id(arm.hand);
+  }
   pressed_ = o.scene != "forearm-press";  // the rope and the bar are there from the start
   if (!pressed_) plant_.set_collides("object", false);
   plant_.reset(q0, VectorX::Zero(m.nv));
   if ((wall_ || stand_) && (o.skin_board >= 0 || o.ft_board >= 0)) throw std::invalid_argument("scene " + o.scene + ": no skin or F/T physics in it");
   if (!wall_ && !stand_) {
-    plant_.update_ft("r_arm_ft");
+    plant_.update_ft("ft");
     plant_.prime_ft(model::gravity_torques(m_, d_, q0).tail(plant_.tau_applied().size()));  // the resting reading: the arm held, not falling
   }
   if (!o.sensors.empty()) {
@@ -71,7 +81,7 @@ SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptio
       for (std::size_t i = 0; i < raw_.size() && i < r.skin.size(); ++i) r.skin[i] = raw_[i];
       writer_->write(o_.skin_board, r);
     }
-    if (o_.ft_board >= 0) r.strain = ft_.sample(plant_.ft("r_arm_ft")), writer_->write(o_.ft_board, r);
+    if (o_.ft_board >= 0) r.strain = ft_.sample(plant_.ft("ft")), writer_->write(o_.ft_board, r);
   }
   if (!o.truth.empty()) {
     truth_.open(o.truth);
@@ -87,7 +97,8 @@ void SimRobot::step(const VectorX& tau, std::uint32_t sync_cycle) {
     model::forward_kinematics(m_, d_, plant_.q());
     const model::SE3 X = model::frame_placement(m_, d_, forearm_);
     const Vector3 up = X.R.col(0), across = up.cross(Vector3(X.R.col(2))).normalized();
-    plant_.place_geom("object", X.p + X.R * Vector3(0.032, 0, -0.10) + (0.01 - o_.press_depth) * up, across);
+    const estimation::CylinderPatchSpec spec;  // the generated patch's cylinder: the bar at its centre
+    plant_.place_geom("object", X.p + X.R * Vector3(spec.radius, 0, spec.z_centre) + (0.01 - o_.press_depth) * up, across);
     plant_.set_collides("object", true);
     pressed_ = true;
   }
@@ -131,7 +142,7 @@ void SimRobot::step(const VectorX& tau, std::uint32_t sync_cycle) {
       writer_->write(o_.skin_board, r);
     }
     if (o_.ft_board >= 0) {
-      r.strain = ft_.sample(plant_.ft("r_arm_ft"));
+      r.strain = ft_.sample(plant_.ft("ft"));
       writer_->write(o_.ft_board, r);
     }
   }

@@ -42,7 +42,7 @@ Stance read_stance(const std::string& path) {
   }
   const Reader rd(path);
   if (!root || !root.IsMap()) throw ScenarioError(path + ": not a stance (expected a map of keys)");
-  rd.keys(root, "stance", {"soles", "corners", "posture", "splay", "wall_push"}, {"soles", "corners", "posture", "splay"});
+  rd.keys(root, "stance", {"soles", "corners", "posture", "splay", "wall_push", "arms_forward", "forearm"}, {"soles", "corners", "posture", "splay"});
   Stance s;
   const YAML::Node soles = root["soles"];
   if (!soles.IsSequence() || soles.size() != 2) rd.fail(soles, "soles", "expected [LEFT, RIGHT]: two frames");
@@ -63,6 +63,34 @@ Stance read_stance(const std::string& path) {
     rd.keys(w, "wall_push", {"hand", "posture"}, {"hand", "posture"});
     s.hand = rd.nonempty_text(w["hand"], "wall_push.hand");
     s.wall_push = joint_map(rd, w["posture"], "wall_push.posture", -2 * M_PI, 2 * M_PI);
+  }
+  if (const YAML::Node a = root["arms_forward"]) {
+    rd.keys(a, "arms_forward", {"wall", "circle", "head", "posture"}, {"wall", "circle", "head", "posture"});
+    ArmsForward& af = s.arms_forward;
+    af.wall = rd.nonempty_text(a["wall"], "arms_forward.wall");
+    af.circle = rd.nonempty_text(a["circle"], "arms_forward.circle");
+    af.head = rd.nonempty_text(a["head"], "arms_forward.head");
+    for (const auto& ja : joint_map(rd, a["posture"], "arms_forward.posture", -2 * M_PI, 2 * M_PI)) af.posture.push_back(ja);
+  }
+  if (const YAML::Node a = root["forearm"]) {
+    rd.keys(a, "forearm", {"frame", "hand", "ft", "joints", "posture", "poke_joints", "poke_signs"},
+            {"frame", "hand", "ft", "joints", "posture", "poke_joints", "poke_signs"});
+    SkinArm& sa = s.forearm;
+    sa.frame = rd.nonempty_text(a["frame"], "forearm.frame");
+    sa.hand = rd.nonempty_text(a["hand"], "forearm.hand");
+    sa.ft = rd.nonempty_text(a["ft"], "forearm.ft");
+    const YAML::Node j = a["joints"];
+    if (!j.IsSequence() || j.size() == 0) rd.fail(j, "forearm.joints", "expected a list of the force-controlled joints");
+    for (std::size_t i = 0; i < j.size(); ++i) sa.joints.push_back(rd.nonempty_text(j[i], "forearm.joints"));
+    for (const auto& [joint, angle] : joint_map(rd, a["posture"], "forearm.posture", -2 * M_PI, 2 * M_PI)) sa.posture.emplace_back(joint, angle);
+    const YAML::Node pj = a["poke_joints"], ps = a["poke_signs"];
+    if (!pj.IsSequence() || pj.size() != 4) rd.fail(pj, "forearm.poke_joints", "expected Table 2.1's four joints [j0, j1, j2, j3]");
+    if (!ps.IsSequence() || ps.size() != 4) rd.fail(ps, "forearm.poke_signs", "expected four signs, 1 or -1");
+    for (std::size_t k = 0; k < 4; ++k) {
+      sa.poke_joints[k] = rd.nonempty_text(pj[k], "forearm.poke_joints");
+      sa.poke_signs[k] = rd.number(ps[k], "forearm.poke_signs", -1, 1);
+      if (sa.poke_signs[k] != 1 && sa.poke_signs[k] != -1) rd.fail(ps[k], "forearm.poke_signs", "1 or -1");
+    }
   }
   return s;
 }
@@ -107,6 +135,32 @@ model::VectorX standing_posture(const model::Model& m, const Stance& s, double s
     q.head<3>() -= mid;  // the world origin between the soles, on the ground
   }
   return q;
+}
+
+model::VectorX posture_on_neutral(const model::Model& m, const JointAngles& angles, const std::string& what) {
+  model::VectorX q = m.neutral();
+  for (const auto& [name, angle] : angles) {
+    const model::Joint* j = nullptr;
+    for (const auto& k : m.joints)
+      if (k.name == name) j = &k;
+    if (!j) throw ScenarioError(m.name + ": " + what + " names joint '" + name + "', which the model lacks");
+    if (j->lower < j->upper && !(angle >= j->lower && angle <= j->upper))
+      throw ScenarioError(m.name + ": " + what + " puts joint '" + name + "' at " + std::to_string(angle) + " rad, outside its limits [" +
+                          std::to_string(j->lower) + ", " + std::to_string(j->upper) + "]");
+    q[j->idx_q] = angle;
+  }
+  return q;
+}
+
+SkinArm skin_arm_for(const std::string& urdf_path, const std::string& what) {
+  const SkinArm a = stance_for(urdf_path).forearm;
+  if (a.frame.empty()) throw ScenarioError(stance_path(urdf_path) + ": no forearm: (the arm with the skin; " + what + ")");
+  return a;
+}
+
+model::VectorX skin_arm_posture(const model::Model& m, const SkinArm& a) {
+  if (a.frame.empty()) throw ScenarioError(m.name + ": its stance has no forearm (the arm with the skin patch)");
+  return posture_on_neutral(m, a.posture, "forearm.posture");
 }
 
 }  // namespace skinwbc::sim

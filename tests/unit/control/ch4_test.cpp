@@ -182,6 +182,8 @@ TEST(ContactForceLaw, FeedforwardIsFourFourAtTheContactAndHoldsTheRest) {
   const model::Model m = model::model_from_urdf_file(robot_path("humanoid23"));
   model::Data d(m), d2(m);
   ContactForceLawOptions o;
+  EXPECT_THROW(ContactForceLaw(m, o), std::invalid_argument);  // no robot's names by default
+  o.joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_elbow"}, o.contact_frame = "r_forearm", o.end_effector = "r_hand";
   ContactForceLaw law(m, o);
   model::VectorX q = m.neutral();
   q[m.joint("r_shoulder_pitch").idx_v] = -0.6, q[m.joint("r_elbow").idx_v] = -1.0;
@@ -209,7 +211,7 @@ TEST(ContactForceLaw, FeedforwardIsFourFourAtTheContactAndHoldsTheRest) {
     const bool controlled = name == "r_shoulder_pitch" || name == "r_shoulder_roll" || name == "r_elbow";
     EXPECT_NEAR(tau[i], controlled ? ff[i] : held[i], 1e-9) << name;
   }
-  ContactForceLawOptions no_skin;
+  ContactForceLawOptions no_skin = o;
   no_skin.use_skin = false;
   ContactForceLaw ee(m, no_skin);
   ee.start(d, q);

@@ -217,6 +217,7 @@ TEST(MinJerkFilter, MatchesTheTriplePoleClosedForm) {
 
 TEST(Table53, TsidAndWbcfTrackEveryTaskUfDoesNot) {
   Table53Options o;
+  o.arms = stance_for(robot_path("humanoid23")).arms_forward;
   o.duration = 3;
   Tsid tsid;
   UnifiedFramework uf;
@@ -237,7 +238,8 @@ TEST(Table53, TsidAndWbcfTrackEveryTaskUfDoesNot) {
 
 TEST(Fig54, SoftForceErrorIsSmallestWithTheTrueStiffness) {
   std::vector<double> err;
-  for (double ks : {1e2, 3.16e2, 1e3, 3.16e3, 1e4}) err.push_back(run_soft_force(humanoid(), ks, 2.0).mean_error_N);
+  for (double ks : {1e2, 3.16e2, 1e3, 3.16e3, 1e4})
+    err.push_back(run_soft_force(humanoid(), stance_for(robot_path("humanoid23")).arms_forward, ks, 2.0).mean_error_N);
   EXPECT_LT(err[2], 0.1);
   EXPECT_GT(err[1], err[2]);
   EXPECT_GT(err[0], err[1]);

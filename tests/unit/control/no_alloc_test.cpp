@@ -54,7 +54,7 @@ TEST(ControlNoAlloc, SolversAllocateNothingPerCycle) {
   Tsid tsid;
   UnifiedFramework uf;
   Wbcf wbcf;
-  model::VectorX q = table53_posture(m), v = model::VectorX::Constant(m.nv, 0.1);
+  model::VectorX q = table53_posture(m, stance_for(robot_path("humanoid23")).arms_forward), v = model::VectorX::Constant(m.nv, 0.1);
   TaskSolver* solvers[3] = {&tsid, &uf, &wbcf};
   for (auto* s : solvers) s->solve(m, d, RobotState{q, v}, tasks);  // warm up
   const long before = g_allocs.load();
@@ -74,8 +74,9 @@ TEST(ControlNoAlloc, ContactForceLawAllocatesNothingPerCycle) {
   for (const auto law : {ContactForceLawOptions::Law::feedforward, ContactForceLawOptions::Law::parallel}) {
     ContactForceLawOptions o;
     o.law = law;
+    o.joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_elbow"}, o.contact_frame = "r_forearm", o.end_effector = "r_hand";
     ContactForceLaw c(m, o);
-    model::VectorX q = table53_posture(m), v = model::VectorX::Constant(m.nv, 0.1);
+    model::VectorX q = table53_posture(m, stance_for(robot_path("humanoid23")).arms_forward), v = model::VectorX::Constant(m.nv, 0.1);
     c.start(d, q);
     c.update(d, q, v, Vector3(-1, 0, 0), 1e-3);  // warm up
     const long before = g_allocs.load();

@@ -12,6 +12,15 @@
 using namespace skinwbc;
 using namespace skinwbc::estimation;
 
+// The poking rig on humanoid23's right arm (its stance file's forearm: section, as a test names it).
+inline PokeSimulatorOptions humanoid_pokes() {
+  PokeSimulatorOptions o;
+  o.sensor_frame = "r_upper_arm_ft";
+  o.joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"};
+  o.joint_signs = {1, 1, 1, -1};  // the elbow flexes negative
+  return o;
+}
+
 namespace {
 const model::Model& humanoid() {
   static const model::Model m = model::model_from_urdf_file(robot_path("humanoid23"));
@@ -32,8 +41,8 @@ TEST(PokeSimulator, WrenchIsTheSubChainWeightMinusTheContactAtTheSensor) {
   // Closed form for a static pose: w = w_model - [f; c_s x f + mu], c_s the contact point in the
   // sensor frame by forward kinematics (not RNEA's external-wrench path).
   const auto& m = humanoid();
-  SkinPatch patch = make_forearm_patch();
-  PokeSimulatorOptions o;
+  SkinPatch patch = make_forearm_patch("r_forearm");
+  PokeSimulatorOptions o = humanoid_pokes();
   o.force_noise = o.torque_noise = o.encoder_noise_deg = o.force_offset = o.torque_offset = o.moment_arm = 0;
   o.double_contact_rate = 0;
   o.pokes_per_minute = 2;
@@ -69,7 +78,7 @@ TEST(PokeSimulator, WrenchIsTheSubChainWeightMinusTheContactAtTheSensor) {
 }
 
 TEST(PokeSimulator, TheTipActivatesAboutThreeTaxels) {
-  const PokeDataset d = simulate_pokes(humanoid(), make_forearm_patch(), {});
+  const PokeDataset d = simulate_pokes(humanoid(), make_forearm_patch("r_forearm"), humanoid_pokes());
   double sum = 0;
   int n = 0;
   for (const auto& e : d.events)
@@ -79,9 +88,9 @@ TEST(PokeSimulator, TheTipActivatesAboutThreeTaxels) {
 }
 
 TEST(PokeDataset, FileRoundTripAndErrors) {
-  PokeSimulatorOptions o;
+  PokeSimulatorOptions o = humanoid_pokes();
   o.pokes_per_minute = 3;
-  const PokeDataset d = simulate_pokes(humanoid(), make_forearm_patch(), o);
+  const PokeDataset d = simulate_pokes(humanoid(), make_forearm_patch("r_forearm"), o);
   std::stringstream s;
   write_dataset(s, d);
   const PokeDataset r = read_dataset(s, "mem");
@@ -131,20 +140,20 @@ TEST(MeshConstrained, TriangleMinimiserMatchesBruteForce) {
 // empty table or a crash.
 TEST(SkinCalibration, AnEmptyDatasetIsAClearError) {
   const auto& m = humanoid();
-  const SkinPatch patch = make_forearm_patch();
-  PokeDataset d = simulate_pokes(m, patch, PokeSimulatorOptions{});
+  const SkinPatch patch = make_forearm_patch("r_forearm");
+  PokeDataset d = simulate_pokes(m, patch, humanoid_pokes());
   d.events.clear();
   const std::string e = calibration_error(m, d, patch);
   EXPECT_NE(e.find("no poking events"), std::string::npos) << e;
 }
 
 TEST(SkinCalibration, NoiseFreePokesLocateEveryTaxelWithinTheTipsSpread) {
-  PokeSimulatorOptions o;
+  PokeSimulatorOptions o = humanoid_pokes();
   o.force_noise = o.torque_noise = o.encoder_noise_deg = o.moment_arm = o.taxel_noise = 0;
   o.double_contact_rate = 0;
   o.pokes_per_minute = 20;
   const auto& m = humanoid();
-  const SkinPatch patch = make_forearm_patch();
+  const SkinPatch patch = make_forearm_patch("r_forearm");
   const PokeDataset d = simulate_pokes(m, patch, o);
   const auto rep = run_calibration(m, d, patch.mesh, &patch.taxels);
   const auto& last = rep.rows.back();
@@ -158,11 +167,11 @@ TEST(SkinCalibration, NoiseFreePokesLocateEveryTaxelWithinTheTipsSpread) {
 TEST(SkinCalibration, IcubLikeNoiseMeetsFigure29) {
   // Fig. 2.9: 7.2 mm unconstrained, 6.6 mm mesh-constrained, after all datasets. A smaller
   // fixed-seed recording than the default (make results has the full one).
-  PokeSimulatorOptions o;
+  PokeSimulatorOptions o = humanoid_pokes();
   o.seed = 11;
   o.pokes_per_minute = 40;
   const auto& m = humanoid();
-  const SkinPatch patch = make_forearm_patch();
+  const SkinPatch patch = make_forearm_patch("r_forearm");
   const PokeDataset d = simulate_pokes(m, patch, o);
   const auto rep = run_calibration(m, d, patch.mesh, &patch.taxels, &patch.taxels);  // the design as the layout
   const auto& last = rep.rows.back();
@@ -185,10 +194,10 @@ TEST(SkinCalibration, IcubLikeNoiseMeetsFigure29) {
 
 TEST(SkinCalibration, TareRecoversTheOffset) {
   const auto& m = humanoid();
-  PokeSimulatorOptions o;
+  PokeSimulatorOptions o = humanoid_pokes();
   o.pokes_per_minute = 5;
   o.force_noise = o.torque_noise = o.encoder_noise_deg = 0;
-  const PokeDataset d = simulate_pokes(m, make_forearm_patch(), o);
+  const PokeDataset d = simulate_pokes(m, make_forearm_patch("r_forearm"), o);
   SkinCalibrator cal(m, d, {});
   const auto r0 = cal.calibrate(d, 0), r1 = cal.calibrate(d, 1);
   EXPECT_GT(r0.offset.head<3>().norm(), 0.1);  // a real offset, different per pose
@@ -204,8 +213,8 @@ TEST(SkinCalibration, TareRecoversTheOffset) {
 
 TEST(SkinCalibration, ADatasetWithoutRestSamplesIsAnErrorNotAZeroTare) {
   const auto& m = humanoid();
-  const SkinPatch patch = make_forearm_patch();
-  PokeSimulatorOptions o;
+  const SkinPatch patch = make_forearm_patch("r_forearm");
+  PokeSimulatorOptions o = humanoid_pokes();
   o.pokes_per_minute = 5;
   PokeDataset d = simulate_pokes(m, patch, o);
   std::erase_if(d.events, [](const PokeEvent& e) { return e.dataset == 2 && e.taxels.empty(); });
@@ -215,8 +224,8 @@ TEST(SkinCalibration, ADatasetWithoutRestSamplesIsAnErrorNotAZeroTare) {
 
 TEST(SkinCalibration, MethodsThatDidNotRunAreReportedNotRun) {
   const auto& m = humanoid();
-  const SkinPatch patch = make_forearm_patch();
-  PokeSimulatorOptions o;
+  const SkinPatch patch = make_forearm_patch("r_forearm");
+  PokeSimulatorOptions o = humanoid_pokes();
   o.pokes_per_minute = 10;
   const PokeDataset d = simulate_pokes(m, patch, o);
   const auto rep = run_calibration(m, d, {}, &patch.taxels);  // no mesh, no layout
@@ -231,8 +240,8 @@ TEST(SkinCalibration, MethodsThatDidNotRunAreReportedNotRun) {
 
 TEST(SkinCalibration, AMeshInAnotherFrameIsWarnedAbout) {
   const auto& m = humanoid();
-  const SkinPatch patch = make_forearm_patch();
-  PokeSimulatorOptions o;
+  const SkinPatch patch = make_forearm_patch("r_forearm");
+  PokeSimulatorOptions o = humanoid_pokes();
   o.pokes_per_minute = 10;
   const PokeDataset d = simulate_pokes(m, patch, o);
   EXPECT_TRUE(run_calibration(m, d, patch.mesh, &patch.taxels).warnings.empty());
@@ -245,7 +254,7 @@ TEST(SkinCalibration, AMeshInAnotherFrameIsWarnedAbout) {
 }
 
 TEST(NeighbourGraph, FindsEveryModulesLatticePairFromTheGeometryAlone) {
-  const SkinPatch patch = make_forearm_patch();
+  const SkinPatch patch = make_forearm_patch("r_forearm");
   const NeighbourGraph g = neighbours_from_layout(patch.taxels);
   EXPECT_NEAR(g.spacing, 0.0048, 0.0008);  // the nearest pairs: edge taxels of neighbouring modules, 4.8 mm
   // The oracle: the module's own lattice (module_layout), one pitch apart.
@@ -265,8 +274,8 @@ TEST(NeighbourGraph, FindsEveryModulesLatticePairFromTheGeometryAlone) {
 
 TEST(NeighbourConstrained, RenumberingTheTaxelsRenumbersTheEstimates) {
   const auto& m = humanoid();
-  const SkinPatch patch = make_forearm_patch();
-  PokeSimulatorOptions o;
+  const SkinPatch patch = make_forearm_patch("r_forearm");
+  PokeSimulatorOptions o = humanoid_pokes();
   o.pokes_per_minute = 20;
   const PokeDataset d = simulate_pokes(m, patch, o);
   const int n = d.ntaxels;
@@ -327,7 +336,7 @@ TEST(NeighbourConstrained, OnIcubsRealForearmGeometryIsNoWorseThanWithout) {
   }
   const NeighbourGraph g = neighbours_from_layout(layout);
   std::printf("  iCub forearm layout: spacing %.1f mm, %zu pairs, %zu lines\n", 1e3 * g.spacing, g.pairs.size(), g.lines.size());
-  PokeSimulatorOptions o;
+  PokeSimulatorOptions o = humanoid_pokes();
   o.seed = 5;
   o.pokes_per_minute = 150;  // ~ the generated forearm's events per taxel (276 taxels against 84)
   const PokeDataset d = simulate_pokes(m, patch, o);

@@ -16,7 +16,7 @@ void bump(const SkinPatch& p, const Vector3& c, double peak, std::vector<std::ui
 }  // namespace
 
 TEST(SkinContacts, OnePokeIsOneContactAtItsCentreOfPressure) {
-  const SkinPatch p = make_forearm_patch();
+  const SkinPatch p = make_forearm_patch("r_forearm");
   SkinContactDetector det(p, 7);
   std::vector<std::uint8_t> act(p.taxels.size(), 0);
   const Vector3 c = p.taxels[30].p;
@@ -37,7 +37,7 @@ TEST(SkinContacts, OnePokeIsOneContactAtItsCentreOfPressure) {
 }
 
 TEST(SkinContacts, DistantPokesAreSeparateAndNeighboursMerge) {
-  const SkinPatch p = make_forearm_patch();
+  const SkinPatch p = make_forearm_patch("r_forearm");
   SkinContactDetector det(p, 0);
   std::vector<std::uint8_t> act(p.taxels.size(), 0);
   bump(p, p.taxels[5].p, 150, act);
@@ -56,7 +56,7 @@ TEST(SkinContacts, DistantPokesAreSeparateAndNeighboursMerge) {
 }
 
 TEST(SkinContacts, PerTaxelThresholds) {
-  const SkinPatch p = make_forearm_patch();
+  const SkinPatch p = make_forearm_patch("r_forearm");
   std::vector<std::uint8_t> thr(p.taxels.size(), 10);
   thr[40] = 100;  // a noisy taxel
   SkinContactDetector det(p, 0, thr);
@@ -72,7 +72,7 @@ TEST(SkinContacts, PerTaxelThresholds) {
 }
 
 TEST(SkinContacts, KeepsTheLargestWhenFull) {
-  const SkinPatch p = make_forearm_patch();
+  const SkinPatch p = make_forearm_patch("r_forearm");
   SkinContactDetector det(p, 0, 10, 0.001);  // radius below the pitch: every taxel its own contact
   std::vector<std::uint8_t> act(p.taxels.size(), 0);
   for (std::size_t j = 0; j < act.size(); ++j) act[j] = static_cast<std::uint8_t>(20 + j);
@@ -80,4 +80,27 @@ TEST(SkinContacts, KeepsTheLargestWhenFull) {
   det.detect(act, out);
   ASSERT_EQ(out.count, kMaxContacts);
   for (const auto& c : out.items) EXPECT_GE(c.activation, 20 + 84 - kMaxContacts);
+}
+
+// A slot with no taxel (iCub's all-zero lines: its thermal pads, unused slots) reads, but is no
+// taxel: it neither makes a contact nor joins one, and the centre of pressure is the real taxels'.
+TEST(SkinContacts, EmptySlotsAreNoTaxels) {
+  SkinPatch p = make_forearm_patch("r_forearm");
+  for (const int i : {3, 7})
+    p.taxels[static_cast<std::size_t>(i)] = Taxel{Vector3::Zero(), Vector3::Zero()};  // module 0's two thermal pads, as iCub's files give them
+  SkinContactDetector det(p, 0);
+  std::vector<std::uint8_t> act(p.taxels.size(), 0);
+  Vector3 c = Vector3::Zero();
+  for (int i = 0; i < 12; ++i)
+    act[static_cast<std::size_t>(i)] = 100, c += i == 3 || i == 7 ? Vector3::Zero() : Vector3(p.taxels[static_cast<std::size_t>(i)].p / 10);
+  ContactList out;
+  det.detect(act, out);
+  ASSERT_EQ(out.count, 1);
+  EXPECT_EQ(out.items[0].ntaxels, 10);
+  EXPECT_LT((out.items[0].cop - c).norm(), 1e-12);
+  std::fill(act.begin(), act.end(), 0);
+  act[3] = 200;  // an empty slot alone
+  out.count = 0;
+  det.detect(act, out);
+  EXPECT_EQ(out.count, 0);
 }

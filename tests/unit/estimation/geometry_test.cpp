@@ -39,7 +39,7 @@ TEST(TaxelFile, BadLinesNameTheLine) {
 }
 
 TEST(MeshFile, RoundTripsThePatchAndNamesBadLines) {
-  const SkinPatch p = make_forearm_patch();
+  const SkinPatch p = make_forearm_patch("r_forearm");
   std::stringstream s;
   write_mesh(s, p.mesh);
   const auto back = parse_mesh(s, "mem");
@@ -63,7 +63,7 @@ TEST(MeshFile, RoundTripsThePatchAndNamesBadLines) {
 }
 
 TEST(ForearmPatch, SevenModulesOfTwelveTaxelsAtTheThesisPitch) {
-  const SkinPatch p = make_forearm_patch();
+  const SkinPatch p = make_forearm_patch("r_forearm");
   ASSERT_EQ(p.taxels.size(), 84u);
   EXPECT_EQ(p.modules(), 7);
   // Every taxel's nearest neighbour is 4-6 mm away (§2.4); inside a module exactly the pitch.

@@ -107,13 +107,22 @@ TEST(DatasetInput, ATruncatedFileIsNamedAndAWholeOneIsNot) {
 
 TEST(PokeSimulatorInput, AbsurdOptionsAreRefusedByName) {
   PokeSimulatorOptions o;
+  EXPECT_TRUE(has(error_of([&] { check_options(o); }), "sensor_frame"));  // no robot's arm by default
+  o.sensor_frame = "s";
+  EXPECT_TRUE(has(error_of([&] { check_options(o); }), "j0-j3"));
+  const PokeSimulatorOptions named = [] {
+    PokeSimulatorOptions n;
+    n.sensor_frame = "s", n.joints = {"a", "b", "c", "d"};
+    return n;
+  }();
+  o = named;
   EXPECT_EQ(error_of([&] { check_options(o); }), "no error");
   o.pokes_per_minute = 1e9;
   EXPECT_TRUE(has(error_of([&] { check_options(o); }), "pokes_per_minute"));
-  o = {};
+  o = named;
   o.force_noise = std::nan("");
   EXPECT_TRUE(has(error_of([&] { check_options(o); }), "force_noise"));
-  o = {};
+  o = named;
   o.force_max = 1;  // below force_min
   EXPECT_TRUE(has(error_of([&] { check_options(o); }), "force_max"));
 }

@@ -20,7 +20,7 @@ using namespace skinwbc::estimation;
 TEST(EstimationNoAlloc, TheCycleAllocatesNothing) {
   const model::Model m = model::model_from_urdf_file(robot_path("humanoid23"));
   model::Data d(m);
-  const SkinPatch patch = make_forearm_patch();
+  const SkinPatch patch = make_forearm_patch("r_forearm");
   SkinContactDetector det(patch, m.frame_id("r_forearm"));
   FtCompensator ft(m, m.frame_id("r_upper_arm_ft"));
   ContactWrenchEstimator est;

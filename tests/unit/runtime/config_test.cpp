@@ -78,20 +78,35 @@ TEST(Config, TheExampleParses) {
 
 // control.force_law: parsed with the thesis's defaults, its sensor and patch checked by name.
 TEST(Config, ForceLawParsesAndNamesItsErrors) {
-  const std::string with = replace(kGood, "control:\n", "control:\n  force_law: {law: parallel, contact: skin, skin: r_forearm, ft: r_arm}\n");
+  const std::string with = replace(kGood, "control:\n",
+                                   "control:\n  force_law: {law: parallel, contact: skin, skin: r_forearm, ft: r_arm, joints: [r_shoulder_pitch, "
+                                   "r_shoulder_roll, r_elbow], end_effector: r_hand}\n");
   const ControllerConfig c = parse_config(with, "c.yaml", ".", false);
   EXPECT_TRUE(c.force_law.enabled && c.force_law.parallel && c.force_law.use_skin);
   EXPECT_EQ(c.force_law.force_N, 3);  // §4.3.2.2
   EXPECT_EQ(c.force_law.joints.size(), 3u);
+  // No robot's names by default: the joints and the end-effector are the config's; the contact
+  // frame is the skin patch's unless named.
+  EXPECT_EQ(c.force_law.contact_frame, "r_forearm");
+  EXPECT_EQ(c.force_law.end_effector, "r_hand");
+  EXPECT_NE(error_of(replace(with, ", end_effector: r_hand}", "}")).find("control.force_law.end_effector: missing"), std::string::npos);
+  EXPECT_NE(error_of(replace(with, " joints: [r_shoulder_pitch, r_shoulder_roll, r_elbow],", "")).find("control.force_law.joints: missing"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(with, "contact: skin, skin: r_forearm,", "contact: end_effector,")).find("needs the contact frame"), std::string::npos);
+  EXPECT_EQ(parse_config(replace(with, "end_effector: r_hand}", "end_effector: r_hand, contact_frame: r_hand}"), "c.yaml", ".", false)
+                .force_law.contact_frame,
+            "r_hand");
   EXPECT_FALSE(c.force_law.fixed_direction);  // §4.3.2.2: along the measured force
-  EXPECT_TRUE(parse_config(replace(with, "ft: r_arm}", "ft: r_arm, direction: normal}"), "c.yaml", ".", false).force_law.fixed_direction);
+  EXPECT_TRUE(parse_config(replace(with, "end_effector: r_hand}", "end_effector: r_hand, direction: normal}"), "c.yaml", ".", false)
+                  .force_law.fixed_direction);
   EXPECT_FALSE(parse_config(kGood, "c.yaml", ".", false).force_law.enabled);
-  EXPECT_NE(error_of(replace(with, "ft: r_arm}", "ft: l_arm}")).find("control.force_law.ft: no F/T sensor named 'l_arm'"), std::string::npos);
+  EXPECT_NE(error_of(replace(with, "ft: r_arm,", "ft: l_arm,")).find("control.force_law.ft: no F/T sensor named 'l_arm'"), std::string::npos);
   EXPECT_NE(error_of(replace(with, "skin: r_forearm,", "skin: chest,")).find("control.force_law.skin: no skin patch named 'chest'"),
             std::string::npos);
   EXPECT_NE(error_of(replace(with, "skin: r_forearm,", "")).find("contact: skin needs the skin patch"), std::string::npos);
   EXPECT_NE(error_of(replace(with, "law: parallel", "law: hybrid")).find("must be one of feedforward, parallel"), std::string::npos);
-  const ControllerConfig ee = parse_config(replace(with, "contact: skin, skin: r_forearm,", "contact: end_effector,"), "c.yaml", ".", false);
+  const ControllerConfig ee =
+      parse_config(replace(with, "contact: skin, skin: r_forearm,", "contact: end_effector, contact_frame: r_forearm,"), "c.yaml", ".", false);
   EXPECT_FALSE(ee.force_law.use_skin);
 }
 
@@ -110,6 +125,14 @@ TEST(Config, ErrorsNameTheLineAndTheKey) {
       {"bus: vcan0, address: 5}", "bus: vcan0, address: 2}", "c.yaml:15: ft_sensors[0].address: board 2 on vcan0 is not of this type"},
       {"bus: vcan0, address: 5}", "bus: can1, address: 5}", "ft_sensors[0].address: no bus 'can1'"},
       {"addresses: [2, 3]", "addresses: [2, 4]", "skin[0].addresses[1]: no board 4 on bus vcan0"},
+      // The URDF's sensor or a frame, one of the two; skinGui's layout or the addresses, one of the two.
+      {"{name: r_arm, frame: r_upper_arm_ft,", "{name: r_arm, frame: r_upper_arm_ft, sensor: r_arm_ft,",
+       "ft_sensors[0]: give the frame or the URDF's sensor"},
+      {"{name: r_arm, frame: r_upper_arm_ft,", "{frame: r_upper_arm_ft,", "ft_sensors[0].name: missing (with a frame"},
+      {"bus: vcan0, addresses: [2, 3],", "bus: vcan0,", "skin[0]: give the addresses or skinGui's layout"},
+      {"  - {name: r_arm, frame: r_upper_arm_ft, bus: vcan0, address: 5}",
+       "  - {name: r_arm, frame: r_upper_arm_ft, bus: vcan0, address: 5}\n  - {sensor: r_arm, bus: vcan0, address: 5}",
+       "a second F/T sensor named 'r_arm'"},
       {"{name: neck, type: frame", "{name: circle, type: frame", "c.yaml:24: control.tasks[2].name: a second task named 'circle'"},
       {"axes: [x, y]}", "axes: [x, rz]}", "control.tasks[3].axes[1]: this task has linear axes only"},
       {"frame: r_hand, priority: 3}", "frame: r_hand, priority: 2}", "control.tasks[0].priority: a rigid force task needs the top priority alone"},
@@ -247,6 +270,14 @@ TEST(Config, FloatingAndScriptParseAndNameTheirErrors) {
                 .find("must be one of support, force"),
             std::string::npos);
   EXPECT_NE(err("{at_s: 0.5, contact: r_hand,", "{at_s: 0.5, task: com_xy, contact: r_hand,").find("names a task or a contact"), std::string::npos);
+  // Without an anchor, the first support's frame holds the base estimate; without a support, a clear error.
+  EXPECT_EQ(parse_config(replace(text, "    anchor: l_sole\n", ""), "c.yaml", SKINWBC_SCENARIOS_DIR "/controllers", false).floating.anchor, "l_sole");
+  EXPECT_EQ(
+      parse_config(replace(replace(text, "    anchor: l_sole\n", ""), "frame: l_sole\n        axes: [x, y, z, rx, ry, rz]\n        mode: support",
+                           "frame: l_sole\n        axes: [x, y, z, rx, ry, rz]\n        mode: force"),
+                   "c.yaml", SKINWBC_SCENARIOS_DIR "/controllers", false)
+          .floating.anchor,
+      "r_sole");
 }
 
 TEST(Config, SupportSwitchesParseInTimeOrderAndNameTheirErrors) {

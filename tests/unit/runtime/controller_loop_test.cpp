@@ -64,7 +64,7 @@ TEST(ControlLoop, NormalSafeAndBackWithoutAllocating) {
 TEST(ControlLoop, TheFtTareWaitsForTheRobotToStill) {
   const rt::ControllerConfig cfg = rt::load_config(SKINWBC_HIL_DIR "/controller-full.yaml");
   const model::Model m = model::model_from_urdf_file(cfg.urdf);
-  const model::VectorX q = sim::table53_posture(m);
+  const model::VectorX q = sim::table53_posture(m, sim::stance_for(cfg.urdf).arms_forward);
   constexpr std::int64_t ms = 1'000'000;
   const model::Vector6 moving = (model::Vector6() << 3.0, -1.0, 9.5, 0.2, 0.0, -0.1).finished();
   const model::Vector6 still = (model::Vector6() << 1.5, -2.0, 8.0, 0.1, 0.05, -0.2).finished();

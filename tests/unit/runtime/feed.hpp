@@ -14,7 +14,10 @@ namespace skinwbc::test {
 // A controller config's loop on its robot, in Table 5.3's posture (`auto& [cfg, m, loop, q] = bench;`).
 struct BenchLoop {
   explicit BenchLoop(const std::string& config)
-      : cfg(rt::load_config(config)), m(model::model_from_urdf_file(cfg.urdf)), loop(cfg, m), q(sim::table53_posture(m)) {}
+      : cfg(rt::load_config(config)),
+        m(model::model_from_urdf_file(cfg.urdf)),
+        loop(cfg, m),
+        q(sim::table53_posture(m, sim::stance_for(cfg.urdf).arms_forward)) {}
   const rt::ControllerConfig cfg;
   const model::Model m;
   runtime::ControlLoop loop;
@@ -50,8 +53,8 @@ inline void feed_triangle(runtime::ControlLoop& loop, std::uint8_t addr, int tri
   loop.hub().on_frame(0, *proto::encode(lo, addr), t);
   loop.hub().on_frame(0, *proto::encode(hi, addr), t);
 }
-// An F/T sample of board 5 in Q15 of the 100 N / 100 N m full scale.
-inline void feed_ft(runtime::ControlLoop& loop, const model::Vector6& w, std::uint8_t seq, std::int64_t t) {
+// An F/T sample of board `addr` (5: the bench's) in Q15 of the 100 N / 100 N m full scale.
+inline void feed_ft(runtime::ControlLoop& loop, const model::Vector6& w, std::uint8_t seq, std::int64_t t, std::uint8_t addr = 5) {
   proto::FtForce f;
   proto::FtTorque m;
   for (int i = 0; i < 3; ++i) {
@@ -59,8 +62,8 @@ inline void feed_ft(runtime::ControlLoop& loop, const model::Vector6& w, std::ui
     m.value[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(std::lround(w[3 + i] / 100.0 * 32768.0));
   }
   f.seq = m.seq = seq;
-  loop.hub().on_frame(0, *proto::encode(f, 5), t);
-  loop.hub().on_frame(0, *proto::encode(m, 5), t);
+  loop.hub().on_frame(0, *proto::encode(f, addr), t);
+  loop.hub().on_frame(0, *proto::encode(m, addr), t);
 }
 
 }  // namespace skinwbc::test

@@ -11,6 +11,7 @@
 #include "skinwbc/sim/floating_scenarios.hpp"
 #include "skinwbc/sim/forearm_force.hpp"
 #include "skinwbc/sim/mujoco_plant.hpp"
+#include "skinwbc/sim/scenario_file.hpp"
 #include "skinwbc/sim/svg_plot.hpp"
 
 #include <fstream>
@@ -76,6 +77,7 @@ ForearmForceResult run(ForearmForceOptions::Mode mode, bool skin) {
   o.mode = mode;
   o.use_skin = skin;
   o.twin = SKINWBC_ROBOTS_DIR "/humanoid23.xml";
+  o.arm = stance_for(SKINWBC_ROBOTS_DIR "/humanoid23.urdf").forearm;  // the generated patch on its right forearm
   return run_forearm_force(humanoid(), o);
 }
 }  // namespace
@@ -245,16 +247,17 @@ TEST(ForearmForce, AnArmPostureOutsideItsLimitsIsAClearError) {
   const model::Model& m = humanoid();
   ForearmForceOptions o;
   o.twin = SKINWBC_ROBOTS_DIR "/humanoid23.xml";
-  o.arm.patch = estimation::make_forearm_patch();
+  EXPECT_THROW(run_forearm_force(m, o), std::invalid_argument);  // no arm named: no robot's by default
+  o.patch = estimation::make_forearm_patch("r_forearm");
   o.arm.joints = {"r_elbow"}, o.arm.hand = "r_hand";
   o.arm.posture = {{"r_elbow", m.joint("r_elbow").upper + 0.1}};
   try {
     run_forearm_force(m, o);
     FAIL() << "the posture was taken";
-  } catch (const std::invalid_argument& e) {
+  } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("r_elbow"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("limits"), std::string::npos) << e.what();
   }
   o.arm.posture = {{"no_such_joint", 0}};
-  EXPECT_THROW(run_forearm_force(m, o), model::ModelError);
+  EXPECT_THROW(run_forearm_force(m, o), ScenarioError);
 }

@@ -173,7 +173,7 @@ TEST(SensorChannel, TheFirstReadingIsWaitedForThenAClearError) {
 // board's baseline and compensation -> its CAN frames -> the host's assembler -> the contact
 // detector. The contact must be found where it was pressed.
 TEST(SkinPhysics, TheBoardAndTheDetectorFindThePress) {
-  const estimation::SkinPatch patch = estimation::make_forearm_patch();
+  const estimation::SkinPatch patch = estimation::make_forearm_patch("r_forearm");
   sim::SkinModel skin(patch);
   fw::SkinConfig cfg;
   cfg.address = 2;
@@ -259,6 +259,7 @@ TEST(FtPhysics, TheBoardsCalibrationGivesTheWrenchBack) {
 sim::SimRobotOptions sim_robot_options(const std::string& scene) {
   sim::SimRobotOptions o;
   o.twin = SKINWBC_ROBOTS_DIR "/humanoid23.xml";
+  o.stance = sim::stance_for(SKINWBC_ROBOTS_DIR "/humanoid23.urdf");  // its arm with the skin
   o.sensors = channel_name();
   o.skin_board = 2, o.ft_board = 5;
   o.scene = scene;
@@ -272,7 +273,7 @@ TEST(SimRobot, ThePressReachesTheSensorChannel) {
   model::Data d(m);
   sim::SimRobotOptions o = sim_robot_options("forearm-press");
   o.press_at = 0.05;
-  const model::VectorX q0 = sim::table53_posture(m);
+  const model::VectorX q0 = sim::table53_posture(m, sim::stance_for(SKINWBC_ROBOTS_DIR "/humanoid23.urdf").arms_forward);
   sim::SimRobot robot(m, q0, o);
   posix::ShmSensors ch(channel_name());
   simshm::Reading before, rest, after;
@@ -294,7 +295,7 @@ TEST(SimRobot, ThePressReachesTheSensorChannel) {
   const Eigen::Vector3d local = X.R.transpose() * (robot.contact_position() - X.p);
   EXPECT_NEAR(local.z(), -0.10, 0.01) << local.transpose();
   ASSERT_TRUE(ch.read(2, after));
-  const estimation::SkinPatch patch = estimation::make_forearm_patch();
+  const estimation::SkinPatch patch = estimation::make_forearm_patch("r_forearm");
   std::size_t hottest = 0;  // the largest rise over the resting reading (each taxel has its offset)
   auto rise = [&](std::size_t i) { return static_cast<int>(after.skin[i]) - static_cast<int>(rest.skin[i]); };
   for (std::size_t i = 1; i < patch.taxels.size(); ++i)
@@ -311,7 +312,7 @@ TEST(SimRobot, ThePressReachesTheSensorChannel) {
 TEST(SimRobot, TheTripodsKnobBearsOnTheForearm) {
   const model::Model m = model::model_from_urdf_file(SKINWBC_ROBOTS_DIR "/humanoid23.urdf");
   model::Data d(m);
-  const model::VectorX q0 = sim::forearm_force_posture(m);
+  const model::VectorX q0 = sim::skin_arm_posture(m, sim::stance_for(SKINWBC_ROBOTS_DIR "/humanoid23.urdf").forearm);
   sim::SimRobot robot(m, q0, sim_robot_options("forearm-tripod"));
   robot.step(model::gravity_torques(m, d, q0));
   ASSERT_GT(robot.contact_force().norm(), 1.0);

@@ -8,6 +8,7 @@
 
 #include "skinwbc/model/algorithms.hpp"
 #include "skinwbc/model/urdf.hpp"
+#include "skinwbc/sim/experiments.hpp"
 #include "skinwbc/sim/scenario_file.hpp"
 #include "skinwbc/sim/stance.hpp"
 
@@ -85,4 +86,27 @@ TEST(Stance, BadFilesNameLineAndKey) {
   EXPECT_NE(error_of("soles: [a, b]\ncorners: [[0.1, 0.05], [0.1, -0.05], [-0.1, 0]]\nposture: {j: 0.1}\nsplay: {j: 2}\n").find("splay.j"),
             std::string::npos);
   EXPECT_NE(error_of(good + "wall_push: {posture: {j: 1}}\n").find("wall_push"), std::string::npos);  // no hand
+}
+
+// Table 5.3's set-up from the stance file (no robot's frames in sim::run_table_5_3): the
+// humanoid's arms forward, its joints as the file gives them; iCub's file has none, a clear error.
+TEST(Stance, ArmsForwardComesFromTheFile) {
+  const model::Model m = model::model_from_urdf_file(kRobots + "/humanoid23.urdf");
+  const sim::ArmsForward a = sim::stance_for(kRobots + "/humanoid23.urdf").arms_forward;
+  EXPECT_EQ(a.wall, "r_hand");
+  EXPECT_EQ(a.circle, "l_hand");
+  EXPECT_EQ(a.head, "neck_base");
+  const model::VectorX q = sim::table53_posture(m, a);
+  EXPECT_EQ(q[m.joint("r_elbow").idx_q], -1.2);
+  EXPECT_EQ(q[m.joint("l_shoulder_roll").idx_q], 0.3);
+  EXPECT_EQ(q[m.joint("r_knee").idx_q], 0);  // not named: neutral
+  const model::Model icub = model::model_from_urdf_file(kRobots + "/icub/iCubGazeboV2_7.urdf");
+  EXPECT_THROW(sim::table53_posture(icub, sim::stance_for(kRobots + "/icub/iCubGazeboV2_7.urdf").arms_forward), sim::ScenarioError);
+  sim::ArmsForward bad = a;
+  bad.posture.emplace_back("r_elbow", 9);
+  EXPECT_THROW(sim::table53_posture(m, bad), sim::ScenarioError);  // outside its limits
+  bad = a, bad.posture.emplace_back("no_such_joint", 0);
+  EXPECT_THROW(sim::table53_posture(m, bad), sim::ScenarioError);
+  const std::string good = "soles: [a, b]\ncorners: [[0.1, 0.05], [0.1, -0.05], [-0.1, 0]]\nposture: {j: 0.1}\nsplay: {j: 1}\n";
+  EXPECT_NE(error_of(good + "arms_forward: {wall: a, circle: b, posture: {j: 1}}\n").find("arms_forward.head: missing"), std::string::npos);
 }

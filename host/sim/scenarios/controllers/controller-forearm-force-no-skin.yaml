@@ -31,6 +31,9 @@ control:
     law: feedforward    # §4.3.2.1: 5 N (parallel, §4.3.2.2, is not stable over the bench yet: docs/scenarios.md)
     contact: end_effector
     ft: r_arm
+    joints: [r_shoulder_pitch, r_shoulder_roll, r_elbow]
+    contact_frame: r_forearm   # the push axis's frame
+    end_effector: r_hand
 safety:
   motor_watchdog_ms: 500   # the motor boards zero their torques when commands stop this long (longer than a cycle may wait)
   stale_ft_ms: 1000     # wall time: in UML lock step a busy guest stalls a cycle for up to ~1 s

@@ -35,6 +35,8 @@ control:
     contact: skin
     skin: r_forearm
     ft: r_arm
+    joints: [r_shoulder_pitch, r_shoulder_roll, r_elbow]
+    end_effector: r_hand
 safety:
   motor_watchdog_ms: 500   # the motor boards zero their torques when commands stop this long (longer than a cycle may wait)
   stale_ft_ms: 1000     # wall time: in UML lock step a busy guest stalls a cycle for up to ~1 s

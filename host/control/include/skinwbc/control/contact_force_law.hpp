@@ -15,13 +15,13 @@ namespace skinwbc::control {
 
 struct ContactForceLawOptions {
   enum class Law { feedforward, parallel } law = Law::feedforward;
-  std::vector<std::string> joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_elbow"};
-  std::string contact_frame = "r_forearm", end_effector = "r_hand";
+  std::vector<std::string> joints;          // force-controlled (the thesis's: shoulder pitch, roll, elbow); required
+  std::string contact_frame, end_effector;  // the skin patch's frame and the hand; required
   Vector3 push_local = Vector3::UnitX();    // feedforward: the robot pushes along this axis of the contact frame
   double force_N = 5;                       // feedforward |f_d| (§4.3.2.1: 5 N); parallel f_N (§4.3.2.2: 3 N)
   double k_d = 0.5;                         // feedforward joint damping
   double amplitude_m = 0.05, period_s = 8;  // parallel: the end-effector goes amplitude_m along `path` and back
-  Vector3 path = -Vector3::UnitX();         // parallel: world; the humanoid's forearm points along +x
+  Vector3 path = -Vector3::UnitX();         // parallel: world
   double hold_kp = 100, hold_kd = 20;       // the held joints: 1/s², 1/s
   bool use_skin = true;                     // false: the contact is assumed at the end-effector
   double k_f = 0.5, k_i = 0.02;             // parallel: §4.3.2.2's force gains

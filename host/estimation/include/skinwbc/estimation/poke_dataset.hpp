@@ -21,9 +21,7 @@ struct PokeEvent {
 };
 
 struct PokeDataset {
-  std::string robot = "humanoid23";
-  std::string sensor_frame = "r_upper_arm_ft";
-  std::string skin_frame = "r_forearm";
+  std::string robot, sensor_frame, skin_frame;  // the model's name and frames (write_dataset refuses an empty one)
   int ntaxels = 0;
   std::vector<std::string> joints;  // joints whose positions each event records (the rest are 0)
   std::vector<PokeEvent> events;    // events with no active taxel are rest samples (for the tare)
@@ -67,12 +65,12 @@ struct PokeSimulatorOptions {
   double force_noise = 0.3, torque_noise = 0.015, force_offset = 2.0, torque_offset = 0.1;
   double encoder_noise_deg = 0.1;     // recorded joint angles
   double double_contact_rate = 0.08;  // a second simultaneous poke, >= 25 mm away
-  // The arm: its F/T sensor (a frame: the cut, or a frame welded to it), and the model joints that
-  // play Table 2.1's j0-j3 (shoulder pitch, roll, yaw, elbow), each with the sign that takes the
-  // table's (iCub's) angles to the model's.
-  std::string sensor_frame = "r_upper_arm_ft";
-  std::array<std::string, 4> joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"};
-  std::array<double, 4> joint_signs = {1, 1, 1, -1};  // humanoid23's elbow flexes negative
+  // The arm, required (the robot's stance file: sim::SkinArm): its F/T sensor (a frame: the cut,
+  // or a frame welded to it), and the model joints that play Table 2.1's j0-j3 (shoulder pitch,
+  // roll, yaw, elbow), each with the sign that takes the table's (iCub's) angles to the model's.
+  std::string sensor_frame;
+  std::array<std::string, 4> joints;
+  std::array<double, 4> joint_signs = {1, 1, 1, 1};
 };
 
 // Throws EstimationError naming the first option outside its sane range (a NaN, a negative noise,

@@ -39,14 +39,16 @@ class SkinContactDetector {
       : SkinContactDetector(patch, frame, std::vector<std::uint8_t>(patch.taxels.size(), threshold), radius) {}
 
   // Appends this patch's contacts to `out` (up to kMaxContacts in all; when there are more, the
-  // largest by summed activation are kept). `activations` has one compensated output per taxel.
+  // largest by summed activation are kept). `activations` has one compensated output per taxel
+  // slot; a slot with no taxel (no normal: iCub's all-zero lines, its thermal pads) never is one.
   void detect(std::span<const std::uint8_t> activations, ContactList& out);
 
  private:
   std::vector<Taxel> taxels_;
   int frame_;
   std::vector<std::uint8_t> threshold_;
-  std::vector<int> nbr_start_, nbr_;  // CSR neighbour lists
+  std::vector<std::uint8_t> present_;  // per slot: a taxel is there
+  std::vector<int> nbr_start_, nbr_;   // CSR neighbour lists
   std::vector<int> stack_, label_;
 };
 

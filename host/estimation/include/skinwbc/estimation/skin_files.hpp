@@ -21,7 +21,7 @@ inline constexpr int kTrianglesPerBoard = 16;
 inline constexpr int kSlotsPerBoard = kTrianglesPerBoard * kTaxelsPerModule;  // 192
 
 struct SkinPositions {
-  std::string name;              // the part, e.g. r_forearm ("" in a plain taxel file)
+  std::string name;              // the part (skinGui names it after the link; "" in a plain taxel file)
   std::string spatial_sampling;  // "taxel" or "triangle" ("" when the file has none)
   std::vector<int> taxel2repr;   // per slot, its representative slot; < 0: none (may be empty)
   std::vector<Taxel> taxels;     // per slot; p = n = 0: no taxel there

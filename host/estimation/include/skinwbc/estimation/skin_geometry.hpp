@@ -82,14 +82,14 @@ std::array<Eigen::Vector2d, kTaxelsPerModule> module_layout();
 // circumference (centred on the +x side), the strips stacked along z around z_centre; and a
 // surface mesh of ~4 mm triangles covering it with a margin.
 struct CylinderPatchSpec {
-  std::string name = "r_forearm", frame = "r_forearm";
+  std::string name, frame;  // the patch and the link frame it is in
   double radius = 0.032, z_centre = -0.10;
   std::vector<int> modules_per_strip = {4, 3};
 };
 SkinPatch make_cylinder_patch(const CylinderPatchSpec& spec);
 
-// The generated forearm patch of §2.3: 7 modules (84 taxels) on the humanoid's right forearm,
-// modelled as a cylinder of radius 32 mm, on its +x side around z = -0.10 m.
-SkinPatch make_forearm_patch();
+// The generated forearm patch of §2.3 in `frame` (its name too): 7 modules (84 taxels) on a
+// cylinder of radius 32 mm about the frame's z, on its +x side around z = -0.10 m.
+SkinPatch make_forearm_patch(const std::string& frame);
 
 }  // namespace skinwbc::estimation

@@ -1,7 +1,9 @@
 // The controller's one configuration file (YAML): the robot, its buses and boards, the F/T sensors
 // and skin patches, the task set, the real-time and safety settings. Every error names the file,
 // the line and the key; unknown keys are errors (a typo never silently falls back to a default).
-// The model-dependent checks (frames exist) are check_against_model's.
+// The model and the skin files complete it: runtime::bind_to_model resolves an F/T sensor named by
+// the URDF (`sensor:`) to its frame, a skin patch's boards from skinGui's .ini (`layout:`), and
+// checks every frame against the model.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -38,11 +40,13 @@ struct BusConfig {
 };
 struct FtSensorConfig {
   std::string name, frame, bus;
+  std::string sensor;  // the URDF's <sensor> (its name or its joint's), in place of frame: bound to the model
   std::uint8_t address = 0;
   std::array<double, 6> full_scale = {100, 100, 100, 100, 100, 100};  // N, N m: the board's Q15 full scale
 };
 struct SkinPatchConfig {
-  std::string name, frame, taxels, bus;  // taxels: a taxel file, resolved against the config's folder
+  std::string name, frame, taxels, bus;  // taxels: a taxel file (ours or iCub's positions file), resolved against the config's folder
+  std::string layout;                    // skinGui's .ini, in place of addresses: its cardid are the boards (bound to the model)
   std::vector<std::uint8_t> addresses;
   int threshold = 10;
   double cluster_radius = 0.012;
@@ -59,11 +63,11 @@ struct TaskConfig {
 // sensor whose sub-chain holds it measures its force.
 struct ForceLawConfig {
   bool enabled = false;
-  bool parallel = false;  // law: feedforward (4.4) or parallel (4.10)
-  bool use_skin = true;   // contact: skin or end_effector
-  std::string skin, ft;   // the patch and the sensor, by name
-  std::vector<std::string> joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_elbow"};
-  std::string contact_frame = "r_forearm", end_effector = "r_hand";
+  bool parallel = false;                        // law: feedforward (4.4) or parallel (4.10)
+  bool use_skin = true;                         // contact: skin or end_effector
+  std::string skin, ft;                         // the patch and the sensor, by name
+  std::vector<std::string> joints;              // force-controlled (the thesis's shoulder pitch, roll and elbow)
+  std::string contact_frame, end_effector;      // contact_frame: the skin patch's unless named
   std::array<double, 3> push_axis = {1, 0, 0};  // contact frame
   double force_N = 5, k_d = 0.5, amplitude_m = 0.05, period_s = 8, hold_kp = 100, hold_kd = 20;
   double k_f = 0.5, k_i = 0.02;  // parallel: §4.3.2.2's force gains
@@ -80,7 +84,7 @@ struct ContactConfig {
   double mu = 0.5;
 };
 struct FloatingConfig {
-  std::string anchor = "l_sole";
+  std::string anchor;  // the first support's frame unless named
   std::array<double, 3> anchor_position = {0, 0, 0};
   std::vector<ContactConfig> contacts;
   bool inequalities = false;  // FloatingTsid's QP (§6.5.1)

@@ -12,6 +12,7 @@
 
 #include "skinwbc/runtime/controller.hpp"
 #include "skinwbc/runtime/estimator.hpp"
+#include "skinwbc/runtime/model_binding.hpp"
 #include "skinwbc/runtime/snapshot.hpp"
 #include "skinwbc/proto/codec.hpp"
 #include "skinwbc/rt/config.hpp"
@@ -23,8 +24,9 @@ namespace skinwbc::runtime {
 
 class ControlLoop {
  public:
+  // c bound to m (bind_to_model) when it names URDF sensors or skinGui layouts.
   ControlLoop(const rt::ControllerConfig& c, const model::Model& m)
-      : cfg_(c),
+      : cfg_(require_bound(c)),
         m_(m),
         ctl_(c, m),
         hub_(c),
@@ -210,6 +212,10 @@ class ControlLoop {
  private:
   static constexpr double kTorqueLsb = proto::lsb_of<proto::TorqueCommand>("torque");  // N·m per count
   static_assert(kTorqueLsb > 0.0);
+  static const rt::ControllerConfig& require_bound(const rt::ControllerConfig& c) {
+    if (!bound(c)) throw rt::ConfigError(c.path + ": an F/T sensor or a skin patch is not bound to the model yet (runtime::bind_to_model)");
+    return c;
+  }
   const rt::ControllerConfig& cfg_;
   const model::Model& m_;
   Controller ctl_;

@@ -122,13 +122,14 @@ class Estimator {
   const model::Vector3& external_force_world(std::size_t sensor) const { return ext_force_world_[sensor]; }
 
  private:
-  // Frame f's body lies beyond the cut of sensor frame s (or on the cut body itself).
+  // Frame f's body lies beyond the cut of sensor frame s (or on the cut body itself): in the
+  // subtree of a body hanging from the cut (iCub's forearm is two bodies past its arm's F/T cut).
   bool beyond(int s, int f) const {
     const auto& sensor = m_.frames[static_cast<std::size_t>(s)];
     const int b = m_.frames[static_cast<std::size_t>(f)].body;
     if (b == sensor.body) return true;
     for (int d : sensor.distal_bodies)
-      if (d == b) return true;
+      if (b >= d && b < m_.subtree_end[static_cast<std::size_t>(d)]) return true;
     return false;
   }
 

@@ -1,8 +1,8 @@
-// Scenario forearm-force (§4.3.2), direct mode: the humanoid (base fixed) in MuJoCo, its right
-// forearm's skin patch touching an object about 9 cm from the end-effector. Taxel activations
+// Scenario forearm-force (§4.3.2), direct mode: the robot (base fixed) in MuJoCo, the skin patch
+// of its arm (the stance file's forearm: sim::SkinArm) touching an object near the end-effector. Taxel activations
 // come from MuJoCo's contact forces on the forearm (a pressure kernel per taxel, 8-bit counts
 // with noise); the skin contact detector locates the contact, or the controller assumes the
-// end-effector. Controlled: the right shoulder pitch and roll and the elbow (as the thesis);
+// end-effector. Controlled: the arm's joints (the thesis's shoulder pitch and roll and elbow);
 // the other joints hold their posture.
 //   feedforward (§4.3.2.1, (4.4)): 5 N pushed on a fixed rope above the forearm;
 //   parallel    (§4.3.2.2, (4.10)): 3 N on a rigid bump while the end-effector moves 5 cm back
@@ -14,17 +14,9 @@
 #include "skinwbc/estimation/skin_geometry.hpp"
 #include "skinwbc/model/model.hpp"
 #include "skinwbc/model/spatial.hpp"
+#include "skinwbc/sim/stance.hpp"
 
 namespace skinwbc::sim {
-
-// The arm of a robot other than the humanoid: its skin patch (iCub's positions file, say), the
-// force-controlled joints, the end-effector and the posture held. Empty: the humanoid's.
-struct ForearmArm {
-  estimation::SkinPatch patch;  // in patch.frame, the contact frame; absent taxels (no normal) are skipped
-  std::vector<std::string> joints;
-  std::string hand;
-  std::vector<std::pair<std::string, double>> posture;  // rad; the other joints at 0
-};
 
 // The patch's cover as MuJoCo touches it, fitted to the taxels (patch frame): a capsule along the
 // axis the taxels' normals turn about, its radius the least-squares circle of their positions
@@ -47,7 +39,7 @@ struct ForearmForceOptions {
   enum class Mode { feedforward, parallel } mode = Mode::feedforward;
   bool use_skin = true;
   double duration = 0;                                       // s; 0: 6 s feedforward, 2 cycles of 8 s parallel
-  std::string twin;                                          // the fixed-base MJCF twin (humanoid23.xml)
+  std::string twin;                                          // the fixed-base MJCF twin (ROBOT.xml)
   unsigned seed = 1;                                         // taxel noise
   double motor_cutoff_hz = 40, hold_kp = 100, hold_kd = 20;  // the held joints: 1/s², 1/s
   double k_f = 0.5, k_i = 0.02;                              // parallel: §4.3.2.2's force gains
@@ -56,7 +48,12 @@ struct ForearmForceOptions {
   double force_N = 0;                                        // |f_d| (feedforward) or f_N (parallel); 0: §4.3.2's 5 N and 3 N
   double amplitude_m = 0.05, period_s = 8;                   // parallel: the end-effector's path back and forth
   enum class Object { by_law, rope, bar, tripod } object = Object::by_law;  // by_law: the rope for feedforward, the bar for parallel
-  ForearmArm arm;                                                           // empty: the humanoid's right forearm
+  // The arm (required: frame, joints, hand; posture, the other joints at 0) and its patch, in
+  // patch.frame (iCub's positions file, say; absent taxels, with no normal, are skipped). No
+  // taxels: the generated forearm (estimation::make_forearm_patch) in arm.frame, its cover the
+  // generated cylinder (generated_cover_geom); otherwise a cover fitted to the taxels.
+  SkinArm arm;
+  estimation::SkinPatch patch;
 };
 
 struct ForearmTruthRow {
@@ -78,18 +75,16 @@ struct ForearmForceResult {
 
 ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOptions& o);
 
-// The scenario's pose: upper arm forward and down, forearm horizontal pointing forward, its skin
-// patch (+x) up.
-model::VectorX forearm_force_posture(const model::Model& m);
-// The object's MJCF geoms (the first named "object") for the robot at q0, touching the forearm's
-// skin 10 cm from the elbow: a rope (feedforward), a rigid bar across the forearm with friction
+// The object's MJCF geoms (the first named "object") for the robot at q0, touching the generated
+// patch in `frame` on its cylinder (10 cm from the elbow, on +x): a rope (feedforward), a rigid bar across the forearm with friction
 // (parallel), or a tripod's head (Fig. 4.7's irregular object): its pan bar slanted 30 deg across
 // the forearm and tilted 10 deg, and a knob 2.5 cm towards the elbow, 4 mm proud of the bar. The
 // forearm bears on the knob; sliding back, the knob runs off the patch's hand-side edge and the
 // bar takes the contact over, 2.5 cm further along; sliding forth, the knob takes it back.
-std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, ForearmForceOptions::Object object);
-inline constexpr const char* kForearmSkinGeom =
-    "<geom name=\"forearm_skin\" type=\"capsule\" size=\"0.032\" fromto=\"0 0 -0.03 0 0 -0.17\" mass=\"0\" contype=\"1\" conaffinity=\"1\"/>";
+std::string forearm_force_object(const model::Model& m, const model::VectorX& q0, const std::string& frame, ForearmForceOptions::Object object);
+// The generated patch's cover as MuJoCo touches it (geom "forearm_skin", in the patch's frame): a
+// capsule on the patch's cylinder, 7 cm either side of its centre.
+std::string generated_cover_geom();
 
 // Scoring against the truth, as every mode does it (direct, and hil from the simulator's truth
 // CSV): rows every 10 ms from the law's start. Force error: mean |f - f_d| over t >= 1 s, with

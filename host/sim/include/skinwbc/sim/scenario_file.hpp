@@ -59,9 +59,10 @@ struct Scenario {
   std::string results;    // OUT/RESULTS.json (default scenario-NAME)
   double duration_s = 0;  // 0: the experiment's own length
   std::map<std::string, double> references, options;
-  // calibrate-skin's and forearm-force's patch (skin.taxels, skin.cover, skin.frame): files, or the generated forearm.
-  std::string skin_taxels, skin_cover, skin_frame = "r_forearm";
-  // ... and the arm that holds it (skin.sensor, skin.joints, skin.signs): empty, the simulator's.
+  // calibrate-skin's and forearm-force's patch (skin.taxels, skin.cover, skin.frame): files, or the
+  // generated forearm; each empty is the robot's stance file's (forearm: sim::SkinArm).
+  std::string skin_taxels, skin_cover, skin_frame;
+  // ... and the arm that holds it (skin.sensor, skin.joints, skin.signs).
   std::string skin_sensor;
   std::vector<std::string> skin_joints;
   std::vector<double> skin_signs;

@@ -1,9 +1,11 @@
 // The simulated robot the HIL bench drives ([scenarios] §1): the MuJoCo plant in a scene, the
 // sensor physics written to the posix boards' shared-memory channel, and the ground truth to CSV.
 // Scenes: "empty" (the robot alone), "forearm-press" (a rigid bar pressed `press_depth` into the
-// right forearm's skin, 9 cm from the hand; the F/T site on r_upper_arm_ft), "forearm-rope",
-// "forearm-bar" and "forearm-tripod" (forearm-force's objects), "wall-push" (the floating robot standing, its right hand
-// on a wall: chapter 6's Test 3; no sensor physics, the truth is the COM and the wall's force).
+// generated forearm patch at its centre; the F/T site "ft" on the arm's F/T frame), "forearm-rope",
+// "forearm-bar" and "forearm-tripod" (forearm-force's objects), "wall-push" (the floating robot
+// standing, its hand on a wall: chapter 6's Test 3; no sensor physics, the truth is the COM and
+// the wall's force), "stand". The arm (its patch's frame, hand and F/T frame) and the soles come
+// from the stance (ROBOT.stance.yaml); a scene whose arm or soles the stance lacks is refused.
 #pragma once
 #include <fstream>
 #include <memory>
@@ -18,7 +20,7 @@ namespace skinwbc::sim {
 
 struct SimRobotOptions {
   std::string twin;                     // the MJCF twin (the floating one for wall-push)
-  Stance stance;                        // wall-push and stand: the robot's soles and hand (ROBOT.stance.yaml)
+  Stance stance;                        // the robot's arm with the skin, soles and wall hand (ROBOT.stance.yaml)
   std::string scene = "forearm-press";  // empty, forearm-press, forearm-rope, forearm-bar, forearm-tripod; floating: wall-push, stand
   double press_depth = 0.003;           // m
   double press_at = 0.5;                // s: the bar arrives then, at the forearm (after the skin baselines and the F/T tare)
@@ -53,7 +55,7 @@ class SimRobot {
   std::uint32_t cycle_ = 0;
   Vector3 p_ = Vector3::Zero(), f_ = Vector3::Zero();
   std::vector<std::uint16_t> raw_;
-  int forearm_, hand_;
+  int forearm_ = -1, hand_ = -1;
   bool has_object_ = false, pressed_ = false, wall_ = false, stand_ = false;
 };
 

@@ -1,0 +1,61 @@
+# iCub v2.7 pushing a wall (chapter 6, Test 3, §6.4.4): FloatingTsid, both soles supports, the left
+# hand (iCub's stance file's wall_push: the arm out to the wall at -y) pushing 20 N by partial force
+# control (6.29), the COM 3 cm towards the wall and back. The base from the joints, the left sole
+# held where sim::standing_posture puts it (leg odometry).
+robot:
+  urdf: ../../../model/robots/icub/iCubGazeboV2_7.urdf
+  floating_base: true
+rt:
+  rate_hz: 1000
+  priority: 80
+  lock_memory: true
+  mode: sync
+  sync_timeout_ms: 400
+buses:
+  - interface: can0
+    boards:
+      - {address: 1, type: motor}   # 11 motor boards, 3 joints each in the model's order (32 joints)
+      - {address: 2, type: motor}
+      - {address: 3, type: motor}
+      - {address: 4, type: motor}
+      - {address: 5, type: motor}
+      - {address: 6, type: motor}
+      - {address: 7, type: motor}
+      - {address: 8, type: motor}
+      - {address: 9, type: motor}
+      - {address: 10, type: motor}
+      - {address: 11, type: motor}
+control:
+  posture: {kp: 10, kd: 5}
+  tasks:
+    - {name: com_xy, type: com, axes: [x, y], priority: 2, kp: 10, kd: 5}
+  floating:
+    anchor_position: [0, -0.0701, 0]  # where standing_posture puts l_sole; the anchor: the first support
+    inequalities: true
+    contacts:
+      - name: l_sole
+        frame: l_sole
+        axes: [x, y, z, rx, ry, rz]
+        mode: support
+        corners: [[0.10, 0.031, 0], [0.10, -0.031, 0], [-0.05, 0.031, 0], [-0.05, -0.031, 0]]   # l_foot's collision box (the stance file's)
+        mu: 0.8
+      - name: r_sole
+        frame: r_sole
+        axes: [x, y, z, rx, ry, rz]
+        mode: support
+        corners: [[0.10, 0.031, 0], [0.10, -0.031, 0], [-0.05, 0.031, 0], [-0.05, -0.031, 0]]
+        mu: 0.8
+      - {name: l_hand, frame: l_hand, axes: [y], mode: force}
+  script:
+    - {at_s: 0.5, contact: l_hand, force: [-20], filter_s: 1.0}   # the robot on the wall: -y
+    - {at_s: 3.0, task: com_xy, offset: [0, -0.03], filter_s: 1.5}
+    - {at_s: 6.0, task: com_xy, offset: [0, 0], filter_s: 1.5}
+safety:
+  motor_watchdog_ms: 500   # the motor boards zero their torques when commands stop this long
+  stale_board_ms: 1000
+  safe_mode: stand   # the floating controller on, its references frozen
+  torque_limit: 100
+  torque_rate_limit: 20000
+dds:
+  domain: 0
+  rate_hz: 50
