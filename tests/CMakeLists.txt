@@ -103,6 +103,9 @@ endforeach()
 skinwbc_gtest(test_sensor_path scenarios unit/scenarios/sensor_path_test.cpp)
 target_link_libraries(test_sensor_path PRIVATE skinwbc_sim board_posix skinwbc_firmware)
 target_compile_definitions(test_sensor_path PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
+skinwbc_gtest(test_plant scenarios unit/scenarios/plant_test.cpp)
+target_link_libraries(test_plant PRIVATE skinwbc_sim)
+target_compile_definitions(test_plant PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 
 # --- runtime ----------------------------------------------------------------------------------------
 skinwbc_gtest(test_rt runtime unit/runtime/rt_test.cpp)
@@ -119,6 +122,10 @@ foreach(file ${CMAKE_CURRENT_SOURCE_DIR}/hil/controller-bench.yaml ${CMAKE_CURRE
   add_test(NAME config_check_${c} COMMAND skinwbc-controller ${file} --check)
   set_tests_properties(config_check_${c} PROPERTIES LABELS runtime)  # its exit status: 0 only when the config is ok
 endforeach()
+# --interface: a robot's configuration (can0) on the bench's vcan0.
+add_test(NAME config_check_interface_override COMMAND skinwbc-controller ${PROJECT_SOURCE_DIR}/host/sim/scenarios/controllers/controller-icub-wall-push.yaml
+                                                      --check --interface vcan0)
+set_tests_properties(config_check_interface_override PROPERTIES LABELS runtime PASS_REGULAR_EXPRESSION "ok \\(1 buses: vcan0, 11 motor boards")
 skinwbc_gtest(test_config runtime unit/runtime/config_test.cpp unit/runtime/safety_test.cpp unit/runtime/sensor_hub_test.cpp)
 target_link_libraries(test_config PRIVATE skinwbc_rt)
 target_compile_definitions(test_config PRIVATE SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil" SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios")

@@ -21,10 +21,10 @@ spread() {  # spread KIND N BYTES: N cuts of KIND, the i-th in the i-th N-th of 
   local i
   for ((i = 0; i < $2; ++i)); do cuts+=("$1:$(((i * $3 + RANDOM * $3 / 32768) / $2))"); done
 }
-spread erase 5 "$size"
-spread program 7 "$size"
-spread verify 4 "$size"
-spread commit 5 16  # of the 16-byte metadata record
+spread erase 3 "$size"  # 14 cuts, 6-7 s each (were 21: 5, 7, 4, 5; ctest's time went to iCub's wall-push over vcan)
+spread program 4 "$size"
+spread verify 2 "$size"
+spread commit 5 16  # of the 16-byte metadata record: its torn writes the most delicate
 echo "the cuts: ${cuts[*]}"
 restart() {  # restart [CUT]: the board's power back, armed with CUT if given
   SKINWBC_POWER_CUT=${1:-} $(boot_cmd 4) >> "$L/boot4.log" 2>&1 &

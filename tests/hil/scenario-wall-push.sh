@@ -9,7 +9,8 @@
 # Usage (inside the bench): SKINWBC_HIL_RUN=nominal|lossy|sim-master scenario-wall-push.sh SECONDS. lossy: the
 # motor boards lose 5 % of the frames they receive (skinwbc-motor-sim --drop 0.05: torque commands
 # and SYNCs). sim-master: the simulator is the clock (--sync-master, the controller --mode follow).
-# Writes $SKINWBC_RESULTS/wall-push-hil[-lossy|-sim-master].json if set and every check passed.
+# Writes $SKINWBC_RESULTS/NAME-hil[-lossy|-sim-master].json (NAME the file's, wall-push-hil.json) if set
+# and every check passed.
 source "$(dirname "$0")/scenario-common.sh"
 : "${SKINWBC_BIN:?}"
 seconds=${1:-9} run=${SKINWBC_HIL_RUN:?the hil run: nominal, lossy or sim-master}
@@ -29,6 +30,12 @@ dropped=0
 if [ "$run" = lossy ]; then
   tail -n 5 "$L/motor.log" > "$L/motor-tail.log"  # (no process substitution: the guest has no /dev/fd)
   dropped=$(field "frames the motor boards dropped" '.* \([0-9]*\) frames dropped.*' "$L/motor-tail.log")
+  # The controller's timeouts are the SYNCs lost, and answers later than its rt.sync_timeout_ms (a
+  # slow machine: the run's fault is then more than the 5 % asked for).
+  syncs=$(field "SYNCs the motor boards dropped" '.* frames dropped (\([0-9]*\) SYNCs).*' "$L/motor-tail.log")
+  grep 'sync-timeouts' "$L/controller.log" | tail -n 1 > "$L/controller-tail.log"
+  timeouts=$(field "the controller's sync timeouts" '.*sync-timeouts=\([0-9]*\).*' "$L/controller-tail.log")
+  echo "lock step: $timeouts sync timeouts, $syncs SYNCs lost, $((timeouts > syncs ? timeouts - syncs : 0)) not (the start-up's, or answers later than the timeout)"
 fi
 # The run's metrics, for its hil.metrics: the scorer's, the final force's error, the base's drop,
 # the frames lost.
@@ -54,8 +61,8 @@ if [ "$run" = sim-master ]; then
   check "the controller followed it" grep -q 'following the SYNC master' "$L/controller.log"
 fi
 if [ -n "${SKINWBC_RESULTS:-}" ] && [ "$fail" -eq 0 ] && ! rescoring; then
-  tag=wall-push-hil
-  [ "$run" = nominal ] || tag=wall-push-hil-$run
+  tag=$("$S" "$SCN" --get name)-hil  # wall-push-hil, icub-wall-push-mujoco-hil
+  [ "$run" = nominal ] || tag=$tag-$run
   mkdir -p "$SKINWBC_RESULTS"
   provenance "$hj" "$SKINWBC_RESULTS/$tag.json"
   cp "$L/truth-scored.csv" "$SKINWBC_RESULTS/$tag-truth.csv"

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"periodic", "sync", "follow"}));
   app.add_option("--rate-hz", o.rate_hz, "override rt.rate_hz")->check(CLI::Range(1.0, 10000.0));
   app.add_option("--sync-timeout-ms", o.sync_timeout_ms, "override rt.sync_timeout_ms (lock step)")->check(CLI::Range(0.1, 10000.0));
+  app.add_option("--interface", o.interface, "override the bus's CAN interface (a configuration with one bus: the robot's on a bench)");
   if (const auto rc = skinwbc::cli::parse(app, argc, argv)) return *rc;
   skinwbc::cli::stop_on_signals(g_stop);
   return skinwbc::runtime::run_controller(o, g_stop);

@@ -3,7 +3,8 @@
 // (fixed base, --plant ours) or MuJoCo in a scene (--plant mujoco: §4.3.1's 40 Hz motors, and the
 // skin and F/T physics written to the posix boards' shared-memory channel, the truth to CSV).
 // Joint states go out after every SYNC (lock step) or at --free-run-hz. A board whose commands
-// stop for --watchdog-ms zeroes its torques and flags a fault until commands return.
+// stop for --watchdog-ms zeroes its torques and flags a fault until commands return. Until the
+// first command the robot is held still where it started (time passes; Plant::hold).
 // --scene wall-push or stand: the floating robot (its joints on the boards; the base is the plant's).
 // In lock step, time is the SYNC count: after a lost SYNC the plant steps twice. With
 // --sync-master the simulator is the clock (the controller follows: rt.mode follow). --drop loses
@@ -175,7 +176,7 @@ class MotorBoards {
           if (o_.free_hz > 0) return;
           // SYNCs lost since the last: the plant keeps time with the SYNC count (a few at most).
           const std::uint32_t gap = last_sync && cyc > last_sync ? cyc - last_sync : 1;
-          for (std::uint32_t k = 1; k < gap && k < 10; ++k) sim_->advance(tau_, last_sync + k), ++steps_, ++catch_up_;
+          for (std::uint32_t k = 1; k < gap && k < 10; ++k) plant_period(last_sync + k), ++steps_, ++catch_up_;
           last_sync = cyc;
           advance(cyc);
           send_states(cyc);
@@ -218,7 +219,10 @@ class MotorBoards {
     status_step_ = steps_;
     std::printf("motor-sim: t=%.3f s, max |q - q0| = %.2f deg, since the first command %.2f deg, %llu commands%s\n", sim_->time(),
                 (sim_->q() - q_start_).tail(nj_).cwiseAbs().maxCoeff() * 180 / M_PI, held_ * 180 / M_PI, static_cast<unsigned long long>(commands_),
-                o_.drop > 0 ? (", " + std::to_string(dropped_) + " frames dropped, " + std::to_string(catch_up_) + " catch-up steps").c_str() : "");
+                o_.drop > 0 ? (", " + std::to_string(dropped_) + " frames dropped (" + std::to_string(dropped_syncs_) + " SYNCs), " +
+                               std::to_string(catch_up_) + " catch-up steps")
+                                  .c_str()
+                            : "");
     std::fflush(stdout);
     last_status_ = now;
   }
@@ -226,10 +230,18 @@ class MotorBoards {
   void advance(std::uint32_t cyc) {
     check_watchdog();
     status();
-    sim_->advance(tau_, cyc);
+    plant_period(cyc);
     if (commands_ > 0) held_ = std::max(held_, (sim_->q() - q_first_).tail(nj_).cwiseAbs().maxCoeff());
     ++steps_;
     status();
+  }
+
+  // Until the first torque command the robot is held where it started (on its stand, as a real
+  // robot's boards hold it before the host takes over): how long the controller takes to start
+  // does not change the run.
+  void plant_period(std::uint32_t cyc) {
+    if (commands_ == 0) sim_->hold(cyc);
+    else sim_->advance(tau_, cyc);
   }
 
   void send_states(std::uint32_t cyc) {
@@ -265,6 +277,7 @@ class MotorBoards {
     while (bus_.receive(f)) {
       if (o_.drop > 0 && lose_(rng_)) {
         ++dropped_;
+        if (proto::decode<proto::Sync>(f)) ++dropped_syncs_;
         continue;
       }
       proto::dispatch(f, [&](const auto& d) {
@@ -291,13 +304,13 @@ class MotorBoards {
   const std::size_t nb_;
   std::unique_ptr<sim::Plant> sim_;
   const model::VectorX q_start_;
-  model::VectorX q_first_;  // where the first torque command found the robot (free-running, it sags before)
+  model::VectorX q_first_;  // where the first torque command found the robot (held there until then)
   double held_ = 0;         // max |q - q_first| since then, rad
   io::CanBus bus_;
   model::VectorX tau_cmd_, tau_;
   std::mt19937 rng_{12345};
   std::bernoulli_distribution lose_;
-  std::uint64_t dropped_ = 0, catch_up_ = 0, steps_ = 0, commands_ = 0, status_step_ = 0;
+  std::uint64_t dropped_ = 0, dropped_syncs_ = 0, catch_up_ = 0, steps_ = 0, commands_ = 0, status_step_ = 0;
   std::vector<std::int64_t> last_cmd_;
   std::vector<bool> tripped_;
   std::int64_t last_status_ = rt::now_ns();

@@ -137,13 +137,14 @@ void parse_floating(const Parser& p, const YAML::Node& root, ControllerConfig& c
     const std::string w = "control.floating";
     if (!c.floating_base) p.fail(fl, w, "needs robot.floating_base: true");
     if (c.force_law.enabled) p.fail(fl, w, "control.force_law is for a fixed base");
-    p.keys(fl, w, {"anchor", "anchor_position", "contacts", "inequalities"}, {"contacts"});
+    p.keys(fl, w, {"anchor", "anchor_position", "anchor_yaw", "contacts", "inequalities"}, {"contacts"});
     FloatingConfig& f = c.floating;
     if (fl["anchor"]) f.anchor = p.nonempty_text(fl["anchor"], w + ".anchor");
     if (const YAML::Node a = fl["anchor_position"]) {
       if (!a.IsSequence() || a.size() != 3) p.fail(a, w + ".anchor_position", "expected [x, y, z]");
       for (std::size_t k = 0; k < 3; ++k) f.anchor_position[k] = p.number(a[k], at(w + ".anchor_position", k), -100, 100);
     }
+    if (fl["anchor_yaw"]) f.anchor_yaw = p.number(fl["anchor_yaw"], w + ".anchor_yaw", -7, 7);
     if (fl["inequalities"]) f.inequalities = p.boolean(fl["inequalities"], w + ".inequalities");
     const YAML::Node cs = fl["contacts"];
     if (!cs.IsSequence() || cs.size() == 0) p.fail(cs, w + ".contacts", "expected a list of contacts");

@@ -48,6 +48,7 @@ Controller::Controller(const rt::ControllerConfig& c, const model::Model& model)
     floating->inequalities.enabled = f.inequalities;
     model::SE3 oMa;
     oMa.p = model::Vector3(f.anchor_position[0], f.anchor_position[1], f.anchor_position[2]);
+    if (f.anchor_yaw != 0) oMa.R = Eigen::AngleAxisd(f.anchor_yaw, model::Vector3::UnitZ()).toRotationMatrix();
     base = std::make_unique<estimation::AnchoredBase>(m, m.frame_id(f.anchor), oMa);
   }
   if (!c.script.empty())

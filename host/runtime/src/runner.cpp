@@ -30,7 +30,7 @@ struct StateChange {
   bool script = false;          // with law_cycle: control.script started then
 };
 struct Status {
-  double t_s = 0, wakeup_median_us = 0, read_median_us = 0, compute_median_us = 0;
+  double t_s = 0, wakeup_median_us = 0, read_median_us = 0, read_p99_us = 0, compute_median_us = 0;
   rt::LoopState state = rt::LoopState::safe;
   std::uint32_t cycles = 0;
   std::uint64_t limited = 0, non_finite = 0, sync_timeouts = 0, late_samples = 0, missed_samples = 0, qp_fallbacks = 0;
@@ -42,6 +42,11 @@ rt::ControllerConfig load(const RunOptions& o) {
   if (!o.mode.empty()) cfg.rt.mode = o.mode == "sync" ? rt::LoopMode::sync : o.mode == "follow" ? rt::LoopMode::follow : rt::LoopMode::periodic;
   if (o.rate_hz > 0) cfg.rt.rate_hz = o.rate_hz;
   if (o.sync_timeout_ms > 0) cfg.rt.sync_timeout_ms = o.sync_timeout_ms;
+  if (!o.interface.empty()) {
+    if (cfg.buses.size() != 1)
+      throw rt::ConfigError(o.config + ": --interface needs one bus; this configuration has " + std::to_string(cfg.buses.size()));
+    cfg.buses.front().interface = o.interface;
+  }
   return cfg;
 }
 
@@ -91,9 +96,9 @@ class SideThread {
   }
   void print_status(const Status& st) {
     std::printf(
-        "controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us read median %.1f us compute median %.1f us limited=%llu non-finite=%llu sync-timeouts=%llu late-samples=%llu missed-samples=%llu qp-fallbacks=%llu\n",
-        st.t_s, st.state == rt::LoopState::safe ? "SAFE" : "normal", st.cycles, st.wakeup_median_us, st.read_median_us, st.compute_median_us,
-        static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite),
+        "controller: t=%.1f s state=%s cycles=%u wake-up median %.1f us read median %.1f us p99 %.1f us compute median %.1f us limited=%llu non-finite=%llu sync-timeouts=%llu late-samples=%llu missed-samples=%llu qp-fallbacks=%llu\n",
+        st.t_s, st.state == rt::LoopState::safe ? "SAFE" : "normal", st.cycles, st.wakeup_median_us, st.read_median_us, st.read_p99_us,
+        st.compute_median_us, static_cast<unsigned long long>(st.limited), static_cast<unsigned long long>(st.non_finite),
         static_cast<unsigned long long>(st.sync_timeouts), static_cast<unsigned long long>(st.late_samples),
         static_cast<unsigned long long>(st.missed_samples), static_cast<unsigned long long>(st.qp_fallbacks));
   }
@@ -196,9 +201,9 @@ void run_loop(const rt::ControllerConfig& cfg, ControlLoop& loop, CanBuses& buse
       side.snapshots->publish();
     }
     if (rt::now_ns() - last_status > 1'000'000'000) {  // once a second
-      side.status.write({(rt::now_ns() - t0) / 1e9, stats.wakeup.quantile_us(0.5), stats.read.quantile_us(0.5), stats.compute.quantile_us(0.5),
-                         loop.state(), cycles(), loop.limited(), loop.non_finite(), mode.sync_timeouts(), hub.late_samples(), hub.missed_samples(),
-                         loop.qp_fallbacks().total()});
+      side.status.write({(rt::now_ns() - t0) / 1e9, stats.wakeup.quantile_us(0.5), stats.read.quantile_us(0.5), stats.read.quantile_us(0.99),
+                         stats.compute.quantile_us(0.5), loop.state(), cycles(), loop.limited(), loop.non_finite(), mode.sync_timeouts(),
+                         hub.late_samples(), hub.missed_samples(), loop.qp_fallbacks().total()});
       last_status = rt::now_ns();
     }
   }
@@ -215,8 +220,10 @@ int run_controller(const RunOptions& o, const volatile std::sig_atomic_t& stop) 
     const model::Model m = load_model(cfg);
     ControlLoop loop(cfg, m);
     if (o.check) {
-      std::printf("%s: ok (%zu buses, %zu motor boards, %zu F/T sensors, %zu skin patches, %zu tasks, %d DoF%s)\n", o.config.c_str(),
-                  cfg.buses.size(), loop.hub().motors().size(), cfg.ft_sensors.size(), cfg.skin.size(), cfg.tasks.size(), m.nv,
+      std::string ifs;
+      for (const auto& b : cfg.buses) ifs += (ifs.empty() ? "" : " ") + b.interface;
+      std::printf("%s: ok (%zu buses: %s, %zu motor boards, %zu F/T sensors, %zu skin patches, %zu tasks, %d DoF%s)\n", o.config.c_str(),
+                  cfg.buses.size(), ifs.c_str(), loop.hub().motors().size(), cfg.ft_sensors.size(), cfg.skin.size(), cfg.tasks.size(), m.nv,
                   m.floating() ? ", floating base" : "");
       return 0;
     }

@@ -68,12 +68,12 @@ void write_forearm_force_files(const std::string& out, const std::string& name, 
 // script checks its hil.metrics there) and the run's name in SKINWBC_HIL_RUN, SKINWBC_BIN this
 // build, and the boards' and the host's sync digests from cycle 200 on (SKINWBC_SYNC_DIGEST, the
 // scripts' oracle for the pairing), unless set.
-int run_hil(const Scenario& sc, const std::string& run_name, bool dry_run) {
+int run_hil(const Scenario& sc, const std::string& run_name, bool dry_run, const std::string& robots_dir) {
   if (sc.hil_runs.empty()) throw ScenarioError(sc.path + ": no hil section: this scenario runs in direct mode only");
   const ScenarioHilRun& run = run_name.empty() ? sc.hil_runs.front() : sc.hil_run(run_name);
   const char* bin = std::getenv("SKINWBC_BIN");
   const std::string build = bin && *bin ? bin : SKINWBC_BUILD_DIR;
-  const std::vector<std::string> cmd = hil_bench_command(sc, run, build, cli::data_dir("hil"));
+  const std::vector<std::string> cmd = hil_bench_command(sc, run, build, cli::data_dir("hil"), robots_dir);
   std::string line;
   for (const auto& a : cmd) line += (line.empty() ? "" : " ") + (a.find(' ') != std::string::npos ? "'" + a + "'" : a);
   std::fprintf(stderr, "%s over vcan, run %s:\n  %s\n", sc.name.c_str(), run.name.c_str(), line.c_str());
@@ -320,7 +320,7 @@ int run(Options o) {
   ScenarioBaselines base = load_baselines(sc);
   if (!o.check_hil.empty()) return check_hil_cmd(sc, base, o);
   if (o.update_baseline && o.mode == "hil") return update_hil_baseline(sc, base, o);
-  if (o.mode == "hil") return run_hil(sc, o.hil_run, o.dry_run);
+  if (o.mode == "hil") return run_hil(sc, o.hil_run, o.dry_run, o.robots);
   return direct_cmd(sc, base, o);
 }
 

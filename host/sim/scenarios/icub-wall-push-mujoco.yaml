@@ -30,3 +30,20 @@ metrics:
   - {key: equality.com_rmse_mm, thesis: 0.6, max: 1.6}
   - {key: qp.force_rmse_N, thesis: 0.01, max: 0.3}
   - {key: qp.com_rmse_mm, thesis: 0.6, max: 1.6}
+# Over vcan: MuJoCo's floating iCub as its 11 motor boards (addresses 1-11, 3 joints each in the
+# model's order), skinwbc-controller on the shipped config (the robot's can0 renamed the bench's
+# vcan0), the base from the joints (leg odometry), the script in its control.script. 5 s: the push
+# and the COM's shift towards the wall (ctest's time; `make results` runs the same).
+hil:
+  motors: {addresses: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11], watchdog_ms: 500}
+  metrics:                        # over vcan: bounds from our baselines (baselines/icub-wall-push-mujoco.yaml)
+    - {key: nominal.force_rmse_N, thesis: 0.01, max: 0.53}         # 2x (lock step: the same to the last digit, run after run)
+    - {key: nominal.com_rmse_mm, thesis: 0.6, max: 11.7}
+    - {key: nominal.final_force_error_N, max: 0.3, label: 20 N asked}
+    - {key: nominal.base_drop_mm, max: 3.38, label: the robot stands}
+  runs:
+    - name: nominal
+      plant: --scene wall-push --motor-cutoff-hz 0
+      controller: controllers/controller-icub-wall-push.yaml
+      controller_args: --interface vcan0
+      script: scenario-wall-push.sh 5

@@ -31,10 +31,10 @@ hil:
     - {key: nominal.com_rmse_mm, thesis: 0.6, max: 7.4}
     - {key: nominal.final_force_error_N, max: 0.065, label: 20 N asked}
     - {key: nominal.base_drop_mm, max: 4.1, label: the robot stands}
-    - {key: lossy.force_rmse_N, max: 0.1}
+    - {key: lossy.force_rmse_N, max: 0.094}
     - {key: lossy.com_rmse_mm, max: 7}
-    - {key: lossy.final_force_error_N, max: 0.075}
-    - {key: lossy.base_drop_mm, max: 5.2}                 # 1.49-1.52 mm in five runs, 3.04 mm in a fresh-clone CI run
+    - {key: lossy.final_force_error_N, max: 0.054}          # one instant: 0.009-0.035 N in six runs
+    - {key: lossy.base_drop_mm, max: 4.5}                 # 1.509 mm in six runs (with a 20 ms SYNC timeout: 3.04 and 5.59 mm in CI runs)
     - {key: lossy.frames_dropped, min: 730, label: frames were lost}
     - {key: sim-master.force_rmse_N, max: 0.099}
     - {key: sim-master.com_rmse_mm, max: 7.3}
@@ -49,7 +49,7 @@ hil:
     - name: lossy                  # fault: the motor boards lose 5 % of the frames they receive
       plant: --scene wall-push --motor-cutoff-hz 0 --drop 0.05
       controller: controllers/controller-wall-push.yaml
-      controller_args: --sync-timeout-ms 20
+      controller_args: --sync-timeout-ms 60  # a lost SYNC costs this; the machine's slow answers must not (20 ms: 32 % of cycles timed out in a CI run)
       script: scenario-wall-push.sh 5   # the push and the COM's shift: the fault runs are short (ctest's time)
     - name: sim-master             # the simulator as the lock step's clock
       plant: --scene wall-push --motor-cutoff-hz 0 --sync-master

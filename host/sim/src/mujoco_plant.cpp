@@ -85,6 +85,7 @@ MujocoPlant::~MujocoPlant() {
 
 double MujocoPlant::timestep() const { return m_->opt.timestep; }
 double MujocoPlant::time() const { return d_->time; }
+void MujocoPlant::hold(double dt) { d_->time += dt; }
 
 void MujocoPlant::reset(const VectorX& q, const VectorX& v) {
   if (q.size() != q_.size() || v.size() != v_.size()) throw std::invalid_argument("MujocoPlant::reset: wrong sizes");

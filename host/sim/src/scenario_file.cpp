@@ -361,7 +361,8 @@ std::string scenario_value(const std::string& path, const std::string& dotted_ke
   return n.as<std::string>();
 }
 
-std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilRun& run, const std::string& build_dir, const std::string& hil_dir) {
+std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilRun& run, const std::string& build_dir, const std::string& hil_dir,
+                                           const std::string& robots_dir) {
   if (s.plant == "ours") throw ScenarioError(s.path + ": over vcan the plant is MuJoCo's (skinwbc-motor-sim --plant mujoco) or the rig, not ours");
   std::vector<std::string> cmd = {hil_dir + "/skinwbc-bench", "--timeout", std::to_string(run.timeout_s)};
   const bool motors = s.plant == "mujoco";  // the rig (skinwbc-poke-sim) is the script's to start
@@ -370,7 +371,7 @@ std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilR
   char watchdog[32];
   std::snprintf(watchdog, sizeof watchdog, "%g", s.hil_motor_watchdog_ms);
   std::string motor = "motor=" + build_dir + "/host/apps/motor_sim/skinwbc-motor-sim --addresses " + addresses + " --watchdog-ms " + watchdog +
-                      " --plant mujoco --truth $SKINWBC_BENCH_LOGS/truth.csv";
+                      " --plant mujoco --urdf " + robots_dir + "/" + s.robot + " --truth $SKINWBC_BENCH_LOGS/truth.csv";
   const ScenarioBoard* skin = nullptr;
   const ScenarioBoard* ft = nullptr;
   for (const auto& b : run.boards) {

@@ -104,6 +104,15 @@ void SimRobot::step(const VectorX& tau, std::uint32_t sync_cycle) {
   }
   const int n = std::max(1, static_cast<int>(std::lround(1e-3 / plant_.timestep())));
   for (int k = 0; k < n; ++k) plant_.step(tau);
+  observe(sync_cycle);
+}
+
+void SimRobot::hold(std::uint32_t sync_cycle) {
+  plant_.hold(1e-3);
+  observe(sync_cycle);
+}
+
+void SimRobot::observe(std::uint32_t sync_cycle) {
   ++cycle_;
   if (wall_ || stand_) {  // the truth: the COM, the hand's force on the wall (y, robot on the wall) or the
                           // ground's on the right sole (z), the base's height

@@ -12,6 +12,7 @@
 #include "skinwbc/model/urdf.hpp"
 #include "skinwbc/runtime/control_loop.hpp"
 #include "skinwbc/runtime/model_binding.hpp"
+#include "skinwbc/sim/stance.hpp"
 
 using namespace skinwbc;
 using namespace skinwbc::test;
@@ -120,5 +121,31 @@ TEST(ConfigSchema, UnboundNamesAreClearErrors) {
     ADD_FAILURE() << "bound";
   } catch (const rt::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("board 13 (cardid)"), std::string::npos) << e.what();
+  }
+}
+
+// The leg odometry's anchor (control.floating: anchor_position, anchor_yaw) is where the bench's
+// simulator stands the robot (sim::standing_posture, from ROBOT.stance.yaml): the controller's
+// world is the simulator's. On iCub the soles face the root link's -x (anchor_yaw pi); with the
+// anchor level (yaw 0) its world was turned half round, and it pushed away from the wall.
+TEST(ConfigSchema, TheAnchorIsWhereTheSimulatorStandsTheRobot) {
+  for (const char* name : {"controller-wall-push", "controller-switch-support", "controller-icub-wall-push", "controller-icub-balance"}) {
+    SCOPED_TRACE(name);
+    const rt::ControllerConfig cfg = rt::load_config(std::string(SKINWBC_SCENARIOS_DIR "/controllers/") + name + ".yaml");
+    ASSERT_TRUE(cfg.floating_base);
+    model::UrdfOptions uo;
+    uo.floating_base = true;
+    const model::Model m = model::model_from_urdf_file(cfg.urdf, uo);
+    bool pushes = false;
+    for (const auto& c : cfg.floating.contacts) pushes = pushes || !c.support;
+    const model::VectorX q = sim::standing_posture(m, sim::stance_for(cfg.urdf), 0, pushes);
+    model::Data d(m);
+    model::forward_kinematics(m, d, q);
+    const std::string anchor = cfg.floating.anchor.empty() ? cfg.floating.contacts.front().frame : cfg.floating.anchor;
+    const model::SE3 X = model::frame_placement(m, d, m.frame_id(anchor));
+    const model::Vector3 want(cfg.floating.anchor_position[0], cfg.floating.anchor_position[1], cfg.floating.anchor_position[2]);
+    EXPECT_LT((X.p - want).norm(), 2e-4) << X.p.transpose();
+    const model::Matrix3 R = Eigen::AngleAxisd(cfg.floating.anchor_yaw, model::Vector3::UnitZ()).toRotationMatrix();
+    EXPECT_LT((X.R - R).norm(), 1e-6) << X.R;
   }
 }

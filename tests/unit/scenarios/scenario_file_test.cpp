@@ -137,14 +137,14 @@ metrics:
 
 TEST(ScenarioFile, TheHilBenchCommandCarriesTheFilesProcesses) {
   const Scenario s = load_scenario(SKINWBC_SCENARIOS_DIR "/forearm-force.yaml");
-  const auto cmd = hil_bench_command(s, s.hil_run("no_skin"), "/B", "/H");
+  const auto cmd = hil_bench_command(s, s.hil_run("no_skin"), "/B", "/H", "/R");
   const std::vector<std::string> want = {
       "/H/skinwbc-bench",
       "--timeout",
       "300",
       "--start",
       "motor=/B/host/apps/motor_sim/skinwbc-motor-sim --addresses 6,7,8,9,10,11,12,13 --watchdog-ms 500 --plant mujoco "
-      "--truth $SKINWBC_BENCH_LOGS/truth.csv --sensors /skinwbc-sensors --skin-board 2 --ft-board 5 --scene forearm-rope",
+      "--urdf /R/humanoid23.urdf --truth $SKINWBC_BENCH_LOGS/truth.csv --sensors /skinwbc-sensors --skin-board 2 --ft-board 5 --scene forearm-rope",
       "--start",
       "ft=/B/boards/posix/skinwbc-ft-board --address 5 --serial 200 --sensors /skinwbc-sensors --lock-step",
       "--start",
@@ -159,10 +159,10 @@ TEST(ScenarioFile, TheHilBenchCommandCarriesTheFilesProcesses) {
       "feedforward"};
   EXPECT_EQ(cmd, want);
   const Scenario w = load_scenario(SKINWBC_SCENARIOS_DIR "/wall-push.yaml");
-  const auto lossy = hil_bench_command(w, w.hil_run("lossy"), "/B", "/H");
+  const auto lossy = hil_bench_command(w, w.hil_run("lossy"), "/B", "/H", "/R");
   EXPECT_NE(lossy[4].find("--drop 0.05"), std::string::npos);
   EXPECT_EQ(lossy[4].find("--sensors"), std::string::npos);  // no sensor boards on this bench
-  EXPECT_NE(lossy[6].find("controller-wall-push.yaml --sync-timeout-ms 20"), std::string::npos);
+  EXPECT_NE(lossy[6].find("controller-wall-push.yaml --sync-timeout-ms 60"), std::string::npos);
   EXPECT_THROW(w.hil_run("nominal2"), ScenarioError);
   // hil.motors: another robot's motor boards and watchdog, in place of the humanoid's 8 at 6..13.
   const Scenario m = load_scenario(
@@ -171,7 +171,7 @@ TEST(ScenarioFile, TheHilBenchCommandCarriesTheFilesProcesses) {
   EXPECT_EQ(m.hil_motor_addresses, (std::vector<int>{3, 4}));
   Scenario w2 = w;
   w2.hil_motor_addresses = m.hil_motor_addresses, w2.hil_motor_watchdog_ms = m.hil_motor_watchdog_ms;
-  const std::string motor = hil_bench_command(w2, w2.hil_run("nominal"), "/B", "/H")[4];
+  const std::string motor = hil_bench_command(w2, w2.hil_run("nominal"), "/B", "/H", "/R")[4];
   EXPECT_TRUE(motor.starts_with("motor=/B/host/apps/motor_sim/skinwbc-motor-sim --addresses 3,4 --watchdog-ms 50 --plant mujoco ")) << motor;
   const Scenario b = load_scenario(SKINWBC_SCENARIOS_DIR "/balance.yaml");
   EXPECT_TRUE(b.hil_runs.empty());

@@ -110,3 +110,27 @@ TEST(Stance, ArmsForwardComesFromTheFile) {
   const std::string good = "soles: [a, b]\ncorners: [[0.1, 0.05], [0.1, -0.05], [-0.1, 0]]\nposture: {j: 0.1}\nsplay: {j: 1}\n";
   EXPECT_NE(error_of(good + "arms_forward: {wall: a, circle: b, posture: {j: 1}}\n").find("arms_forward.head: missing"), std::string::npos);
 }
+
+// The arm with the skin from the stance file (sim::SkinArm: no robot's frames in the forearm
+// scenes); a bad `forearm:` section is refused with its key.
+TEST(Stance, ForearmComesFromTheFileAndABadOneIsRefused) {
+  const model::Model m = model::model_from_urdf_file(kRobots + "/humanoid23.urdf");
+  const sim::SkinArm a = sim::stance_for(kRobots + "/humanoid23.urdf").forearm;
+  EXPECT_EQ(a.frame, "r_forearm");
+  EXPECT_EQ(a.ft, "r_upper_arm_ft");
+  EXPECT_EQ(a.joints.size(), 3u);
+  EXPECT_EQ(a.poke_signs[3], -1);
+  EXPECT_EQ(sim::skin_arm_posture(m, a)[m.joint("r_elbow").idx_q], -1.0);
+  EXPECT_THROW(sim::skin_arm_for(kRobots + "/icub/iCubGazeboV2_7.urdf", "a test"), sim::ScenarioError);  // iCub's file has none
+  const std::string good = "soles: [a, b]\ncorners: [[0.1, 0.05], [0.1, -0.05], [-0.1, 0]]\nposture: {j: 0.1}\nsplay: {j: 1}\n";
+  const std::string arm = "forearm: {frame: f, hand: h, ft: s, joints: [a, b], posture: {a: 1}, poke_joints: [a, b, c, d], ";
+  EXPECT_EQ(error_of(good + arm + "poke_signs: [1, 1, 1, -1]}\n"), "no error");
+  EXPECT_NE(error_of(good + arm + "poke_signs: [1, 1, 1]}\n").find("forearm.poke_signs: expected four signs"), std::string::npos);
+  EXPECT_NE(error_of(good + arm + "poke_signs: [1, 1, 1, 0.5]}\n").find("forearm.poke_signs"), std::string::npos);
+  EXPECT_NE(error_of(good + "forearm: {frame: f, hand: h, ft: s, joints: [], posture: {a: 1}, poke_joints: [a, b, c, d], poke_signs: [1, 1, 1, 1]}\n")
+                .find("forearm.joints: expected a list"),
+            std::string::npos);
+  EXPECT_NE(error_of(good + "forearm: {frame: f, hand: h, joints: [a], posture: {a: 1}, poke_joints: [a, b, c, d], poke_signs: [1, 1, 1, 1]}\n")
+                .find("forearm.ft: missing"),
+            std::string::npos);
+}

@@ -2,8 +2,8 @@
 # (and --mode hil --results ... for the runs over vcan). Every bound in ../wall-push.yaml stays within 3x of its
 # baseline, or within the runs' mean + 4 sigma (ctest scenario_bounds_hold_baselines).
 # Commit a change to this file on purpose, and say why.
-commit: 84176d4
-date: 2026-12-20
+commit: 8faaf78
+date: 2026-12-21
 direct:
   equality.com_rmse_mm: 0.027225
   equality.force_rmse_N: 0.00693347
@@ -11,11 +11,11 @@ direct:
   qp.force_rmse_N: 0.00693343
   qp.qp_fallbacks: 0
 hil:
-  lossy.base_drop_mm: {mean: 1.76083, sigma: 0.625259, runs: 6}
-  lossy.com_rmse_mm: {mean: 2.36164, sigma: 0.026243, runs: 6}
-  lossy.final_force_error_N: {mean: 0.0169333, sigma: 0.0147568, runs: 6}
-  lossy.force_rmse_N: {mean: 0.035156, sigma: 0.0015086, runs: 6}
-  lossy.frames_dropped: {mean: 2160.5, sigma: 42.5664, runs: 6}
+  lossy.base_drop_mm: {mean: 1.509, sigma: 0, runs: 4}
+  lossy.com_rmse_mm: {mean: 2.43303, sigma: 0.00710069, runs: 4}
+  lossy.final_force_error_N: {mean: 0.018225, sigma: 0.0113509, runs: 4}
+  lossy.force_rmse_N: {mean: 0.0314524, sigma: 0.00130466, runs: 4}
+  lossy.frames_dropped: {mean: 2129.25, sigma: 29.6015, runs: 4}
   nominal.base_drop_mm: 1.388
   nominal.com_rmse_mm: 2.47009
   nominal.final_force_error_N: 0.0219

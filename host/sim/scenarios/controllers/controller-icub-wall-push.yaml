@@ -31,6 +31,7 @@ control:
     - {name: com_xy, type: com, axes: [x, y], priority: 2, kp: 10, kd: 5}
   floating:
     anchor_position: [0, -0.0701, 0]  # where standing_posture puts l_sole; the anchor: the first support
+    anchor_yaw: 3.141592653589793   # the soles face the root link's -x: the world in the root link's axes, as the simulator's
     inequalities: true
     contacts:
       - name: l_sole

@@ -75,7 +75,8 @@ struct ForceLawConfig {
 };
 // control.floating (robot.floating_base: true): chapter 6's FloatingTsid. Its contacts (supports
 // or force-controlled, §6.3); the base from the joints, with the `anchor` frame (a sole) held at
-// anchor_position in the world, level (leg odometry: estimation::AnchoredBase).
+// anchor_position in the world, level and turned by anchor_yaw about the world's z (leg odometry:
+// estimation::AnchoredBase).
 struct ContactConfig {
   std::string name, frame;
   std::array<bool, 6> axes{};                  // world axes [x y z rx ry rz]
@@ -86,6 +87,7 @@ struct ContactConfig {
 struct FloatingConfig {
   std::string anchor;  // the first support's frame unless named
   std::array<double, 3> anchor_position = {0, 0, 0};
+  double anchor_yaw = 0;  // rad (iCub's soles face its root link's -x: pi, for the world in the root link's axes)
   std::vector<ContactConfig> contacts;
   bool inequalities = false;  // FloatingTsid's QP (§6.5.1)
 };

@@ -15,6 +15,7 @@ struct RunOptions {
   double seconds = 0;                       // 0: until stop
   std::string mode;                         // overrides rt.mode: periodic, sync or follow
   double rate_hz = 0, sync_timeout_ms = 0;  // override rt.rate_hz, rt.sync_timeout_ms (0: keep)
+  std::string interface;                    // overrides the one bus's interface (a robot's config on the bench's vcan0)
 };
 
 // The exit status: 0, or 1 after printing an error that names the configuration.

@@ -43,6 +43,8 @@ class MujocoPlant {
   // One MuJoCo step (its timestep) under the commanded torques of the actuated joints (model
   // order; n = nv - 6 for a floating base, whose q and v follow our conventions).
   void step(const VectorX& tau_cmd);
+  // `dt` passes with the robot held still where it is (no step; contacts and F/T as they were).
+  void hold(double dt);
   double timestep() const;
   double time() const;
   const VectorX& q() const { return q_; }

@@ -15,6 +15,9 @@ class Plant {
   virtual ~Plant() = default;
   // One control period (1 ms) under `tau`; the sensor readings of the step carry `sync_cycle` (0: the step count).
   virtual void advance(const VectorX& tau, std::uint32_t sync_cycle) = 0;
+  // One control period with the robot held still where it is (on its stand, its motor boards not
+  // yet driven): time passes, nothing moves; the sensors read the robot at rest.
+  virtual void hold(std::uint32_t sync_cycle) = 0;
   virtual const VectorX& q() const = 0;
   virtual const VectorX& v() const = 0;
   virtual double time() const = 0;

@@ -106,7 +106,9 @@ std::vector<MetricCheck> check_metrics(const Scenario& s, const std::vector<Scen
 std::string metrics_json(const ScenarioMetrics& r);
 
 // The bench's command line for a hil run (skinwbc-bench and its arguments): the simulator as
-// the motor boards (skinwbc-motor-sim, MuJoCo), the posix boards, the controller, the script.
-std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilRun& run, const std::string& build_dir, const std::string& hil_dir);
+// the motor boards (skinwbc-motor-sim, MuJoCo, the file's robot from `robots_dir`), the posix
+// boards, the controller, the script.
+std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilRun& run, const std::string& build_dir, const std::string& hil_dir,
+                                           const std::string& robots_dir);
 
 }  // namespace skinwbc::sim

@@ -36,6 +36,8 @@ class SimRobot {
   // 1 ms under the commanded torques (MuJoCo substeps), then the sensors and the truth. The
   // sensor readings carry `sync_cycle` (lock step: the SYNC this step answers), or when 0 the step count.
   void step(const VectorX& tau, std::uint32_t sync_cycle = 0);
+  // 1 ms with the robot held still where it is (MujocoPlant::hold), then the sensors and the truth.
+  void hold(std::uint32_t sync_cycle = 0);
   const VectorX& q() const { return plant_.q(); }
   const VectorX& v() const { return plant_.v(); }
   double time() const { return plant_.time(); }
@@ -44,6 +46,7 @@ class SimRobot {
   Vector3 contact_force() const { return f_; }
 
  private:
+  void observe(std::uint32_t sync_cycle);  // the sensors and the truth after a period
   const model::Model& m_;
   model::Data d_;
   SimRobotOptions o_;

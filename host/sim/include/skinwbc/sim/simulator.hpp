@@ -44,6 +44,8 @@ class Simulator {
   void reset(const model::VectorX& q, const model::VectorX& v);
   // Advances `duration` seconds under the constant torques tau (zero-order hold).
   void advance(const model::VectorX& tau, double duration);
+  // `duration` passes with the robot held still where it is.
+  void hold(double duration) { t_ += duration; }
   // A contact anchored where the frame's point `offset` is now.
   SpringContact& add_contact_here(int frame, std::array<bool, 3> axes = {true, true, true}, const model::Vector3& offset = model::Vector3::Zero());
   // A unilateral contact with friction at the frame's point `offset`, touching its surface now.
