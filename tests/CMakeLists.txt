@@ -103,7 +103,7 @@ endforeach()
 skinwbc_gtest(test_sensor_path scenarios unit/scenarios/sensor_path_test.cpp)
 target_link_libraries(test_sensor_path PRIVATE skinwbc_sim board_posix skinwbc_firmware)
 target_compile_definitions(test_sensor_path PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
-skinwbc_gtest(test_plant scenarios unit/scenarios/plant_test.cpp)
+skinwbc_gtest(test_plant scenarios unit/scenarios/plant_test.cpp unit/scenarios/hil_scores_test.cpp)
 target_link_libraries(test_plant PRIVATE skinwbc_sim)
 target_compile_definitions(test_plant PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 

@@ -117,16 +117,19 @@ if(LINUX_UML)
   # Test 3 on the real iCub (icub-wall-push-mujoco.yaml's hil): its floating twin as its 11 motor
   # boards, the shipped controller-icub-wall-push.yaml on the bench's vcan0.
   add_test(NAME hil_scenario_icub_wall_push COMMAND ${scenario} ${scn}/icub-wall-push-mujoco.yaml --mode hil --run nominal)
+  # Test 1 on the real iCub (icub-balance-mujoco.yaml's hil): the side swing, the shipped
+  # controller-icub-balance.yaml on the bench's vcan0.
+  add_test(NAME hil_scenario_icub_balance COMMAND ${scenario} ${scn}/icub-balance-mujoco.yaml --mode hil --run side_swing_2cm)
   set_tests_properties(hil_sim_forearm_press hil_scenario_calibrate_skin hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
                        hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy
-                       hil_scenario_wall_push_sim_master hil_scenario_switch_support hil_scenario_icub_wall_push PROPERTIES
+                       hil_scenario_wall_push_sim_master hil_scenario_switch_support hil_scenario_icub_wall_push hil_scenario_icub_balance PROPERTIES
                        LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")
   # Each keeps its run (build/host/tests/hil/kept/TEST): its hil-metrics.json are what
   # `skinwbc-scenario NAME --update-baseline --mode hil --results ...` takes, over repeated runs.
   set(kept ${CMAKE_CURRENT_BINARY_DIR}/kept)
   foreach(t hil_sim_forearm_press hil_scenario_calibrate_skin hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
             hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy
-            hil_scenario_wall_push_sim_master hil_scenario_switch_support hil_scenario_icub_wall_push)
+            hil_scenario_wall_push_sim_master hil_scenario_switch_support hil_scenario_icub_wall_push hil_scenario_icub_balance)
     set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "SKINWBC_KEEP_RUN=${kept}/${t}")
   endforeach()
   # The self-test of the checks: one run of each scenario script is kept (SKINWBC_KEEP_RUN), and its
@@ -135,6 +138,7 @@ if(LINUX_UML)
   foreach(k "forearm_force;hil_scenario_forearm_force_skin;forearm-force.yaml;skin;scenario-forearm-force.sh skin 3 feedforward"
             "wall_push;hil_scenario_wall_push;wall-push.yaml;nominal;scenario-wall-push.sh 9"
             "switch_support;hil_scenario_switch_support;switch-support-mujoco.yaml;nominal;scenario-switch-support.sh 12"
+            "balance;hil_scenario_icub_balance;icub-balance-mujoco.yaml;side_swing_2cm;scenario-balance.sh 8 y 0.02"
             "calibrate_skin;hil_scenario_calibrate_skin;calibrate-skin.yaml;hil_rate;scenario-calibrate-skin.sh 20"
             "sim_forearm_press;hil_sim_forearm_press;;;scenario-sim-forearm-press.sh")
     list(GET k 0 name)
@@ -165,7 +169,7 @@ if(LINUX_UML)
   endforeach()
   set_tests_properties(hil_scenario_forearm_force_no_skin PROPERTIES DEPENDS hil_scenario_forearm_force_skin)
   set_tests_properties(hil_scenario_wall_push hil_scenario_wall_push_lossy hil_scenario_wall_push_sim_master hil_scenario_forearm_force_parallel
-                       hil_scenario_switch_support hil_scenario_icub_wall_push PROPERTIES TIMEOUT 450)
+                       hil_scenario_switch_support hil_scenario_icub_wall_push hil_scenario_icub_balance PROPERTIES TIMEOUT 450)
   set_tests_properties(hil_controller_holds_and_watchdog hil_controller_ft_safe_mode PROPERTIES LABELS "runtime;hil" TIMEOUT 200
                        RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")
   set_tests_properties(hil_controller_dds_lock_step hil_controller_dds_free_running PROPERTIES LABELS "runtime;hil" TIMEOUT 360

@@ -4,6 +4,7 @@
 # Linux, about 15 min): forearm-force-hil*.json (the feedforward pair and parallel),
 # wall-push-hil.json (+ -truth.csv, -force.svg, -com.svg), switch-support-hil.json,
 # icub-wall-push-mujoco-hil.json (iCub's Test 3; + -truth.csv, -force.svg, -com.svg),
+# icub-balance-mujoco-hil.json (iCub's Test 1; + -truth.csv, -com.svg),
 # calibrate-skin-hil.json (+ -table.json). Each run writes into an empty directory of its own, and a
 # failed run or check fails make results.
 source "$(dirname "$0")/lib-results.sh"
@@ -41,4 +42,5 @@ hil forearm-force "forearm-force-hil-parallel-skin.json" parallel
 hil wall-push "wall-push-hil.json wall-push-hil-force.svg wall-push-hil-com.svg" nominal
 hil switch-support-mujoco "switch-support-hil.json" nominal
 hil icub-wall-push-mujoco "icub-wall-push-mujoco-hil.json icub-wall-push-mujoco-hil-force.svg icub-wall-push-mujoco-hil-com.svg" nominal
+hil icub-balance-mujoco "icub-balance-mujoco-hil.json icub-balance-mujoco-hil-com.svg" side_swing_2cm
 hil calibrate-skin "calibrate-skin-hil.json calibrate-skin-hil-table.json" hil_rate

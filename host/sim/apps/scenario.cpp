@@ -2,8 +2,8 @@
 // library and the plant in one process) or over vcan (--mode hil: the bench with the simulator,
 // the posix boards and skinwbc-controller). Direct mode prints each metric beside the thesis's,
 // checks the file's bounds (exit 1 if one fails) and writes OUT/RESULTS.json (forearm-force: .csv
-// and Fig. 4.4-4.6 plots too). `score-forearm-force` and `score-wall-push` score a hil run from
-// the simulator's truth CSV the same way.
+// and Fig. 4.4-4.6 plots too). `score-forearm-force`, `score-wall-push`, `score-switch-support`
+// and `score-balance` score a hil run from the simulator's truth CSV the same way.
 #include "skinwbc/cli.hpp"
 #include "skinwbc/data_dir.hpp"
 #include <unistd.h>
@@ -114,16 +114,16 @@ std::string today() {
 
 struct Options {
   std::string name, out, robots = cli::data_dir("robots"), scenarios = cli::data_dir("scenarios");
-  std::string mode = "direct", hil_run, get, check_hil, truth, law = "parallel";
+  std::string mode = "direct", hil_run, get, check_hil, truth, law = "parallel", axis = "y";
   std::vector<std::string> results, only, scores;
   bool dry_run = false, update_baseline = false, check_bounds_only = false, fixed_direction = false, list = false;
-  double duration = 0;
+  double duration = 0, swing_m = 0;
 };
 
 void add_options(CLI::App& app, Options& o) {
   app.add_option("scenario", o.name,
                  "a scenario file, a scenario's name in --scenarios (default forearm-force; with --check-bounds, every file there), or "
-                 "score-forearm-force / score-wall-push / score-switch-support (a hil run's truth)");
+                 "score-forearm-force / score-wall-push / score-switch-support / score-balance (a hil run's truth)");
   app.add_option("--mode", o.mode, "direct (one process) or hil (over vcan, in the User-Mode Linux bench)")
       ->capture_default_str()
       ->check(CLI::IsMember({"direct", "hil"}));
@@ -144,7 +144,14 @@ void add_options(CLI::App& app, Options& o) {
   app.add_flag("--list", o.list, "list the scenario files in --scenarios and exit");
   app.add_option("--duration", o.duration, "direct: seconds per run, in place of the file's (its bounds are then not checked)")
       ->check(skinwbc::cli::non_negative);
-  app.add_option("--truth", o.truth, "score-wall-push, score-switch-support: TRUTH_CSV@CYCLE (the cycle the controller's script started)");
+  app.add_option("--truth", o.truth,
+                 "score-wall-push, score-switch-support, score-balance: TRUTH_CSV@CYCLE (the cycle the controller's script started)");
+  app.add_option("--axis", o.axis, "score-balance: the axis the COM swings along (Test 1's side swing: y)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"x", "y"}));
+  app.add_option("--swing-m", o.swing_m, "score-balance: the swing's amplitude (0: the thesis's, 4 cm along y, 3 cm along x)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.2));
   app.add_option("--only", o.only, "direct: only these runs of the file (its bounds are then not checked)")->delimiter(',');
   app.add_option("--score", o.scores, "score-forearm-force: KEY=TRUTH_CSV@CYCLE (the cycle the controller's force law started), repeated");
   app.add_option("--law", o.law, "score-forearm-force: the law the runs used")
@@ -312,7 +319,8 @@ int run(Options o) {
   if (o.name.empty()) o.name = "forearm-force";
   if (o.list) return list_cmd(o);
   if (o.name == "score-forearm-force") return scenario_app::score_forearm_force(o.scores, o.law == "parallel", o.fixed_direction, o.out);
-  if (o.name == "score-wall-push" || o.name == "score-switch-support") return scenario_app::score_floating(o.name, o.truth, o.out);
+  if (o.name == "score-wall-push" || o.name == "score-switch-support" || o.name == "score-balance")
+    return scenario_app::score_floating(o.name, o.truth, o.out, o.axis[0], o.swing_m);
   const std::string file = scenario_path(o);
   Scenario sc = load_scenario(file);
   if (!o.get.empty()) return get_cmd(sc, file, o.get);

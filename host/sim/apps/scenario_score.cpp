@@ -1,5 +1,5 @@
 // skinwbc-scenario's scoring of a hil run from the simulator's truth CSV: score-forearm-force,
-// score-wall-push and score-switch-support, each scored as direct mode scores it.
+// score-wall-push, score-switch-support and score-balance, each scored as direct mode scores it.
 #include "scenario_score.hpp"
 
 #include <cstdio>
@@ -58,7 +58,7 @@ std::vector<ForearmTruthRow> read_forearm_truth(const TruthSpec& s) {
 }
 
 std::vector<WallPushTruthRow> read_floating_truth(const TruthSpec& s, bool wall) {
-  std::ifstream in = open_truth(s.file, wall ? "f_wall_y" : "f_r_sole_z", wall ? "wall-push" : "switch-support (scene stand)");
+  std::ifstream in = open_truth(s.file, wall ? "f_wall_y" : "f_r_sole_z", wall ? "wall-push" : "standing (scene stand)");
   std::vector<WallPushTruthRow> rows;
   std::string line;
   while (std::getline(in, line)) {
@@ -101,6 +101,20 @@ int score_switch_support(const std::vector<WallPushTruthRow>& rows, const std::s
   write_svg_plot(out + "/switch-support-hil-force.svg", "switch-support over vcan: the ground's force on the right sole", "t (s)", "f_z (N)", {f});
   write_svg_plot(out + "/switch-support-hil-com.svg", "switch-support over vcan: the COM towards the left sole", "t (s)", "COM y (mm)", {c, cr});
   std::fprintf(stderr, "wrote %s/switch-support-hil-force.svg and switch-support-hil-com.svg\n", out.c_str());
+  return 0;
+}
+
+int score_balance(const std::vector<WallPushTruthRow>& rows, char axis, double swing_m, const std::string& out) {
+  const BalanceScore r = sim::score_balance(rows, axis, swing_m);
+  std::printf("balance hil: COM RMSE %.4f mm, the swing along %c (%s), over %.2f s (%d rows)\n", r.com_rmse_mm, axis,
+              swing_m > 0 ? (num(1e3 * swing_m) + " mm").c_str() : "the thesis's", rows.back().t, r.rows);
+  if (out.empty()) return 0;
+  write_json(out + "/balance-hil.json", "{\"com_rmse_mm\": " + num(r.com_rmse_mm) + ", \"seconds\": " + num(rows.back().t) + "}\n");
+  // Fig. 6.2 style: the COM against its reference along the swing.
+  PlotSeries c{std::string("COM ") + axis + " (hil)", "#1f77b4", {}, {}}, cr{"reference", "#ff7f0e", {}, {}};
+  for (const auto& t : r.trace) c.x.push_back(t[0]), c.y.push_back(1e3 * t[1]), cr.x.push_back(t[0]), cr.y.push_back(1e3 * t[2]);
+  write_svg_plot(out + "/balance-hil-com.svg", "balance over vcan: the COM's swing", "t (s)", std::string("COM ") + axis + " (mm)", {c, cr});
+  std::fprintf(stderr, "wrote %s/balance-hil-com.svg\n", out.c_str());
   return 0;
 }
 
@@ -147,11 +161,12 @@ int score_forearm_force(const std::vector<std::string>& scores, bool parallel, b
   return 0;
 }
 
-int score_floating(const std::string& name, const std::string& truth, const std::string& out) {
+int score_floating(const std::string& name, const std::string& truth, const std::string& out, char axis, double swing_m) {
   const bool wall = name == "score-wall-push";
   const TruthSpec spec = truth_spec(truth, 0, name + " needs --truth TRUTH_CSV@CYCLE");
   const std::vector<WallPushTruthRow> rows = read_floating_truth(spec, wall);
-  return wall ? score_wall_push(rows, out) : score_switch_support(rows, out);
+  if (wall) return score_wall_push(rows, out);
+  return name == "score-balance" ? score_balance(rows, axis, swing_m, out) : score_switch_support(rows, out);
 }
 
 }  // namespace skinwbc::scenario_app

@@ -63,6 +63,7 @@ sim::FloatingOptions floating_options(const Scenario& s, const ScenarioRun& r, d
   o.stance = sim::stance_for(robots_dir + "/" + s.robot);  // ROBOT.stance.yaml beside the URDF
   o.inequalities = r.setting("qp", "false") == "true";     // the loader checked every setting's value
   o.swing_axis = r.setting("axis", "y")[0];
+  o.swing_m = std::stod(r.setting("swing_m", "0"));  // the loader checked it is a positive number
   o.com_kp = s.option("com_kp", o.com_kp), o.com_kd = s.option("com_kd", o.com_kd);
   o.posture_kp = s.option("posture_kp", o.posture_kp), o.posture_kd = s.option("posture_kd", o.posture_kd);
   o.mu = s.option("mu", o.mu), o.leg_splay = s.option("leg_splay", o.leg_splay);

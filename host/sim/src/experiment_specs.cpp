@@ -14,7 +14,7 @@ const std::vector<Experiment>& experiments() {
        {"mujoco"}},
       {"wall-push", {"qp"}, floating, {"push_N"}, {"mujoco", "ours"}},
       {"table-5-3", {"solver"}, {}, {}, {"ours"}},
-      {"balance", {"axis", "qp"}, floating, {}, {"ours", "mujoco"}},
+      {"balance", {"axis", "qp", "swing_m"}, floating, {}, {"ours", "mujoco"}},
       {"squat", {"qp"}, floating, {}, {"ours"}},
       {"switch-support", {"qp"}, floating, {}, {"ours", "mujoco"}},
       {"calibrate-skin", {"pokes_per_minute", "rest_samples"}, {"seed", "force_noise", "torque_noise", "double_contacts"}, {}, {"rig"}},

@@ -108,9 +108,9 @@ struct Rig {
 double rms(double sum_sq, int n) { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; }
 }  // namespace
 
-Eigen::Vector2d balance_swing(double t, char axis) {
+Eigen::Vector2d balance_swing(double t, char axis, double amplitude_m) {
   const int k = axis == 'x' ? 0 : 1;
-  const double A = k == 0 ? 0.03 : 0.04;
+  const double A = amplitude_m > 0 ? amplitude_m : k == 0 ? 0.03 : 0.04;
   Eigen::Vector2d d = Eigen::Vector2d::Zero();
   d[k] = t < 0.5 ? 0 : t < 3.5 ? A : t < 6.5 ? -A : 0;
   return d;
@@ -123,7 +123,7 @@ FloatingResult run_balance(const model::Model& m, const FloatingOptions& o) {
   MinJerkFilter<2> ref(1.5, o.control_dt);
   ref.reset(rig.com0.head<2>());
   for (double t = 0; t < 10 - 1e-9; t += o.control_dt) {
-    ref.step(Eigen::Vector2d(rig.com0.head<2>() + balance_swing(t, o.swing_axis)));
+    ref.step(Eigen::Vector2d(rig.com0.head<2>() + balance_swing(t, o.swing_axis, o.swing_m)));
     rig.com_xy.p_r.head<2>() = ref.x(), rig.com_xy.v_r.head<2>() = ref.v(), rig.com_xy.a_r.head<2>() = ref.a();
     if (!rig.cycle(t)) break;
     const Vector3 c = rig.com();

@@ -94,6 +94,26 @@ SwitchSupportScore score_switch_support(const std::vector<WallPushTruthRow>& row
   return s;
 }
 
+BalanceScore score_balance(const std::vector<WallPushTruthRow>& rows, char axis, double amplitude_m, double dt) {
+  BalanceScore s;
+  if (rows.empty()) return s;
+  control::MinJerkFilter<2> ref(1.5, dt);
+  ref.reset(Eigen::Vector2d::Zero());
+  const Vector3 com0 = rows.front().com;
+  const int a = axis == 'x' ? 0 : 1;
+  double ec = 0;
+  int k = 0;
+  for (const auto& r : rows) {
+    const int step = static_cast<int>(std::lround(r.t / dt));
+    for (; k <= step; ++k) ref.step(balance_swing(k * dt, axis, amplitude_m));
+    const Eigen::Vector2d e = r.com.head<2>() - com0.head<2>();
+    ec += (e - ref.x()).squaredNorm(), ++s.rows;
+    s.trace.push_back({r.t, e[a], ref.x()[a]});
+  }
+  s.com_rmse_mm = 1e3 * std::sqrt(ec / s.rows);
+  return s;
+}
+
 namespace {
 // FloatingTsid standing on both soles (their corners, μ = 0.8, the QP if asked) with the COM's xy
 // task (priority 2) at q0's COM and the posture q0: chapter 6's controller on MuJoCo.
@@ -207,7 +227,7 @@ sim::FloatingResult run_balance_mujoco(const model::Model& m, const std::string&
   int nc = 0;
   const double T = o.duration_s > 0 ? o.duration_s : 10;
   for (double t = 0; t < T - 1e-9; t += o.control_dt) {
-    ref.step(Eigen::Vector2d(com0.head<2>() + balance_swing(t, o.swing_axis)));
+    ref.step(Eigen::Vector2d(com0.head<2>() + balance_swing(t, o.swing_axis, o.swing_m)));
     com.p_r.head<2>() = ref.x(), com.v_r.head<2>() = ref.v(), com.a_r.head<2>() = ref.a();
     if (!sc.step(plant, o.control_dt, q0[2], res)) break;
     model::forward_kinematics(m, d, plant.q());

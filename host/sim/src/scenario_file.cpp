@@ -24,6 +24,7 @@ const std::map<std::string, std::set<std::string>>& setting_values() {
                                                                  {"qp", {"true", "false"}},
                                                                  {"solver", {"tsid", "uf", "wbcf"}},
                                                                  {"axis", {"x", "y"}},
+                                                                 {"swing_m", {}},
                                                                  {"pokes_per_minute", {}},
                                                                  {"rest_samples", {}}};  // empty: a positive number
   return v;

@@ -1,6 +1,7 @@
 # iCub v2.7 balancing on both soles (chapter 6, Test 1, §6.4.2): FloatingTsid with its QP, both
 # soles 6D supports on the corners of iCub's collision boxes, the COM's xy swung 2 cm to either side
-# and back by control.script. The base comes from the joints with the left sole held where
+# and back by control.script (Test 1's side swing at half the thesis's 4 cm, as sim::balance_swing:
+# icub-balance-mujoco's side_swing_2cm; 4 cm falls with the base from the left sole). The base comes from the joints with the left sole held where
 # sim::standing_posture puts it (leg odometry; no IMU yet). The same schema as humanoid23's
 # configs: only the robot's own names and sizes differ (tests/unit/runtime/controller_loop_test.cpp).
 robot:
@@ -48,9 +49,9 @@ control:
         corners: [[0.10, 0.031, 0], [0.10, -0.031, 0], [-0.05, 0.031, 0], [-0.05, -0.031, 0]]
         mu: 0.8
   script:
-    - {at_s: 1.0, task: com_xy, offset: [0, 0.02], filter_s: 1.5}
-    - {at_s: 3.0, task: com_xy, offset: [0, -0.02], filter_s: 1.5}
-    - {at_s: 5.5, task: com_xy, offset: [0, 0], filter_s: 1.5}
+    - {at_s: 0.5, task: com_xy, offset: [0, 0.02], filter_s: 1.5}
+    - {at_s: 3.5, task: com_xy, offset: [0, -0.02], filter_s: 1.5}
+    - {at_s: 6.5, task: com_xy, offset: [0, 0], filter_s: 1.5}
 safety:
   motor_watchdog_ms: 500   # the motor boards zero their torques when commands stop this long
   stale_board_ms: 1000

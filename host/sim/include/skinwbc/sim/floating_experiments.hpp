@@ -23,6 +23,7 @@ struct FloatingOptions {
   double com_kp = 10, com_kd = 5, posture_kp = 10, posture_kd = 5, force_kp = 0;
   double push_N = 20;     // wall-push: the hand's force on the wall
   char swing_axis = 'y';  // balance: 'y' side swing, 'x' back-forth (feet side by side in both)
+  double swing_m = 0;     // balance: the swing's amplitude (0: the thesis's, 4 cm along y, 3 cm along x)
   double leg_splay = 0;   // rad: the hips' roll outwards (the ankles keep the soles flat): a wide stance
   double duration_s = 0;  // 0: the test's own length
   Stance stance;          // the robot's posture and soles (stance_for(urdf)); required
@@ -42,9 +43,9 @@ struct FloatingResult {
 };
 
 FloatingResult run_balance(const model::Model& m, const FloatingOptions& o = {});  // Test 1 (§6.4.2)
-// Test 1's COM target at t: from the start, 4 cm along y (3 cm along x) from 0.5 s, the other way
-// from 3.5 s, back from 6.5 s; 10 s in all (a 1.5 s minimum-jerk filter follows it).
-Eigen::Vector2d balance_swing(double t, char axis);
+// Test 1's COM target at t: from the start, 4 cm along y (3 cm along x; amplitude_m if > 0) from
+// 0.5 s, the other way from 3.5 s, back from 6.5 s; 10 s in all (a 1.5 s minimum-jerk filter follows it).
+Eigen::Vector2d balance_swing(double t, char axis, double amplitude_m = 0);
 FloatingResult run_squat(const model::Model& m, const FloatingOptions& o = {});  // Test 2 (§6.4.3)
 // Test 3's references at t from the start (the same in direct mode, in control.script and in the
 // scorer of a vcan run): the hand's force on the wall (y, robot on the wall) through a 1 s

@@ -50,6 +50,17 @@ struct SwitchSupportScore {
 };
 SwitchSupportScore score_switch_support(const std::vector<WallPushTruthRow>& rows, double dt = 1e-3);
 
+// A vcan run of Test 1 (its side swing, control.script of host/sim/scenarios/controllers/controller-icub-balance.yaml)
+// scored from the simulator's truth (rows every 10 ms from the script's start): the COM's xy
+// against its start plus balance_swing(t, axis, amplitude_m) through a 1.5 s minimum-jerk filter, as
+// run_balance_mujoco scores itself.
+struct BalanceScore {
+  double com_rmse_mm = 0;
+  int rows = 0;
+  std::vector<std::array<double, 3>> trace;  // t, the COM along the swing's axis from the start, its reference
+};
+BalanceScore score_balance(const std::vector<WallPushTruthRow>& rows, char axis = 'y', double amplitude_m = 0, double dt = 1e-3);
+
 // Test 3 (§6.4.4) on MuJoCo: the hand pushes push_N on a frictionless wall at its right
 // while the COM shifts 3 cm towards it and back (the stance's hand, the wall on its -y side).
 // Metrics as run_wall_push's.
