@@ -64,7 +64,13 @@ void add_options(CLI::App& app, Options& o) {
       ->check(CLI::ExistingFile);
   app.add_option("--press-depth", o.so.press_depth, "forearm-press: how deep the bar is pressed into the skin (m)")->capture_default_str();
   app.add_option("--sensors", o.so.sensors, "mujoco: write the boards' sensor channel (e.g. /skinwbc-sensors)");
-  app.add_option("--skin-board", o.so.skin_board, "mujoco: the forearm skin board's address")->check(CLI::Range(1, 14));
+  app.add_option("--skin-board", o.so.skin_boards, "mujoco: the forearm skin boards' addresses, taxel slot s on the (s / 192)th (A,B,...)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 14));
+  app.add_option("--skin-taxels", o.so.skin_taxels,
+                 "mujoco, forearm-rope/-bar/-tripod: the forearm's patch, a positions file (skinGui's format, in the stance's forearm frame; "
+                 "default: the generated patch)")
+      ->check(CLI::ExistingFile);
   app.add_option("--ft-board", o.so.ft_board, "mujoco: the upper-arm F/T board's address")->check(CLI::Range(1, 14));
   app.add_option("--truth", o.so.truth, "mujoco: write the true forearm contact to this CSV every 10 ms");
   app.add_option("--motor-cutoff-hz", o.so.plant.motor_cutoff_hz, "mujoco: the motors' first-order low-pass (§4.3.1; 0: ideal)")

@@ -58,6 +58,37 @@ std::string forearm_force_object(const model::Model& m, const model::VectorX& q0
   return object_geoms(touch, Xf.R.col(0), -Xf.R.col(2), Vector3::UnitY(), object);
 }
 
+ForearmScene forearm_scene(const model::Model& m, const model::VectorX& q0, const estimation::SkinPatch& patch, bool generated,
+                           const std::string& hand_frame, ForearmForceOptions::Object object, double shift_m) {
+  ForearmScene fs;
+  if (generated) {
+    fs.cover_geom = generated_cover_geom();
+    fs.object_xml = forearm_force_object(m, q0, patch.frame, object);
+    return fs;
+  }
+  model::Data d(m);
+  model::forward_kinematics(m, d, q0);
+  const model::SE3 X = model::frame_placement(m, d, m.frame_id(patch.frame));
+  const Vector3 hand = model::frame_placement(m, d, m.frame_id(hand_frame)).p;
+  // The touch faces up (against gravity); shifted towards the elbow from the patch's middle.
+  const Vector3 to_hand = X.R.transpose() * (hand - X.p);
+  const SkinCover cover = fit_skin_cover(patch, X.R.transpose() * -m.gravity.normalized(), -to_hand, shift_m);
+  const estimation::Taxel& t = patch.taxels[static_cast<std::size_t>(cover.touch)];
+  const Vector3 touch = X.act(t.p), up = X.R * t.n;
+  Vector3 along = X.R * cover.axis;
+  if ((hand - touch).dot(along) < 0) along = -along;
+  fs.object_xml = object_geoms(touch, up, along, up.cross(along).normalized(), object);
+  char g[400];
+  std::snprintf(g, sizeof g,
+                "<geom name=\"forearm_skin\" type=\"capsule\" size=\"%.5f\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\" mass=\"0\" contype=\"1\" "
+                "conaffinity=\"1\"/>",
+                cover.radius, cover.from.x(), cover.from.y(), cover.from.z(), cover.to.x(), cover.to.y(), cover.to.z());
+  fs.cover_geom = g;
+  fs.push_local = t.n, fs.path = -along;  // pushing out of the skin; the hand's path back towards the elbow
+  fs.touch = cover.touch;
+  return fs;
+}
+
 std::string generated_cover_geom() {
   const estimation::CylinderPatchSpec spec;
   char g[300];
@@ -150,32 +181,9 @@ ForearmForceResult run_forearm_force(const model::Model& m, const ForearmForceOp
   const auto object = o.object != ForearmForceOptions::Object::by_law ? o.object
                       : parallel                                      ? ForearmForceOptions::Object::bar
                                                                       : ForearmForceOptions::Object::rope;
-  std::string cover_geom = generated_cover_geom(), object_xml;
-  Vector3 push_local = Vector3::UnitX(), path = -Vector3::UnitX();
-  if (generated) {
-    object_xml = forearm_force_object(m, q0, patch.frame, object);
-  } else {
-    model::forward_kinematics(m, d, q0);
-    const model::SE3 X = model::frame_placement(m, d, forearm);
-    const Vector3 hand = model::frame_placement(m, d, m.frame_id(arm.hand)).p;
-    // The touch faces up (against gravity); parallel: half the path towards the elbow from the
-    // patch's middle, so that the contact runs over the patch as the forearm slides back.
-    const Vector3 to_hand = X.R.transpose() * (hand - X.p);
-    const SkinCover cover = fit_skin_cover(patch, X.R.transpose() * -m.gravity.normalized(), -to_hand, parallel ? o.amplitude_m / 2 : 0);
-    const estimation::Taxel& t = patch.taxels[static_cast<std::size_t>(cover.touch)];
-    const Vector3 touch = X.act(t.p), up = X.R * t.n;
-    Vector3 along = X.R * cover.axis;
-    if ((hand - touch).dot(along) < 0) along = -along;
-    object_xml = object_geoms(touch, up, along, up.cross(along).normalized(), object);
-    char g[400];
-    std::snprintf(g, sizeof g,
-                  "<geom name=\"forearm_skin\" type=\"capsule\" size=\"%.5f\" fromto=\"%.6f %.6f %.6f %.6f %.6f %.6f\" mass=\"0\" contype=\"1\" "
-                  "conaffinity=\"1\"/>",
-                  cover.radius, cover.from.x(), cover.from.y(), cover.from.z(), cover.to.x(), cover.to.y(), cover.to.z());
-    cover_geom = g;
-    push_local = t.n, path = -along;  // pushing out of the skin; parallel: the hand goes back towards the elbow
-  }
-  std::string scene = edit_mjcf(read_text(o.twin), {{m.frames[static_cast<std::size_t>(forearm)].name, cover_geom}}, object_xml, "");
+  const ForearmScene fs = forearm_scene(m, q0, patch, generated, arm.hand, object, parallel ? o.amplitude_m / 2 : 0);
+  const Vector3 push_local = fs.push_local, path = fs.path;
+  std::string scene = edit_mjcf(read_text(o.twin), {{m.frames[static_cast<std::size_t>(forearm)].name, fs.cover_geom}}, fs.object_xml, "");
   const auto size_at = scene.find("<size");
   scene.insert(size_at != std::string::npos ? size_at : scene.find("<worldbody"), "<option timestep=\"0.0005\"/>\n");
   PlantOptions po;

@@ -9,6 +9,15 @@
 #include "skinwbc/sim/forearm_force.hpp"
 
 namespace skinwbc::sim {
+namespace {
+// The forearm's patch: the positions file's, or the generated one (no forearm: an empty patch).
+estimation::SkinPatch forearm_patch(const SimRobotOptions& o) {
+  const std::string& frame = o.stance.forearm.frame;
+  if (o.skin_taxels.empty()) return frame.empty() ? estimation::SkinPatch{} : estimation::make_forearm_patch(frame);
+  if (frame.empty()) throw std::invalid_argument(o.skin_taxels + ": the stance has no forearm (the frame its taxels are in)");
+  return estimation::read_skin_patch(o.skin_taxels, "", frame);
+}
+}  // namespace
 
 std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobotOptions& o) {
   if (o.scene == "wall-push" || o.scene == "stand") {
@@ -25,6 +34,8 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
   const bool forearm = o.scene.rfind("forearm-", 0) == 0;
   if (forearm && arm.frame.empty()) throw std::invalid_argument("scene " + o.scene + ": the stance has no forearm (the arm with the skin)");
   if (o.scene == "forearm-press") {
+    if (!o.skin_taxels.empty())
+      throw std::invalid_argument("scene forearm-press: the generated patch's (a positions file's cover: forearm-rope, -bar or -tripod)");
     model::Data d(m);
     model::forward_kinematics(m, d, q0);
     const model::SE3 X = model::frame_placement(m, d, m.frame_id(arm.frame));
@@ -39,11 +50,11 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
     bodies.push_back({arm.frame, generated_cover_geom()});
   } else if (o.scene == "forearm-rope" || o.scene == "forearm-bar" || o.scene == "forearm-tripod") {  // forearm-force's objects, there from the start
     using Object = ForearmForceOptions::Object;
-    world = forearm_force_object(m, q0, arm.frame,
-                                 o.scene == "forearm-bar"      ? Object::bar
-                                 : o.scene == "forearm-tripod" ? Object::tripod
-                                                               : Object::rope);
-    bodies.push_back({arm.frame, generated_cover_geom()});
+    const Object object = o.scene == "forearm-bar" ? Object::bar : o.scene == "forearm-tripod" ? Object::tripod : Object::rope;
+    // As direct mode's: the parallel law's objects half its 5 cm path towards the elbow.
+    const ForearmScene fs = forearm_scene(m, q0, forearm_patch(o), o.skin_taxels.empty(), arm.hand, object, object == Object::rope ? 0 : 0.025);
+    world = fs.object_xml;
+    bodies.push_back({arm.frame, fs.cover_geom});
   } else if (o.scene != "empty") {
     throw std::invalid_argument("unknown scene '" + o.scene +
                                 "' (empty, forearm-press, forearm-rope, forearm-bar, forearm-tripod, wall-push, stand)");
@@ -54,7 +65,7 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
 }
 
 SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptions& o)
-    : m_(m), d_(m), o_(o), plant_(build_scene(m, q0, o), m, o.plant), skin_(estimation::make_forearm_patch(o.stance.forearm.frame)) {
+    : m_(m), d_(m), o_(o), plant_(build_scene(m, q0, o), m, o.plant), patch_(forearm_patch(o)), skin_(patch_) {
   wall_ = o.scene == "wall-push", stand_ = o.scene == "stand";
   has_object_ = o.scene != "empty" && !wall_ && !stand_;
   const SkinArm& arm = o.stance.forearm;
@@ -66,7 +77,13 @@ SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptio
   pressed_ = o.scene != "forearm-press";  // the rope and the bar are there from the start
   if (!pressed_) plant_.set_collides("object", false);
   plant_.reset(q0, VectorX::Zero(m.nv));
-  if ((wall_ || stand_) && (o.skin_board >= 0 || o.ft_board >= 0)) throw std::invalid_argument("scene " + o.scene + ": no skin or F/T physics in it");
+  if ((wall_ || stand_) && (!o.skin_boards.empty() || o.ft_board >= 0))
+    throw std::invalid_argument("scene " + o.scene + ": no skin or F/T physics in it");
+  const std::size_t slots = o.skin_boards.size() * simshm::kSkinValues;
+  if (!o.skin_boards.empty() && (skin_.taxels() > slots || skin_.taxels() <= slots - simshm::kSkinValues))
+    throw std::invalid_argument("the forearm's " + std::to_string(skin_.taxels()) + " taxel slots need " +
+                                std::to_string((skin_.taxels() + simshm::kSkinValues - 1) / simshm::kSkinValues) + " skin boards (" +
+                                std::to_string(simshm::kSkinValues) + " a board), not " + std::to_string(o.skin_boards.size()));
   if (!wall_ && !stand_) {
     plant_.update_ft("ft");
     plant_.prime_ft(model::gravity_torques(m_, d_, q0).tail(plant_.tau_applied().size()));  // the resting reading: the arm held, not falling
@@ -76,10 +93,9 @@ SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptio
     // The resting readings before the first step: the boards take their baselines from them.
     simshm::Reading r;
     r.skin.fill(20000);
-    if (o_.skin_board >= 0) {
+    if (!o_.skin_boards.empty()) {
       skin_.sample({}, 0, raw_);
-      for (std::size_t i = 0; i < raw_.size() && i < r.skin.size(); ++i) r.skin[i] = raw_[i];
-      writer_->write(o_.skin_board, r);
+      write_skin(r);
     }
     if (o_.ft_board >= 0) r.strain = ft_.sample(plant_.ft("ft")), writer_->write(o_.ft_board, r);
   }
@@ -105,6 +121,19 @@ void SimRobot::step(const VectorX& tau, std::uint32_t sync_cycle) {
   const int n = std::max(1, static_cast<int>(std::lround(1e-3 / plant_.timestep())));
   for (int k = 0; k < n; ++k) plant_.step(tau);
   observe(sync_cycle);
+}
+
+// raw_ to the skin boards, 192 slots each (slots past the patch's end at rest); r.skin is reused.
+void SimRobot::write_skin(simshm::Reading& r) {
+  for (std::size_t b = 0; b < o_.skin_boards.size(); ++b) {
+    r.skin.fill(20000);
+    for (std::size_t k = 0; k < r.skin.size(); ++k) {
+      const std::size_t i = b * r.skin.size() + k;
+      if (i < raw_.size()) r.skin[k] = raw_[i];
+    }
+    writer_->write(o_.skin_boards[b], r);
+  }
+  r.skin.fill(20000);
 }
 
 void SimRobot::hold(std::uint32_t sync_cycle) {
@@ -145,10 +174,9 @@ void SimRobot::observe(std::uint32_t sync_cycle) {
     simshm::Reading r;
     r.cycle = sync_cycle ? sync_cycle : cycle_;
     r.skin.fill(20000);
-    if (o_.skin_board >= 0) {
+    if (!o_.skin_boards.empty()) {
       skin_.sample(local, plant_.time(), raw_);
-      for (std::size_t i = 0; i < raw_.size() && i < r.skin.size(); ++i) r.skin[i] = raw_[i];
-      writer_->write(o_.skin_board, r);
+      write_skin(r);
     }
     if (o_.ft_board >= 0) {
       r.strain = ft_.sample(plant_.ft("ft"));

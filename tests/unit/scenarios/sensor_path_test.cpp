@@ -261,7 +261,7 @@ sim::SimRobotOptions sim_robot_options(const std::string& scene) {
   o.twin = SKINWBC_ROBOTS_DIR "/humanoid23.xml";
   o.stance = sim::stance_for(SKINWBC_ROBOTS_DIR "/humanoid23.urdf");  // its arm with the skin
   o.sensors = channel_name();
-  o.skin_board = 2, o.ft_board = 5;
+  o.skin_boards = {2}, o.ft_board = 5;
   o.scene = scene;
   return o;
 }
@@ -321,4 +321,80 @@ TEST(SimRobot, TheTripodsKnobBearsOnTheForearm) {
   const Eigen::Vector3d local = X.R.transpose() * (robot.contact_position() - X.p);
   EXPECT_NEAR(local.z(), -0.075, 0.003) << local.transpose();
   EXPECT_NEAR(local.x(), 0.032, 0.003) << local.transpose();  // on the skin's side
+}
+
+// iCub's real right forearm (right_forearm_V2.txt, 384 slots in r_forearm_dh_frame) on its two
+// skin boards, slot s on the (s / 192)th as skinGui's .ini reads them (cardid 13 12): the arm,
+// pressing the rope with 5 N out of the skin at the touch taxel, is touched there, and only that
+// taxel's board sees it. Oracles: MuJoCo's contact, and the positions file.
+TEST(SimRobot, ICubsRealPatchIsTouchedAtItsTaxelsOnItsTwoBoards) {
+  const std::string urdf = SKINWBC_ROBOTS_DIR "/icub/iCubGazeboV2_7.urdf";
+  const model::Model m = model::model_from_urdf_file(urdf);
+  model::Data d(m);
+  sim::SimRobotOptions o;
+  o.twin = SKINWBC_ROBOTS_DIR "/icub/iCubGazeboV2_7.xml";
+  o.stance = sim::stance_for(urdf);
+  o.sensors = channel_name();
+  o.skin_taxels = SKINWBC_ROBOTS_DIR "/icub/skin/positions/right_forearm_V2.txt";
+  o.skin_boards = {13, 12}, o.ft_board = 14;
+  o.scene = "forearm-rope";
+  const model::VectorX q0 = sim::skin_arm_posture(m, o.stance.forearm);
+  const estimation::SkinPatch patch = estimation::read_skin_patch(o.skin_taxels, "", "r_forearm_dh_frame");
+  ASSERT_EQ(patch.taxels.size(), 384u);
+  const sim::ForearmScene fs = sim::forearm_scene(m, q0, patch, false, "r_hand", sim::ForearmForceOptions::Object::rope);
+  ASSERT_GE(fs.touch, 0);
+  sim::SimRobot robot(m, q0, o);
+  posix::ShmSensors ch(channel_name());
+  simshm::Reading rest[2], after[2];
+  for (int b = 0; b < 2; ++b) ASSERT_TRUE(ch.read(o.skin_boards[static_cast<std::size_t>(b)], rest[b]));
+  const int forearm = m.frame_id("r_forearm_dh_frame");
+  for (int k = 0; k < 200; ++k) {  // gravity compensation, and 5 N out of the skin at the touch taxel: tau = g + J^T f
+    model::forward_kinematics(m, d, robot.q());
+    const model::SE3 X = model::frame_placement(m, d, forearm);
+    const model::Vector3 p = X.act(patch.taxels[static_cast<std::size_t>(fs.touch)].p), f = 5 * (X.R * fs.push_local);
+    model::Matrix6X J = model::frame_jacobian(m, d, forearm, model::ReferenceFrame::local_world_aligned);
+    const model::Vector3 r = p - X.p;
+    model::VectorX tau = model::gravity_torques(m, d, robot.q());
+    for (int c = 0; c < m.nv; ++c) tau[c] += f.dot(J.col(c).head<3>() + J.col(c).tail<3>().cross(r)) - 2 * robot.v()[c];
+    robot.step(tau);
+  }
+  ASSERT_GT(robot.contact_force().norm(), 2.0);
+  model::forward_kinematics(m, d, robot.q());
+  const model::SE3 X = model::frame_placement(m, d, forearm);
+  const Eigen::Vector3d local = X.R.transpose() * (robot.contact_position() - X.p);
+  EXPECT_LT((local - patch.taxels[static_cast<std::size_t>(fs.touch)].p).norm(), 0.01) << local.transpose();
+  for (int b = 0; b < 2; ++b) ASSERT_TRUE(ch.read(o.skin_boards[static_cast<std::size_t>(b)], after[b]));
+  std::size_t hottest = 0;  // slot, over both boards
+  auto rise = [&](std::size_t s) { return static_cast<int>(after[s / 192].skin[s % 192]) - static_cast<int>(rest[s / 192].skin[s % 192]); };
+  for (std::size_t s = 1; s < 384; ++s)
+    if (rise(s) > rise(hottest)) hottest = s;
+  EXPECT_GT(rise(hottest), 100);
+  EXPECT_LT((patch.taxels[hottest].p - local).norm(), 0.012) << "slot " << hottest;
+  const std::size_t other = 1 - hottest / 192;  // the other board: nothing but noise and drift
+  int most = 0;
+  for (std::size_t k = 0; k < 192; ++k) most = std::max(most, std::abs(rise(other * 192 + k)));
+  EXPECT_LT(most, 20) << "board " << o.skin_boards[other];
+  std::printf(
+      "iCub's patch: %.2f N at %.1f mm from the touch taxel (slot %d); the hottest slot %zu (board %d) +%d counts, %.1f mm away; board %d at most %d\n",
+      robot.contact_force().norm(), 1e3 * (local - patch.taxels[static_cast<std::size_t>(fs.touch)].p).norm(), fs.touch, hottest,
+      o.skin_boards[hottest / 192], rise(hottest), 1e3 * (patch.taxels[hottest].p - local).norm(), o.skin_boards[other], most);
+}
+
+// A patch with more slots than its boards carry is refused, with what it needs.
+TEST(SimRobot, APatchLargerThanItsBoardsIsRefused) {
+  const std::string urdf = SKINWBC_ROBOTS_DIR "/icub/iCubGazeboV2_7.urdf";
+  const model::Model m = model::model_from_urdf_file(urdf);
+  sim::SimRobotOptions o;
+  o.twin = SKINWBC_ROBOTS_DIR "/icub/iCubGazeboV2_7.xml";
+  o.stance = sim::stance_for(urdf);
+  o.sensors = channel_name();
+  o.skin_taxels = SKINWBC_ROBOTS_DIR "/icub/skin/positions/right_forearm_V2.txt";
+  o.skin_boards = {13};
+  o.scene = "forearm-rope";
+  try {
+    sim::SimRobot robot(m, sim::skin_arm_posture(m, o.stance.forearm), o);
+    FAIL() << "384 slots on one board were taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("384 taxel slots need 2 skin boards"), std::string::npos) << e.what();
+  }
 }

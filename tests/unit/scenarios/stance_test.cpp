@@ -121,7 +121,12 @@ TEST(Stance, ForearmComesFromTheFileAndABadOneIsRefused) {
   EXPECT_EQ(a.joints.size(), 3u);
   EXPECT_EQ(a.poke_signs[3], -1);
   EXPECT_EQ(sim::skin_arm_posture(m, a)[m.joint("r_elbow").idx_q], -1.0);
-  EXPECT_THROW(sim::skin_arm_for(kRobots + "/icub/iCubGazeboV2_7.urdf", "a test"), sim::ScenarioError);  // iCub's file has none
+  // iCub's: its real patch's DH frame (right_forearm_V2.txt's taxels are in it), its posture within the URDF's limits.
+  const model::Model icub = model::model_from_urdf_file(kRobots + "/icub/iCubGazeboV2_7.urdf");
+  const sim::SkinArm ia = sim::skin_arm_for(kRobots + "/icub/iCubGazeboV2_7.urdf", "a test");
+  EXPECT_EQ(ia.frame, "r_forearm_dh_frame");
+  EXPECT_EQ(ia.ft, "r_arm_ft");
+  EXPECT_EQ(sim::skin_arm_posture(icub, ia)[icub.joint("r_elbow").idx_q], 1.2);
   const std::string good = "soles: [a, b]\ncorners: [[0.1, 0.05], [0.1, -0.05], [-0.1, 0]]\nposture: {j: 0.1}\nsplay: {j: 1}\n";
   const std::string arm = "forearm: {frame: f, hand: h, ft: s, joints: [a, b], posture: {a: 1}, poke_joints: [a, b, c, d], ";
   EXPECT_EQ(error_of(good + arm + "poke_signs: [1, 1, 1, -1]}\n"), "no error");

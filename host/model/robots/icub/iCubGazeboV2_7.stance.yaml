@@ -21,3 +21,11 @@ splay: {l_hip_roll: 1, l_ankle_roll: -1, r_hip_roll: 1, r_ankle_roll: -1}
 wall_push:                              # Test 3: the left hand out to the wall (-y: iCub's left, in this base's axes)
   hand: l_hand
   posture: {l_shoulder_roll: 1.2, l_elbow: 0.3}
+forearm:                                # the right arm with iCub's real patch (right_forearm_V2.txt's taxels are in its DH frame)
+  frame: r_forearm_dh_frame
+  hand: r_hand
+  ft: r_arm_ft                          # the massless link welded at the F/T sensor's cut
+  joints: [r_shoulder_pitch, r_shoulder_roll, r_elbow]                  # §4.3.2: force-controlled
+  posture: {r_shoulder_pitch: -0.6, r_shoulder_roll: 0.2, r_elbow: 1.2}  # the forearm forward and level (icub-forearm-force's)
+  poke_joints: [r_shoulder_pitch, r_shoulder_roll, r_shoulder_yaw, r_elbow]  # Table 2.1's j0-j3
+  poke_signs: [1, 1, 1, 1]              # Table 2.1's angles are iCub's

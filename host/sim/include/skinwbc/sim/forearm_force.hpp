@@ -86,6 +86,20 @@ std::string forearm_force_object(const model::Model& m, const model::VectorX& q0
 // capsule on the patch's cylinder, 7 cm either side of its centre.
 std::string generated_cover_geom();
 
+// The forearm-force scene's parts for the robot at q0 and `patch`: its cover (geom "forearm_skin",
+// in patch.frame) and the object (world geoms, the first "object"). `generated`: the generated
+// patch, generated_cover_geom() and forearm_force_object(); otherwise the cover fitted to the
+// taxels (fit_skin_cover), the object on the taxel facing up nearest the patch's middle moved
+// shift_m towards the elbow (parallel: half its path, so that the contact runs over the patch).
+struct ForearmScene {
+  std::string cover_geom, object_xml;
+  Vector3 push_local = Vector3::UnitX();  // out of the skin at the touch (patch frame)
+  Vector3 path = -Vector3::UnitX();       // the hand's path back towards the elbow (world; generated: the patch frame's -x)
+  int touch = -1;                         // the touch taxel (fitted covers)
+};
+ForearmScene forearm_scene(const model::Model& m, const model::VectorX& q0, const estimation::SkinPatch& patch, bool generated,
+                           const std::string& hand_frame, ForearmForceOptions::Object object, double shift_m = 0);
+
 // Scoring against the truth, as every mode does it (direct, and hil from the simulator's truth
 // CSV): rows every 10 ms from the law's start. Force error: mean |f - f_d| over t >= 1 s, with
 // f_d as the law sets it from the true force (feedforward 5 N along -x of the forearm; parallel

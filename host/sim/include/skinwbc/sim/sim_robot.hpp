@@ -2,7 +2,8 @@
 // sensor physics written to the posix boards' shared-memory channel, and the ground truth to CSV.
 // Scenes: "empty" (the robot alone), "forearm-press" (a rigid bar pressed `press_depth` into the
 // generated forearm patch at its centre; the F/T site "ft" on the arm's F/T frame), "forearm-rope",
-// "forearm-bar" and "forearm-tripod" (forearm-force's objects), "wall-push" (the floating robot
+// "forearm-bar" and "forearm-tripod" (forearm-force's objects, sim::forearm_scene: on a real
+// patch's fitted cover with skin_taxels), "wall-push" (the floating robot
 // standing, its hand on a wall: chapter 6's Test 3; no sensor physics, the truth is the COM and
 // the wall's force), "stand". The arm (its patch's frame, hand and F/T frame) and the soles come
 // from the stance (ROBOT.stance.yaml); a scene whose arm or soles the stance lacks is refused.
@@ -25,8 +26,14 @@ struct SimRobotOptions {
   double press_depth = 0.003;           // m
   double press_at = 0.5;                // s: the bar arrives then, at the forearm (after the skin baselines and the F/T tare)
   std::string sensors;                  // shared-memory channel name; empty: none
-  int skin_board = -1, ft_board = -1;   // addresses whose readings are written (-1: none)
-  std::string truth;                    // CSV of the ground truth every 10 ms; empty: none
+  // The forearm's patch: a positions file (iCub's skinGui format; its taxels in the stance's
+  // forearm frame, the cover fitted to them) or, empty, the generated forearm patch and cylinder.
+  std::string skin_taxels;
+  // The skin boards whose readings are written: taxel slot s on skin_boards[s / 192] (16
+  // triangles of 12 a board, as skinGui's .ini lists them); empty: none.
+  std::vector<int> skin_boards;
+  int ft_board = -1;  // the F/T board's address (-1: none)
+  std::string truth;  // CSV of the ground truth every 10 ms; empty: none
   PlantOptions plant;
 };
 
@@ -47,10 +54,12 @@ class SimRobot {
 
  private:
   void observe(std::uint32_t sync_cycle);  // the sensors and the truth after a period
+  void write_skin(simshm::Reading& r);
   const model::Model& m_;
   model::Data d_;
   SimRobotOptions o_;
   MujocoPlant plant_;
+  estimation::SkinPatch patch_;  // the forearm's
   SkinModel skin_;
   FtModel ft_;
   std::unique_ptr<SensorWriter> writer_;
