@@ -123,9 +123,11 @@ foreach(file ${CMAKE_CURRENT_SOURCE_DIR}/hil/controller-bench.yaml ${CMAKE_CURRE
   set_tests_properties(config_check_${c} PROPERTIES LABELS runtime)  # its exit status: 0 only when the config is ok
 endforeach()
 # --interface: a robot's configuration (can0) on the bench's vcan0.
-add_test(NAME config_check_interface_override COMMAND skinwbc-controller ${PROJECT_SOURCE_DIR}/host/sim/scenarios/controllers/controller-icub-wall-push.yaml
+# The bus renamed, and the sensors on it with it (the F/T sensor's and the skin patch's bus: can0).
+add_test(NAME config_check_interface_override COMMAND skinwbc-controller ${PROJECT_SOURCE_DIR}/host/sim/scenarios/controllers/controller-icub-forearm-force.yaml
                                                       --check --interface vcan0)
-set_tests_properties(config_check_interface_override PROPERTIES LABELS runtime PASS_REGULAR_EXPRESSION "ok \\(1 buses: vcan0, 11 motor boards")
+set_tests_properties(config_check_interface_override PROPERTIES LABELS runtime PASS_REGULAR_EXPRESSION
+                     "ok \\(1 buses: vcan0, 11 motor boards, 1 F/T sensors, 1 skin patches")
 skinwbc_gtest(test_config runtime unit/runtime/config_test.cpp unit/runtime/safety_test.cpp unit/runtime/sensor_hub_test.cpp)
 target_link_libraries(test_config PRIVATE skinwbc_rt)
 target_compile_definitions(test_config PRIVATE SKINWBC_HIL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hil" SKINWBC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/host/sim/scenarios")

@@ -120,16 +120,22 @@ if(LINUX_UML)
   # Test 1 on the real iCub (icub-balance-mujoco.yaml's hil): the side swing, the shipped
   # controller-icub-balance.yaml on the bench's vcan0.
   add_test(NAME hil_scenario_icub_balance COMMAND ${scenario} ${scn}/icub-balance-mujoco.yaml --mode hil --run side_swing_2cm)
+  # §4.3.2 on the real iCub (icub-forearm-force.yaml's hil): its right forearm's real patch on the
+  # two skin boards its .ini names, the F/T sensor r_arm_ft, with the skin and with the end-effector assumed.
+  add_test(NAME hil_scenario_icub_forearm_force_skin COMMAND ${scenario} ${scn}/icub-forearm-force.yaml --mode hil --run skin)
+  add_test(NAME hil_scenario_icub_forearm_force_no_skin COMMAND ${scenario} ${scn}/icub-forearm-force.yaml --mode hil --run no_skin)
   set_tests_properties(hil_sim_forearm_press hil_scenario_calibrate_skin hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
                        hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy
-                       hil_scenario_wall_push_sim_master hil_scenario_switch_support hil_scenario_icub_wall_push hil_scenario_icub_balance PROPERTIES
+                       hil_scenario_wall_push_sim_master hil_scenario_switch_support hil_scenario_icub_wall_push hil_scenario_icub_balance
+                       hil_scenario_icub_forearm_force_skin hil_scenario_icub_forearm_force_no_skin PROPERTIES
                        LABELS "scenarios;hil" TIMEOUT 360 RUN_SERIAL TRUE ENVIRONMENT "SKINWBC_BIN=${B}")
   # Each keeps its run (build/host/tests/hil/kept/TEST): its hil-metrics.json are what
   # `skinwbc-scenario NAME --update-baseline --mode hil --results ...` takes, over repeated runs.
   set(kept ${CMAKE_CURRENT_BINARY_DIR}/kept)
   foreach(t hil_sim_forearm_press hil_scenario_calibrate_skin hil_scenario_forearm_force_skin hil_scenario_forearm_force_no_skin
             hil_scenario_forearm_force_skin_reset hil_scenario_forearm_force_parallel hil_scenario_wall_push hil_scenario_wall_push_lossy
-            hil_scenario_wall_push_sim_master hil_scenario_switch_support hil_scenario_icub_wall_push hil_scenario_icub_balance)
+            hil_scenario_wall_push_sim_master hil_scenario_switch_support hil_scenario_icub_wall_push hil_scenario_icub_balance
+            hil_scenario_icub_forearm_force_skin hil_scenario_icub_forearm_force_no_skin)
     set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "SKINWBC_KEEP_RUN=${kept}/${t}")
   endforeach()
   # The self-test of the checks: one run of each scenario script is kept (SKINWBC_KEEP_RUN), and its

@@ -6,15 +6,18 @@
 # hil metrics checked against their baselines (host/sim/scenarios/forearm-force.yaml, hil.metrics);
 # direct mode over the same time printed beside them.
 # Run as `skinwbc-scenario forearm-force --mode hil --run skin|no_skin|skin_reset|parallel`.
-# Usage (inside the bench): SKINWBC_HIL_RUN=NAME scenario-forearm-force.sh MODE SECONDS LAW [skin-reset],
+# Usage (inside the bench): SKINWBC_HIL_RUN=NAME scenario-forearm-force.sh MODE SECONDS LAW [FAULT [PUSH_AXIS]],
 # MODE = skin or no_skin (the controller's config and the scene must match), LAW = feedforward,
-# parallel or parallel-normal (direction: normal).
+# parallel or parallel-normal (direction: normal), FAULT = none or skin-reset, PUSH_AXIS the
+# skin's outward normal at the touch in the forearm's frame (X,Y,Z: the controller's
+# control.force_law.push_axis; default 1,0,0, the generated patch's).
 # skin-reset: the skin board is killed 1 s into the law and started again (it takes its taxel
-# baselines anew, under the press); control must stay normal. Writes $SKINWBC_RESULTS/forearm-force-hil-*.json
-# if set and every check passed (not for the fault run).
+# baselines anew, under the press); control must stay normal. Writes $SKINWBC_RESULTS/NAME-hil-*.json (NAME
+# the file's) if set and every check passed (not for the fault run).
 source "$(dirname "$0")/scenario-common.sh"
 : "${SKINWBC_BIN:?}"
-mode=${1:?MODE: skin or no_skin} seconds=${2:-5} law=${3:-feedforward} fault=${4:-}
+mode=${1:?MODE: skin or no_skin} seconds=${2:-5} law=${3:-feedforward} fault=${4:-none} push=${5:-1,0,0}
+case $fault in none | skin-reset) ;; *) echo "FAIL scenario-forearm-force.sh: FAULT is none or skin-reset, not '$fault'"; exit 1 ;; esac
 run=${SKINWBC_HIL_RUN:?the hil run of forearm-force.yaml}
 direct_run=$mode extra=()
 [ "$law" = feedforward ] && direct_run=feedforward_$mode
@@ -44,7 +47,7 @@ tail -n 2 "$L/motor.log"
 # The truth up to the end only (the run goes on while this is scored).
 awk -F, -v e="$end" 'NR == 1 || $1 <= e' "$L/truth.csv" > "$L/truth-scored.csv"
 mkdir -p "$L/results" "$L/direct"
-"$S" score-forearm-force "${extra[@]}" --law "$law" --score "$mode=$L/truth-scored.csv@$cycle" --out "$L/results" > "$L/hil.txt"
+"$S" score-forearm-force "${extra[@]}" --law "$law" --push-axis "$push" --score "$mode=$L/truth-scored.csv@$cycle" --out "$L/results" > "$L/hil.txt"
 cat "$L/hil.txt"
 hj=$L/results/forearm-force-hil.json
 { printf '{"%s": ' "$run"; metric_object "$hj" "$mode"; printf '}\n'; } > "$L/hil-metrics.json"
@@ -69,20 +72,21 @@ fi
 results=${SKINWBC_RESULTS:-}
 if [ -n "$results" ] && [ "$fail" -eq 0 ] && ! rescoring; then
   mkdir -p "$results"
+  name=$("$S" "$SCN" --get name)  # forearm-force, icub-forearm-force
   tag=$mode
   [ "$law" = parallel ] && tag=parallel-$mode
-  provenance "$hj" "$results/forearm-force-hil-$tag.json"
-  cp "$L/truth.csv" "$results/forearm-force-hil-$tag-truth.csv"
-  echo "wrote $results/forearm-force-hil-$tag.json"
-  # The feedforward pair done (the skin run comes first, ctest order): forearm-force-hil.json,
-  # shaped as direct mode's forearm-force.json, and the skin's value over vcan too.
-  if [ "$law" = feedforward ] && [ "$mode" = no_skin ] && [ -f "$results/forearm-force-hil-skin.json" ]; then
-    fs=$(json_num "$results/forearm-force-hil-skin.json" force_error_N)
+  provenance "$hj" "$results/$name-hil-$tag.json"
+  cp "$L/truth.csv" "$results/$name-hil-$tag-truth.csv"
+  echo "wrote $results/$name-hil-$tag.json"
+  # The feedforward pair done (the skin run comes first, ctest order): NAME-hil.json, shaped as
+  # direct mode's forearm-force.json, and the skin's value over vcan too.
+  if [ "$law" = feedforward ] && [ "$mode" = no_skin ] && [ -f "$results/$name-hil-skin.json" ]; then
+    fs=$(json_num "$results/$name-hil-skin.json" force_error_N)
     check "over vcan too, the skin lowers the force error ($fs N with it, $hf N without)" lt "$fs" "$hf"
-    { printf '{"law": "%s", "skin": ' "$law"; metric_object "$results/forearm-force-hil-skin.json" skin
+    { printf '{"law": "%s", "skin": ' "$law"; metric_object "$results/$name-hil-skin.json" skin
       printf ', "no_skin": '; metric_object "$hj" no_skin; printf '}\n'; } > "$L/pair.json"
-    provenance "$L/pair.json" "$results/forearm-force-hil.json"
-    echo "wrote $results/forearm-force-hil.json"
+    provenance "$L/pair.json" "$results/$name-hil.json"
+    echo "wrote $results/$name-hil.json"
   fi
 fi
 finish

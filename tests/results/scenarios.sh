@@ -4,7 +4,8 @@
 # Linux, about 15 min): forearm-force-hil*.json (the feedforward pair and parallel),
 # wall-push-hil.json (+ -truth.csv, -force.svg, -com.svg), switch-support-hil.json,
 # icub-wall-push-mujoco-hil.json (iCub's Test 3; + -truth.csv, -force.svg, -com.svg),
-# icub-balance-mujoco-hil.json (iCub's Test 1; + -truth.csv, -com.svg),
+# icub-balance-mujoco-hil.json (iCub's Test 1; + -truth.csv, -com.svg), icub-forearm-force-hil*.json
+# (§4.3.2 on iCub's real patch: the feedforward pair),
 # calibrate-skin-hil.json (+ -table.json). Each run writes into an empty directory of its own, and a
 # failed run or check fails make results.
 source "$(dirname "$0")/lib-results.sh"
@@ -43,4 +44,5 @@ hil wall-push "wall-push-hil.json wall-push-hil-force.svg wall-push-hil-com.svg"
 hil switch-support-mujoco "switch-support-hil.json" nominal
 hil icub-wall-push-mujoco "icub-wall-push-mujoco-hil.json icub-wall-push-mujoco-hil-force.svg icub-wall-push-mujoco-hil-com.svg" nominal
 hil icub-balance-mujoco "icub-balance-mujoco-hil.json icub-balance-mujoco-hil-com.svg" side_swing_2cm
+hil icub-forearm-force "icub-forearm-force-hil.json icub-forearm-force-hil-skin.json icub-forearm-force-hil-no_skin.json" skin no_skin
 hil calibrate-skin "calibrate-skin-hil.json calibrate-skin-hil-table.json" hil_rate

@@ -45,7 +45,12 @@ rt::ControllerConfig load(const RunOptions& o) {
   if (!o.interface.empty()) {
     if (cfg.buses.size() != 1)
       throw rt::ConfigError(o.config + ": --interface needs one bus; this configuration has " + std::to_string(cfg.buses.size()));
+    const std::string was = cfg.buses.front().interface;  // and every sensor on it
     cfg.buses.front().interface = o.interface;
+    for (auto& f : cfg.ft_sensors)
+      if (f.bus == was) f.bus = o.interface;
+    for (auto& p : cfg.skin)
+      if (p.bus == was) p.bus = o.interface;
   }
   return cfg;
 }

@@ -71,6 +71,12 @@ void write_forearm_force_files(const std::string& out, const std::string& name, 
 int run_hil(const Scenario& sc, const std::string& run_name, bool dry_run, const std::string& robots_dir) {
   if (sc.hil_runs.empty()) throw ScenarioError(sc.path + ": no hil section: this scenario runs in direct mode only");
   const ScenarioHilRun& run = run_name.empty() ? sc.hil_runs.front() : sc.hil_run(run_name);
+  if (!sc.skin_taxels.empty()) {  // the simulator puts the file's patch in the stance's forearm frame
+    const std::string frame = sim::stance_for(robots_dir + "/" + sc.robot).forearm.frame;
+    if (frame != sc.skin_frame)
+      throw ScenarioError(sc.path + ": skin.frame is " + sc.skin_frame + ", but over vcan the simulator puts the patch in " + sc.robot +
+                          "'s stance file's forearm frame (" + (frame.empty() ? "none" : frame) + ")");
+  }
   const char* bin = std::getenv("SKINWBC_BIN");
   const std::string build = bin && *bin ? bin : SKINWBC_BUILD_DIR;
   const std::vector<std::string> cmd = hil_bench_command(sc, run, build, cli::data_dir("hil"), robots_dir);
@@ -116,6 +122,7 @@ struct Options {
   std::string name, out, robots = cli::data_dir("robots"), scenarios = cli::data_dir("scenarios");
   std::string mode = "direct", hil_run, get, check_hil, truth, law = "parallel", axis = "y";
   std::vector<std::string> results, only, scores;
+  std::vector<double> push_axis = {1, 0, 0};
   bool dry_run = false, update_baseline = false, check_bounds_only = false, fixed_direction = false, list = false;
   double duration = 0, swing_m = 0;
 };
@@ -154,6 +161,12 @@ void add_options(CLI::App& app, Options& o) {
       ->check(CLI::Range(0.0, 0.2));
   app.add_option("--only", o.only, "direct: only these runs of the file (its bounds are then not checked)")->delimiter(',');
   app.add_option("--score", o.scores, "score-forearm-force: KEY=TRUTH_CSV@CYCLE (the cycle the controller's force law started), repeated");
+  app.add_option("--push-axis", o.push_axis,
+                 "score-forearm-force: the skin's outward normal at the touch, in the forearm's frame (X,Y,Z; the controller's "
+                 "control.force_law.push_axis)")
+      ->delimiter(',')
+      ->expected(3)
+      ->capture_default_str();
   app.add_option("--law", o.law, "score-forearm-force: the law the runs used")
       ->capture_default_str()
       ->check(CLI::IsMember({"feedforward", "parallel"}));
@@ -318,7 +331,7 @@ int run(Options o) {
   if (o.check_bounds_only) return check_bounds_cmd(o);
   if (o.name.empty()) o.name = "forearm-force";
   if (o.list) return list_cmd(o);
-  if (o.name == "score-forearm-force") return scenario_app::score_forearm_force(o.scores, o.law == "parallel", o.fixed_direction, o.out);
+  if (o.name == "score-forearm-force") return scenario_app::score_forearm_force(o.scores, o.law == "parallel", o.fixed_direction, o.out, o.push_axis);
   if (o.name == "score-wall-push" || o.name == "score-switch-support" || o.name == "score-balance")
     return scenario_app::score_floating(o.name, o.truth, o.out, o.axis[0], o.swing_m);
   const std::string file = scenario_path(o);

@@ -140,8 +140,12 @@ int score_wall_push(const std::vector<WallPushTruthRow>& rows, const std::string
 
 }  // namespace
 
-int score_forearm_force(const std::vector<std::string>& scores, bool parallel, bool fixed_direction, const std::string& out) {
+int score_forearm_force(const std::vector<std::string>& scores, bool parallel, bool fixed_direction, const std::string& out,
+                        const std::vector<double>& push_axis) {
   if (scores.empty()) throw std::runtime_error("score-forearm-force needs --score KEY=TRUTH_CSV@CYCLE");
+  if (push_axis.size() != 3) throw std::runtime_error("--push-axis: 3 numbers (X,Y,Z), not " + std::to_string(push_axis.size()));
+  const Vector3 push(push_axis[0], push_axis[1], push_axis[2]);
+  if (!(push.norm() > 0.5 && push.norm() < 1.5)) throw std::runtime_error("--push-axis: a unit vector (its norm is " + num(push.norm()) + ")");
   std::string js = "{";
   std::printf("%-10s %14s %14s %8s\n", "hil run", "force err (N)", "pos err (cm)", "rows");
   for (const auto& sc : scores) {
@@ -151,7 +155,7 @@ int score_forearm_force(const std::vector<std::string>& scores, bool parallel, b
     const TruthSpec spec = truth_spec(sc, eq + 1, usage);
     const std::string key = sc.substr(0, eq);
     const std::vector<ForearmTruthRow> rows = read_forearm_truth(spec);
-    const ForearmScore r = sim::score_forearm_force(rows, parallel, 0.05, 8, 0, fixed_direction);
+    const ForearmScore r = sim::score_forearm_force(rows, parallel, 0.05, 8, 0, fixed_direction, push);
     if (r.rows == 0) throw std::runtime_error(spec.file + ": no rows 1 s or more after the law started");
     std::printf("%-10s %14.3f %14.3f %8d\n", key.c_str(), r.force_error_N, r.position_error_cm, r.rows);
     js += (js.size() > 1 ? ", " : "") + std::string("\"") + key + "\": {\"force_error_N\": " + std::to_string(r.force_error_N) +

@@ -55,3 +55,27 @@ metrics:
   - {key: skin_tripod.force_error_N, below: no_skin_tripod.force_error_N, label: the skin's value}
   - {key: feedforward_skin.localisation_error_mm, max: 6.5, label: the skin finds the contact}
   - {key: skin_tripod.localisation_error_mm, max: 20, label: the skin finds the contact}
+# Over vcan: MuJoCo's iCub (base fixed) as its 11 motor boards (addresses 1-11), the real patch's
+# 384 slots on the skin boards skinGui's .ini names (cardid 13 12: slot s on the (s / 192)th), the
+# F/T sensor r_arm_ft on board 14, skinwbc-controller on the shipped configs (the robot's can0
+# renamed the bench's vcan0). The scorer's push axis is the controller's (slot 341's normal).
+hil:
+  motors: {addresses: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11], watchdog_ms: 500}
+  metrics:                        # over vcan: bounds from our baselines (baselines/icub-forearm-force.yaml)
+    - {key: skin.force_error_N, thesis: 1.7, max: 0.42}
+    - {key: no_skin.force_error_N, thesis: 4, max: 5}
+  runs:
+    - name: skin
+      plant: --scene forearm-rope
+      boards: [{kind: ft, address: 14, serial: 200}, {kind: skin, address: 13, serial: 100, triangles: 0xFFFF}, {kind: skin, address: 12, serial: 101, triangles: 0xFFFF}]
+      controller: controllers/controller-icub-forearm-force.yaml
+      controller_args: --interface vcan0
+      script: scenario-forearm-force.sh skin 3 feedforward none -0.555,-0.153,0.818
+      timeout_s: 300
+    - name: no_skin
+      plant: --scene forearm-rope
+      boards: [{kind: ft, address: 14, serial: 200}, {kind: skin, address: 13, serial: 100, triangles: 0xFFFF}, {kind: skin, address: 12, serial: 101, triangles: 0xFFFF}]
+      controller: controllers/controller-icub-forearm-force-no-skin.yaml
+      controller_args: --interface vcan0
+      script: scenario-forearm-force.sh no_skin 3 feedforward none -0.555,-0.153,0.818
+      timeout_s: 300

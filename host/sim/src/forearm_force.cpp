@@ -146,7 +146,7 @@ SkinCover fit_skin_cover(const estimation::SkinPatch& patch, const Vector3& side
 }
 
 ForearmScore score_forearm_force(const std::vector<ForearmTruthRow>& rows, bool parallel, double amplitude_m, double period_s, double force_N,
-                                 bool fixed_direction) {
+                                 bool fixed_direction, const Vector3& push_local) {
   const double fN = force_N > 0 ? force_N : parallel ? 3 : 5;
   ForearmScore s;
   if (rows.empty()) return s;
@@ -155,7 +155,7 @@ ForearmScore score_forearm_force(const std::vector<ForearmTruthRow>& rows, bool 
   for (const auto& r : rows) {
     if (r.t < 1.0 - 1e-9) continue;
     const double n = r.f_forearm.norm();
-    const Vector3 f_d = parallel && !fixed_direction && n > fN / 2 ? Vector3(fN * r.f_forearm / n) : Vector3(-fN * Vector3::UnitX());
+    const Vector3 f_d = parallel && !fixed_direction && n > fN / 2 ? Vector3(fN * r.f_forearm / n) : Vector3(-fN * push_local.normalized());
     ef += (r.f_forearm - f_d).norm();
     Vector3 x_d = x0;
     x_d.x() -= 0.5 * amplitude_m * (1 - std::cos(2 * M_PI * r.t / period_s));

@@ -373,15 +373,17 @@ std::vector<std::string> hil_bench_command(const Scenario& s, const ScenarioHilR
   std::snprintf(watchdog, sizeof watchdog, "%g", s.hil_motor_watchdog_ms);
   std::string motor = "motor=" + build_dir + "/host/apps/motor_sim/skinwbc-motor-sim --addresses " + addresses + " --watchdog-ms " + watchdog +
                       " --plant mujoco --urdf " + robots_dir + "/" + s.robot + " --truth $SKINWBC_BENCH_LOGS/truth.csv";
-  const ScenarioBoard* skin = nullptr;
+  std::string skins;  // every skin board, in the run's order: the patch's slots s on the (s / 192)th
   const ScenarioBoard* ft = nullptr;
   for (const auto& b : run.boards) {
-    if (b.kind == proto::BoardType::skin && !skin) skin = &b;
+    if (b.kind == proto::BoardType::skin) skins += (skins.empty() ? "" : ",") + std::to_string(b.address);
     if (b.kind == proto::BoardType::ft && !ft) ft = &b;
   }
-  if (skin || ft) motor += " --sensors /skinwbc-sensors";
-  if (skin) motor += " --skin-board " + std::to_string(skin->address);
+  if (!skins.empty() || ft) motor += " --sensors /skinwbc-sensors";
+  if (!skins.empty()) motor += " --skin-board " + skins;
   if (ft) motor += " --ft-board " + std::to_string(ft->address);
+  if (!skins.empty() && !s.skin_taxels.empty())
+    motor += " --skin-taxels " + s.skin_taxels;  // in the stance's forearm frame (run_hil checks skin.frame)
   if (!run.plant_args.empty()) motor += " " + run.plant_args;
   if (motors) cmd.insert(cmd.end(), {"--start", motor});
   int n_skin = 0, n_ft = 0;

@@ -158,6 +158,16 @@ TEST(ScenarioFile, TheHilBenchCommandCarriesTheFilesProcesses) {
       "3",
       "feedforward"};
   EXPECT_EQ(cmd, want);
+  // iCub's real patch: its file to the simulator, its slots over both skin boards in the run's order.
+  const Scenario i = load_scenario(SKINWBC_SCENARIOS_DIR "/icub-forearm-force.yaml");
+  const auto icub = hil_bench_command(i, i.hil_run("skin"), "/B", "/H", "/R");
+  ASSERT_GT(icub.size(), 12u);
+  EXPECT_NE(icub[4].find("--urdf /R/icub/iCubGazeboV2_7.urdf"), std::string::npos) << icub[4];
+  EXPECT_NE(icub[4].find("--skin-board 13,12 --ft-board 14 --skin-taxels " + i.skin_taxels + " --scene forearm-rope"), std::string::npos) << icub[4];
+  EXPECT_NE(icub[8].find("skin=/B/boards/posix/skinwbc-skin-board --address 13 --serial 100 --triangles 0xFFFF"),
+            std::string::npos);
+  EXPECT_NE(icub[10].find("skin2=/B/boards/posix/skinwbc-skin-board --address 12 --serial 101 --triangles 0xFFFF"), std::string::npos);
+  EXPECT_NE(i.skin_taxels.find("right_forearm_V2.txt"), std::string::npos);
   const Scenario w = load_scenario(SKINWBC_SCENARIOS_DIR "/wall-push.yaml");
   const auto lossy = hil_bench_command(w, w.hil_run("lossy"), "/B", "/H", "/R");
   EXPECT_NE(lossy[4].find("--drop 0.05"), std::string::npos);

@@ -2,7 +2,7 @@
 # (and --mode hil --results ... for the runs over vcan). Every bound in ../icub-forearm-force.yaml stays within 3x of its
 # baseline, or within the runs' mean + 4 sigma (ctest scenario_bounds_hold_baselines).
 # Commit a change to this file on purpose, and say why.
-commit: e4708d9
+commit: 3c3365f
 date: 2026-12-21
 direct:
   feedforward_no_skin.force_error_N: 2.64682
@@ -17,3 +17,6 @@ direct:
   skin_tripod.force_error_N: 1.67525
   skin_tripod.localisation_error_mm: 10.1805
   skin_tripod.position_error_cm: 1.55185
+hil:
+  no_skin.force_error_N: {mean: 2.56662, sigma: 5.42709e-05, runs: 3}
+  skin.force_error_N: {mean: 0.140715, sigma: 0, runs: 3}

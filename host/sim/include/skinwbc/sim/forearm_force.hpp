@@ -102,13 +102,15 @@ ForearmScene forearm_scene(const model::Model& m, const model::VectorX& q0, cons
 
 // Scoring against the truth, as every mode does it (direct, and hil from the simulator's truth
 // CSV): rows every 10 ms from the law's start. Force error: mean |f - f_d| over t >= 1 s, with
-// f_d as the law sets it from the true force (feedforward 5 N along -x of the forearm; parallel
-// 3 N along f once |f| > 1.5 N, else along -x, or always along -x with fixed_direction); position error (parallel): mean |x_d - x_hand|.
+// f_d as the law sets it from the true force (feedforward 5 N into the skin, along -push_local, the
+// outward normal at the touch in the forearm's frame: the generated patch's +x; parallel 3 N along
+// f once |f| > 1.5 N, else along -push_local, or always so with fixed_direction); position error
+// (parallel): mean |x_d - x_hand|.
 struct ForearmScore {
   double force_error_N = 0, position_error_cm = 0;
   int rows = 0;
 };
 ForearmScore score_forearm_force(const std::vector<ForearmTruthRow>& rows, bool parallel, double amplitude_m = 0.05, double period_s = 8,
-                                 double force_N = 0, bool fixed_direction = false);
+                                 double force_N = 0, bool fixed_direction = false, const Vector3& push_local = Vector3::UnitX());
 
 }  // namespace skinwbc::sim
