@@ -10,20 +10,14 @@
 # (y) and amplitude (0: the thesis's), as the file's direct run of the same name (SKINWBC_HIL_RUN) has
 # them. Writes $SKINWBC_RESULTS/NAME-hil.json
 # (NAME the file's) if set and every check passed.
+set -euo pipefail
 source "$(dirname "$0")/scenario-common.sh"
 : "${SKINWBC_BIN:?}"
 seconds=${1:-8} axis=${2:-y} swing=${3:-0} run=${SKINWBC_HIL_RUN:-side_swing}
 case $axis in x | y) ;; *) echo "FAIL scenario-balance.sh: the axis is x or y, not '$axis'"; exit 1 ;; esac
 S=$SKINWBC_BIN/host/sim/skinwbc-scenario
 SCN=${SKINWBC_SCENARIO:-icub-balance-mujoco}  # the scenario file
-if rescoring; then
-  restarted
-else
-  started script "$seconds"
-  simulate_until "$end"
-  kill -TERM "$(cat "$L/controller.pid")"  # its last words: the QP's fallbacks
-  wait_for 10 grep -q 'QP fallbacks' "$L/controller.log"
-fi
+script_to_stop "$seconds"
 grep -E 'controller: (state|script|stopped)' "$L/controller.log"
 tail -n 1 "$L/motor.log"
 check "control stayed normal" not grep -q 'state SAFE' "$L/controller.log"
@@ -32,10 +26,9 @@ mkdir -p "$L/results" "$L/direct"
 "$S" score-balance --axis "$axis" --swing-m "$swing" --truth "$L/truth-scored.csv@$cycle" --out "$L/results" > "$L/hil.txt"
 cat "$L/hil.txt"
 hj=$L/results/balance-hil.json
-fallbacks=$(field "the controller's QP fallbacks" '.*QP fallbacks to the equality law: \([0-9]*\) infeasible.*' "$L/controller.log")
-too_large=$(field "the controller's QP fallbacks (too large)" '.*QP fallbacks .* \([0-9]*\) too large.*' "$L/controller.log")
+fallbacks=$(qp_fallbacks)
 { printf '{"%s": {' "$run"; tr -d '\n' < "$hj" | sed 's/^{//; s/}[[:space:]]*$//'
-  printf ', "base_drop_mm": %s, "qp_fallbacks": %s}}\n' "$(base_drop_mm "$L/truth-scored.csv")" $((fallbacks + too_large)); } > "$L/hil-metrics.json"
+  printf ', "base_drop_mm": %s, "qp_fallbacks": %s}}\n' "$(base_drop_mm "$L/truth-scored.csv")" "$fallbacks"; } > "$L/hil-metrics.json"
 score_file "$L/hil-metrics.json"
 hc=$(json_num "$L/hil-metrics.json" com_rmse_mm)
 dc=-  # direct mode over the same time, beside (not asserted; not rerun when rescoring)

@@ -1,5 +1,5 @@
 # Shared by the scenario scripts on the bench (scenario-forearm-force.sh, scenario-wall-push.sh,
-# scenario-switch-support.sh): the shell tests' library, the processes' liveness, the start of
+# scenario-switch-support.sh, scenario-balance.sh): the shell tests' library, the processes' liveness, the start of
 # control and the simulated time. Needs SKINWBC_BENCH_LOGS; the controller's and the simulator's
 # logs are controller.log and motor.log. When rescoring a kept run (lib.sh), L is that run.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -35,6 +35,25 @@ simulate_until() {
     sleep 0.5
   done
   awk -v t="${last:-0}" -v e="$1" 'BEGIN { exit !(t >= e) }' || { echo "FAIL the run reached simulated ${last:-0} of $1 s"; exit 1; }
+}
+# script_to_stop SECONDS: the controller's script run for SECONDS of simulated time, then the
+# controller stopped (its last words: the QP's fallbacks); when rescoring, the kept run's start.
+script_to_stop() {
+  if rescoring; then
+    restarted
+    return
+  fi
+  started script "$1"
+  simulate_until "$end"
+  kill -TERM "$(cat "$L/controller.pid")"
+  wait_for 10 grep -q 'QP fallbacks' "$L/controller.log"
+}
+# qp_fallbacks: the stopped controller's QP fallbacks to the equality law (infeasible and too large).
+qp_fallbacks() {
+  local infeasible too_large
+  infeasible=$(field "the controller's QP fallbacks" '.*QP fallbacks to the equality law: \([0-9]*\) infeasible.*' "$L/controller.log")
+  too_large=$(field "the controller's QP fallbacks (too large)" '.*QP fallbacks .* \([0-9]*\) too large.*' "$L/controller.log")
+  echo $((infeasible + too_large))
 }
 # The start of control of a kept run.
 restarted() {

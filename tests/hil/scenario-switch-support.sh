@@ -13,21 +13,13 @@ source "$(dirname "$0")/scenario-common.sh"
 seconds=${1:-12} run=${SKINWBC_HIL_RUN:-nominal}
 S=$SKINWBC_BIN/host/sim/skinwbc-scenario
 SCN=${SKINWBC_SCENARIO:-switch-support-mujoco}  # the scenario file
-if rescoring; then
-  restarted
-else
-  started script "$seconds"
-  simulate_until "$end"
-  kill -TERM "$(cat "$L/controller.pid")"  # its last words: the QP's fallbacks
-  wait_for 10 grep -q 'QP fallbacks' "$L/controller.log"
-fi
+script_to_stop "$seconds"
 grep -E 'controller: (state|script|stopped)' "$L/controller.log"
 tail -n 1 "$L/motor.log"
 score_floating switch-support
-fallbacks=$(field "the controller's QP fallbacks" '.*QP fallbacks to the equality law: \([0-9]*\) infeasible.*' "$L/controller.log")
-too_large=$(field "the controller's QP fallbacks (too large)" '.*QP fallbacks .* \([0-9]*\) too large.*' "$L/controller.log")
+fallbacks=$(qp_fallbacks)
 { printf '{"%s": {' "$run"; tr -d '\n' < "$hj" | sed 's/^{//; s/}[[:space:]]*$//'
-  printf ', "base_drop_mm": %s, "qp_fallbacks": %s}}\n' "$(base_drop_mm "$L/truth-scored.csv")" $((fallbacks + too_large)); } > "$L/hil-metrics.json"
+  printf ', "base_drop_mm": %s, "qp_fallbacks": %s}}\n' "$(base_drop_mm "$L/truth-scored.csv")" "$fallbacks"; } > "$L/hil-metrics.json"
 score_file "$L/hil-metrics.json"
 hc=$(json_num "$L/hil-metrics.json" com_rmse_mm)
 f0=$(json_num "$L/hil-metrics.json" force_at_release_N)
