@@ -286,8 +286,8 @@ const model::VectorX& FloatingTsid::compute(const model::VectorX& q, const model
   Indices support, forced;
   desired_accelerations(q, v, support, forced);
 
-  // M q̈* + h, by one RNEA.
-  const DofVector b = model::rnea(m_, d_, q, v, qdd_);
+  // M q̈* + h, by one RNEA on the forward pass above (the tasks read d_ and move nothing).
+  const DofVector b = model::rnea_at_kinematics(m_, d_, q, v, qdd_);
   auto minus_forced = [&](DofVector& bb, int except) {
     bb = b;
     for (int i : forced)

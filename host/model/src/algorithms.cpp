@@ -46,23 +46,28 @@ inline Vector6 motion(const Joint& j, const Matrix6& S, ConstRefVector x) {
 }
 
 // Level 0: placements; 1: + velocities; 2: + accelerations. World placements only when asked.
-template <int Level, bool World = true>
+// Moved = false: the placements and velocities are d's already (a forward pass at the same q and
+// v), only the accelerations are computed.
+template <int Level, bool World = true, bool Moved = true>
 void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a, const Vector6& a0 = Vector6::Zero()) {
+  static_assert(Moved || (Level == 2 && !World), "only the accelerations can reuse a forward pass");
   d.oMi[0] = SE3::identity();
   d.v[0].setZero();
   d.a[0] = a0;
   for (int i = 1; i <= m.nbodies(); ++i) {
     const Joint& j = m.joints[u(i)];
     const int p = j.parent;
-    joint_placement(j, q, d.liMi[u(i)]);
+    if constexpr (Moved) joint_placement(j, q, d.liMi[u(i)]);
     if constexpr (World) d.oMi[u(i)] = d.oMi[u(p)] * d.liMi[u(i)];
     if constexpr (Level >= 1) {
       if (j.principal_axis >= 0 && j.type == JointType::revolute) {  // S = sign * e_(3+k)
         const int k = j.principal_axis;
         const double qd = j.axis_sign * v[j.idx_v];
         Vector6& vi = d.v[u(i)];
-        vi = d.liMi[u(i)].act_inv_motion(d.v[u(p)]);
-        vi[3 + k] += qd;
+        if constexpr (Moved) {
+          vi = d.liMi[u(i)].act_inv_motion(d.v[u(p)]);
+          vi[3 + k] += qd;
+        }
         if constexpr (Level >= 2) {
           Vector6& ai = d.a[u(i)];
           ai = d.liMi[u(i)].act_inv_motion(d.a[u(p)]);
@@ -79,8 +84,10 @@ void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVec
       if (j.type == JointType::revolute) {  // any axis: S = [0; axis]
         const Vector3 w = j.axis * v[j.idx_v];
         Vector6& vi = d.v[u(i)];
-        vi = d.liMi[u(i)].act_inv_motion(d.v[u(p)]);
-        vi.tail<3>() += w;
+        if constexpr (Moved) {
+          vi = d.liMi[u(i)].act_inv_motion(d.v[u(p)]);
+          vi.tail<3>() += w;
+        }
         if constexpr (Level >= 2) {
           Vector6& ai = d.a[u(i)];
           ai = d.liMi[u(i)].act_inv_motion(d.a[u(p)]);
@@ -91,17 +98,18 @@ void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVec
         continue;
       }
       const Vector6 vj = motion(j, d.S[u(i)], v);
-      d.v[u(i)] = d.liMi[u(i)].act_inv_motion(d.v[u(p)]) + vj;
+      if constexpr (Moved) d.v[u(i)] = d.liMi[u(i)].act_inv_motion(d.v[u(p)]) + vj;
       if constexpr (Level >= 2) d.a[u(i)] = d.liMi[u(i)].act_inv_motion(d.a[u(p)]) + motion(j, d.S[u(i)], a) + cross_motion(d.v[u(i)], vj);
     }
   }
 }
 
+template <bool Moved = true>
 const VectorX& rnea_impl(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a, const std::vector<Vector6>* fext) {
   // Gravity as a base acceleration a_0 = -g, carried through the transforms (so d.a includes it).
   Vector6 a0 = Vector6::Zero();
   a0.head<3>() = -m.gravity;
-  fk<2, false>(m, d, q, v, a, a0);
+  fk<2, false, Moved>(m, d, q, v, a, a0);
   for (int i = 1; i <= m.nbodies(); ++i) {
     const Inertia& I = m.inertias[u(i)];
     d.f[u(i)] = I.apply(d.a[u(i)]) + cross_force(d.v[u(i)], I.apply(d.v[u(i)]));
@@ -125,6 +133,9 @@ void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVecto
 void forward_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a) { fk<2>(m, d, q, v, a); }
 
 const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a) { return rnea_impl(m, d, q, v, a, nullptr); }
+const VectorX& rnea_at_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a) {
+  return rnea_impl<false>(m, d, q, v, a, nullptr);
+}
 const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a, const std::vector<Vector6>& fext) {
   return rnea_impl(m, d, q, v, a, &fext);
 }

@@ -73,6 +73,27 @@ TEST_P(Identities, MassMatrixTimesAccelerationPlusBiasIsRnea) {
   }
 }
 
+// rnea_at_kinematics on forward_kinematics' placements and velocities is rnea, bit for bit (with
+// the frame quantities between, as FloatingTsid reads them); on another q's it is not.
+TEST_P(Identities, RneaAtTheKinematicsIsRneaBitForBit) {
+  const Model m = humanoid(GetParam());
+  Data d(m), e(m);
+  std::mt19937_64 rng(3);
+  const int f = m.frame_id("r_hand");
+  for (int t = 0; t < 50; ++t) {
+    const VectorX q = random_q(m, rng), v = random_v(m.nv, rng), a = random_v(m.nv, rng, 5);
+    const VectorX tau = rnea(m, e, q, v, a);
+    forward_kinematics(m, d, q, v, d.zero);
+    frame_jacobian(m, d, f, ReferenceFrame::local_world_aligned);
+    frame_classical_acceleration(m, d, f, ReferenceFrame::local_world_aligned);
+    com_jacobian(m, d);
+    EXPECT_EQ(rnea_at_kinematics(m, d, q, v, a), tau);
+  }
+  const VectorX q = random_q(m, rng), v = random_v(m.nv, rng), a = random_v(m.nv, rng, 5);
+  forward_kinematics(m, d, random_q(m, rng), v, d.zero);  // another posture's placements
+  EXPECT_GT((rnea_at_kinematics(m, d, q, v, a) - rnea(m, e, q, v, a)).cwiseAbs().maxCoeff(), 1e-3);
+}
+
 TEST_P(Identities, ExternalWrenchesEnterAsMinusJacobianTranspose) {
   const Model m = humanoid(GetParam());
   Data d(m);

@@ -24,6 +24,8 @@ TEST(NoAlloc, AlgorithmsAllocateNothing) {
   for (int k = 0; k < 100; ++k) {
     sink += rnea(m, d, q, v, a)[0];
     sink += rnea(m, d, q, v, a, fext)[1];
+    forward_kinematics(m, d, q, v, a);
+    sink += rnea_at_kinematics(m, d, q, v, a)[4];
     sink += crba(m, d, q)(0, 0);
     sink += nonlinear_effects(m, d, q, v)[2];
     sink += gravity_torques(m, d, q)[3];
