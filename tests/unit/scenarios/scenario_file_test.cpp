@@ -164,8 +164,7 @@ TEST(ScenarioFile, TheHilBenchCommandCarriesTheFilesProcesses) {
   ASSERT_GT(icub.size(), 12u);
   EXPECT_NE(icub[4].find("--urdf /R/icub/iCubGazeboV2_7.urdf"), std::string::npos) << icub[4];
   EXPECT_NE(icub[4].find("--skin-board 13,12 --ft-board 14 --skin-taxels " + i.skin_taxels + " --scene forearm-rope"), std::string::npos) << icub[4];
-  EXPECT_NE(icub[8].find("skin=/B/boards/posix/skinwbc-skin-board --address 13 --serial 100 --triangles 0xFFFF"),
-            std::string::npos);
+  EXPECT_NE(icub[8].find("skin=/B/boards/posix/skinwbc-skin-board --address 13 --serial 100 --triangles 0xFFFF"), std::string::npos);
   EXPECT_NE(icub[10].find("skin2=/B/boards/posix/skinwbc-skin-board --address 12 --serial 101 --triangles 0xFFFF"), std::string::npos);
   EXPECT_NE(i.skin_taxels.find("right_forearm_V2.txt"), std::string::npos);
   const Scenario w = load_scenario(SKINWBC_SCENARIOS_DIR "/wall-push.yaml");
