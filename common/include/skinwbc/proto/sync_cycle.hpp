@@ -4,10 +4,11 @@
 // late it comes. A board answers its SYNCs in order, so the sample after the one of cycle L names
 // the first cycle after L with those bits. When several cycles with those bits lie between L and
 // the newest SYNC (the board was silent for 2^bits cycles or more), the board is either working
-// off a backlog (a stall: each sample less late than the one before) or answering the newest SYNCs
-// again (it restarted or lost SYNCs: its samples as late as before, if it were off a backlog):
-// the first such sample is taken as the earliest (counted late, never filed under a newer cycle),
-// and the next ones by that test.
+// off a backlog (a stall) or answering the newest SYNCs again (it restarted or lost SYNCs). It is
+// taken to work off a backlog, so never filed under a newer cycle, until 2^bits / 4 samples in a
+// row are each at most one SYNC late as the newest: an on-time board's pattern, which a backlog
+// shows only if it stands still at the SYNC rate within one cycle of a multiple of 2^bits late.
+// A backlog's lateness may stay or grow for a while (the board no faster than the host).
 #pragma once
 #include <cstdint>
 
@@ -50,9 +51,9 @@ class SyncCycle {
     if (have_) {
       const std::uint32_t next = last_ + 1u + ((stamp - last_ - 1u) & mask_);  // the first after the last sample
       const bool after_last = static_cast<std::int32_t>(newest - next) >= 0;
-      const bool catching_up = !ambiguous_ || newest - next < lateness_;
-      if (after_last && (next == latest || catching_up)) c = next;
-      ambiguous_ = after_last && next != latest;
+      const bool ambiguous = after_last && next != latest;
+      newest_on_time_ = ambiguous && newest - latest <= 1u ? newest_on_time_ + 1u : 0u;
+      if (after_last && newest_on_time_ <= (mask_ + 1u) / 4u) c = next;  // a backlog, unless on time as the newest
       const std::int32_t gap = static_cast<std::int32_t>(c - last_);
       if (gap > 0) {
         const auto g = static_cast<std::uint32_t>(gap);
@@ -60,8 +61,7 @@ class SyncCycle {
         else period_ = g;                                              // a new period or phase
       }
     }
-    lateness_ = newest - c;
-    if (lateness_) ++late_;
+    if (newest != c) ++late_;
     else ++on_time_;
     last_ = c, have_ = true;
     digest.add(c);
@@ -79,9 +79,9 @@ class SyncCycle {
 
  private:
   std::uint32_t mask_;
-  std::uint32_t last_ = 0, period_ = 0, missed_ = 0, lateness_ = 0;
+  std::uint32_t last_ = 0, period_ = 0, missed_ = 0, newest_on_time_ = 0;  // ambiguous samples in a row on time as the newest
   std::uint64_t on_time_ = 0, late_ = 0;
-  bool have_ = false, ambiguous_ = false;
+  bool have_ = false;
 };
 
 inline constexpr unsigned kFtSyncBits = 8, kSkinSyncBits = 6;
