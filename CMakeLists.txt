@@ -30,6 +30,7 @@ if(CMAKE_CROSSCOMPILING)
   return()
 endif()
 
+include(SkinwbcHostArch)  # -march for the host build (x86-64-v3 where it runs)
 add_subdirectory(boards)
 add_subdirectory(host)
 if(SKINWBC_TESTS)

@@ -237,7 +237,8 @@ void FloatingTsid::desired_accelerations(const model::VectorX& q, const model::V
     AAt.noalias() = A * A.transpose();
     const Eigen::SelfAdjointEigenSolver<LevelSquare> es(AAt);
     const LevelVector lam = es.eigenvalues().cwiseMax(0.0);
-    const double top = lam.maxCoeff();
+    double top = 0;  // lam's largest (a loop: GCC 12 with AVX2 warns of maxCoeff's packets)
+    for (Eigen::Index i = 0; i < lam.size(); ++i) top = std::max(top, lam[i]);
     LevelVector y(rows);
     y.noalias() = J * qdd_;
     e -= y;
