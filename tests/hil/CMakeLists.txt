@@ -12,6 +12,10 @@ target_link_libraries(skinwbc-sync-master PRIVATE board_posix)
 install(PROGRAMS skinwbc-bench uml-run uml-init bench-inner DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/skinwbc)
 target_link_libraries(hil_board_rates PRIVATE board_posix)
 
+# The HIL scripts' shell library itself (no bench needed).
+add_test(NAME hil_lib_wait_for COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lib-test.sh)
+set_tests_properties(hil_lib_wait_for PROPERTIES LABELS runtime TIMEOUT 30)
+
 find_program(LINUX_UML linux.uml)
 if(LINUX_UML)
   foreach(mode free lock)

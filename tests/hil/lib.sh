@@ -124,10 +124,13 @@ keep_run() {
 }
 
 # wait_for SECONDS CMD ARGS...: until CMD succeeds (every 0.1 s), at most SECONDS; false after.
+# Its counters have names no caller uses: bash scopes dynamically, so the command waited on sees
+# wait_for's locals. (They were n and i: scenario-busload.sh's recorded() read n = 100 for its 500
+# SYNCs, stopped candump at 300 lines, and hil_bench_bus_load failed when candump lagged.)
 wait_for() {
-  local n=$(($1 * 10))
+  local _wait_for_tenths=$(($1 * 10)) _wait_for_k
   shift
-  for ((i = 0; i < n; ++i)); do "$@" && return 0; sleep 0.1; done
+  for ((_wait_for_k = 0; _wait_for_k < _wait_for_tenths; ++_wait_for_k)); do "$@" && return 0; sleep 0.1; done
   "$@"
 }
 
