@@ -136,7 +136,7 @@ target_compile_definitions(test_config PRIVATE SKINWBC_HIL_DIR="${CMAKE_CURRENT_
 find_package(mujoco REQUIRED)
 skinwbc_gtest(test_dynamics dynamics unit/dynamics/mujoco_oracle_test.cpp unit/dynamics/identities_test.cpp
               unit/dynamics/urdf_errors_test.cpp unit/dynamics/no_alloc_test.cpp
-              unit/dynamics/wrench_propagation_test.cpp unit/dynamics/urdf_sensors_test.cpp)
+              unit/dynamics/wrench_propagation_test.cpp unit/dynamics/urdf_sensors_test.cpp unit/dynamics/sin_cos_test.cpp)
 target_link_libraries(test_dynamics PRIVATE skinwbc_model mujoco::mujoco tinyxml)  # tinyxml: the oracle's own read of the URDF
 target_compile_definitions(test_dynamics PRIVATE SKINWBC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/host/model/robots")
 

@@ -1,6 +1,6 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
-add_library(skinwbc_model STATIC src/model.cpp src/algorithms.cpp src/urdf.cpp)
+add_library(skinwbc_model STATIC src/model.cpp src/algorithms.cpp src/sin_cos.cpp src/urdf.cpp)
 set_target_properties(skinwbc_model PROPERTIES EXPORT_NAME model POSITION_INDEPENDENT_CODE ON)
 target_include_directories(skinwbc_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -23,7 +23,8 @@ target_link_libraries(fuzz_config PRIVATE yaml-cpp)
 # The skin's text formats and the URDF loader: our model and estimation sources, with urdfdom.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
-set(model_src ${SKINWBC_ROOT}/host/model/src/model.cpp ${SKINWBC_ROOT}/host/model/src/algorithms.cpp ${SKINWBC_ROOT}/host/model/src/urdf.cpp)
+set(model_src ${SKINWBC_ROOT}/host/model/src/model.cpp ${SKINWBC_ROOT}/host/model/src/algorithms.cpp ${SKINWBC_ROOT}/host/model/src/sin_cos.cpp
+              ${SKINWBC_ROOT}/host/model/src/urdf.cpp)
 add_executable(fuzz_skin_files fuzz_skin_files.cpp ${model_src} ${SKINWBC_ROOT}/host/estimation/src/poke_dataset.cpp
                ${SKINWBC_ROOT}/host/estimation/src/skin_geometry.cpp)
 add_executable(fuzz_urdf fuzz_urdf.cpp ${model_src})

@@ -2,17 +2,26 @@
 
 #include <cmath>
 
+#include "skinwbc/model/sin_cos.hpp"
+
 namespace skinwbc::model {
 namespace {
 
 inline std::size_t u(int i) { return static_cast<std::size_t>(i); }
 
-// Placement of joint i's body in its parent, at configuration q, into `out`.
-inline void joint_placement(const Joint& j, ConstRefVector q, SE3& out) {
+// Every revolute joint's sine and cosine at q, in one pass (sin_cos).
+void joint_sin_cos(const Model& m, Data& d, ConstRefVector q) {
+  const std::size_t n = m.sc_q.size();
+  for (std::size_t k = 0; k < n; ++k) d.angle[k] = m.sc_sign[k] * q[m.sc_q[k]];
+  sin_cos(d.angle.data(), d.sin_q.data(), d.cos_q.data(), n);
+}
+
+// Placement of joint i's body in its parent, at configuration q, into `out` (after joint_sin_cos).
+inline void joint_placement(const Joint& j, const Data& d, ConstRefVector q, SE3& out) {
   switch (j.type) {
     case JointType::revolute: {
+      const double s = d.sin_q[u(j.idx_sc)], c = d.cos_q[u(j.idx_sc)];
       if (j.principal_axis >= 0) {  // placement * rotation about a principal axis: two columns change
-        const double s = std::sin(j.axis_sign * q[j.idx_q]), c = std::cos(j.axis_sign * q[j.idx_q]);
         const int k = j.principal_axis, a = (k + 1) % 3, b = (k + 2) % 3;
         out.p = j.placement.p;
         out.R.col(k) = j.placement.R.col(k);
@@ -20,7 +29,6 @@ inline void joint_placement(const Joint& j, ConstRefVector q, SE3& out) {
         out.R.col(b) = c * j.placement.R.col(b) - s * j.placement.R.col(a);
         return;
       }
-      const double s = std::sin(q[j.idx_q]), c = std::cos(q[j.idx_q]);
       out.R = j.placement.R + s * j.R_axis + (1 - c) * j.R_axis2;
       out.p = j.placement.p;
       return;
@@ -39,6 +47,27 @@ inline void joint_placement(const Joint& j, ConstRefVector q, SE3& out) {
   }
 }
 
+// Column c of body i's motion subspace in world axes at the world origin (oMi S_i), after the
+// world placements; written into `out` by halves (see fk).
+// A revolute joint's axis in world axes (X: its body's world placement).
+inline Vector3 world_axis(const Joint& j, const SE3& X) {
+  return j.principal_axis >= 0 ? Vector3(j.axis_sign * X.R.col(j.principal_axis)) : Vector3(X.R * j.axis);
+}
+
+template <class Out>
+inline void world_subspace(const Joint& j, const Data& d, int i, int c, Out&& out) {
+  const SE3& X = d.oMi[u(i)];
+  if (j.type == JointType::revolute) {  // S = [0; axis]: w = R axis, v = p x w
+    const Vector3 w = world_axis(j, X);
+    out.template head<3>() = X.p.cross(w);
+    out.template tail<3>() = w;
+    return;
+  }
+  const Vector6 s = X.act_motion(d.S[u(i)].col(c));
+  out.template head<3>() = s.head<3>();
+  out.template tail<3>() = s.tail<3>();
+}
+
 // S_i * x for the joint's nv columns.
 inline Vector6 motion(const Joint& j, const Matrix6& S, ConstRefVector x) {
   if (j.nv == 1) return S.col(0) * x[j.idx_v];
@@ -48,52 +77,43 @@ inline Vector6 motion(const Joint& j, const Matrix6& S, ConstRefVector x) {
 // Level 0: placements; 1: + velocities; 2: + accelerations. World placements only when asked.
 // Moved = false: the placements and velocities are d's already (a forward pass at the same q and
 // v), only the accelerations are computed.
+// The hot loops read and write spatial vectors by halves (head<3>, tail<3>), never whole: Eigen
+// writes a half as 16 + 8 bytes and reads a Vector6 whole as three 16-byte packets, and a load that
+// spans two pending stores waits for both to retire (no store forwarding). Whole-vector code here
+// cost rnea 2.7 us on iCub, halves 1.7 us (docs/benchmarks.md). Flattened: GCC 12's inliner left
+// Eigen's 3-vector operations as calls in this loop.
 template <int Level, bool World = true, bool Moved = true>
-void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a, const Vector6& a0 = Vector6::Zero()) {
+[[gnu::flatten]] void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a, const Vector6& a0 = Vector6::Zero()) {
   static_assert(Moved || (Level == 2 && !World), "only the accelerations can reuse a forward pass");
   d.oMi[0] = SE3::identity();
   d.v[0].setZero();
   d.a[0] = a0;
+  if constexpr (Moved) joint_sin_cos(m, d, q);
   for (int i = 1; i <= m.nbodies(); ++i) {
     const Joint& j = m.joints[u(i)];
     const int p = j.parent;
-    if constexpr (Moved) joint_placement(j, q, d.liMi[u(i)]);
+    if constexpr (Moved) joint_placement(j, d, q, d.liMi[u(i)]);
     if constexpr (World) d.oMi[u(i)] = d.oMi[u(p)] * d.liMi[u(i)];
     if constexpr (Level >= 1) {
-      if (j.principal_axis >= 0 && j.type == JointType::revolute) {  // S = sign * e_(3+k)
-        const int k = j.principal_axis;
-        const double qd = j.axis_sign * v[j.idx_v];
-        Vector6& vi = d.v[u(i)];
-        if constexpr (Moved) {
-          vi = d.liMi[u(i)].act_inv_motion(d.v[u(p)]);
-          vi[3 + k] += qd;
-        }
-        if constexpr (Level >= 2) {
-          Vector6& ai = d.a[u(i)];
-          ai = d.liMi[u(i)].act_inv_motion(d.a[u(p)]);
-          ai[3 + k] += j.axis_sign * a[j.idx_v];
-          // v_i x (qd e_k): x x e_k = (x_b, -x_a) on axes (a, b) = (k+1, k+2)
-          const int ia = (k + 1) % 3, ib = (k + 2) % 3;
-          ai[ia] += qd * vi[ib];
-          ai[ib] -= qd * vi[ia];
-          ai[3 + ia] += qd * vi[3 + ib];
-          ai[3 + ib] -= qd * vi[3 + ia];
-        }
-        continue;
-      }
-      if (j.type == JointType::revolute) {  // any axis: S = [0; axis]
+      if (j.type == JointType::revolute) {  // S = [0; axis]
+        const Matrix3& R = d.liMi[u(i)].R;
+        const Vector3& r = d.liMi[u(i)].p;
         const Vector3 w = j.axis * v[j.idx_v];
-        Vector6& vi = d.v[u(i)];
+        Vector3 vl, va;  // v_i = X v_p + S qd, by halves
         if constexpr (Moved) {
-          vi = d.liMi[u(i)].act_inv_motion(d.v[u(p)]);
-          vi.tail<3>() += w;
+          const Vector3 pl = d.v[u(p)].head<3>(), pa = d.v[u(p)].tail<3>();
+          vl.noalias() = R.transpose() * (pl - r.cross(pa));
+          va.noalias() = R.transpose() * pa + w;
+          d.v[u(i)].head<3>() = vl;
+          d.v[u(i)].tail<3>() = va;
+        } else {
+          vl = d.v[u(i)].head<3>();
+          va = d.v[u(i)].tail<3>();
         }
-        if constexpr (Level >= 2) {
-          Vector6& ai = d.a[u(i)];
-          ai = d.liMi[u(i)].act_inv_motion(d.a[u(p)]);
-          ai.tail<3>() += j.axis * a[j.idx_v];
-          ai.head<3>() += vi.head<3>().cross(w);  // v_i x [0; w]
-          ai.tail<3>() += vi.tail<3>().cross(w);
+        if constexpr (Level >= 2) {  // a_i = X a_p + S qdd + v_i x S qd
+          const Vector3 pl = d.a[u(p)].head<3>(), pa = d.a[u(p)].tail<3>();
+          d.a[u(i)].head<3>() = R.transpose() * (pl - r.cross(pa)) + vl.cross(w);
+          d.a[u(i)].tail<3>() = R.transpose() * pa + j.axis * a[j.idx_v] + va.cross(w);
         }
         continue;
       }
@@ -105,15 +125,25 @@ void fk(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVec
 }
 
 template <bool Moved = true>
-const VectorX& rnea_impl(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a, const std::vector<Vector6>* fext) {
+[[gnu::flatten]] const VectorX& rnea_impl(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a,
+                                          const std::vector<Vector6>* fext) {
   // Gravity as a base acceleration a_0 = -g, carried through the transforms (so d.a includes it).
   Vector6 a0 = Vector6::Zero();
   a0.head<3>() = -m.gravity;
   fk<2, false, Moved>(m, d, q, v, a, a0);
-  for (int i = 1; i <= m.nbodies(); ++i) {
+  for (int i = 1; i <= m.nbodies(); ++i) {  // f_i = I a_i + v_i x* I v_i - fext_i, by halves
     const Inertia& I = m.inertias[u(i)];
-    d.f[u(i)] = I.apply(d.a[u(i)]) + cross_force(d.v[u(i)], I.apply(d.v[u(i)]));
-    if (fext) d.f[u(i)] -= (*fext)[u(i)];
+    const Vector3 al = d.a[u(i)].head<3>(), aa = d.a[u(i)].tail<3>(), vl = d.v[u(i)].head<3>(), va = d.v[u(i)].tail<3>();
+    const Vector3 hl = I.mass * (vl - I.com.cross(va)), ha = I.I * va + I.com.cross(hl);
+    Vector3 fl = I.mass * (al - I.com.cross(aa));
+    Vector3 fa = I.I * aa + I.com.cross(fl) + va.cross(ha) + vl.cross(hl);
+    fl += va.cross(hl);
+    if (fext) {
+      fl -= (*fext)[u(i)].head<3>();
+      fa -= (*fext)[u(i)].tail<3>();
+    }
+    d.f[u(i)].head<3>() = fl;
+    d.f[u(i)].tail<3>() = fa;
   }
   for (int i = m.nbodies(); i >= 1; --i) {
     const Joint& j = m.joints[u(i)];
@@ -121,7 +151,13 @@ const VectorX& rnea_impl(const Model& m, Data& d, ConstRefVector q, ConstRefVect
     else if (j.type == JointType::revolute) d.tau[j.idx_v] = j.axis.dot(d.f[u(i)].tail<3>());
     else if (j.nv == 1) d.tau[j.idx_v] = d.S[u(i)].col(0).dot(d.f[u(i)]);
     else d.tau.segment<6>(j.idx_v) = d.f[u(i)];
-    if (j.parent > 0) d.f[u(j.parent)] += d.liMi[u(i)].act_force(d.f[u(i)]);
+    if (j.parent > 0) {  // f_parent += X f_i, by halves
+      const SE3& X = d.liMi[u(i)];
+      const Vector3 fl = X.R * d.f[u(i)].head<3>();
+      const Vector3 fa = X.R * d.f[u(i)].tail<3>() + X.p.cross(fl);
+      d.f[u(j.parent)].head<3>() += fl;
+      d.f[u(j.parent)].tail<3>() += fa;
+    }
   }
   return d.tau;
 }
@@ -155,9 +191,9 @@ const VectorX& gravity_torques(const Model& m, Data& d, ConstRefVector q) {
 const MatrixX& crba(const Model& m, Data& d, ConstRefVector q) {
   fk<0>(m, d, q, q, q);
   for (int i = 1; i <= m.nbodies(); ++i) {
-    d.Ycrb[u(i)] = InertiaO::from(m.inertias[u(i)], d.oMi[u(i)]);
+    d.Ycrb[u(i)].assign(m.inertias[u(i)], d.oMi[u(i)]);
     const Joint& j = m.joints[u(i)];
-    for (int c = 0; c < j.nv; ++c) d.J.col(j.idx_v + c) = d.oMi[u(i)].act_motion(d.S[u(i)].col(c));
+    for (int c = 0; c < j.nv; ++c) world_subspace(j, d, i, c, d.J.col(j.idx_v + c));
   }
   for (int i = m.nbodies(); i >= 1; --i)
     if (m.parents[u(i)] > 0) d.Ycrb[u(m.parents[u(i)])] += d.Ycrb[u(i)];
@@ -170,11 +206,14 @@ const MatrixX& crba(const Model& m, Data& d, ConstRefVector q) {
   for (int i = 1; i <= m.nbodies(); ++i) {
     for (int c = 0; c < nv[i]; ++c) {
       const int col = idx[i] + c;
-      const Vector6 F = d.Ycrb[u(i)].apply(Eigen::Map<const Vector6>(S + 6 * col));
+      // F = Ycrb_i S_col, and each entry a dot product, by halves (see fk)
+      const InertiaO& Y = d.Ycrb[u(i)];
+      const Eigen::Map<const Vector3> sl(S + 6 * col), sa(S + 6 * col + 3);
+      const Vector3 Fl = Y.mass * sl - Y.h.cross(sa), Fa = Y.Io * sa + Y.h.cross(sl);
       for (int k = i; k > 0; k = parent[k]) {  // this body's own columns up to c, then every ancestor's
         const int last = idx[k] + (k == i ? c : nv[k] - 1);
         for (int r = idx[k]; r <= last; ++r) {
-          const double x = Eigen::Map<const Vector6>(S + 6 * r).dot(F);
+          const double x = Eigen::Map<const Vector3>(S + 6 * r).dot(Fl) + Eigen::Map<const Vector3>(S + 6 * r + 3).dot(Fa);
           M[r + col * n] = x;
           M[col + r * n] = x;
         }
@@ -196,10 +235,14 @@ const Matrix6X& frame_jacobian(const Model& m, Data& d, int frame, ReferenceFram
   for (int k = fr.body; k > 0; k = m.joints[u(k)].parent) {
     const Joint& j = m.joints[u(k)];
     for (int c = 0; c < j.nv; ++c) {
-      const Vector6 s0 = d.oMi[u(k)].act_motion(d.S[u(k)].col(c));  // world axes, at the world origin
+      Vector6 s0;  // world axes, at the world origin
+      world_subspace(j, d, k, c, s0);
       auto col = d.J.col(j.idx_v + c);
       switch (rf) {
-        case ReferenceFrame::world: col = s0; break;
+        case ReferenceFrame::world:  // by halves (see fk)
+          col.head<3>() = s0.head<3>();
+          col.tail<3>() = s0.tail<3>();
+          break;
         case ReferenceFrame::local_world_aligned:
           col.head<3>() = s0.head<3>() + s0.tail<3>().cross(oMf.p);
           col.tail<3>() = s0.tail<3>();
@@ -266,12 +309,18 @@ const Vector3& center_of_mass(const Model& m, Data& d) {
 
 const Matrix3X& com_jacobian(const Model& m, Data& d) {
   center_of_mass(m, d);
-  const double total = d.subtree_mass[0];
+  const double inv_total = 1.0 / d.subtree_mass[0];
   for (int k = 1; k <= m.nbodies(); ++k) {
     const Joint& j = m.joints[u(k)];
+    if (j.type == JointType::revolute) {  // S = [p x w; w]: (m_k p x w + w x h_k) / m = w x (h_k - m_k p) / m
+      const SE3& X = d.oMi[u(k)];
+      d.Jcom.col(j.idx_v) = world_axis(j, X).cross(d.subtree_moment[u(k)] - d.subtree_mass[u(k)] * X.p) * inv_total;
+      continue;
+    }
     for (int c = 0; c < j.nv; ++c) {
-      const Vector6 s0 = d.oMi[u(k)].act_motion(d.S[u(k)].col(c));
-      d.Jcom.col(j.idx_v + c) = (d.subtree_mass[u(k)] * s0.head<3>() + s0.tail<3>().cross(d.subtree_moment[u(k)])) / total;
+      Vector6 s0;
+      world_subspace(j, d, k, c, s0);
+      d.Jcom.col(j.idx_v + c) = (d.subtree_mass[u(k)] * s0.head<3>() + s0.tail<3>().cross(d.subtree_moment[u(k)])) * inv_total;
     }
   }
   return d.Jcom;

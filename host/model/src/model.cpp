@@ -87,6 +87,16 @@ void Model::finalize() {
     idx_vs[static_cast<std::size_t>(i)] = joints[static_cast<std::size_t>(i)].idx_v;
     nvs[static_cast<std::size_t>(i)] = joints[static_cast<std::size_t>(i)].nv;
   }
+  sc_q.clear();
+  sc_sign.clear();
+  for (int i = 1; i <= nb; ++i) {
+    Joint& j = joints[static_cast<std::size_t>(i)];
+    j.idx_sc = -1;
+    if (j.type != JointType::revolute) continue;
+    j.idx_sc = static_cast<int>(sc_q.size());
+    sc_q.push_back(j.idx_q);
+    sc_sign.push_back(j.principal_axis >= 0 ? j.axis_sign : 1.0);
+  }
   subtree_end.assign(static_cast<std::size_t>(nb + 1), 0);
   for (int i = nb; i >= 0; --i) subtree_end[static_cast<std::size_t>(i)] = i + 1;
   for (int i = nb; i >= 1; --i) {
@@ -105,6 +115,9 @@ Data::Data(const Model& m) {
   const auto n = static_cast<std::size_t>(m.nbodies() + 1);
   liMi.resize(n);
   oMi.resize(n);
+  angle.assign(m.sc_q.size(), 0.0);
+  sin_q.assign(m.sc_q.size(), 0.0);
+  cos_q.assign(m.sc_q.size(), 1.0);
   v.assign(n, Vector6::Zero());
   a.assign(n, Vector6::Zero());
   f.assign(n, Vector6::Zero());

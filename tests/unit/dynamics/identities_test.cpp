@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cstdio>
+#include <limits>
 #include <random>
 
 #include "robots.hpp"
@@ -73,13 +75,16 @@ TEST_P(Identities, MassMatrixTimesAccelerationPlusBiasIsRnea) {
   }
 }
 
-// rnea_at_kinematics on forward_kinematics' placements and velocities is rnea, bit for bit (with
-// the frame quantities between, as FloatingTsid reads them); on another q's it is not.
-TEST_P(Identities, RneaAtTheKinematicsIsRneaBitForBit) {
+// rnea_at_kinematics on forward_kinematics' placements and velocities is rnea, to rounding (with
+// the frame quantities between, as FloatingTsid reads them); on another q's it is not. Not bit
+// for bit: the two forward passes are separate instantiations, and GCC contracts a * b + c into
+// FMAs in each as it sees fit (measured: 1 ulp of max(1, |tau|); the bound is 3 ulp).
+TEST_P(Identities, RneaAtTheKinematicsIsRnea) {
   const Model m = humanoid(GetParam());
   Data d(m), e(m);
   std::mt19937_64 rng(3);
   const int f = m.frame_id("r_hand");
+  double worst = 0;
   for (int t = 0; t < 50; ++t) {
     const VectorX q = random_q(m, rng), v = random_v(m.nv, rng), a = random_v(m.nv, rng, 5);
     const VectorX tau = rnea(m, e, q, v, a);
@@ -87,8 +92,11 @@ TEST_P(Identities, RneaAtTheKinematicsIsRneaBitForBit) {
     frame_jacobian(m, d, f, ReferenceFrame::local_world_aligned);
     frame_classical_acceleration(m, d, f, ReferenceFrame::local_world_aligned);
     com_jacobian(m, d);
-    EXPECT_EQ(rnea_at_kinematics(m, d, q, v, a), tau);
+    const double scale = std::max(1.0, tau.cwiseAbs().maxCoeff()), err = (rnea_at_kinematics(m, d, q, v, a) - tau).cwiseAbs().maxCoeff() / scale;
+    worst = std::max(worst, err);
+    EXPECT_LE(err, 3 * std::numeric_limits<double>::epsilon()) << "sample " << t;
   }
+  std::printf("rnea_at_kinematics - rnea: at most %.2g of max(1, |tau|) (%.1f ulp)\n", worst, worst / std::numeric_limits<double>::epsilon());
   const VectorX q = random_q(m, rng), v = random_v(m.nv, rng), a = random_v(m.nv, rng, 5);
   forward_kinematics(m, d, random_q(m, rng), v, d.zero);  // another posture's placements
   EXPECT_GT((rnea_at_kinematics(m, d, q, v, a) - rnea(m, e, q, v, a)).cwiseAbs().maxCoeff(), 1e-3);

@@ -19,7 +19,8 @@ const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v,
 const VectorX& rnea(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a, const std::vector<Vector6>& fext);
 // rnea at the q and v of the forward_kinematics(m, d, q, v[, a]) last run on d: its placements
 // (d.liMi) and velocities (d.v) are reused, so only the accelerations and the forces are computed.
-// The same result as rnea, bit for bit, when nothing in between moved d to another q or v.
+// The same result as rnea to rounding (1 ulp: the compiler contracts each pass into FMAs its own
+// way), when nothing in between moved d to another q or v.
 const VectorX& rnea_at_kinematics(const Model& m, Data& d, ConstRefVector q, ConstRefVector v, ConstRefVector a);
 
 const VectorX& nonlinear_effects(const Model& m, Data& d, ConstRefVector q, ConstRefVector v);  // h(q, v)

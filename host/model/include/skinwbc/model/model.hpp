@@ -35,6 +35,7 @@ struct Joint {
   int parent = 0;                                               // parent body (0 = world)
   SE3 placement;                                                // joint frame in the parent body frame, at q = 0
   int idx_q = 0, idx_v = 0, nq = 1, nv = 1;
+  int idx_sc = -1;  // a revolute joint: its place in Data::sin_q/cos_q (the sine of axis_sign q on a principal axis, else of q)
   double lower = -1e30, upper = 1e30, velocity_limit = 1e30, effort_limit = 1e30;
 };
 
@@ -82,6 +83,8 @@ class Model {
   std::vector<Sensor> sensors;
   std::vector<int> subtree_end;           // bodies i..subtree_end[i]-1 are i's subtree (depth-first order)
   std::vector<int> parents, idx_vs, nvs;  // compact copies of joints[i].parent/idx_v/nv for the hot loops
+  std::vector<int> sc_q;                  // the revolute joints' idx_q, by idx_sc
+  std::vector<double> sc_sign;            // and the sign their angle takes (axis_sign on a principal axis)
   Vector3 gravity{0, 0, -9.81};
 
   int nbodies() const { return static_cast<int>(joints.size()) - 1; }
@@ -106,10 +109,11 @@ class Model {
 struct Data {
   explicit Data(const Model& m);
 
-  std::vector<SE3> liMi, oMi;    // body placement in parent / world
-  std::vector<Vector6> v, a, f;  // body velocity, acceleration, transmitted wrench (body frame)
-  std::vector<InertiaO> Ycrb;    // composite inertias about the world origin (crba)
-  std::vector<Matrix6> S;        // joint motion subspace columns (body frame), nv_i used
+  std::vector<SE3> liMi, oMi;               // body placement in parent / world
+  std::vector<double> angle, sin_q, cos_q;  // the revolute joints' signed angles and their sines and cosines (Joint::idx_sc)
+  std::vector<Vector6> v, a, f;             // body velocity, acceleration, transmitted wrench (body frame)
+  std::vector<InertiaO> Ycrb;               // composite inertias about the world origin (crba)
+  std::vector<Matrix6> S;                   // joint motion subspace columns (body frame), nv_i used
   std::vector<double> subtree_mass;
   std::vector<Vector3> subtree_moment;  // sum of m * com over the subtree, world frame
   VectorX tau, nle, g;

@@ -126,16 +126,32 @@ struct InertiaO {
   Vector3 h = Vector3::Zero();
   Matrix3 Io = Matrix3::Zero();
 
-  // `in` (body frame) expressed about the origin of the frame in which M places the body.
+  // `in` (body frame) expressed about the origin of the frame in which M places the body:
+  // Io = R I R^T - m [c]x[c]x = R I R^T + m (|c|^2 I - c c^T). Entry by entry, in scalars (crba's
+  // hot loop: Eigen's temporaries for R I R^T defeated the store forwarding).
   static InertiaO from(const Inertia& in, const SE3& M) {
-    const Vector3 c = M.act(in.com);
     InertiaO r;
-    r.mass = in.mass;
-    r.h = in.mass * c;
-    r.Io = M.R * in.I * M.R.transpose();  // -m [c]x[c]x = m (|c|^2 I - c c^T)
-    r.Io.noalias() -= r.h * c.transpose();
-    r.Io.diagonal().array() += r.h.dot(c);
+    r.assign(in, M);
     return r;
+  }
+  void assign(const Inertia& in, const SE3& M) {
+    const Matrix3& R = M.R;
+    const Matrix3& I = in.I;
+    double c[3], A[3][3];  // c: the centre of mass in the frame; A = R I
+    for (int i = 0; i < 3; ++i) {
+      c[i] = R(i, 0) * in.com[0] + R(i, 1) * in.com[1] + R(i, 2) * in.com[2] + M.p[i];
+      for (int k = 0; k < 3; ++k) A[i][k] = R(i, 0) * I(0, k) + R(i, 1) * I(1, k) + R(i, 2) * I(2, k);
+    }
+    const double m = in.mass, mc2 = m * (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    mass = m;
+    for (int i = 0; i < 3; ++i) {
+      h[i] = m * c[i];
+      for (int k = i; k < 3; ++k) {
+        const double x = A[i][0] * R(k, 0) + A[i][1] * R(k, 1) + A[i][2] * R(k, 2) - m * c[i] * c[k] + (i == k ? mc2 : 0.0);
+        Io(i, k) = x;
+        Io(k, i) = x;
+      }
+    }
   }
   Vector6 apply(const Vector6& v) const {
     Vector6 f;
