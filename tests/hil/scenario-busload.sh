@@ -7,7 +7,8 @@ source "$(dirname "$0")/lib.sh"
 n=500
 log=$SKINWBC_BENCH_LOGS/bus.log
 # Recording once candump's socket is bound (its receiver appears in the kernel's list), not after
-# a guessed sleep: CI once lost the first 24 cycles that way. A 16 MiB socket buffer: in UML,
+# a guessed sleep. (CI once lost 24 cycles, put down to the sleep then; more likely lib.sh's
+# wait_for, whose n leaked into recorded() below until ef56ecc.) A 16 MiB socket buffer: in UML,
 # candump may not run until the 1500 frames have come (a 1 MiB one held 992 of them).
 receivers() { awk '$1 == "vcan0" { n++ } END { print n + 0 }' /proc/net/can/rcvlist_all; }  # its entries, not its "(vcan0: no entry)"
 before=$(receivers)
