@@ -129,11 +129,6 @@ struct InertiaO {
   // `in` (body frame) expressed about the origin of the frame in which M places the body:
   // Io = R I R^T - m [c]x[c]x = R I R^T + m (|c|^2 I - c c^T). Entry by entry, in scalars (crba's
   // hot loop: Eigen's temporaries for R I R^T defeated the store forwarding).
-  static InertiaO from(const Inertia& in, const SE3& M) {
-    InertiaO r;
-    r.assign(in, M);
-    return r;
-  }
   void assign(const Inertia& in, const SE3& M) {
     const Matrix3& R = M.R;
     const Matrix3& I = in.I;
