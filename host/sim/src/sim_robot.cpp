@@ -9,17 +9,15 @@
 #include "skinwbc/sim/forearm_force.hpp"
 
 namespace skinwbc::sim {
-namespace {
-// The forearm's patch: the positions file's, or the generated one (no forearm: an empty patch).
+
 estimation::SkinPatch forearm_patch(const SimRobotOptions& o) {
   const std::string& frame = o.stance.forearm.frame;
   if (o.skin_taxels.empty()) return frame.empty() ? estimation::SkinPatch{} : estimation::make_forearm_patch(frame);
   if (frame.empty()) throw std::invalid_argument(o.skin_taxels + ": the stance has no forearm (the frame its taxels are in)");
   return estimation::read_skin_patch(o.skin_taxels, "", frame);
 }
-}  // namespace
 
-std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobotOptions& o) {
+std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobotOptions& o, const estimation::SkinPatch& patch) {
   if (o.scene == "wall-push" || o.scene == "stand") {
     if (!m.floating()) throw std::invalid_argument("scene " + o.scene + ": needs the floating-base model");
     return o.scene == "stand" ? stand_scene(o.twin, o.stance) : wall_push_scene(m, o.twin, q0, o.stance);
@@ -52,7 +50,7 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
     using Object = ForearmForceOptions::Object;
     const Object object = o.scene == "forearm-bar" ? Object::bar : o.scene == "forearm-tripod" ? Object::tripod : Object::rope;
     // As direct mode's: the parallel law's objects half its 5 cm path towards the elbow.
-    const ForearmScene fs = forearm_scene(m, q0, forearm_patch(o), o.skin_taxels.empty(), arm.hand, object, object == Object::rope ? 0 : 0.025);
+    const ForearmScene fs = forearm_scene(m, q0, patch, o.skin_taxels.empty(), arm.hand, object, object == Object::rope ? 0 : 0.025);
     world = fs.object_xml;
     bodies.push_back({arm.frame, fs.cover_geom});
   } else if (o.scene != "empty") {
@@ -65,7 +63,7 @@ std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobot
 }
 
 SimRobot::SimRobot(const model::Model& m, const VectorX& q0, const SimRobotOptions& o)
-    : m_(m), d_(m), o_(o), plant_(build_scene(m, q0, o), m, o.plant), patch_(forearm_patch(o)), skin_(patch_) {
+    : m_(m), d_(m), o_(o), patch_(forearm_patch(o)), plant_(build_scene(m, q0, o, patch_), m, o.plant), skin_(patch_) {
   wall_ = o.scene == "wall-push", stand_ = o.scene == "stand";
   has_object_ = o.scene != "empty" && !wall_ && !stand_;
   const SkinArm& arm = o.stance.forearm;

@@ -58,8 +58,8 @@ class SimRobot {
   const model::Model& m_;
   model::Data d_;
   SimRobotOptions o_;
+  estimation::SkinPatch patch_;  // the forearm's (read once: the scene's cover is fitted to it)
   MujocoPlant plant_;
-  estimation::SkinPatch patch_;  // the forearm's
   SkinModel skin_;
   FtModel ft_;
   std::unique_ptr<SensorWriter> writer_;
@@ -71,7 +71,9 @@ class SimRobot {
   bool has_object_ = false, pressed_ = false, wall_ = false, stand_ = false;
 };
 
-// The scene's MJCF for the robot at q0.
-std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobotOptions& o);
+// The forearm's patch: o.skin_taxels' positions file, or the generated one (no forearm: empty).
+estimation::SkinPatch forearm_patch(const SimRobotOptions& o);
+// The scene's MJCF for the robot at q0, the forearm's cover fitted to `patch` (forearm_patch(o)).
+std::string build_scene(const model::Model& m, const VectorX& q0, const SimRobotOptions& o, const estimation::SkinPatch& patch);
 
 }  // namespace skinwbc::sim
