@@ -47,13 +47,13 @@ inline void joint_placement(const Joint& j, const Data& d, ConstRefVector q, SE3
   }
 }
 
-// Column c of body i's motion subspace in world axes at the world origin (oMi S_i), after the
-// world placements; written into `out` by halves (see fk).
 // A revolute joint's axis in world axes (X: its body's world placement).
 inline Vector3 world_axis(const Joint& j, const SE3& X) {
   return j.principal_axis >= 0 ? Vector3(j.axis_sign * X.R.col(j.principal_axis)) : Vector3(X.R * j.axis);
 }
 
+// Column c of body i's motion subspace in world axes at the world origin (oMi S_i), after the
+// world placements; written into `out` by halves (see fk).
 template <class Out>
 inline void world_subspace(const Joint& j, const Data& d, int i, int c, Out&& out) {
   const SE3& X = d.oMi[u(i)];
